@@ -1,0 +1,36 @@
+"""suspension_ss: vehicle suspension ride dynamics by linear modal analysis.
+
+The public names are re-exported here; importing the package has no side
+effects (no plotting style, no unit registry until first use).
+"""
+
+from .errors import (
+    InvalidParameterError,
+    LinearityWarning,
+    ParameterTypeError,
+    SuspensionError,
+    SuspensionWarning,
+    UnitError,
+)
+from .mechanical import MechanicalSystem, Output, RoadInput
+from .modal import ModalInput, ModalModel, Rayleigh
+from .units import to_si, unit_registry
+
+__all__ = [
+    "MechanicalSystem",
+    "RoadInput",
+    "Output",
+    "ModalModel",
+    "ModalInput",
+    "Rayleigh",
+    "SuspensionError",
+    "InvalidParameterError",
+    "ParameterTypeError",
+    "UnitError",
+    "SuspensionWarning",
+    "LinearityWarning",
+    "to_si",
+    "unit_registry",
+]
+
+__version__ = "0.1.0"

@@ -1,0 +1,48 @@
+"""One error hierarchy for the whole package.
+
+Every error raised on purpose by :mod:`suspension_ss` derives from
+:class:`SuspensionError` *and* from the built-in exception a user would expect
+(``ValueError`` for a bad value, ``TypeError`` for a bad type), so either can be
+caught.  Messages name the parameter, the value seen and what is expected.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "SuspensionError",
+    "InvalidParameterError",
+    "ParameterTypeError",
+    "UnitError",
+    "SuspensionWarning",
+    "LinearityWarning",
+]
+
+
+class SuspensionError(Exception):
+    """Base class of every error raised by suspension_ss."""
+
+
+class InvalidParameterError(SuspensionError, ValueError):
+    """A parameter has the right type but a value that cannot be used."""
+
+
+class ParameterTypeError(SuspensionError, TypeError):
+    """A parameter has a type that cannot be used."""
+
+
+class UnitError(SuspensionError, ValueError):
+    """A quantity has the wrong physical dimension, or a unit is unknown."""
+
+
+class SuspensionWarning(UserWarning):
+    """Base class of every warning issued by suspension_ss."""
+
+
+class LinearityWarning(SuspensionWarning):
+    """The linear model is being asked for motions too large to trust."""
+
+
+def describe(value: object, limit: int = 60) -> str:
+    """Return a short ``repr`` of *value* for an error message."""
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."

@@ -1,0 +1,476 @@
+"""Linear mechanical systems ``M x'' + C x' + K x = B_k y + B_c y' + B_f f``.
+
+A :class:`MechanicalSystem` holds the mass, stiffness and damping matrices of
+any number of degrees of freedom, the road inputs (displacements ``y`` that
+reach the system through spring rates ``B_k`` and damper rates ``B_c`` to
+ground), the force inputs ``f`` acting directly on degrees of freedom, and the
+named physical outputs.  It is validated once, at construction, and frozen.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+
+from . import _checks
+from ._realisation import SecondOrderForm
+from .errors import InvalidParameterError, ParameterTypeError, describe
+
+__all__ = ["MechanicalSystem", "RoadInput", "Output"]
+
+
+@dataclass(frozen=True, eq=False)
+class RoadInput:
+    """How one road displacement reaches the system.
+
+    Parameters
+    ----------
+    stiffness : sequence of float or mapping
+        ``B_k`` column: the spring rate (N/m) between each degree of freedom and
+        this road input, as a length-N vector or ``{dof_name: rate}``.
+    damping : sequence of float or mapping, optional
+        ``B_c`` column: the damper rate (N s/m) likewise.  Default zero.
+
+    Notes
+    -----
+    The same rates must already be part of the stiffness and damping matrices
+    (a tire spring ``k_t`` appears both in ``K[wheel, wheel]`` and here); the road
+    then contributes the force ``B_k y + B_c y'``.
+    """
+
+    stiffness: Any
+    damping: Any = None
+
+
+@dataclass(frozen=True, eq=False)
+class Output:
+    """A named physical output, a linear combination of the motion and the inputs.
+
+    ``o = d.x + v.x' + a.x'' + r.y + rr.y' + g.f`` where each coefficient is a
+    vector or a mapping of signal name to coefficient (degree-of-freedom names
+    for ``displacement``, ``velocity`` and ``acceleration``; road-input names for
+    ``road`` and ``road_rate``; force-input names for ``force``).
+
+    Parameters
+    ----------
+    displacement, velocity, acceleration : mapping or sequence, optional
+        Coefficients on the degrees of freedom.
+    road, road_rate : mapping or sequence, optional
+        Coefficients on the road displacements and road velocities.
+    force : mapping or sequence, optional
+        Coefficients on the force inputs.
+    unit : str
+        SI unit of the output, for labels and reports.
+    description : str
+        One line saying what the output is.
+    """
+
+    displacement: Any = None
+    velocity: Any = None
+    acceleration: Any = None
+    road: Any = None
+    road_rate: Any = None
+    force: Any = None
+    unit: str = "m"
+    description: str = ""
+
+
+@dataclass(frozen=True, eq=False)
+class _OutputSpec:
+    names: tuple[str, ...]
+    units: tuple[str, ...]
+    descriptions: tuple[str, ...]
+    displacement: np.ndarray
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    road: np.ndarray
+    road_rate: np.ndarray
+    force: np.ndarray
+
+
+def _vector(value, name, labels, kind):
+    n = len(labels)
+    if value is None:
+        return np.zeros(n)
+    if isinstance(value, str):
+        value = {value: 1.0}
+    if isinstance(value, Mapping):
+        out = np.zeros(n)
+        for key, coef in value.items():
+            if key not in labels:
+                raise InvalidParameterError(
+                    f"{name} names the {kind} {key!r}, which does not exist; "
+                    f"the {kind}s are {list(labels)}"
+                )
+            out[labels.index(key)] = _checks._finite_number(coef, f"{name}[{key!r}]")
+        return out
+    arr = _checks.real_array(value, name, ndim=1)
+    if arr.shape != (n,):
+        raise InvalidParameterError(
+            f"{name} has length {arr.shape[0]}: expected one entry per {kind} ({n})"
+        )
+    return np.array(arr)
+
+
+def _columns(vectors: list[np.ndarray], n: int) -> np.ndarray:
+    out = np.column_stack(vectors) if vectors else np.zeros((n, 0))
+    out.setflags(write=False)
+    return out
+
+
+@dataclass(frozen=True, eq=False, init=False)
+class MechanicalSystem:
+    """A linear mechanical system with named road and force inputs.
+
+    ``M x'' + C x' + K x = B_k y + B_c y' + B_f f``.
+
+    Parameters
+    ----------
+    mass : array_like, shape (N, N)
+        Mass matrix (kg, kg m^2): symmetric positive definite; need not be diagonal.
+    stiffness : array_like, shape (N, N)
+        Stiffness matrix (N/m): symmetric positive semi-definite (rigid-body modes allowed).
+    damping : array_like, shape (N, N), optional
+        Physical damping matrix (N s/m): symmetric positive semi-definite.  Default zero.
+    dof_names : sequence of str, optional
+        Names of the degrees of freedom; default ``x1 ... xN``.  Each is also the
+        name of that displacement output.
+    road_inputs : mapping of str to RoadInput, optional
+        Road displacement inputs by name, e.g. ``{"road": RoadInput({"wheel": kt},
+        {"wheel": ct})}``.  A plain mapping ``{"stiffness": ..., "damping": ...}``
+        is accepted in place of a :class:`RoadInput`.
+    force_inputs : mapping of str to str or sequence, optional
+        Force inputs acting directly on the system: input name -> the name of the
+        degree of freedom it acts on, or a participation vector, e.g.
+        ``{"F2": "x2"}`` or ``{"pitch_moment": [0, 1]}``.
+    outputs : mapping of str to Output, optional
+        Additional named outputs.  Every system already has, for each degree of
+        freedom ``d``, the outputs ``d`` (displacement), ``d_vel`` and ``d_accel``.
+    name : str
+        A label for reports and plots.
+
+    Raises
+    ------
+    InvalidParameterError
+        For non-square, mismatched, non-symmetric or non-finite matrices, a mass
+        matrix that is not positive definite, stiffness or damping that is not
+        positive semi-definite, or unknown or duplicate signal names.
+    ParameterTypeError
+        For non-numeric matrices.
+
+    Examples
+    --------
+    The textbook system of Inman (Engineering Vibration), with ``w = sqrt(2)``
+    and ``2`` rad/s:
+
+    >>> sys = MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]])
+    >>> sys.modal().natural_frequencies
+    array([1.41421356, 2.        ])
+    """
+
+    mass: np.ndarray
+    stiffness: np.ndarray
+    damping: np.ndarray
+    dof_names: tuple[str, ...]
+    road_inputs: Mapping[str, RoadInput]
+    force_inputs: Mapping[str, np.ndarray]
+    outputs: Mapping[str, Output]
+    name: str = "system"
+    _road_k: np.ndarray = field(repr=False, default=None)
+    _road_c: np.ndarray = field(repr=False, default=None)
+    _force: np.ndarray = field(repr=False, default=None)
+    _spec: _OutputSpec = field(repr=False, default=None)
+
+    def __init__(
+        self,
+        mass,
+        stiffness,
+        damping=None,
+        dof_names: Sequence[str] | None = None,
+        road_inputs: Mapping[str, Any] | None = None,
+        force_inputs: Mapping[str, Any] | None = None,
+        outputs: Mapping[str, Output] | None = None,
+        name: str = "system",
+    ) -> None:
+        set_ = functools.partial(object.__setattr__, self)
+        m = _checks.square_matrix(mass, "mass")
+        n = m.shape[0]
+        _checks.check_definite(m, "mass", strict=True)
+        k = _checks.square_matrix(stiffness, "stiffness", n)
+        _checks.check_definite(k, "stiffness", strict=False)
+        if damping is None:
+            c = np.zeros((n, n))
+            c.setflags(write=False)
+        else:
+            c = _checks.square_matrix(damping, "damping", n)
+            _checks.check_definite(c, "damping", strict=False)
+        if dof_names is None:
+            dofs = tuple(f"x{i + 1}" for i in range(n))
+        else:
+            if isinstance(dof_names, str):
+                raise ParameterTypeError(
+                    f"dof_names={dof_names!r}: expected a sequence of names, one per degree of freedom"
+                )
+            dofs = tuple(_checks.signal_name(d, "dof_names") for d in dof_names)
+            if len(dofs) != n:
+                raise InvalidParameterError(
+                    f"dof_names has {len(dofs)} names for {n} degrees of freedom: give one name each"
+                )
+        set_("mass", m)
+        set_("stiffness", k)
+        set_("damping", c)
+        set_("dof_names", dofs)
+        set_("name", str(name))
+
+        roads, kcols, ccols = {}, [], []
+        for rname, spec in dict(road_inputs or {}).items():
+            _checks.signal_name(rname, "road_inputs")
+            if isinstance(spec, Mapping):
+                spec = RoadInput(**spec)
+            if not isinstance(spec, RoadInput):
+                raise ParameterTypeError(
+                    f"road_inputs[{rname!r}]={describe(spec)}: expected a RoadInput "
+                    "or a mapping with 'stiffness' and 'damping'"
+                )
+            kv = _vector(spec.stiffness, f"road_inputs[{rname!r}].stiffness", dofs, "degree of freedom")
+            cv = _vector(spec.damping, f"road_inputs[{rname!r}].damping", dofs, "degree of freedom")
+            for vec, what in ((kv, "stiffness"), (cv, "damping")):
+                if np.any(vec < 0):
+                    raise InvalidParameterError(
+                        f"road_inputs[{rname!r}].{what}={vec.tolist()}: rates to the road "
+                        "must be non-negative"
+                    )
+            roads[rname] = RoadInput(kv, cv)
+            kcols.append(kv)
+            ccols.append(cv)
+        forces, fcols = {}, []
+        for fname, spec in dict(force_inputs or {}).items():
+            _checks.signal_name(fname, "force_inputs")
+            vec = _vector(spec, f"force_inputs[{fname!r}]", dofs, "degree of freedom")
+            forces[fname] = vec
+            fcols.append(vec)
+        set_("road_inputs", MappingProxyType(roads))
+        set_("force_inputs", MappingProxyType(forces))
+        set_("_road_k", _columns(kcols, n))
+        set_("_road_c", _columns(ccols, n))
+        set_("_force", _columns(fcols, n))
+        set_("outputs", MappingProxyType(dict(outputs or {})))
+        set_("_spec", self._build_spec())
+
+    # ------------------------------------------------------------------ names
+    @property
+    def n_dof(self) -> int:
+        """Number of degrees of freedom N."""
+        return self.mass.shape[0]
+
+    @property
+    def road_names(self) -> tuple[str, ...]:
+        """Names of the road displacement inputs."""
+        return tuple(self.road_inputs)
+
+    @property
+    def force_names(self) -> tuple[str, ...]:
+        """Names of the force inputs."""
+        return tuple(self.force_inputs)
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        """All input names: road inputs first, then force inputs."""
+        return self.road_names + self.force_names
+
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        """All output names: per-DOF displacement, velocity, acceleration, then extras."""
+        return self._spec.names
+
+    @property
+    def road_stiffness(self) -> np.ndarray:
+        """``B_k``, shape (N, number of road inputs), N/m."""
+        return self._road_k
+
+    @property
+    def road_damping(self) -> np.ndarray:
+        """``B_c``, shape (N, number of road inputs), N s/m."""
+        return self._road_c
+
+    @property
+    def force_matrix(self) -> np.ndarray:
+        """``B_f``, shape (N, number of force inputs), dimensionless participation."""
+        return self._force
+
+    @property
+    def is_proportionally_damped(self) -> bool:
+        """True when the undamped mode shapes also diagonalise C (``C M^-1 K = K M^-1 C``)."""
+        minv = np.linalg.inv(self.mass)
+        lhs = self.damping @ minv @ self.stiffness
+        scale = max(np.max(np.abs(lhs)), np.finfo(float).tiny)
+        return bool(np.max(np.abs(lhs - lhs.T)) <= 1e-9 * scale)
+
+    # --------------------------------------------------------------- outputs
+    def _build_spec(self) -> _OutputSpec:
+        dofs, roads, forces = self.dof_names, self.road_names, self.force_names
+        entries: dict[str, Output] = {}
+        for d in dofs:
+            entries[d] = Output(displacement={d: 1.0}, unit="m", description=f"displacement of {d}")
+            entries[f"{d}_vel"] = Output(velocity={d: 1.0}, unit="m/s", description=f"velocity of {d}")
+            entries[f"{d}_accel"] = Output(
+                acceleration={d: 1.0}, unit="m/s^2", description=f"acceleration of {d}"
+            )
+        for oname, out in self.outputs.items():
+            _checks.signal_name(oname, "outputs")
+            if not isinstance(out, Output):
+                raise ParameterTypeError(
+                    f"outputs[{oname!r}]={describe(out)}: expected a suspension_ss.Output"
+                )
+            if oname in entries:
+                raise InvalidParameterError(
+                    f"outputs[{oname!r}] clashes with a built-in output of the same name; rename it"
+                )
+            entries[oname] = out
+        taken = set(entries) & set(roads + forces)
+        if taken:
+            raise InvalidParameterError(
+                f"the names {sorted(taken)} are used for both an input and an output; "
+                "input and output names must differ"
+            )
+        if len(set(roads + forces)) != len(roads) + len(forces):
+            raise InvalidParameterError(
+                f"road_inputs {list(roads)} and force_inputs {list(forces)} share a name; "
+                "every input needs its own name"
+            )
+
+        def rows(attr, labels, kind):
+            vecs = [_vector(getattr(o, attr), f"outputs[{k!r}].{attr}", labels, kind) for k, o in entries.items()]
+            arr = np.array(vecs).reshape(len(entries), len(labels))
+            arr.setflags(write=False)
+            return arr
+
+        return _OutputSpec(
+            names=tuple(entries),
+            units=tuple(o.unit for o in entries.values()),
+            descriptions=tuple(o.description for o in entries.values()),
+            displacement=rows("displacement", dofs, "degree of freedom"),
+            velocity=rows("velocity", dofs, "degree of freedom"),
+            acceleration=rows("acceleration", dofs, "degree of freedom"),
+            road=rows("road", roads, "road input"),
+            road_rate=rows("road_rate", roads, "road input"),
+            force=rows("force", forces, "force input"),
+        )
+
+    def output_unit(self, name: str) -> str:
+        """SI unit of the output *name*."""
+        return self._spec.units[self._output_index(name)]
+
+    def output_description(self, name: str) -> str:
+        """One-line description of the output *name*."""
+        return self._spec.descriptions[self._output_index(name)]
+
+    def _output_index(self, name: str) -> int:
+        try:
+            return self._spec.names.index(name)
+        except ValueError:
+            raise InvalidParameterError(
+                f"output={name!r} is not an output of {self.name}; its outputs are {list(self._spec.names)}"
+            ) from None
+
+    # ------------------------------------------------------------- dynamics
+    @functools.cached_property
+    def _second_order(self) -> SecondOrderForm:
+        minv = np.linalg.inv(self.mass)
+        return SecondOrderForm(
+            transform=np.eye(self.n_dof),
+            stiffness=minv @ self.stiffness,
+            damping=minv @ self.damping,
+            road_gain=minv @ self._road_k,
+            road_rate_gain=minv @ self._road_c,
+            force_gain=minv @ self._force,
+        )
+
+    def state_space(self, *, road_rate_inputs: bool = False):
+        """The full-state physical model as a named :class:`control.StateSpace`.
+
+        Parameters
+        ----------
+        road_rate_inputs : bool
+            If False (default), the inputs are the road displacements and forces
+            only, and outputs with a direct road-velocity term (see
+            :attr:`rate_dependent_outputs`) are left out.  If True, an input
+            ``<road>_rate`` is added per road input (it enters the outputs only,
+            never the states) and every output is present.
+
+        Returns
+        -------
+        control.StateSpace
+            States ``x_<dof>`` (displacement) and ``w_<dof>`` (velocity less the
+            road-rate feedthrough ``(M^-1 B_c y)_<dof>``; the velocity itself for a
+            degree of freedom with no damper to the road), inputs and outputs named.
+        """
+        from ._statespace import build_state_space
+
+        return build_state_space(self, self._second_order, interleave=False,
+                                 state_names=[f"x_{d}" for d in self.dof_names] + [f"w_{d}" for d in self.dof_names],
+                                 road_rate_inputs=road_rate_inputs, name=self.name)
+
+    @property
+    def rate_dependent_outputs(self) -> tuple[str, ...]:
+        """Outputs with a direct road-velocity term (left out of ``state_space()`` by default)."""
+        om = self._second_order.outputs(self._spec)
+        return tuple(n for n, dep in zip(om.names, om.rate_dependent()) if dep)
+
+    def initial_state(self, x0=None, v0=None, road0=None) -> np.ndarray:
+        """State vector of :meth:`state_space` for physical initial conditions.
+
+        Parameters
+        ----------
+        x0, v0 : array_like, shape (N,), optional
+            Initial displacements (m) and velocities (m/s); default zero.
+        road0 : array_like, optional
+            Road displacements at t = 0 (needed because ``w = x' - M^-1 B_c y``).
+
+        Returns
+        -------
+        numpy.ndarray
+            The state ``[x, w]``.
+        """
+        from ._statespace import physical_initial_state
+
+        return physical_initial_state(self, self._second_order, x0, v0, road0, interleave=False)
+
+    def modal(self, zeta=None):
+        """Modal analysis (the paper's Section III) with the chosen damping.
+
+        Parameters
+        ----------
+        zeta : None, float, sequence of float or Rayleigh
+            ``None`` projects the physical damping matrix onto the modes (the
+            off-diagonal remainder is kept in :attr:`ModalModel.damping_coupling`);
+            a float gives every mode that damping ratio; a sequence gives one ratio
+            per mode in ascending order of frequency; a :class:`Rayleigh` gives
+            ``C = alpha M + beta K``.
+
+        Returns
+        -------
+        ModalModel
+        """
+        from .modal import modal_analysis
+
+        return modal_analysis(self, zeta)
+
+    def replace(self, **changes) -> MechanicalSystem:
+        """Return a copy with constructor arguments changed (like :func:`dataclasses.replace`)."""
+        args = dict(
+            mass=self.mass, stiffness=self.stiffness, damping=self.damping, dof_names=self.dof_names,
+            road_inputs={k: RoadInput(v.stiffness, v.damping) for k, v in self.road_inputs.items()},
+            force_inputs=dict(self.force_inputs), outputs=dict(self.outputs), name=self.name,
+        )
+        unknown = set(changes) - set(args)
+        if unknown:
+            raise InvalidParameterError(f"replace() got unknown arguments {sorted(unknown)}; valid: {sorted(args)}")
+        args.update(changes)
+        return MechanicalSystem(**args)
+

@@ -1,0 +1,367 @@
+"""Modal analysis exactly as the paper's Section III, generalised to any N.
+
+Substituting ``x = M^-1/2 q`` into ``M x'' + K x = F`` and pre-multiplying by
+``M^-1/2`` gives ``q'' + Y q = M^-1/2 F`` with the mass-normalised stiffness
+``Y = M^-1/2 K M^-1/2``.  Its orthonormal eigenvectors form the modal matrix
+``P``; with ``q = P r`` the modal coordinates obey
+``r'' + diag(2 zeta w) r' + diag(w^2) r = P^T M^-1/2 F`` and ``x = M^-1/2 P r``.
+The mode shapes ``S = M^-1/2 P`` are mass-normalised: ``S^T M S = I``.
+"""
+
+from __future__ import annotations
+
+import functools
+import numbers
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+
+from ._checks import _finite_number, real_array
+from ._realisation import SecondOrderForm
+from .errors import InvalidParameterError, ParameterTypeError, describe
+
+__all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis"]
+
+#: Eigenvalues of Y below this fraction of the largest are rigid-body (zero) modes.
+RIGID_BODY_RTOL = 1e-9
+
+
+@dataclass(frozen=True)
+class Rayleigh:
+    """Proportional (Rayleigh) damping ``C = alpha M + beta K``.
+
+    Mode ``i`` then has ``2 zeta_i w_i = alpha + beta w_i^2``.
+
+    Parameters
+    ----------
+    alpha : float
+        Mass-proportional coefficient (1/s), non-negative.
+    beta : float
+        Stiffness-proportional coefficient (s), non-negative.
+    """
+
+    alpha: float = 0.0
+    beta: float = 0.0
+
+    def __post_init__(self) -> None:
+        for label in ("alpha", "beta"):
+            value = getattr(self, label)
+            if isinstance(value, bool) or not isinstance(value, numbers.Real):
+                raise ParameterTypeError(f"Rayleigh {label}={describe(value)}: expected a real number")
+            if not np.isfinite(value) or value < 0:
+                raise InvalidParameterError(
+                    f"Rayleigh {label}={value}: expected a finite, non-negative coefficient"
+                )
+            object.__setattr__(self, label, float(value))
+
+    @classmethod
+    def from_ratios(cls, zeta1, omega1, zeta2, omega2) -> Rayleigh:
+        """Coefficients that give damping ratios *zeta1*, *zeta2* at *omega1*, *omega2* (rad/s).
+
+        Solves ``zeta_i = alpha / (2 w_i) + beta w_i / 2`` for the two points.
+        """
+        w1, w2 = (_finite_number(w, label) for w, label in ((omega1, "omega1"), (omega2, "omega2")))
+        if w1 <= 0 or w2 <= 0 or w1 == w2:
+            raise InvalidParameterError(
+                f"omega1={w1}, omega2={w2}: expected two different positive frequencies (rad/s)"
+            )
+        mat = np.array([[1 / (2 * w1), w1 / 2], [1 / (2 * w2), w2 / 2]])
+        targets = [_finite_number(zeta1, "zeta1"), _finite_number(zeta2, "zeta2")]
+        alpha, beta = np.linalg.solve(mat, targets)
+        return cls(alpha, beta)
+
+    def ratios(self, omega: np.ndarray) -> np.ndarray:
+        """Damping ratios at the natural frequencies *omega* (rad/s, all > 0)."""
+        omega = np.asarray(omega, float)
+        return self.alpha / (2 * omega) + self.beta * omega / 2
+
+
+@dataclass(frozen=True, eq=False)
+class ModalInput:
+    """How one input drives the modal coordinates.
+
+    The modal force of input ``u`` is ``gain * u + rate_gain * u'``, i.e. the
+    input's column of ``P^T M^-1/2 (B_k y + B_c y')`` (or ``P^T M^-1/2 B_f f``).
+
+    Attributes
+    ----------
+    name : str
+        Input name.
+    kind : {"road", "force"}
+        Road displacement or direct force.
+    gain : numpy.ndarray
+        Per-mode coefficient on the input itself (kg^-1/2 N/m for a road, kg^-1/2 for a force).
+    rate_gain : numpy.ndarray
+        Per-mode coefficient on the input's rate (zero for forces).
+    """
+
+    name: str
+    kind: str
+    gain: np.ndarray
+    rate_gain: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class ModalModel:
+    """The decoupled modal model of a :class:`MechanicalSystem`.
+
+    Built by :meth:`MechanicalSystem.modal`; attributes are read-only.
+
+    Attributes
+    ----------
+    system : MechanicalSystem
+        The physical system analysed.
+    eigenvalues : numpy.ndarray
+        Eigenvalues ``lambda = w^2`` of ``Y`` (rad^2/s^2), ascending; rigid-body
+        eigenvalues within :data:`RIGID_BODY_RTOL` of zero are set to exactly 0.
+    modal_matrix : numpy.ndarray
+        ``P``: orthonormal eigenvectors of ``Y`` as columns.
+    mass_inv_sqrt : numpy.ndarray
+        ``M^-1/2`` (kg^-1/2).
+    modal_damping : numpy.ndarray
+        ``2 zeta_i w_i`` per mode (1/s), the diagonal of the modal damping.
+    damping_source : str
+        ``"ratios"``, ``"rayleigh"``, ``"projection"`` or ``"undamped"``.
+    damping_coupling : numpy.ndarray
+        Off-diagonal part of ``S^T C S`` for a projected physical damping matrix
+        (zeros otherwise): the coupling the modal model neglects.
+    """
+
+    system: object
+    eigenvalues: np.ndarray
+    modal_matrix: np.ndarray
+    mass_inv_sqrt: np.ndarray
+    modal_damping: np.ndarray
+    damping_source: str
+    damping_coupling: np.ndarray
+
+    # ----------------------------------------------------------- properties
+    @property
+    def n_modes(self) -> int:
+        """Number of modes (equal to the number of degrees of freedom)."""
+        return self.eigenvalues.shape[0]
+
+    @property
+    def natural_frequencies(self) -> np.ndarray:
+        """Undamped natural frequencies ``w_i`` (rad/s), ascending."""
+        return np.sqrt(self.eigenvalues)
+
+    @property
+    def natural_frequencies_hz(self) -> np.ndarray:
+        """Undamped natural frequencies ``f_i = w_i / 2 pi`` (Hz)."""
+        return self.natural_frequencies / (2 * np.pi)
+
+    @property
+    def mode_shapes(self) -> np.ndarray:
+        """``S = M^-1/2 P`` (kg^-1/2), columns mass-normalised (``S^T M S = I``).
+
+        Sign convention: the entry of largest magnitude in each column is positive
+        (the first such entry, where magnitudes tie to 1e-9).
+        """
+        return self.mass_inv_sqrt @ self.modal_matrix
+
+    @property
+    def stiffness_normalized(self) -> np.ndarray:
+        """``Y = M^-1/2 K M^-1/2`` (1/s^2)."""
+        m = self.mass_inv_sqrt
+        return m @ self.system.stiffness @ m
+
+    @property
+    def damping_ratios(self) -> np.ndarray:
+        """Damping ratio of each mode, ``modal_damping / (2 w)``.
+
+        A rigid-body mode (``w = 0``) has ratio 0 when undamped and ``inf``
+        when it has viscous damping (``2 zeta w`` is then finite but ``zeta`` is not).
+        """
+        w = self.natural_frequencies
+        with np.errstate(divide="ignore", invalid="ignore"):
+            z = self.modal_damping / (2 * w)
+        z[w == 0] = np.where(self.modal_damping[w == 0] > 0, np.inf, 0.0)
+        return z
+
+    @property
+    def damped_frequencies(self) -> np.ndarray:
+        """``w_d = w sqrt(1 - zeta^2)`` (rad/s) (errata note 1: not ``sqrt(1 - zeta)``).
+
+        A critically or over-damped mode (``zeta >= 1``) does not oscillate and has
+        no damped frequency: its entry is NaN.
+        """
+        z = self.damping_ratios
+        with np.errstate(invalid="ignore"):
+            wd = self.natural_frequencies * np.sqrt(1 - z**2)
+        wd[z >= 1] = np.nan
+        return wd
+
+    @property
+    def modal_inputs(self) -> Mapping[str, ModalInput]:
+        """Each input's modal force ``P^T M^-1/2 (...)`` by input name."""
+        return self._modal_inputs
+
+    @functools.cached_property
+    def _modal_inputs(self) -> Mapping[str, ModalInput]:
+        s = self.mode_shapes
+        sysm = self.system
+        out = {}
+        for j, name in enumerate(sysm.road_names):
+            out[name] = ModalInput(name, "road", s.T @ sysm.road_stiffness[:, j], s.T @ sysm.road_damping[:, j])
+        for j, name in enumerate(sysm.force_names):
+            out[name] = ModalInput(name, "force", s.T @ sysm.force_matrix[:, j], np.zeros(self.n_modes))
+        return MappingProxyType(out)
+
+    @property
+    def coupling_ratio(self) -> float:
+        """Largest ``|c_ij| / sqrt(c_ii c_jj)`` of the projected damping (0 when decoupled)."""
+        diag = self.modal_damping
+        denom = np.sqrt(np.outer(diag, diag))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(denom > 0, np.abs(self.damping_coupling) / denom, 0.0)
+        ratio[(denom == 0) & (self.damping_coupling != 0)] = np.inf
+        return float(np.max(ratio)) if ratio.size else 0.0
+
+    def equivalent_damping_matrix(self) -> np.ndarray:
+        """The physical damping matrix the modal damping stands for, ``M S diag(2 zeta w) S^T M``."""
+        ms = self.system.mass @ self.mode_shapes
+        c = ms @ np.diag(self.modal_damping) @ ms.T
+        return 0.5 * (c + c.T)
+
+    def full_state_system(self):
+        """The physical system with :meth:`equivalent_damping_matrix` in place of ``C``.
+
+        Its full-state model has exactly the modal model's response.
+        """
+        return self.system.replace(damping=self.equivalent_damping_matrix())
+
+    # ------------------------------------------------------------- dynamics
+    @functools.cached_property
+    def _second_order(self) -> SecondOrderForm:
+        s = self.mode_shapes
+        sysm = self.system
+        return SecondOrderForm(
+            transform=s,
+            stiffness=np.diag(self.eigenvalues),
+            damping=np.diag(self.modal_damping),
+            road_gain=s.T @ sysm.road_stiffness,
+            road_rate_gain=s.T @ sysm.road_damping,
+            force_gain=s.T @ sysm.force_matrix,
+            modal=True,
+        )
+
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        """Physical output names (those of the system)."""
+        return self.system.output_names
+
+    @property
+    def rate_dependent_outputs(self) -> tuple[str, ...]:
+        """Outputs with a direct road-velocity term (left out of ``state_space()`` by default)."""
+        om = self._second_order.outputs(self.system._spec)
+        return tuple(n for n, dep in zip(om.names, om.rate_dependent()) if dep)
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """States of :meth:`state_space`: ``r1, w1, r2, w2, ...``."""
+        return tuple(f"{p}{i + 1}" for i in range(self.n_modes) for p in ("r", "w"))
+
+    def state_space(self, *, road_rate_inputs: bool = False):
+        """The decoupled modal model as a named :class:`control.StateSpace`.
+
+        ``A`` is block diagonal with one ``[[0, 1], [-w_i^2, -2 zeta_i w_i]]``
+        block per mode.  The states of mode ``i`` are ``r_i`` (modal coordinate)
+        and ``w_i = r_i' - g_c,i y``, where ``g_c`` is the road-rate gain of
+        :attr:`modal_inputs`; so the tire damper's ``c_t y'`` enters through the
+        input and output matrices (a first-order numerator) and the input stays
+        road displacement (errata note 3).
+
+        Parameters
+        ----------
+        road_rate_inputs : bool
+            As for :meth:`MechanicalSystem.state_space`.
+
+        Returns
+        -------
+        control.StateSpace
+        """
+        from ._statespace import build_state_space
+
+        base = [f"r{i + 1}" for i in range(self.n_modes)] + [f"w{i + 1}" for i in range(self.n_modes)]
+        return build_state_space(self.system, self._second_order, interleave=True, state_names=base,
+                                 road_rate_inputs=road_rate_inputs, name=f"{self.system.name}_modal")
+
+    def initial_state(self, x0=None, v0=None, road0=None) -> np.ndarray:
+        """State vector of :meth:`state_space` for physical initial conditions.
+
+        ``r0 = S^T M x0`` and ``r0' = S^T M v0`` (because ``S^T M S = I``).
+        See :meth:`MechanicalSystem.initial_state` for the parameters.
+        """
+        from ._statespace import physical_initial_state
+
+        return physical_initial_state(self.system, self._second_order, x0, v0, road0, interleave=True)
+
+
+# -------------------------------------------------------------------- analysis
+def _inverse_sqrt(mass: np.ndarray) -> np.ndarray:
+    if np.count_nonzero(mass - np.diag(np.diag(mass))) == 0:
+        return np.diag(1.0 / np.sqrt(np.diag(mass)))  # the paper's elementwise M^-1/2
+    vals, vecs = np.linalg.eigh(mass)
+    out = vecs @ np.diag(1.0 / np.sqrt(vals)) @ vecs.T
+    return 0.5 * (out + out.T)
+
+
+def _fix_signs(p: np.ndarray, s: np.ndarray) -> None:
+    for j in range(s.shape[1]):
+        mag = np.abs(s[:, j])
+        k = int(np.flatnonzero(mag >= mag.max() * (1 - 1e-9))[0])
+        if s[k, j] < 0:
+            s[:, j] *= -1
+            p[:, j] *= -1
+
+
+def _damping(zeta, omega, s, system):
+    n = omega.shape[0]
+    coupling = np.zeros((n, n))
+    if zeta is None:
+        if not np.any(system.damping):
+            return np.zeros(n), "undamped", coupling
+        proj = s.T @ system.damping @ s
+        proj = 0.5 * (proj + proj.T)
+        diag = np.diag(proj).copy()
+        return diag, "projection", proj - np.diag(diag)
+    if isinstance(zeta, Rayleigh):
+        return zeta.alpha + zeta.beta * omega**2, "rayleigh", coupling
+    if isinstance(zeta, (str, bytes, bool)) or (
+        not isinstance(zeta, (numbers.Real, np.ndarray, list, tuple))
+    ):
+        raise ParameterTypeError(
+            f"zeta={describe(zeta)}: expected None, a damping ratio, one ratio per mode, or Rayleigh(alpha, beta)"
+        )
+    z = real_array(zeta, "zeta")
+    if z.ndim == 0:
+        z = np.full(n, float(z))
+    elif z.shape != (n,):
+        raise InvalidParameterError(
+            f"zeta has {z.size} values for {n} modes: give one damping ratio, or one per mode"
+        )
+    if np.any(z < 0):
+        raise InvalidParameterError(
+            f"zeta={z.tolist()}: damping ratios must be non-negative (zeta >= 1 is allowed: over-damped)"
+        )
+    return 2 * z * omega, "ratios", coupling
+
+
+def modal_analysis(system, zeta=None) -> ModalModel:
+    """Modal analysis of *system*; see :meth:`MechanicalSystem.modal`."""
+    m_inv_sqrt = _inverse_sqrt(system.mass)
+    y = m_inv_sqrt @ system.stiffness @ m_inv_sqrt
+    y = 0.5 * (y + y.T)
+    lam, p = np.linalg.eigh(y)
+    scale = max(float(np.max(np.abs(lam))), np.finfo(float).tiny)
+    lam = np.where(np.abs(lam) <= RIGID_BODY_RTOL * scale, 0.0, lam)
+    lam = np.maximum(lam, 0.0)  # K is validated PSD; remaining negatives are round-off
+    s = m_inv_sqrt @ p
+    _fix_signs(p, s)
+    damping, source, coupling = _damping(zeta, np.sqrt(lam), s, system)
+    for arr in (lam, p, m_inv_sqrt, damping, coupling):
+        arr.setflags(write=False)
+    return ModalModel(system, lam, p, m_inv_sqrt, damping, source, coupling)

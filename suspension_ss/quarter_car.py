@@ -1,0 +1,279 @@
+"""The quarter car: sprung and unsprung mass on a suspension and a tire.
+
+Degrees of freedom ``body`` (sprung mass) and ``wheel`` (unsprung mass),
+displacements upward from static equilibrium; one road input ``road``::
+
+    m_s x_b'' + c_s (x_b' - x_w') + k_s (x_b - x_w) = 0
+    m_u x_w'' + c_s (x_w' - x_b') + k_s (x_w - x_b) + c_t x_w' + k_t x_w = k_t y + c_t y'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ._checks import positive
+from .errors import InvalidParameterError, ParameterTypeError
+from .mechanical import MechanicalSystem, Output, RoadInput
+from .units import to_si
+
+__all__ = ["QuarterCar", "Linkage", "wheel_rate_factor", "CONVENTIONS"]
+
+#: Names of the wheel-rate conventions for a shock on the lower A-arm.
+CONVENTIONS = ("virtual_work", "paper")
+
+
+def wheel_rate_factor(mount_distance: float, arm_length: float, angle: float,
+                      convention: str = "virtual_work") -> float:
+    """Factor from shock rate to vertical wheel rate for a shock on the lower A-arm.
+
+    Parameters
+    ----------
+    mount_distance : float
+        ``l1``: distance from the arm's pivot to the shock mount (m).
+    arm_length : float
+        ``l2``: length of the arm, pivot to wheel (m).
+    angle : float
+        Shock angle from vertical (rad).
+    convention : {"virtual_work", "paper"}
+        ``"virtual_work"`` (default, standard): ``(l1/l2)^2 cos^2(theta)``, since the
+        shock moves ``(l1/l2) cos(theta)`` per unit of wheel travel and its force is
+        levered by the same ratio.  ``"paper"``: the Mathcad sheet's single ratio
+        ``(l1/l2) cos(theta)`` (errata note 4), to reproduce its numbers.
+
+    Returns
+    -------
+    float
+        The factor; multiply a shock stiffness or damping rate by it.
+    """
+    ratio = (mount_distance / arm_length) * np.cos(angle)
+    if convention == "virtual_work":
+        return float(ratio**2)
+    if convention == "paper":
+        return float(ratio)
+    raise InvalidParameterError(
+        f"convention={convention!r}: expected one of {list(CONVENTIONS)}"
+    )
+
+
+@dataclass(frozen=True)
+class Linkage:
+    """A shock absorber mounted on the lower A-arm.
+
+    Attributes are SI floats (m, rad, N/m, N s/m).  Build through
+    :meth:`QuarterCar.from_linkage`.
+    """
+
+    shock_stiffness: float
+    shock_damping: float
+    mount_distance: float
+    arm_length: float
+    shock_angle: float
+    convention: str = "virtual_work"
+
+    def __post_init__(self) -> None:
+        if self.convention not in CONVENTIONS:
+            raise InvalidParameterError(
+                f"convention={self.convention!r}: expected one of {list(CONVENTIONS)}"
+            )
+        if self.mount_distance > self.arm_length:
+            raise InvalidParameterError(
+                f"mount_distance={self.mount_distance:g} m exceeds arm_length={self.arm_length:g} m: "
+                "the shock mounts on the arm, between its pivot and the wheel"
+            )
+        if not abs(self.shock_angle) < np.pi / 2:
+            raise InvalidParameterError(
+                f"shock_angle={self.shock_angle:g} rad: expected an angle from vertical within "
+                "(-90 deg, 90 deg); give degrees with units, e.g. '56 deg'"
+            )
+
+    @property
+    def motion_ratio(self) -> float:
+        """``l1 / l2``: mount travel per unit of wheel travel along the arm."""
+        return self.mount_distance / self.arm_length
+
+    @property
+    def rate_factor(self) -> float:
+        """Shock-to-wheel rate factor in this linkage's convention (:func:`wheel_rate_factor`)."""
+        return wheel_rate_factor(self.mount_distance, self.arm_length, self.shock_angle, self.convention)
+
+
+@dataclass(frozen=True)
+class QuarterCar:
+    """A two-degree-of-freedom quarter car with tire stiffness and damping.
+
+    Every physical parameter takes an SI float, a pint quantity or a string with
+    units (``"5.4 slug"``, ``"200 lbf/in"``); it is stored as an SI float.
+
+    Parameters
+    ----------
+    sprung_mass : float or quantity
+        ``m_s``, the body's share carried by this corner (kg).
+    unsprung_mass : float or quantity
+        ``m_u``, wheel, hub and arm (kg).
+    suspension_stiffness : float or quantity
+        Vertical wheel rate ``k_s`` (N/m).
+    tire_stiffness : float or quantity
+        ``k_t`` (N/m).
+    suspension_damping : float or quantity, optional
+        Vertical wheel damping rate ``c_s`` (N s/m); default 0.
+    tire_damping : float or quantity, optional
+        ``c_t`` (N s/m); default 0.
+    zeta : float or sequence of float, optional
+        Modal damping ratios used by :meth:`modal` when it is called with none;
+        ``None`` (default) projects the physical dampers instead.
+    linkage : Linkage, optional
+        The shock linkage the rates came from (set by :meth:`from_linkage`); its
+        motion ratio defines the ``stroke`` output.
+    wheel_radius : float or quantity, optional
+        For plots of the wheel centre (m).
+    name : str
+        Label for reports and plots.
+
+    Examples
+    --------
+    >>> car = QuarterCar.mini_baja()
+    >>> car.modal().natural_frequencies.round(3)
+    array([ 8.705, 74.98 ])
+    """
+
+    sprung_mass: float
+    unsprung_mass: float
+    suspension_stiffness: float
+    tire_stiffness: float
+    suspension_damping: float = 0.0
+    tire_damping: float = 0.0
+    zeta: tuple[float, ...] | float | None = None
+    linkage: Linkage | None = None
+    wheel_radius: float | None = None
+    name: str = "quarter car"
+    _system: MechanicalSystem = field(init=False, repr=False, compare=False, default=None)
+
+    def __post_init__(self) -> None:
+        set_ = object.__setattr__
+        set_(self, "sprung_mass", positive(self.sprung_mass, "mass", "sprung_mass"))
+        set_(self, "unsprung_mass", positive(self.unsprung_mass, "mass", "unsprung_mass"))
+        set_(self, "suspension_stiffness", positive(self.suspension_stiffness, "stiffness", "suspension_stiffness"))
+        set_(self, "tire_stiffness", positive(self.tire_stiffness, "stiffness", "tire_stiffness"))
+        set_(self, "suspension_damping",
+             positive(self.suspension_damping, "damping", "suspension_damping", allow_zero=True))
+        set_(self, "tire_damping", positive(self.tire_damping, "damping", "tire_damping", allow_zero=True))
+        if self.wheel_radius is not None:
+            set_(self, "wheel_radius", positive(self.wheel_radius, "length", "wheel_radius"))
+        if self.linkage is not None and not isinstance(self.linkage, Linkage):
+            raise ParameterTypeError(f"linkage={self.linkage!r}: expected a suspension_ss.Linkage or None")
+        if isinstance(self.zeta, (list, np.ndarray)):
+            set_(self, "zeta", tuple(float(z) for z in self.zeta))
+        set_(self, "_system", self._build_system())
+        if self.zeta is not None:
+            self._system.modal(self.zeta)  # validate the ratios now, not at first use
+
+    # ------------------------------------------------------------ builders
+    @classmethod
+    def from_linkage(cls, sprung_mass, unsprung_mass, shock_stiffness, tire_stiffness, *,
+                     mount_distance, arm_length, shock_angle, shock_damping=0.0, tire_damping=0.0,
+                     convention: str = "virtual_work", **kwargs) -> QuarterCar:
+        """A quarter car whose shock sits on the lower A-arm.
+
+        Parameters
+        ----------
+        sprung_mass, unsprung_mass, tire_stiffness, tire_damping
+            As for :class:`QuarterCar`.
+        shock_stiffness, shock_damping : float or quantity
+            Rates of the shock's spring (N/m) and damper (N s/m) along its axis.
+        mount_distance : float or quantity
+            ``l1``, pivot to shock mount (m).
+        arm_length : float or quantity
+            ``l2``, pivot to wheel (m).
+        shock_angle : float or quantity
+            Shock angle from vertical; a float is radians, or write ``"56 deg"``.
+        convention : {"virtual_work", "paper"}
+            Wheel-rate convention, see :func:`wheel_rate_factor`.
+        **kwargs
+            ``zeta``, ``wheel_radius``, ``name``.
+
+        Returns
+        -------
+        QuarterCar
+        """
+        link = Linkage(
+            shock_stiffness=positive(shock_stiffness, "stiffness", "shock_stiffness"),
+            shock_damping=positive(shock_damping, "damping", "shock_damping", allow_zero=True),
+            mount_distance=positive(mount_distance, "length", "mount_distance"),
+            arm_length=positive(arm_length, "length", "arm_length"),
+            shock_angle=to_si(shock_angle, "angle", "shock_angle"),
+            convention=convention,
+        )
+        factor = link.rate_factor
+        return cls(sprung_mass, unsprung_mass, factor * link.shock_stiffness, tire_stiffness,
+                   factor * link.shock_damping, tire_damping, linkage=link, **kwargs)
+
+    @classmethod
+    def mini_baja(cls) -> QuarterCar:
+        """The paper's SAE Mini-Baja front quarter car (Figures 5-7).
+
+        Shock 200 lbf/in on the lower A-arm (l1 = 8 in, l2 = 14 in, 56 deg), tire
+        75 lbf/in, masses 5.4 and 0.30 slug, assumed dampers 700 and 110 kg/s,
+        wheel radius 0.5 ft, modal damping ratios (0.5, 0.15), and the sheet's own
+        single-ratio wheel rate (``convention="paper"``).
+        """
+        return cls.from_linkage(
+            "5.4 slug", "0.30 slug", "200 lbf/in", "75 lbf/in",
+            mount_distance="8 in", arm_length="14 in", shock_angle="56 deg",
+            shock_damping="700 kg/s", tire_damping="110 kg/s", convention="paper",
+            zeta=(0.5, 0.15), wheel_radius="0.5 ft", name="Mini-Baja front quarter car",
+        )
+
+    def replace(self, **changes) -> QuarterCar:
+        """Return a copy with fields changed, e.g. ``car.replace(zeta=0.3)``."""
+        return replace(self, **changes)
+
+    # ------------------------------------------------------------- models
+    @property
+    def motion_ratio(self) -> float:
+        """``l1/l2`` of the linkage, or 1 without one (defines ``stroke``)."""
+        return 1.0 if self.linkage is None else self.linkage.motion_ratio
+
+    def _build_system(self) -> MechanicalSystem:
+        ks, kt = self.suspension_stiffness, self.tire_stiffness
+        cs, ct = self.suspension_damping, self.tire_damping
+        ratio = self.motion_ratio
+        outputs = {
+            "stroke": Output(
+                displacement={"body": 1.0, "wheel": -ratio},
+                description="shock extension b - a, a = (l1/l2) x_wheel (the paper's); body - wheel without a linkage",
+            ),
+            "suspension_travel": Output(displacement={"body": 1.0, "wheel": -1.0},
+                                        description="body minus wheel displacement (rattle space used)"),
+            "tire_deflection": Output(displacement={"wheel": -1.0}, road={"road": 1.0},
+                                      description="tire compression, road - wheel"),
+            "tire_force": Output(
+                displacement={"wheel": -kt}, velocity={"wheel": -ct}, road={"road": kt}, road_rate={"road": ct},
+                unit="N", description="dynamic tire force k_t (y - x_w) + c_t (y' - x_w'), compression positive",
+            ),
+        }
+        return MechanicalSystem(
+            mass=np.diag([self.sprung_mass, self.unsprung_mass]),
+            stiffness=[[ks, -ks], [-ks, ks + kt]],
+            damping=[[cs, -cs], [-cs, cs + ct]],
+            dof_names=("body", "wheel"),
+            road_inputs={"road": RoadInput({"wheel": kt}, {"wheel": ct})},
+            outputs=outputs,
+            name=self.name,
+        )
+
+    def system(self) -> MechanicalSystem:
+        """The :class:`MechanicalSystem` with the physical dampers."""
+        return self._system
+
+    def modal(self, zeta=None):
+        """Modal model; *zeta* ``None`` uses :attr:`zeta` or, if unset, the projected dampers.
+
+        See :meth:`MechanicalSystem.modal` for the forms *zeta* may take.
+        """
+        return self._system.modal(self.zeta if zeta is None else zeta)
+
+    def state_space(self, **kwargs):
+        """The full-state model with the physical dampers (:meth:`MechanicalSystem.state_space`)."""
+        return self._system.state_space(**kwargs)
