@@ -58,3 +58,38 @@ def physical_initial_state(system, form, x0, v0, road0, *, interleave):
     if interleave:
         state = np.ravel(np.column_stack([state[:n], state[n:]]))
     return state
+
+
+def resolve_model(model, name: str = "model"):
+    """Return *model* if it is a ModalModel or MechanicalSystem, else raise a helpful error."""
+    from .errors import ParameterTypeError
+    from .mechanical import MechanicalSystem
+    from .modal import ModalModel
+
+    if isinstance(model, (ModalModel, MechanicalSystem)):
+        return model
+    if hasattr(model, "modal") and hasattr(model, "system"):
+        raise ParameterTypeError(
+            f"{name}={type(model).__name__}: pass {name}.modal() for the modal model or "
+            f"{name}.system() for the full-state model with the physical dampers"
+        )
+    raise ParameterTypeError(
+        f"{name}={type(model).__name__}: expected a ModalModel or a MechanicalSystem"
+    )
+
+
+def output_matrices(model):
+    """Physical output matrices of a ModalModel or MechanicalSystem in its own coordinates.
+
+    Returns ``(form, outputs, system)``: the :class:`SecondOrderForm` (``z`` is the
+    modal coordinate ``r`` for a ModalModel, ``x`` for a MechanicalSystem), the
+    :class:`OutputMatrices` ``o = O_z z + O_v z' + D_y y + D_yd y' + D_f f`` with
+    accelerations eliminated by the model's own damping, and the system that
+    names the signals.
+    """
+    from .modal import ModalModel
+
+    model = resolve_model(model)
+    system = model.system if isinstance(model, ModalModel) else model
+    form = model._second_order
+    return form, form.outputs(system._spec), system
