@@ -14,6 +14,8 @@ from .errors import (
 )
 from .mechanical import MechanicalSystem, Output, RoadInput
 from .modal import ModalInput, ModalModel, Rayleigh
+from .quarter_car import Linkage, QuarterCar, wheel_rate_factor
+from .report import Worksheet, modal_worksheet
 from .units import to_si, unit_registry
 
 __all__ = [
@@ -23,6 +25,11 @@ __all__ = [
     "ModalModel",
     "ModalInput",
     "Rayleigh",
+    "QuarterCar",
+    "Linkage",
+    "wheel_rate_factor",
+    "Worksheet",
+    "modal_worksheet",
     "SuspensionError",
     "InvalidParameterError",
     "ParameterTypeError",

@@ -1,0 +1,166 @@
+"""Command-line interface: ``suspension-ss demo`` and ``suspension-ss modes``.
+
+A thin layer over the library: each command builds a model with the public API,
+prints the worksheet and writes figures into an output folder it names.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+__all__ = ["main"]
+
+DEFAULT_OUTPUT = "suspension_ss_output"
+
+
+def _save(fig, folder: Path, name: str) -> Path:
+    path = folder / name
+    fig.savefig(path, dpi=120)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+    return path
+
+
+def _modes_figure(model, folder: Path) -> list[Path]:
+    from .plots.modes import plot_mode_shapes
+
+    return [_save(plot_mode_shapes(model), folder, "mode_shapes.png")]
+
+
+def _car_parameters(car) -> list[tuple[str, str]]:
+    rows = [
+        ("sprung mass m_s", f"{car.sprung_mass:.6g} kg"),
+        ("unsprung mass m_u", f"{car.unsprung_mass:.6g} kg"),
+        ("vertical wheel rate k_s", f"{car.suspension_stiffness:.6g} N/m"),
+        ("tire spring k_t", f"{car.tire_stiffness:.6g} N/m"),
+        ("wheel damping c_s", f"{car.suspension_damping:.6g} N s/m"),
+        ("tire damping c_t", f"{car.tire_damping:.6g} N s/m"),
+    ]
+    link = car.linkage
+    if link is not None:
+        rule = "(l1/l2) cos(theta), the paper's" if link.convention == "paper" else "(l1/l2)^2 cos^2(theta)"
+        rows += [
+            ("shock spring k_shock", f"{link.shock_stiffness:.6g} N/m"),
+            ("shock damping c_shock", f"{link.shock_damping:.6g} N s/m"),
+            ("A-arm mount l1, length l2", f"{link.mount_distance:.6g} m, {link.arm_length:.6g} m"),
+            ("shock angle theta", f"{link.shock_angle:.6g} rad"),
+            ("wheel-rate factor", f"{link.rate_factor:.6g} = {rule}"),
+        ]
+    rows.append(("modal damping ratios", "projected from the dampers" if car.zeta is None else f"{car.zeta}"))
+    return rows
+
+
+def _report(car, folder: Path, out) -> tuple:
+    from .report import modal_worksheet
+
+    model = car.modal()
+    print(modal_worksheet(model, parameters=_car_parameters(car)), file=out)
+    folder.mkdir(parents=True, exist_ok=True)
+    return model, _modes_figure(model, folder)
+
+
+def run_demo(output_dir=DEFAULT_OUTPUT, out=None) -> list[Path]:
+    """Run the Mini-Baja demo: print the worksheet and write the figures.
+
+    Parameters
+    ----------
+    output_dir : str or Path
+        Folder for the figures (created if needed).
+    out : file-like, optional
+        Where to print; default standard output.
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from .quarter_car import QuarterCar
+
+    out = out or sys.stdout
+    folder = Path(output_dir)
+    car = QuarterCar.mini_baja()
+    model, written = _report(car, folder, out)
+    return written
+
+
+def run_modes(args, out=None) -> list[Path]:
+    """Worksheet and mode-shape figure for a quarter car given on the command line."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from .quarter_car import QuarterCar
+
+    out = out or sys.stdout
+    common = dict(zeta=args.zeta if args.zeta is None or len(args.zeta) != 1 else args.zeta[0])
+    if args.shock_stiffness is not None:
+        car = QuarterCar.from_linkage(
+            args.sprung_mass, args.unsprung_mass, args.shock_stiffness, args.tire_stiffness,
+            mount_distance=args.mount_distance, arm_length=args.arm_length, shock_angle=args.shock_angle,
+            shock_damping=args.shock_damping, tire_damping=args.tire_damping,
+            convention=args.convention, **common,
+        )
+    else:
+        car = QuarterCar(args.sprung_mass, args.unsprung_mass, args.suspension_stiffness, args.tire_stiffness,
+                         args.suspension_damping, args.tire_damping, **common)
+    _, written = _report(car, Path(args.output_dir), out)
+    return written
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="suspension-ss", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    demo = sub.add_parser("demo", help="the paper's Mini-Baja quarter car, end to end")
+    demo.add_argument("--output-dir", default=DEFAULT_OUTPUT, help=f"folder for figures (default {DEFAULT_OUTPUT})")
+    modes = sub.add_parser(
+        "modes", help="modal worksheet of a quarter car given with units",
+        description="Values take units, e.g. --sprung-mass '5.4 slug' --tire-stiffness '75 lbf/in'; "
+                    "bare numbers are SI. Give --suspension-stiffness, or --shock-stiffness with the linkage.",
+    )
+    modes.add_argument("--sprung-mass", required=True)
+    modes.add_argument("--unsprung-mass", required=True)
+    modes.add_argument("--tire-stiffness", required=True)
+    modes.add_argument("--tire-damping", default="0 N*s/m")
+    modes.add_argument("--suspension-stiffness", help="vertical wheel rate")
+    modes.add_argument("--suspension-damping", default="0 N*s/m")
+    modes.add_argument("--shock-stiffness", help="shock rate on the lower A-arm (needs the linkage options)")
+    modes.add_argument("--shock-damping", default="0 N*s/m")
+    modes.add_argument("--mount-distance", help="l1, pivot to shock mount")
+    modes.add_argument("--arm-length", help="l2, pivot to wheel")
+    modes.add_argument("--shock-angle", default="0 deg", help="from vertical, e.g. '56 deg'")
+    modes.add_argument("--convention", default="virtual_work", choices=["virtual_work", "paper"])
+    modes.add_argument("--zeta", type=float, nargs="+", help="modal damping ratio(s), one or one per mode")
+    modes.add_argument("--output-dir", default=DEFAULT_OUTPUT)
+    return parser
+
+
+def main(argv=None) -> int:
+    """Entry point of the ``suspension-ss`` console script."""
+    from .errors import SuspensionError
+
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "demo":
+            written = run_demo(args.output_dir)
+        else:
+            if args.shock_stiffness is None and args.suspension_stiffness is None:
+                parser.error("give --suspension-stiffness, or --shock-stiffness with --mount-distance and --arm-length")
+            if args.shock_stiffness is not None and (args.mount_distance is None or args.arm_length is None):
+                parser.error("--shock-stiffness needs --mount-distance and --arm-length")
+            written = run_modes(args)
+    except SuspensionError as err:
+        print(f"suspension-ss: error: {err}", file=sys.stderr)
+        return 2
+    for path in written:
+        print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())

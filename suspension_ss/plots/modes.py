@@ -1,0 +1,63 @@
+"""Mode-shape plots."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["plot_mode_shapes"]
+
+
+def plot_mode_shapes(model, ax=None, *, normalize: bool = True):
+    """Draw each mode shape as the displaced degrees of freedom, one panel per mode.
+
+    The degrees of freedom are stacked top to bottom in the system's order (a
+    quarter car's body above its wheel); each is drawn at its modal amplitude
+    beside the dashed rest position, joined by a line as in a textbook figure.
+
+    Parameters
+    ----------
+    model : ModalModel
+        The modal model.
+    ax : sequence of matplotlib.axes.Axes, optional
+        One axes per mode; default a new figure.
+    normalize : bool
+        Scale each shape to a largest entry of 1 (default); otherwise plot
+        ``S = M^-1/2 P`` in kg^-1/2.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    shapes = np.array(model.mode_shapes)
+    if normalize:
+        shapes = shapes / np.max(np.abs(shapes), axis=0)
+    n = model.n_modes
+    if ax is None:
+        fig, axes = plt.subplots(1, n, figsize=(2.6 * n + 1, 3.6), sharey=True, squeeze=False)
+        axes = axes[0]
+    else:
+        axes = np.atleast_1d(ax)
+        if axes.size != n:
+            from ..errors import InvalidParameterError
+
+            raise InvalidParameterError(f"ax has {axes.size} axes for {n} modes: give one per mode")
+        fig = axes[0].figure
+    names = model.system.dof_names
+    level = np.arange(len(names))[::-1]
+    freqs = model.natural_frequencies_hz
+    for i, a in enumerate(axes):
+        a.axvline(0.0, color="0.6", ls="--", lw=1)
+        a.plot(shapes[:, i], level, "-", color="C0", lw=1.5)
+        a.plot(shapes[:, i], level, "o", color="C0", ms=9, mfc="white", mew=2)
+        a.set_title(f"Mode {i + 1}: {freqs[i]:.3g} Hz")
+        a.set_xlabel("relative amplitude" if normalize else "amplitude [kg$^{-1/2}$]")
+        lim = 1.15 * max(np.max(np.abs(shapes[:, i])), 1e-12)
+        a.set_xlim(-lim, lim)
+        a.grid(True, alpha=0.3)
+    axes[0].set_yticks(level, names)
+    axes[0].set_ylim(-0.5, len(names) - 0.5)
+    fig.suptitle(f"Mode shapes: {model.system.name}")
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,143 @@
+"""The modal worksheet: each step of the paper's Mathcad sheet, with units.
+
+:func:`modal_worksheet` collects ``M``, ``K``, ``M^-1/2``, ``Y``, the
+eigenvalues, natural frequencies, ``P``, the mode shapes, the modal force
+vector and the damping of a :class:`~suspension_ss.ModalModel` into a
+:class:`Worksheet`, whose ``str`` is the printed report.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Worksheet", "WorksheetStep", "modal_worksheet"]
+
+
+@dataclass(frozen=True, eq=False)
+class WorksheetStep:
+    """One line or matrix of the worksheet.
+
+    Attributes
+    ----------
+    title : str
+        What the step is, in the sheet's words.
+    symbol : str
+        Its symbol, e.g. ``"Y = M^-1/2 K M^-1/2"``.
+    value : numpy.ndarray or str
+        The value (SI), or text.
+    unit : str
+        Its SI unit.
+    """
+
+    title: str
+    symbol: str
+    value: object
+    unit: str = ""
+
+    def render(self) -> str:
+        head = f"{self.title}  {self.symbol}" + (f"   [{self.unit}]" if self.unit else "")
+        if isinstance(self.value, str):
+            return f"{head}\n    {self.value}"
+        arr = np.atleast_1d(np.asarray(self.value, float))
+        body = np.array2string(arr, precision=5, suppress_small=False, max_line_width=100,
+                               formatter={"float_kind": lambda v: f"{v:11.5g}"})
+        return head + "\n" + "\n".join("    " + line for line in body.splitlines())
+
+
+@dataclass(frozen=True, eq=False)
+class Worksheet:
+    """The steps of a modal analysis, printable as the paper's sheet.
+
+    Attributes
+    ----------
+    title : str
+    parameters : tuple of (str, str)
+        Named input parameters with their values as text.
+    steps : tuple of WorksheetStep
+    """
+
+    title: str
+    parameters: tuple[tuple[str, str], ...]
+    steps: tuple[WorksheetStep, ...]
+
+    def __str__(self) -> str:
+        lines = [self.title, "=" * len(self.title)]
+        if self.parameters:
+            lines.append("System parameters")
+            width = max(len(k) for k, _ in self.parameters)
+            lines += [f"  {k:<{width}}  {v}" for k, v in self.parameters]
+            lines.append("")
+        for step in self.steps:
+            lines += [step.render(), ""]
+        return "\n".join(lines).rstrip() + "\n"
+
+    def step(self, symbol_start: str) -> WorksheetStep:
+        """The first step whose symbol starts with *symbol_start*."""
+        for s in self.steps:
+            if s.symbol.startswith(symbol_start):
+                return s
+        raise KeyError(symbol_start)
+
+
+def _force_text(model) -> str:
+    parts = []
+    for name, mi in model.modal_inputs.items():
+        for i in range(model.n_modes):
+            term = f"{mi.gain[i]: .5g} {name}"
+            if np.any(mi.rate_gain):
+                term += f" + {mi.rate_gain[i]: .5g} d{name}/dt"
+            parts.append(f"mode {i + 1}: {term}")
+    return "\n    ".join(parts) if parts else "(no inputs)"
+
+
+def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet:
+    """Collect the steps of the modal analysis of *model* as the paper's sheet shows them.
+
+    Parameters
+    ----------
+    model : ModalModel
+        The modal model to report.
+    title : str, optional
+        Heading; default from the system's name.
+    parameters : sequence of (str, str)
+        Input parameters to print first (as text with units).
+
+    Returns
+    -------
+    Worksheet
+        ``str(worksheet)`` is the report.  Units are SI, for translational degrees
+        of freedom (a rotational one is in kg m^2, N m/rad, rad).
+
+    Examples
+    --------
+    >>> from suspension_ss import QuarterCar
+    >>> sheet = modal_worksheet(QuarterCar.mini_baja().modal())
+    >>> sheet.step("w =").value.round(3)
+    array([ 8.705, 74.98 ])
+    """
+    sysm = model.system
+    w = model.natural_frequencies
+    src = model.damping_source
+    steps = [
+        WorksheetStep("Mass matrix", "M", sysm.mass, "kg"),
+        WorksheetStep("Stiffness matrix", "K", sysm.stiffness, "N/m"),
+        WorksheetStep("Inverted mass root matrix", "M^-1/2", model.mass_inv_sqrt, "kg^-1/2"),
+        WorksheetStep("Mass normalised stiffness matrix", "Y = M^-1/2 K M^-1/2", model.stiffness_normalized, "1/s^2"),
+        WorksheetStep("Eigenvalues of Y", "lambda", model.eigenvalues, "rad^2/s^2"),
+        WorksheetStep("Natural frequencies", "w = sqrt(lambda)", w, "rad/s"),
+        WorksheetStep("Natural frequencies", "f = w / 2 pi", model.natural_frequencies_hz, "Hz"),
+        WorksheetStep("Modal matrix (orthonormal eigenvectors of Y)", "P", model.modal_matrix, "-"),
+        WorksheetStep("Mode shapes", "S = M^-1/2 P", model.mode_shapes, "kg^-1/2"),
+        WorksheetStep("Modal force vector", "F_r = P^T M^-1/2 F", _force_text(model), "kg^-1/2 N per unit input"),
+        WorksheetStep(f"Damping ratios ({src})", "zeta", model.damping_ratios, "-"),
+        WorksheetStep("Damped frequencies (NaN: zeta >= 1, no oscillation)",
+                      "w_d = w sqrt(1 - zeta^2)", model.damped_frequencies, "rad/s"),
+    ]
+    if src == "projection":
+        steps.append(WorksheetStep(
+            "Damping coupling neglected by the modal model", "offdiag(S^T C S)", model.damping_coupling, "1/s"))
+        steps.append(WorksheetStep(
+            "Largest coupling ratio", "max |c_ij| / sqrt(c_ii c_jj)", f"{model.coupling_ratio:.4g}"))
+    return Worksheet(title or f"Modal analysis of the {sysm.name}", tuple(parameters), tuple(steps))
