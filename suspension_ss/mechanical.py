@@ -363,11 +363,31 @@ class MechanicalSystem:
         )
 
     def output_unit(self, name: str) -> str:
-        """SI unit of the output *name*."""
+        """SI unit of an output.
+
+        Parameters
+        ----------
+        name : str
+            One of :attr:`output_names`.
+
+        Returns
+        -------
+        str
+        """
         return self._spec.units[self._output_index(name)]
 
     def output_description(self, name: str) -> str:
-        """One-line description of the output *name*."""
+        """One-line description of an output.
+
+        Parameters
+        ----------
+        name : str
+            One of :attr:`output_names`.
+
+        Returns
+        -------
+        str
+        """
         return self._spec.descriptions[self._output_index(name)]
 
     def _output_index(self, name: str) -> int:
@@ -462,7 +482,18 @@ class MechanicalSystem:
         return modal_analysis(self, zeta)
 
     def replace(self, **changes) -> MechanicalSystem:
-        """Return a copy with constructor arguments changed (like :func:`dataclasses.replace`)."""
+        """Return a copy with constructor arguments changed (like :func:`dataclasses.replace`).
+
+        Parameters
+        ----------
+        **changes
+            Constructor arguments to change, e.g. ``damping=C``.
+
+        Returns
+        -------
+        MechanicalSystem
+            The new system, validated afresh.
+        """
         args = dict(
             mass=self.mass, stiffness=self.stiffness, damping=self.damping, dof_names=self.dof_names,
             road_inputs={k: RoadInput(v.stiffness, v.damping) for k, v in self.road_inputs.items()},

@@ -58,9 +58,20 @@ class Rayleigh:
 
     @classmethod
     def from_ratios(cls, zeta1, omega1, zeta2, omega2) -> Rayleigh:
-        """Coefficients that give damping ratios *zeta1*, *zeta2* at *omega1*, *omega2* (rad/s).
+        """Coefficients that give two damping ratios at two frequencies.
 
         Solves ``zeta_i = alpha / (2 w_i) + beta w_i / 2`` for the two points.
+
+        Parameters
+        ----------
+        zeta1, omega1 : float
+            Damping ratio wanted at the first frequency (rad/s).
+        zeta2, omega2 : float
+            Damping ratio wanted at the second, different frequency (rad/s).
+
+        Returns
+        -------
+        Rayleigh
         """
         w1, w2 = (_finite_number(w, label) for w, label in ((omega1, "omega1"), (omega2, "omega2")))
         if w1 <= 0 or w2 <= 0 or w1 == w2:
@@ -73,7 +84,17 @@ class Rayleigh:
         return cls(alpha, beta)
 
     def ratios(self, omega: np.ndarray) -> np.ndarray:
-        """Damping ratios at the natural frequencies *omega* (rad/s, all > 0)."""
+        """Damping ratios at given natural frequencies.
+
+        Parameters
+        ----------
+        omega : array_like
+            Natural frequencies (rad/s), all positive.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         omega = np.asarray(omega, float)
         return self.alpha / (2 * omega) + self.beta * omega / 2
 
@@ -293,7 +314,18 @@ class ModalModel:
         """State vector of :meth:`state_space` for physical initial conditions.
 
         ``r0 = S^T M x0`` and ``r0' = S^T M v0`` (because ``S^T M S = I``).
-        See :meth:`MechanicalSystem.initial_state` for the parameters.
+
+        Parameters
+        ----------
+        x0, v0 : array_like, shape (N,), optional
+            Initial physical displacements (m) and velocities (m/s); default zero.
+        road0 : array_like, optional
+            Road displacements at t = 0 (``w = r' - g_c y``).
+
+        Returns
+        -------
+        numpy.ndarray
+            The state ``[r1, w1, r2, w2, ...]``.
         """
         from ._statespace import physical_initial_state
 

@@ -61,8 +61,22 @@ def wheel_rate_factor(mount_distance: float, arm_length: float, angle: float,
 class Linkage:
     """A shock absorber mounted on the lower A-arm.
 
-    Attributes are SI floats (m, rad, N/m, N s/m).  Build through
-    :meth:`QuarterCar.from_linkage`.
+    Build through :meth:`QuarterCar.from_linkage`, which converts units.
+
+    Attributes
+    ----------
+    shock_stiffness : float
+        Spring rate along the shock axis (N/m).
+    shock_damping : float
+        Damper rate along the shock axis (N s/m).
+    mount_distance : float
+        ``l1``, pivot to shock mount along the arm (m).
+    arm_length : float
+        ``l2``, pivot to wheel (m).
+    shock_angle : float
+        Shock angle from vertical (rad).
+    convention : {"virtual_work", "paper"}
+        Wheel-rate convention, see :func:`wheel_rate_factor`.
     """
 
     shock_stiffness: float
@@ -134,8 +148,9 @@ class QuarterCar:
     Examples
     --------
     >>> car = QuarterCar.mini_baja()
-    >>> car.modal().natural_frequencies.round(3)
-    array([ 8.705, 74.98 ])
+    >>> w = car.modal().natural_frequencies
+    >>> print(f"{w[0]:.3f} and {w[1]:.2f} rad/s")
+    8.705 and 74.98 rad/s
     """
 
     sprung_mass: float
@@ -226,7 +241,17 @@ class QuarterCar:
         )
 
     def replace(self, **changes) -> QuarterCar:
-        """Return a copy with fields changed, e.g. ``car.replace(zeta=0.3)``."""
+        """Return a copy with fields changed, e.g. ``car.replace(zeta=0.3)``.
+
+        Parameters
+        ----------
+        **changes
+            Fields to change; values take units as in the constructor.
+
+        Returns
+        -------
+        QuarterCar
+        """
         return replace(self, **changes)
 
     # ------------------------------------------------------------- models
@@ -268,12 +293,30 @@ class QuarterCar:
         return self._system
 
     def modal(self, zeta=None):
-        """Modal model; *zeta* ``None`` uses :attr:`zeta` or, if unset, the projected dampers.
+        """The modal model of the car.
 
-        See :meth:`MechanicalSystem.modal` for the forms *zeta* may take.
+        Parameters
+        ----------
+        zeta : None, float, sequence of float or Rayleigh
+            ``None`` uses :attr:`zeta` or, if that is unset, projects the physical
+            dampers; otherwise as for :meth:`MechanicalSystem.modal`.
+
+        Returns
+        -------
+        ModalModel
         """
         return self._system.modal(self.zeta if zeta is None else zeta)
 
     def state_space(self, **kwargs):
-        """The full-state model with the physical dampers (:meth:`MechanicalSystem.state_space`)."""
+        """The full-state model with the physical dampers.
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to :meth:`MechanicalSystem.state_space` (``road_rate_inputs``).
+
+        Returns
+        -------
+        control.StateSpace
+        """
         return self._system.state_space(**kwargs)

@@ -53,9 +53,11 @@ class Worksheet:
     Attributes
     ----------
     title : str
+        Heading.
     parameters : tuple of (str, str)
         Named input parameters with their values as text.
     steps : tuple of WorksheetStep
+        The steps in the sheet's order.
     """
 
     title: str
@@ -74,7 +76,17 @@ class Worksheet:
         return "\n".join(lines).rstrip() + "\n"
 
     def step(self, symbol_start: str) -> WorksheetStep:
-        """The first step whose symbol starts with *symbol_start*."""
+        """The first step whose symbol starts with a given text.
+
+        Parameters
+        ----------
+        symbol_start : str
+            Start of the step's symbol, e.g. ``"Y ="``.
+
+        Returns
+        -------
+        WorksheetStep
+        """
         for s in self.steps:
             if s.symbol.startswith(symbol_start):
                 return s
@@ -114,8 +126,9 @@ def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet
     --------
     >>> from suspension_ss import QuarterCar
     >>> sheet = modal_worksheet(QuarterCar.mini_baja().modal())
-    >>> sheet.step("w =").value.round(3)
-    array([ 8.705, 74.98 ])
+    >>> w = sheet.step("w =").value
+    >>> print(f"{w[0]:.3f} and {w[1]:.2f} rad/s")
+    8.705 and 74.98 rad/s
     """
     sysm = model.system
     w = model.natural_frequencies

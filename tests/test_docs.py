@@ -1,0 +1,64 @@
+"""The documentation builds without warnings, and the docstrings run and are complete."""
+
+import doctest
+import importlib
+import inspect
+import pkgutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import suspension_ss
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _modules():
+    for info in pkgutil.walk_packages(suspension_ss.__path__, "suspension_ss."):
+        yield importlib.import_module(info.name)
+
+
+@pytest.mark.parametrize("module", list(_modules()), ids=lambda m: m.__name__)
+def test_doctests(module):
+    flags = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
+    result = doctest.testmod(module, optionflags=flags, verbose=False)
+    assert result.failed == 0
+
+
+def _public_callables():
+    for name in suspension_ss.__all__:
+        obj = getattr(suspension_ss, name)
+        if inspect.isclass(obj) and issubclass(obj, BaseException):
+            continue
+        yield name, obj
+        if inspect.isclass(obj):
+            for attr, member in vars(obj).items():
+                if not attr.startswith("_") and (inspect.isfunction(member) or isinstance(member, classmethod)):
+                    yield f"{name}.{attr}", getattr(obj, attr)
+
+
+@pytest.mark.parametrize("name, obj", list(_public_callables()), ids=lambda v: v if isinstance(v, str) else "")
+def test_every_parameter_is_documented(name, obj):
+    from numpydoc.docscrape import ClassDoc, FunctionDoc
+
+    assert inspect.getdoc(obj), f"{name} has no docstring"
+    doc = ClassDoc(obj) if inspect.isclass(obj) else FunctionDoc(obj)
+    # a frozen dataclass documents its fields as Attributes; functions as Parameters
+    documented = set()
+    for section in ("Parameters", "Other Parameters", "Attributes"):
+        for item in doc[section]:
+            documented.update(part.strip().lstrip("*") for part in item.name.split(","))
+    params = [p for p in inspect.signature(obj).parameters.values()
+              if p.name not in ("self", "cls") and not p.name.startswith("_")]
+    missing = [p.name for p in params if p.name not in documented]
+    assert not missing, f"{name}: parameters {missing} are not documented"
+
+
+def test_sphinx_builds_without_warnings(tmp_path):
+    pytest.importorskip("sphinx")
+    cmd = [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html",
+           str(ROOT / "docs"), str(tmp_path / "html")]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
