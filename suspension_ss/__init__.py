@@ -12,6 +12,7 @@ from .errors import (
     SuspensionWarning,
     UnitError,
 )
+from .frequency import frequency_response, modal_frf, transmissibility
 from .mechanical import MechanicalSystem, Output, RoadInput
 from .modal import ModalInput, ModalModel, Rayleigh
 from .quarter_car import Linkage, QuarterCar, wheel_rate_factor
@@ -19,6 +20,9 @@ from .report import Worksheet, modal_worksheet
 from .units import to_si, unit_registry
 
 __all__ = [
+    "frequency_response",
+    "modal_frf",
+    "transmissibility",
     "MechanicalSystem",
     "RoadInput",
     "Output",
