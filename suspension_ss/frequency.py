@@ -196,8 +196,8 @@ def frequency_response(model, omega):
     >>> import numpy as np
     >>> from suspension_ss.quarter_car import QuarterCar
     >>> resp = frequency_response(QuarterCar.mini_baja().modal(), np.array([0.0, 1.0]))
-    >>> abs(resp.frdata[resp.output_labels.index("body"), 0, 0])  # static gain
-    1.0...
+    >>> round(float(abs(resp.frdata[resp.output_labels.index("body"), 0, 0])), 12)  # static gain
+    1.0
     """
     import control as ct
 
