@@ -153,6 +153,9 @@ class MechanicalSystem:
         freedom ``d``, the outputs ``d`` (displacement), ``d_vel`` and ``d_accel``.
     name : str
         A label for reports and plots.
+    dof_units : sequence of str, optional
+        SI unit of each coordinate, ``"m"`` (default) or ``"rad"`` for a rotation
+        such as pitch; sets the units of the per-DOF outputs.
 
     Raises
     ------
@@ -181,6 +184,7 @@ class MechanicalSystem:
     force_inputs: Mapping[str, np.ndarray]
     outputs: Mapping[str, Output]
     name: str = "system"
+    dof_units: tuple[str, ...] = ()
     _road_k: np.ndarray = field(repr=False, default=None)
     _road_c: np.ndarray = field(repr=False, default=None)
     _force: np.ndarray = field(repr=False, default=None)
@@ -196,6 +200,7 @@ class MechanicalSystem:
         force_inputs: Mapping[str, Any] | None = None,
         outputs: Mapping[str, Output] | None = None,
         name: str = "system",
+        dof_units: Sequence[str] | None = None,
     ) -> None:
         set_ = functools.partial(object.__setattr__, self)
         m = _checks.square_matrix(mass, "mass")
@@ -226,6 +231,12 @@ class MechanicalSystem:
         set_("damping", c)
         set_("dof_names", dofs)
         set_("name", str(name))
+        units = tuple(dof_units) if dof_units is not None else ("m",) * n
+        if len(units) != n or any(u not in ("m", "rad") for u in units):
+            raise InvalidParameterError(
+                f"dof_units={dof_units!r}: expected one of 'm' or 'rad' per degree of freedom ({n})"
+            )
+        set_("dof_units", units)
 
         roads, kcols, ccols = {}, [], []
         for rname, spec in dict(road_inputs or {}).items():
@@ -261,6 +272,10 @@ class MechanicalSystem:
         set_("_force", _columns(fcols, n))
         set_("outputs", MappingProxyType(dict(outputs or {})))
         set_("_spec", self._build_spec())
+
+    def __repr__(self) -> str:
+        return (f"MechanicalSystem(name={self.name!r}, dof_names={self.dof_names}, "
+                f"road_inputs={self.road_names}, force_inputs={self.force_names})")
 
     # ------------------------------------------------------------------ names
     @property
@@ -315,11 +330,11 @@ class MechanicalSystem:
     def _build_spec(self) -> _OutputSpec:
         dofs, roads, forces = self.dof_names, self.road_names, self.force_names
         entries: dict[str, Output] = {}
-        for d in dofs:
-            entries[d] = Output(displacement={d: 1.0}, unit="m", description=f"displacement of {d}")
-            entries[f"{d}_vel"] = Output(velocity={d: 1.0}, unit="m/s", description=f"velocity of {d}")
+        for d, u in zip(dofs, self.dof_units):
+            entries[d] = Output(displacement={d: 1.0}, unit=u, description=f"displacement of {d}")
+            entries[f"{d}_vel"] = Output(velocity={d: 1.0}, unit=f"{u}/s", description=f"velocity of {d}")
             entries[f"{d}_accel"] = Output(
-                acceleration={d: 1.0}, unit="m/s^2", description=f"acceleration of {d}"
+                acceleration={d: 1.0}, unit=f"{u}/s^2", description=f"acceleration of {d}"
             )
         for oname, out in self.outputs.items():
             _checks.signal_name(oname, "outputs")
@@ -498,6 +513,7 @@ class MechanicalSystem:
             mass=self.mass, stiffness=self.stiffness, damping=self.damping, dof_names=self.dof_names,
             road_inputs={k: RoadInput(v.stiffness, v.damping) for k, v in self.road_inputs.items()},
             force_inputs=dict(self.force_inputs), outputs=dict(self.outputs), name=self.name,
+            dof_units=self.dof_units,
         )
         unknown = set(changes) - set(args)
         if unknown:

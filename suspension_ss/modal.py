@@ -158,6 +158,12 @@ class ModalModel:
     damping_source: str
     damping_coupling: np.ndarray
 
+    def __repr__(self) -> str:
+        hz = np.array2string(self.natural_frequencies_hz, precision=4)
+        zeta = np.array2string(self.damping_ratios, precision=4)
+        return (f"ModalModel(system={self.system.name!r}, natural_frequencies_hz={hz}, "
+                f"damping_ratios={zeta}, damping_source={self.damping_source!r})")
+
     # ----------------------------------------------------------- properties
     @property
     def n_modes(self) -> int:

@@ -48,6 +48,8 @@ def test_hierarchy_mixes_in_builtins():
         (dict(mass=M, stiffness=K, outputs={"x1": ss.Output(displacement="x1")}), ss.InvalidParameterError,
          "clashes with a built-in"),
         (dict(mass=M, stiffness=K, outputs={"o": 3}), ss.ParameterTypeError, "expected a suspension_ss.Output"),
+        (dict(mass=M, stiffness=K, dof_units=["m", "deg"]), ss.InvalidParameterError,
+         r"dof_units=\['m', 'deg'\]: expected one of 'm' or 'rad'"),
     ],
 )
 def test_mechanical_system_rejects(kwargs, error, match):
