@@ -12,6 +12,7 @@ from .errors import (
     SuspensionWarning,
     UnitError,
 )
+from .fourier import FourierSeries, fourier_series
 from .frequency import frequency_response, modal_frf, transmissibility
 from .mechanical import MechanicalSystem, Output, RoadInput
 from .modal import ModalInput, ModalModel, Rayleigh
@@ -20,6 +21,8 @@ from .report import Worksheet, modal_worksheet
 from .units import to_si, unit_registry
 
 __all__ = [
+    "FourierSeries",
+    "fourier_series",
     "frequency_response",
     "modal_frf",
     "transmissibility",
