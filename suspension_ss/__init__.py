@@ -16,6 +16,7 @@ from .fourier import FourierSeries, fourier_series
 from .frequency import frequency_response, modal_frf, transmissibility
 from .mechanical import MechanicalSystem, Output, RoadInput
 from .modal import ModalInput, ModalModel, Rayleigh
+from .half_car import HalfCar
 from .quarter_car import Linkage, QuarterCar, wheel_rate_factor
 from .report import Worksheet, modal_worksheet
 from .units import to_si, unit_registry
@@ -33,6 +34,7 @@ __all__ = [
     "ModalInput",
     "Rayleigh",
     "QuarterCar",
+    "HalfCar",
     "Linkage",
     "wheel_rate_factor",
     "Worksheet",

@@ -31,8 +31,10 @@ class RoadInput:
     Parameters
     ----------
     stiffness : sequence of float or mapping
-        ``B_k`` column: the spring rate (N/m) between each degree of freedom and
-        this road input, as a length-N vector or ``{dof_name: rate}``.
+        ``B_k`` column: the generalised force per unit road displacement on each
+        degree of freedom, as a length-N vector or ``{dof_name: value}``; for a
+        spring ``k`` from a wheel to the road it is ``k`` on that wheel, for a
+        spring from a body point ``z + a theta`` it is ``k * [1, a]`` (N/m, N m/m).
     damping : sequence of float or mapping, optional
         ``B_c`` column: the damper rate (N s/m) likewise.  Default zero.
 
@@ -250,12 +252,6 @@ class MechanicalSystem:
                 )
             kv = _vector(spec.stiffness, f"road_inputs[{rname!r}].stiffness", dofs, "degree of freedom")
             cv = _vector(spec.damping, f"road_inputs[{rname!r}].damping", dofs, "degree of freedom")
-            for vec, what in ((kv, "stiffness"), (cv, "damping")):
-                if np.any(vec < 0):
-                    raise InvalidParameterError(
-                        f"road_inputs[{rname!r}].{what}={vec.tolist()}: rates to the road "
-                        "must be non-negative"
-                    )
             roads[rname] = RoadInput(kv, cv)
             kcols.append(kv)
             ccols.append(cv)
