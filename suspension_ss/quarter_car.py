@@ -176,8 +176,17 @@ class QuarterCar:
         set_(self, "tire_damping", positive(self.tire_damping, "damping", "tire_damping", allow_zero=True))
         if self.wheel_radius is not None:
             set_(self, "wheel_radius", positive(self.wheel_radius, "length", "wheel_radius"))
-        if self.linkage is not None and not isinstance(self.linkage, Linkage):
-            raise ParameterTypeError(f"linkage={self.linkage!r}: expected a suspension_ss.Linkage or None")
+        if self.linkage is not None:
+            if not isinstance(self.linkage, Linkage):
+                raise ParameterTypeError(f"linkage={self.linkage!r}: expected a suspension_ss.Linkage or None")
+            factor = self.linkage.rate_factor
+            for rate, shock in (("suspension_stiffness", "shock_stiffness"), ("suspension_damping", "shock_damping")):
+                expected = factor * getattr(self.linkage, shock)
+                if not np.isclose(getattr(self, rate), expected, rtol=1e-12, atol=0.0):
+                    raise InvalidParameterError(
+                        f"{rate}={getattr(self, rate):g} disagrees with the linkage, which gives {expected:g}; "
+                        "rebuild with QuarterCar.from_linkage(...), or pass linkage=None as well"
+                    )
         if isinstance(self.zeta, (list, np.ndarray)):
             set_(self, "zeta", tuple(float(z) for z in self.zeta))
         set_(self, "_system", self._build_system())

@@ -130,3 +130,11 @@ def test_unknown_output_name():
 def test_replace_unknown_argument():
     with pytest.raises(ss.InvalidParameterError, match=r"unknown arguments \['masses'\]"):
         ss.MechanicalSystem(M, K).replace(masses=M)
+
+
+def test_replacing_a_linked_rate_must_drop_or_rebuild_the_linkage():
+    car = ss.QuarterCar.mini_baja()
+    with pytest.raises(ss.InvalidParameterError, match="disagrees with the linkage.*linkage=None"):
+        car.replace(suspension_stiffness=2e4)
+    free = car.replace(suspension_stiffness=2e4, linkage=None)
+    assert free.motion_ratio == 1.0 and free.zeta == (0.5, 0.15)
