@@ -19,9 +19,17 @@ from .modal import ModalInput, ModalModel, Rayleigh
 from .half_car import HalfCar
 from .quarter_car import Linkage, QuarterCar, wheel_rate_factor
 from .report import Worksheet, modal_worksheet
+from .roads import RoadProfile, paper_road
+from .simulate import Exceedance, TimeStepWarning, exceedance, simulate
 from .units import to_si, unit_registry
 
 __all__ = [
+    "simulate",
+    "exceedance",
+    "Exceedance",
+    "TimeStepWarning",
+    "RoadProfile",
+    "paper_road",
     "FourierSeries",
     "fourier_series",
     "frequency_response",

@@ -1,0 +1,237 @@
+"""simulate(): closed forms, modal vs full-state, outputs, exceedance, bad input."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+from suspension_ss import InvalidParameterError, MechanicalSystem, ParameterTypeError, RoadInput
+from suspension_ss.mechanical import Output
+from suspension_ss.quarter_car import QuarterCar
+from suspension_ss.roads import CallableProfile, CosineBump, SineWave, Step, paper_road
+from suspension_ss.simulate import TimeStepWarning, exceedance, simulate
+
+MPH = 0.44704
+BOTH = ("lsim", "convolution")
+
+
+def sdof(m=2.0, k=800.0, c=16.0):
+    """m x'' + c x' + k x = F + k y + c y' (base excitation through spring and damper)."""
+    return MechanicalSystem(
+        [[m]], [[k]], [[c]], dof_names=["x"],
+        road_inputs={"road": RoadInput({"x": k}, {"x": c})},
+        force_inputs={"F": "x"},
+        outputs={"base_force": Output(displacement={"x": -k}, velocity={"x": -c}, road={"road": k},
+                                      road_rate={"road": c}, unit="N")},
+    )
+
+
+@pytest.mark.parametrize("method", BOTH)
+def test_sdof_step_response(method):
+    m, k, c, f0 = 2.0, 800.0, 16.0, 5.0
+    w = np.sqrt(k / m)
+    z = c / (2 * np.sqrt(k * m))
+    wd = w * np.sqrt(1 - z**2)
+    t = np.linspace(0, 3, 6001)
+    # Inman eq. (3.x): unit-step response of an under-damped SDOF
+    x = f0 / k * (1 - np.exp(-z * w * t) * (np.cos(wd * t) + z / np.sqrt(1 - z**2) * np.sin(wd * t)))
+    resp = simulate(sdof(m, k, c), None, t=t, forces={"F": lambda tt: np.full_like(tt, f0)}, method=method)
+    # lsim is exact for a constant input (FOH); the trapezoid rule is O(dt^2):
+    # (w dt)^2 / 12 ~ 3e-5 relative for w = 20 rad/s, dt = 5e-4 s
+    tol = 1e-10 if method == "lsim" else 3e-5
+    np.testing.assert_allclose(resp.output("x"), x, rtol=0, atol=tol * f0 / k)
+
+
+@pytest.mark.parametrize("method", BOTH)
+@pytest.mark.parametrize("c", [16.0, 80.0, 200.0])  # zeta = 0.2, 1 (critical), 2.5 (over-damped)
+def test_free_vibration(method, c):
+    m, k, x0, v0 = 2.0, 800.0, 0.01, -0.3
+    w = np.sqrt(k / m)
+    s = c / (2 * m)
+    t = np.linspace(0, 2, 2001)
+    if s < w:  # x = e^{-st} (x0 cos wd t + (v0 + s x0)/wd sin wd t)
+        wd = np.sqrt(w**2 - s**2)
+        x = np.exp(-s * t) * (x0 * np.cos(wd * t) + (v0 + s * x0) / wd * np.sin(wd * t))
+    elif s == w:  # x = (x0 + (v0 + w x0) t) e^{-wt}
+        x = (x0 + (v0 + w * x0) * t) * np.exp(-w * t)
+    else:  # x = A e^{l1 t} + B e^{l2 t}
+        l1, l2 = -s + np.sqrt(s**2 - w**2), -s - np.sqrt(s**2 - w**2)
+        a = (v0 - l2 * x0) / (l1 - l2)
+        x = a * np.exp(l1 * t) + (x0 - a) * np.exp(l2 * t)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", TimeStepWarning)  # the over-damped fast pole
+        resp = simulate(sdof(m, k, c), None, t=t, x0=[x0], v0=[v0], method=method)
+    # both are exact here: matrix exponential / closed-form free response
+    np.testing.assert_allclose(resp.output("x"), x, rtol=0, atol=1e-12)
+    assert resp.output("x")[0] == pytest.approx(x0)
+
+
+@pytest.mark.parametrize("method", BOTH)
+def test_undamped_harmonic_force_from_rest(method):
+    m, k, f0, om = 1.0, 100.0, 2.0, 4.0
+    w = np.sqrt(k / m)
+    t = np.linspace(0, 4, 8001)
+    # x = F0/(k - m W^2) (sin Wt - (W/w) sin wt): steady state plus the free vibration that starts from rest
+    x = f0 / (k - m * om**2) * (np.sin(om * t) - om / w * np.sin(w * t))
+    sysm = MechanicalSystem([[m]], [[k]], force_inputs={"F": "x"}, dof_names=["x"])
+    resp = simulate(sysm, None, t=t, forces={"F": f0 * np.sin(om * t)}, method=method)
+    # FOH / trapezoid errors O((w dt)^2) with w dt = 5e-3: < 1e-5 of the amplitude
+    np.testing.assert_allclose(resp.output("x"), x, rtol=0, atol=1e-5 * abs(x).max())
+
+
+@pytest.mark.parametrize("method", BOTH)
+def test_damped_base_excitation_steady_state(method):
+    m, k, c = 2.0, 800.0, 16.0
+    amp, wavelength, speed = 0.01, 2.0, 2.0
+    om = 2 * np.pi * speed / wavelength  # road frequency seen by the tire
+    t = np.linspace(0, 12, 12001)
+    resp = simulate(sdof(m, k, c), SineWave(amp, wavelength), speed=speed, t=t, method=method)
+    # steady state: X = H(jW) Y with H = (k + jcW)/(k - mW^2 + jcW); y = Y sin(Wt)
+    h = (k + 1j * c * om) / (k - m * om**2 + 1j * c * om)
+    x_ss = amp * np.imag(h * np.exp(1j * om * t))
+    # base force = m x'' = -m W^2 x in steady state: needs the exact road rate (c y')
+    f_ss = -m * om**2 * x_ss
+    late = t > 8  # transient e^{-zeta w t} = e^{-4 * 8} negligible
+    # second-order errors: lsim interpolates the road linearly, relative error ~ (W dt)^2 / 12;
+    # the trapezoid rule errs by ~ (w dt)^2 / 12 with w = 20 rad/s, the kernel's frequency
+    rate = om if method == "lsim" else np.sqrt(k / m)
+    rel = (rate * 1e-3) ** 2 / 6  # twice the leading term
+    np.testing.assert_allclose(resp.output("x")[late], x_ss[late], rtol=0, atol=rel * abs(x_ss).max())
+    # the force is k (y - x) + c (y' - x'), a difference of terms ~ k |X|: its error is k times x's
+    np.testing.assert_allclose(resp.output("base_force")[late], f_ss[late], rtol=0,
+                               atol=rel * k * abs(x_ss).max())
+    np.testing.assert_allclose(resp.output("road_elevation"), amp * np.sin(om * t), atol=1e-15)
+
+
+def test_modal_blocks_match_full_state_with_equivalent_damping():
+    car = QuarterCar.mini_baja()
+    modal = car.modal()
+    t = np.linspace(0, 2, 2001)
+    a = simulate(modal, paper_road(), speed="10 mph", t=t)
+    b = simulate(modal.full_state_system(), paper_road(), speed="10 mph", t=t)
+    assert a.output_labels == b.output_labels
+    for name in a.output_labels:
+        ya, yb = a.output(name), b.output(name)
+        # the same linear system in two realisations: only round-off differs
+        assert np.max(np.abs(ya - yb)) <= 1e-9 * np.max(np.abs(ya)), name
+
+
+def test_outputs_named_and_pandas():
+    car = QuarterCar.mini_baja()
+    t = np.linspace(0, 2, 2001)
+    resp = simulate(car.modal(), paper_road(), speed=10 * MPH, t=t)
+    for name in ("body", "wheel", "stroke", "tire_deflection", "body_accel", "tire_force", "road_elevation"):
+        assert name in resp.output_labels
+    df = resp.to_pandas()
+    assert {"time", "road", "road_rate", "body", "tire_force", "road_elevation", "r1", "w2"} <= set(df.columns)
+    np.testing.assert_allclose(df["stroke"], resp.outputs["body"] - car.motion_ratio * resp.outputs["wheel"])
+    np.testing.assert_allclose(df["tire_deflection"], df["road_elevation"] - df["wheel"], atol=1e-15)
+    # tire force = k_t (y - x_w) + c_t (y' - x_w'), with the exact road rate
+    kt, ct_ = car.tire_stiffness, car.tire_damping
+    ydot = paper_road().slope(10 * MPH * t) * 10 * MPH
+    expected = kt * (df["road_elevation"] - df["wheel"]) + ct_ * (ydot - df["wheel_vel"])
+    np.testing.assert_allclose(df["tire_force"], expected, rtol=0, atol=1e-9 * abs(expected).max())
+    np.testing.assert_allclose(df["road_rate"], ydot)
+    assert resp.speed == pytest.approx(10 * MPH)
+    np.testing.assert_allclose(resp.distance, 10 * MPH * t)
+    value, when = resp.peak("body")
+    assert abs(value) == pytest.approx(np.max(np.abs(df["body"])))
+
+
+def test_pint_quantities_accepted():
+    from suspension_ss.units import unit_registry
+
+    ureg = unit_registry()
+    car = QuarterCar.mini_baja()
+    t = np.linspace(0, 1, 1001)
+    a = simulate(car.modal(), paper_road(), speed=10 * ureg.mph, t=t * ureg.s)
+    b = simulate(car.modal(), paper_road(), speed="16.09344 km/h", t=t)
+    # the speed differs in its last digits only (mph vs km/h conversion)
+    np.testing.assert_allclose(a.output("body"), b.output("body"), rtol=0, atol=1e-12 * 0.1)
+
+
+def test_step_kerb_starts_consistently():
+    # a kerb at s = 0: y(0) = h already; no impulse from the road-rate Dirac
+    car = QuarterCar.mini_baja()
+    t = np.linspace(0, 3, 3001)
+    a = simulate(car.modal(), Step(0.05), speed=5.0, t=t)
+    b = simulate(car.modal(), Step(0.05), speed=5.0, t=t, method="convolution")
+    # both settle at the road height (static gain 1), agree to O(dt^2)
+    assert a.output("body")[-1] == pytest.approx(0.05, rel=1e-3)
+    np.testing.assert_allclose(a.output("wheel"), b.output("wheel"), atol=1e-3 * 0.05)
+
+
+def test_exceedance_intervals():
+    car = QuarterCar.mini_baja()
+    t = np.linspace(0, 2, 2001)
+    resp = simulate(car.modal(), paper_road(), speed="10 mph", t=t)
+    stroke = resp.output("stroke")
+    lim = 0.5 * stroke.max()
+    ex = exceedance(resp, "stroke", lim)
+    assert ex.exceeded and ex.excess == pytest.approx(stroke.max() - lim)
+    above = t[stroke > lim]
+    assert ex.first_time == pytest.approx(above[0], abs=1e-3)
+    assert ex.duration == pytest.approx(np.count_nonzero(stroke > lim) * 1e-3, abs=len(ex.intervals) * 2e-3)
+    ex2 = exceedance(resp, "stroke", "10 ft")
+    assert not ex2.exceeded and ex2.intervals == ()
+    low = exceedance(resp, "stroke", 0.5 * stroke.min(), upper=False)
+    assert low.peak == pytest.approx(stroke.min())
+
+
+def test_time_step_warning():
+    car = QuarterCar.mini_baja()
+    # the paper's 0.04 s step is coarser than 1/(10 * 11.934 Hz) = 8.38 ms
+    with pytest.warns(TimeStepWarning, match="dt=0.04 s.*11.93 Hz.*dt <= 1/\\(10 f_max\\) = 0.008379"):
+        simulate(car.modal(), paper_road(), speed="10 mph", t=np.arange(0, 2.0001, 0.04))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", TimeStepWarning)
+        simulate(car.modal(), paper_road(), speed="10 mph", t=np.linspace(0, 1, 201))
+
+
+def test_bad_input():
+    car = QuarterCar.mini_baja()
+    modal = car.modal()
+    t = np.linspace(0, 1, 1001)
+    road = paper_road()
+    with pytest.raises(InvalidParameterError, match="returned elevation nan"):
+        simulate(modal, lambda s: np.where(s > 1, np.nan, 0.0), speed=5.0, t=t)
+    with pytest.raises(InvalidParameterError, match="shape \\(2,\\) for distances of shape \\(1001,\\)"):
+        simulate(modal, lambda s: np.zeros(2), speed=5.0, t=t)
+    for speed in (0.0, -1.0, "-10 mph"):
+        with pytest.raises(InvalidParameterError, match="speed=.*positive"):
+            simulate(modal, road, speed=speed, t=t)
+    with pytest.raises(InvalidParameterError, match="speed=None"):
+        simulate(modal, road, t=t)
+    with pytest.raises(InvalidParameterError, match="t has shape \\(0,\\)"):
+        simulate(modal, road, speed=5.0, t=[])
+    with pytest.raises(InvalidParameterError, match="t must be strictly increasing"):
+        simulate(modal, road, speed=5.0, t=t[::-1])
+    with pytest.raises(InvalidParameterError, match="not uniformly spaced.*linspace"):
+        simulate(modal, road, speed=5.0, t=np.r_[0.0, 0.001, 0.003])
+    with pytest.raises(InvalidParameterError, match="x0 has shape \\(3,\\).*expected 2"):
+        simulate(modal, road, speed=5.0, t=t, x0=[0, 0, 0])
+    with pytest.raises(InvalidParameterError, match="v0 has shape \\(1,\\)"):
+        simulate(modal, road, speed=5.0, t=t, v0=[0.1], method="convolution")
+    with pytest.raises(InvalidParameterError, match="method='euler'"):
+        simulate(modal, road, speed=5.0, t=t, method="euler")
+    with pytest.raises(ParameterTypeError, match="car.modal\\(\\)|model.modal\\(\\)"):
+        simulate(car, road, speed=5.0, t=t)
+    with pytest.raises(ParameterTypeError, match="road=3"):
+        simulate(modal, 3, speed=5.0, t=t)
+    with pytest.raises(InvalidParameterError, match="not a force input"):
+        simulate(modal, road, speed=5.0, t=t, forces={"F": np.zeros(1001)})
+    with pytest.raises(InvalidParameterError, match="forces\\['F'\\] has shape \\(3,\\)"):
+        simulate(sdof(), None, t=t, forces={"F": np.zeros(3)})
+    with pytest.raises(InvalidParameterError, match="not proportionally damped.*method='lsim'"):
+        simulate(car.system(), road, speed=5.0, t=t, method="convolution")
+    with pytest.raises(InvalidParameterError, match="road names the inputs \\['front'\\]"):
+        simulate(modal, {"front": road}, speed=5.0, t=t)
+
+
+def test_mapping_road_and_callable_profile():
+    car = QuarterCar.mini_baja()
+    t = np.linspace(0, 1, 1001)
+    bump = CosineBump(0.05, 1.0, start=1.0)
+    a = simulate(car.modal(), {"road": bump}, speed=4.0, t=t)
+    b = simulate(car.modal(), CallableProfile(bump.elevation, bump.slope), speed=4.0, t=t)
+    np.testing.assert_array_equal(a.output("tire_force"), b.output("tire_force"))
