@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numbers
-from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -78,30 +77,6 @@ def check_definite(arr: np.ndarray, name: str, *, strict: bool) -> None:
             f"{name} is not positive semi-definite (smallest eigenvalue {lowest:.6g}): "
             "spring and damper rates must be non-negative"
         )
-
-
-def dof_vector(value, name: str, dof_names: Sequence[str]) -> np.ndarray:
-    """A length-N vector given as a sequence, or as a mapping ``{dof_name: value}``."""
-    n = len(dof_names)
-    if isinstance(value, str):
-        value = {value: 1.0}
-    if isinstance(value, Mapping):
-        out = np.zeros(n)
-        for key, coef in value.items():
-            if key not in dof_names:
-                raise InvalidParameterError(
-                    f"{name} names the degree of freedom {key!r}, which does not exist; "
-                    f"the degrees of freedom are {list(dof_names)}"
-                )
-            out[dof_names.index(key)] = _finite_number(coef, f"{name}[{key!r}]")
-        out.setflags(write=False)
-        return out
-    arr = real_array(value, name, ndim=1)
-    if arr.shape != (n,):
-        raise InvalidParameterError(
-            f"{name} has length {arr.shape[0]}: expected one entry per degree of freedom ({n})"
-        )
-    return arr
 
 
 def _finite_number(value, name: str) -> float:

@@ -85,7 +85,7 @@ def run_demo(output_dir=DEFAULT_OUTPUT, out=None) -> list[Path]:
     out = out or sys.stdout
     folder = Path(output_dir)
     car = QuarterCar.mini_baja()
-    model, written = _report(car, folder, out)
+    _, written = _report(car, folder, out)
     return written
 
 

@@ -11,10 +11,11 @@ to the road signal, not to the model.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
+from ._car import CarModel
 from ._checks import positive
 from .errors import InvalidParameterError
 from .mechanical import MechanicalSystem, Output, RoadInput
@@ -25,7 +26,7 @@ _AXLES = ("front", "rear")
 
 
 @dataclass(frozen=True)
-class HalfCar:
+class HalfCar(CarModel):
     """A heave/pitch half car, optionally with unsprung masses and tires.
 
     Every physical parameter takes an SI float, a pint quantity or a string with
@@ -133,20 +134,6 @@ class HalfCar:
         """
         return self.pitch_inertia / (self.body_mass * self.front_distance * self.rear_distance)
 
-    def replace(self, **changes) -> HalfCar:
-        """Return a copy with fields changed.
-
-        Parameters
-        ----------
-        **changes
-            Fields to change; values take units as in the constructor.
-
-        Returns
-        -------
-        HalfCar
-        """
-        return replace(self, **changes)
-
     def _build_system(self) -> MechanicalSystem:
         a, b = self.front_distance, self.rear_distance
         k = {"front": self.front_stiffness, "rear": self.rear_stiffness}
@@ -191,25 +178,6 @@ class HalfCar:
             masses += [self.front_unsprung_mass, self.rear_unsprung_mass]
         return MechanicalSystem(np.diag(masses), kk, cc, dof_names=dofs, road_inputs=roads, outputs=outputs,
                                 name=self.name, dof_units=["m", "rad"] + ["m"] * (n - 2))
-
-    def system(self) -> MechanicalSystem:
-        """The :class:`MechanicalSystem` with the physical dampers."""
-        return self._system
-
-    def modal(self, zeta=None):
-        """The modal model of the car.
-
-        Parameters
-        ----------
-        zeta : None, float, sequence of float or Rayleigh
-            ``None`` uses :attr:`zeta` or, if unset, projects the physical
-            dampers; otherwise as for :meth:`MechanicalSystem.modal`.
-
-        Returns
-        -------
-        ModalModel
-        """
-        return self._system.modal(self.zeta if zeta is None else zeta)
 
     def oscillation_centres(self, zeta=None) -> np.ndarray:
         """Position of each mode's node along the body, ahead of the centre of mass (m).

@@ -9,10 +9,11 @@ displacements upward from static equilibrium; one road input ``road``::
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
+from ._car import CarModel
 from ._checks import positive
 from .errors import InvalidParameterError, ParameterTypeError
 from .mechanical import MechanicalSystem, Output, RoadInput
@@ -114,7 +115,7 @@ class Linkage:
 
 
 @dataclass(frozen=True)
-class QuarterCar:
+class QuarterCar(CarModel):
     """A two-degree-of-freedom quarter car with tire stiffness and damping.
 
     Every physical parameter takes an SI float, a pint quantity or a string with
@@ -249,20 +250,6 @@ class QuarterCar:
             zeta=(0.5, 0.15), wheel_radius="0.5 ft", name="Mini-Baja front quarter car",
         )
 
-    def replace(self, **changes) -> QuarterCar:
-        """Return a copy with fields changed, e.g. ``car.replace(zeta=0.3)``.
-
-        Parameters
-        ----------
-        **changes
-            Fields to change; values take units as in the constructor.
-
-        Returns
-        -------
-        QuarterCar
-        """
-        return replace(self, **changes)
-
     # ------------------------------------------------------------- models
     @property
     def motion_ratio(self) -> float:
@@ -296,36 +283,3 @@ class QuarterCar:
             outputs=outputs,
             name=self.name,
         )
-
-    def system(self) -> MechanicalSystem:
-        """The :class:`MechanicalSystem` with the physical dampers."""
-        return self._system
-
-    def modal(self, zeta=None):
-        """The modal model of the car.
-
-        Parameters
-        ----------
-        zeta : None, float, sequence of float or Rayleigh
-            ``None`` uses :attr:`zeta` or, if that is unset, projects the physical
-            dampers; otherwise as for :meth:`MechanicalSystem.modal`.
-
-        Returns
-        -------
-        ModalModel
-        """
-        return self._system.modal(self.zeta if zeta is None else zeta)
-
-    def state_space(self, **kwargs):
-        """The full-state model with the physical dampers.
-
-        Parameters
-        ----------
-        **kwargs
-            Passed to :meth:`MechanicalSystem.state_space` (``road_rate_inputs``).
-
-        Returns
-        -------
-        control.StateSpace
-        """
-        return self._system.state_space(**kwargs)
