@@ -119,8 +119,8 @@ def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet
     Returns
     -------
     Worksheet
-        ``str(worksheet)`` is the report.  Units are SI, for translational degrees
-        of freedom (a rotational one is in kg m^2, N m/rad, rad).
+        ``str(worksheet)`` is the report, in SI units (kg m^2, N m/rad and rad
+        for rotational coordinates such as pitch).
 
     Examples
     --------
@@ -133,16 +133,22 @@ def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet
     sysm = model.system
     w = model.natural_frequencies
     src = model.damping_source
+    rotational = "rad" in sysm.dof_units
+    mass_unit = "kg; kg m^2 for rotations" if rotational else "kg"
     steps = [
-        WorksheetStep("Mass matrix", "M", sysm.mass, "kg"),
-        WorksheetStep("Stiffness matrix", "K", sysm.stiffness, "N/m"),
-        WorksheetStep("Inverted mass root matrix", "M^-1/2", model.mass_inv_sqrt, "kg^-1/2"),
+        WorksheetStep("Degrees of freedom", "x", ", ".join(
+            f"{d} [{u}]" for d, u in zip(sysm.dof_names, sysm.dof_units))),
+        WorksheetStep("Mass matrix", "M", sysm.mass, mass_unit),
+        WorksheetStep("Stiffness matrix", "K", sysm.stiffness, "N/m; N m/rad for rotations" if rotational else "N/m"),
+        WorksheetStep("Inverted mass root matrix", "M^-1/2", model.mass_inv_sqrt,
+                      "kg^-1/2; (kg m^2)^-1/2 for rotations" if rotational else "kg^-1/2"),
         WorksheetStep("Mass normalised stiffness matrix", "Y = M^-1/2 K M^-1/2", model.stiffness_normalized, "1/s^2"),
         WorksheetStep("Eigenvalues of Y", "lambda", model.eigenvalues, "rad^2/s^2"),
         WorksheetStep("Natural frequencies", "w = sqrt(lambda)", w, "rad/s"),
         WorksheetStep("Natural frequencies", "f = w / 2 pi", model.natural_frequencies_hz, "Hz"),
         WorksheetStep("Modal matrix (orthonormal eigenvectors of Y)", "P", model.modal_matrix, "-"),
-        WorksheetStep("Mode shapes", "S = M^-1/2 P", model.mode_shapes, "kg^-1/2"),
+        WorksheetStep("Mode shapes", "S = M^-1/2 P", model.mode_shapes,
+                      "kg^-1/2; (kg m^2)^-1/2 for rotations" if rotational else "kg^-1/2"),
         WorksheetStep("Modal force vector", "F_r = P^T M^-1/2 F", _force_text(model), "kg^-1/2 N per unit input"),
         WorksheetStep(f"Damping ratios ({src})", "zeta", model.damping_ratios, "-"),
         WorksheetStep("Damped frequencies (NaN: zeta >= 1, no oscillation)",

@@ -60,3 +60,9 @@ def test_worksheet_steps_carry_values_and_units():
     assert sheet.step("S =").unit == "kg^-1/2"
     projected = ss.modal_worksheet(ss.QuarterCar.mini_baja().system().modal())
     assert "offdiag(S^T C S)" in str(projected)
+
+
+def test_worksheet_of_a_half_car_names_rotational_units():
+    car = ss.HalfCar(200, 150, 1.2, 1.0, 10e3, 12e3)
+    text = str(ss.modal_worksheet(car.modal(0.3)))
+    assert "pitch [rad]" in text and "kg m^2 for rotations" in text
