@@ -17,6 +17,7 @@ from .frequency import frequency_response, modal_frf, transmissibility
 from .mechanical import MechanicalSystem, Output, RoadInput
 from .modal import ModalInput, ModalModel, Rayleigh
 from .half_car import HalfCar
+from .periodic import periodic_response
 from .quarter_car import Linkage, QuarterCar, wheel_rate_factor
 from .report import Worksheet, modal_worksheet
 from .roads import RoadProfile, paper_road
@@ -24,6 +25,7 @@ from .simulate import Exceedance, TimeStepWarning, exceedance, simulate
 from .units import to_si, unit_registry
 
 __all__ = [
+    "periodic_response",
     "simulate",
     "exceedance",
     "Exceedance",

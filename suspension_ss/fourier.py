@@ -230,18 +230,22 @@ def sample(signal, t: np.ndarray, name: str) -> np.ndarray:
 
 
 def assert_periodic(signal, period: float, t: np.ndarray, values: np.ndarray, name: str,
-                   what: str = "period", unit: str = "s") -> None:
-    """Raise unless ``signal(t + period)`` equals *values* to :data:`PERIODIC_RTOL`."""
+                    unit: str = "s") -> None:
+    """Raise unless ``signal(t + period)`` equals *values* to :data:`PERIODIC_RTOL` of ``max |signal|``.
+
+    *unit* is ``"s"`` for a signal of time or ``"m"`` for a road profile of distance.
+    """
+    var = "x" if unit == "m" else "t"
     shifted = sample(signal, t + period, name)
     diff = np.abs(shifted - values)
     scale = max(float(np.max(np.abs(values))), float(np.max(np.abs(shifted))), np.finfo(float).tiny)
     worst = int(np.argmax(diff))
     if diff[worst] > PERIODIC_RTOL * scale:
         raise InvalidParameterError(
-            f"{name} is not periodic with {what}={period:g} {unit}: {name}(t + {what}) - {name}(t) "
-            f"reaches {diff[worst]:.3g} at t={t[worst]:g} {unit} (max |{name}| = {scale:.3g}); give the true "
-            f"{what} (the smallest T with {name}(t + T) = {name}(t)), or pass check_periodic=False "
-            f"to use the periodic extension of one {what} as given"
+            f"{name} is not periodic with period={period:g} {unit}: {name}({var} + period) - {name}({var}) "
+            f"reaches {diff[worst]:.3g} at {var}={t[worst]:g} {unit} (max |{name}| = {scale:.3g}); give the "
+            f"true period (the smallest P with {name}({var} + P) = {name}({var})), or pass "
+            "check_periodic=False to use the periodic extension of one period as given"
         )
 
 

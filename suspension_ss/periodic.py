@@ -1,0 +1,178 @@
+"""Steady-state response to periodic excitation by harmonic superposition.
+
+The paper's Figure 4 decomposes a periodic excitation into a truncated
+Fourier series and leaves "the harmonic solution ... to the reader".  Here it
+is: with the input written as ``u(t) = Re sum_n c_n e^{j n w0 t}``
+(``c_0 = a_0/2``, ``c_n = a_n - j b_n``), every output of a stable linear model
+settles to
+
+.. math::
+
+    o(t) = \\mathrm{Re} \\sum_{n=0}^{n_{max}} H_o(j n w_0)\\, c_n\\, e^{j n w_0 t},
+
+with ``H`` the frequency response of :mod:`suspension_ss.frequency` (every
+output, including those with a direct road-rate term: for harmonic motion the
+road rate is exactly ``j n w0`` times the road).  This is the state the model
+reaches once the free response has decayed, i.e. after a few multiples of
+``1 / min(zeta_k w_k)``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from ._checks import positive, real_array
+from ._statespace import output_matrices, resolve_model
+from .errors import InvalidParameterError, ParameterTypeError, describe
+from . import fourier as _fourier
+from .fourier import FourierSeries, fourier_series
+from .frequency import _evaluate
+
+__all__ = ["periodic_response"]
+
+
+def _series(signal, period, n_max, speed, n_samples, check_periodic, label):
+    """The Fourier series of one input's signal (time or, with a speed, distance)."""
+    if isinstance(signal, FourierSeries):
+        if speed is not None:
+            raise InvalidParameterError(
+                f"{label} is a FourierSeries (already in time); speed= applies only to a road profile of distance"
+            )
+        if period is not None:
+            given = positive(period, "time", "period")
+            if abs(given - signal.period) > 1e-12 * signal.period:
+                raise InvalidParameterError(
+                    f"period={given:g} s but the FourierSeries {label} has period {signal.period:g} s; "
+                    "pass period=None to use the series' own"
+                )
+        if n_max is not None and n_max != signal.n_max:
+            signal = signal.truncate(n_max)
+        return signal
+    if period is None:
+        raise InvalidParameterError(f"period=None: give the period of {label} (or pass a FourierSeries)")
+    if speed is not None:
+        v = positive(speed, "speed", "speed")
+        wavelength = positive(period, "length", "period")
+        if not callable(signal):
+            raise ParameterTypeError(
+                f"{label}={describe(signal)}: with speed= the signal must be a road profile, "
+                "a callable of distance (m) returning elevation (m)"
+            )
+        n_max = _fourier._integer(n_max, "n_max", minimum=0)
+        count = max(4096, 16 * (n_max + 1)) if n_samples is None else _fourier._integer(n_samples, "n_samples", minimum=1)
+        x = wavelength * np.arange(count) / count
+        values = _fourier.sample(signal, x, label)
+        if check_periodic:
+            _fourier.assert_periodic(signal, wavelength, x, values, label, unit="m")
+        # samples at x_k = k L / N are the samples at t_k = k (L / v) / N
+        return fourier_series(values, wavelength / v, n_max)
+    return fourier_series(signal, period, n_max, n_samples=n_samples, check_periodic=check_periodic)
+
+
+def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str | None = None,
+                      speed=None, n_samples: int | None = None, check_periodic: bool = True):
+    """Steady-state response to a periodic input, as a sum of harmonic responses.
+
+    Parameters
+    ----------
+    model : ModalModel or MechanicalSystem
+        A stable model (``car.modal()`` or ``car.system()``).
+    signal : callable, FourierSeries or mapping
+        The periodic input: a function of time (road displacement in m, or force
+        in N), a :class:`~suspension_ss.fourier.FourierSeries`, or, with
+        *speed*, a road profile as a function of distance (m -> m).  A mapping
+        ``{input_name: signal}`` drives several inputs at once (all with the
+        same *period*); inputs not named stay at zero.
+    period : float or quantity
+        The period in time (s), or with *speed* the spatial period of the
+        profile (m).  ``None`` for a FourierSeries (its own period).
+    t : array_like
+        Times (s) at which to evaluate the steady state.
+    n_max : int
+        Highest harmonic kept (default 20, the paper's).
+    input : str, optional
+        The input *signal* drives; default the model's only input.
+    speed : float or quantity, optional
+        Vehicle speed (m/s) for a road profile of distance: ``t -> profile(speed t)``,
+        period ``period / speed``.
+    n_samples : int, optional
+        Samples per period for the Fourier coefficients (see :func:`fourier_series`).
+    check_periodic : bool
+        Verify that each signal repeats after *period* and raise if not (default);
+        ``False`` uses the periodic extension of one period as given.
+
+    Returns
+    -------
+    control.TimeResponseData
+        ``outputs`` named as ``model.output_names`` (shape (n_outputs, len(t))),
+        and ``inputs`` the truncated series ``G(t)`` of each input that was
+        applied (the excitation whose exact steady state this is).
+
+    Raises
+    ------
+    InvalidParameterError
+        For a non-positive period or speed, ``n_max < 0``, a signal that is not
+        periodic with the period given, an unknown or ambiguous input, bad
+        times, or a model with an undamped or rigid-body mode hit by a harmonic.
+    ParameterTypeError
+        For a non-integer ``n_max`` or a signal that is not callable.
+
+    Examples
+    --------
+    A sine of the road at 2 Hz: the steady body motion is ``|T| sin(w t + arg T)``.
+
+    >>> import numpy as np
+    >>> from suspension_ss.quarter_car import QuarterCar
+    >>> from suspension_ss.frequency import transmissibility
+    >>> car = QuarterCar.mini_baja().modal()
+    >>> resp = periodic_response(car, lambda t: np.sin(4 * np.pi * t), 0.5, [0.1], n_max=2)
+    >>> h = transmissibility(car, 2.0)
+    >>> bool(np.isclose(resp.outputs[0, 0], abs(h) * np.sin(0.4 * np.pi + np.angle(h))))
+    True
+    """
+    import control as ct
+
+    model = resolve_model(model)
+    system = output_matrices(model)[2]
+    inputs = list(system.input_names)
+    if isinstance(signal, Mapping):
+        drives = dict(signal)
+        if input is not None:
+            raise InvalidParameterError("input= names the single input of a signal; a mapping names its own inputs")
+    else:
+        if input is None:
+            if len(inputs) != 1:
+                raise InvalidParameterError(
+                    f"{system.name!r} has inputs {inputs}: say which one the signal drives with input=, "
+                    "or pass a mapping {input_name: signal}"
+                )
+            input = inputs[0]
+        drives = {input: signal}
+    for name in drives:
+        if name not in inputs:
+            raise InvalidParameterError(f"input={name!r} is not an input of {system.name!r}; choose one of {inputs}")
+    if not drives:
+        raise InvalidParameterError("signal is an empty mapping: name at least one input and its signal")
+    time = real_array(t, "t")
+    if time.ndim == 0:
+        time = time.reshape(1)
+    if time.ndim != 1 or time.size == 0:
+        raise InvalidParameterError(f"t has shape {time.shape}: expected a non-empty 1-D array of times (s)")
+
+    outputs = np.zeros((len(model.output_names), time.size))
+    applied = np.zeros((len(inputs), time.size))
+    periods = []
+    for name, sig in drives.items():
+        series = _series(sig, period, n_max, speed, n_samples, check_periodic, f"signal[{name!r}]" if len(drives) > 1 else "signal")
+        periods.append(series.period)
+        h = _evaluate(model, series.harmonics)[:, inputs.index(name), :]  # (n_out, n_harm)
+        phase = np.exp(1j * np.multiply.outer(time, series.harmonics))  # (n_t, n_harm)
+        outputs += np.real((h * series.phasors) @ phase.T)
+        applied[inputs.index(name)] = series(time)
+    return ct.TimeResponseData(
+        time, outputs, inputs=applied, output_labels=list(model.output_names), input_labels=inputs,
+        title=f"Periodic steady state of {system.name} (period {periods[0]:.4g} s)",
+        sysname=system.name, issiso=False, plot_inputs=True,
+    )
