@@ -88,12 +88,39 @@ class RoadProfile:
     """
 
     def elevation(self, distance) -> np.ndarray:
-        """Road elevation (m) at *distance* (m, array_like or pint quantity)."""
+        """Road elevation (m) at *distance*.
+
+        Parameters
+        ----------
+        distance : array_like or pint.Quantity
+            Distances along the road (m).
+
+        Returns
+        -------
+        numpy.ndarray
+            Elevations (m), the shape of *distance*.
+
+        Raises
+        ------
+        InvalidParameterError
+            If the profile returns a non-finite value or the wrong shape.
+        """
         s = _distance_array(distance)
         return _checked(self._elevation(s), s, self, "elevation")
 
     def slope(self, distance) -> np.ndarray:
-        """Exact road slope ``dy/ds`` (dimensionless) at *distance* (m)."""
+        """Exact road slope ``dy/ds`` (dimensionless) at *distance*.
+
+        Parameters
+        ----------
+        distance : array_like or pint.Quantity
+            Distances along the road (m).
+
+        Returns
+        -------
+        numpy.ndarray
+            Slopes (m/m), the shape of *distance*.
+        """
         s = _distance_array(distance)
         return _checked(self._slope(s), s, self, "slope")
 
@@ -127,7 +154,19 @@ class RoadProfile:
         return ScaledProfile(self, -1.0)
 
     def shifted(self, offset) -> RoadProfile:
-        """The same profile moved *offset* further along the road: ``q(s) = p(s - offset)``."""
+        """The same profile moved *offset* further along the road: ``q(s) = p(s - offset)``.
+
+        Parameters
+        ----------
+        offset : float or quantity
+            Distance (m); negative moves the profile towards the start.  A rear
+            tire a wheelbase ``L`` behind the front one is at ``s - L`` when the
+            front is at ``s``: it sees ``p.shifted(L)``.
+
+        Returns
+        -------
+        RoadProfile
+        """
         return ShiftedProfile(self, _length(offset, "offset", signed=True))
 
     # ------------------------------------------------------------ in time
@@ -283,6 +322,17 @@ def paper_road(speed="10 mph", duration="4 s") -> SineBumpTrain:
     The sheet writes ``y(t) = Ampl sin(2 pi/Period speed t/2)^11`` for
     ``0 <= t < 4 s``; in distance ``s = speed t`` that is ``A sin(pi s / Period)^11``
     over the first ``speed * duration`` of road (17.88 m at 10 mph).
+
+    Parameters
+    ----------
+    speed : float, quantity or str
+        The speed that fixes the window's length (default the paper's 10 mph).
+    duration : float, quantity or str
+        The window in time (default the paper's 4 s).
+
+    Returns
+    -------
+    SineBumpTrain
 
     Examples
     --------

@@ -45,6 +45,8 @@ __all__ = [
     "time_grid",
     "METHODS",
     "STEPS_PER_PERIOD",
+    "Figure9",
+    "paper_figure9",
 ]
 
 #: Solvers accepted by :func:`simulate`.
@@ -52,6 +54,9 @@ METHODS = ("lsim", "convolution")
 
 #: The time-step rule: at least this many steps per period of the fastest pole.
 STEPS_PER_PERIOD = 10
+
+#: Standard gravity (m/s^2), for static loads.
+STANDARD_GRAVITY = 9.80665
 
 #: Relative tolerance on the spacing of a "uniform" time grid.
 UNIFORM_RTOL = 1e-6
@@ -178,7 +183,8 @@ def _road_signals(system, road, speed, t):
     else:
         raise InvalidParameterError(
             f"{system.name} has road inputs {list(names)}: pass road as a mapping "
-            "{input_name: profile}, e.g. with a wheelbase delay profile.shifted(-wheelbase)"
+            "{input_name: profile}, e.g. {'front': p, 'rear': p.shifted(wheelbase)} "
+            "(the rear tire meets the road a wheelbase later)"
         )
     if speed is None:
         raise InvalidParameterError("speed=None: a road needs a vehicle speed, e.g. speed='10 mph'")
@@ -453,3 +459,136 @@ def exceedance(response, output: str, limit, *, upper: bool = True, dimension: s
     if start is not None:
         intervals.append((float(start), float(tt[-1])))
     return Exceedance(output, lim, upper, float(y[i]), float(tt[i]), float(over[i]), tuple(intervals))
+
+
+# ---------------------------------------------------------------- Figure 9
+@dataclass(frozen=True, eq=False)
+class Figure9:
+    """The signals of the paper's Figure 9 (SI units, metres and seconds).
+
+    Attributes
+    ----------
+    response : SimulationResponse
+        The simulation they come from.
+    time : numpy.ndarray
+        Times (s).
+    chassis : numpy.ndarray
+        ``b = x_body + equilibrium``, the chassis position.
+    wheel_centre : numpy.ndarray
+        ``x_wheel + wheel_radius``.
+    road : numpy.ndarray
+        The road profile under the tire.
+    mount : numpy.ndarray
+        ``a = (l1/l2) x_wheel``, the lower A-arm mounting point.
+    shock : numpy.ndarray
+        Shock extension ``b - a`` (= stroke + equilibrium).
+    equilibrium : float
+        The sheet's equilibrium shock position, 0.75 ft.
+    max_extension : float
+        The maximum-extension line, equilibrium + 2 in.
+    exceedance : Exceedance
+        Where ``shock`` passes ``max_extension`` (``exceedance.exceeded``).
+    static_tire_load : float
+        ``(m_s + m_u) g`` (N): a dynamic tire force below minus this lifts the tire.
+    """
+
+    response: Any
+    time: np.ndarray
+    chassis: np.ndarray
+    wheel_centre: np.ndarray
+    road: np.ndarray
+    mount: np.ndarray
+    shock: np.ndarray
+    equilibrium: float
+    max_extension: float
+    exceedance: Exceedance
+    static_tire_load: float
+
+    def summary(self) -> str:
+        """Peak values and the extension check, in the paper's feet and inches."""
+        ft, inch = 0.3048, 0.0254
+        r = self.response
+        lines = []
+        for name, label in (("body", "chassis displacement"), ("wheel", "wheel displacement"),
+                            ("stroke", "shock stroke"), ("tire_deflection", "tire deflection")):
+            value, when = r.peak(name)
+            lines.append(f"peak {label:22s} {value / ft:+8.4f} ft ({value / inch:+7.3f} in) at t = {when:.3f} s")
+        for name, label, unit in (("body_accel", "chassis acceleration", "m/s^2"), ("tire_force", "dynamic tire force", "N")):
+            value, when = r.peak(name)
+            extra = f" ({value / STANDARD_GRAVITY:+.3f} g)" if unit == "m/s^2" else f" ({value / 4.4482216152605:+.1f} lbf)"
+            lines.append(f"peak {label:22s} {value:+8.4g} {unit}{extra} at t = {when:.3f} s")
+        # the tire lifts off when the dynamic force (compression positive) cancels the static load
+        low = float(np.min(r.output("tire_force")))
+        state = "LIFTS OFF (the linear tire model no longer holds)" if -low > self.static_tire_load else "stays on the ground"
+        lines.append(f"tire {state}: least dynamic tire force {low:+.1f} N, static load {self.static_tire_load:.1f} N")
+        ex = self.exceedance
+        limit = self.max_extension - self.equilibrium
+        if ex.exceeded:
+            spans = ", ".join(f"{a:.3f}-{b:.3f} s" for a, b in ex.intervals)
+            lines.append(f"shock extension EXCEEDS the limit ({limit / inch:.3g} in past equilibrium) by "
+                         f"{ex.excess / inch:.3f} in ({ex.excess * 1000:.2f} mm), first at t = {ex.first_time:.3f} s, "
+                         f"during {spans}: the linear model is being asked for too much")
+        else:
+            lines.append(f"shock extension stays {-ex.excess / inch:.3f} in ({-ex.excess * 1000:.2f} mm) below the "
+                         f"limit ({limit / inch:.3g} in past equilibrium); peak at t = {ex.peak_time:.3f} s")
+        return "\n".join(lines)
+
+
+def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = "lsim",
+                  equilibrium="0.75 ft", max_extension="2 in") -> Figure9:
+    """Reproduce the signals of the paper's Figure 9 and check the shock's extension limit.
+
+    Parameters
+    ----------
+    car : QuarterCar, optional
+        Default :meth:`QuarterCar.mini_baja` (its modal model is simulated).
+    t : array_like, optional
+        Time grid; default 0 to 2 s with dt = 1 ms (the sheet plots 0-2 s in
+        0.04 s steps, which is too coarse for the 11.9 Hz wheel-hop mode).
+    speed : float, quantity or str
+        Vehicle speed (default the paper's 10 mph).
+    road : RoadProfile, optional
+        Default :func:`~suspension_ss.roads.paper_road` at *speed*.
+    method : {"lsim", "convolution"}
+        Solver.
+    equilibrium : float, quantity or str
+        The chassis equilibrium height of the sheet, 0.75 ft.
+    max_extension : float, quantity or str
+        Extension allowed beyond equilibrium, 2 in.
+
+    Returns
+    -------
+    Figure9
+
+    Warns
+    -----
+    LinearityWarning
+        If the shock extends past the maximum-extension line.
+    """
+    from .errors import LinearityWarning
+    from .quarter_car import QuarterCar
+    from .roads import paper_road
+
+    if car is None:
+        car = QuarterCar.mini_baja()
+    if t is None:
+        t = np.linspace(0.0, 2.0, 2001)
+    if road is None:
+        road = paper_road(speed)
+    eq = to_si(equilibrium, "length", "equilibrium")
+    travel = to_si(max_extension, "length", "max_extension")
+    resp = simulate(car.modal(), road, speed=speed, t=t, method=method)
+    body, wheel = resp.output("body"), resp.output("wheel")
+    mount = car.motion_ratio * wheel
+    shock = resp.output("stroke") + eq
+    ex = exceedance(resp, "stroke", travel)
+    ex = Exceedance("shock", eq + travel, True, ex.peak + eq, ex.peak_time, ex.excess, ex.intervals)
+    if ex.exceeded:
+        warnings.warn(
+            f"the shock extends {ex.excess * 1000:.2f} mm past its maximum extension (first at "
+            f"t = {ex.first_time:.3f} s): the linear model is valid for small motions only",
+            LinearityWarning, stacklevel=2,
+        )
+    radius = car.wheel_radius or 0.0
+    return Figure9(resp, np.asarray(resp.time), body + eq, wheel + radius, resp.output("road_elevation"),
+                   mount, shock, eq, eq + travel, ex, (car.sprung_mass + car.unsprung_mass) * STANDARD_GRAVITY)

@@ -1,0 +1,93 @@
+"""The paper's Figure 9: signals, the maximum-extension check, and the plot."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+from suspension_ss import LinearityWarning
+from suspension_ss.errors import InvalidParameterError
+from suspension_ss.plots.time import plot_figure9, plot_response
+from suspension_ss.quarter_car import QuarterCar
+from suspension_ss.simulate import paper_figure9
+
+FT, INCH = 0.3048, 0.0254
+
+
+@pytest.fixture(scope="module")
+def fig9():
+    return paper_figure9()
+
+
+def test_signals_follow_the_sheet(fig9):
+    car = QuarterCar.mini_baja()
+    r = fig9.response
+    # Figure 8: b = x_body + 0.75 ft, a = (l1/l2) x_wheel, shock = b - a, wheel = x_wheel + radius
+    assert fig9.equilibrium == pytest.approx(0.75 * FT)
+    assert fig9.max_extension == pytest.approx(0.75 * FT + 2 * INCH)
+    np.testing.assert_allclose(fig9.chassis, r.output("body") + 0.75 * FT)
+    np.testing.assert_allclose(fig9.mount, 8 / 14 * r.output("wheel"))
+    np.testing.assert_allclose(fig9.shock, fig9.chassis - fig9.mount, atol=1e-15)
+    np.testing.assert_allclose(fig9.wheel_centre, r.output("wheel") + 0.5 * FT)
+    assert car.wheel_radius == pytest.approx(0.5 * FT)
+    # road: the sin^11 train, +-0.3 ft, first peak at 5 ft / (10 mph) = 0.341 s
+    assert np.max(fig9.road) == pytest.approx(0.3 * FT, rel=1e-4)
+    assert fig9.time[np.argmax(fig9.road)] == pytest.approx(5 * FT / (10 * 0.44704), abs=1e-3)
+    assert fig9.time[0] == 0 and fig9.time[-1] == 2.0
+
+
+def test_paper_case_is_within_the_extension_limit_by_both_methods(fig9):
+    ex = fig9.exceedance
+    assert not ex.exceeded and ex.intervals == ()
+    conv = paper_figure9(method="convolution")
+    # the two solvers agree on the peak extension to O(dt^2) (~5e-4 of it at dt = 1 ms)
+    assert conv.exceedance.peak == pytest.approx(ex.peak, rel=5e-4)
+    assert conv.exceedance.peak_time == pytest.approx(ex.peak_time, abs=2e-3)
+    # regression value, agreed by both solvers above: peak stroke 1.736 in, 0.264 in of margin to 2 in
+    assert (ex.peak - fig9.equilibrium) / INCH == pytest.approx(1.736, abs=2e-3)
+    text = fig9.summary()
+    assert "below the limit" in text and "peak shock stroke" in text and "stays on the ground" in text
+
+
+def test_exceeding_the_limit_warns_and_reports():
+    with pytest.warns(LinearityWarning, match="past its maximum extension.*small motions"):
+        data = paper_figure9(max_extension="1.5 in")
+    ex = data.exceedance
+    assert ex.exceeded
+    assert ex.excess == pytest.approx(np.max(data.shock) - data.max_extension)
+    # every sample beyond the line lies inside a reported interval, and none outside does
+    over = data.time[data.shock > data.max_extension]
+    inside = np.zeros(over.shape, bool)
+    for a, b in ex.intervals:
+        inside |= (over >= a) & (over <= b)
+    assert inside.all()
+    assert ex.first_time == pytest.approx(over[0], abs=1e-3)
+    assert "EXCEEDS" in data.summary()
+
+
+def test_plot_figure9(fig9):
+    import matplotlib.pyplot as plt
+
+    ax = plot_figure9(fig9)
+    labels = [line.get_label() for line in ax.get_lines()]
+    for want in ("chassis position b", "wheel centre", "road profile", "shock extension b - a",
+                 "maximum shock extension"):
+        assert want in labels
+    assert ax.get_xlim() == (0.0, 2.0)
+    # plotted in feet: the maximum-extension line at 0.75 + 2/12 ft
+    line = next(l for l in ax.get_lines() if l.get_label() == "maximum shock extension")
+    assert line.get_ydata()[0] == pytest.approx(0.75 + 2 / 12)
+    _, given = plt.subplots()
+    assert plot_figure9(fig9, ax=given, unit="in") is given
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", LinearityWarning)
+        over = plot_figure9(paper_figure9(max_extension="1.5 in"))
+    assert len(over.collections) >= 1  # the shaded excess
+    with pytest.raises(InvalidParameterError, match="window="):
+        plot_figure9(fig9, window=(2, 0))
+
+
+def test_plot_response(fig9):
+    ax = plot_response(fig9.response, ("body", "stroke"), unit="mm")
+    assert [l.get_label() for l in ax.get_lines()] == ["body", "stroke"]
+    np.testing.assert_allclose(ax.get_lines()[0].get_ydata(), fig9.response.output("body") * 1e3)
