@@ -86,7 +86,23 @@ def run_demo(output_dir=DEFAULT_OUTPUT, out=None) -> list[Path]:
     folder = Path(output_dir)
     car = QuarterCar.mini_baja()
     _, written = _report(car, folder, out)
-    return written
+    return written + _figure9(car, folder, out)
+
+
+def _figure9(car, folder: Path, out) -> list[Path]:
+    """The paper's Figure 9 (road response at 10 mph) and its peak values."""
+    import warnings
+
+    from .errors import LinearityWarning
+    from .plots.time import plot_figure9
+    from .simulate import paper_figure9
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", LinearityWarning)  # the summary says it in words
+        data = paper_figure9(car)
+    print("\nTime response over the paper's road at 10 mph (lsim, dt = 1 ms, 0-2 s):", file=out)
+    print(data.summary(), file=out)
+    return [_save(plot_figure9(data).figure, folder, "figure9_time_response.png")]
 
 
 def run_modes(args, out=None) -> list[Path]:

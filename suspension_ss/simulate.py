@@ -510,9 +510,13 @@ class Figure9:
         r = self.response
         lines = []
         for name, label in (("body", "chassis displacement"), ("wheel", "wheel displacement"),
-                            ("stroke", "shock stroke"), ("tire_deflection", "tire deflection")):
+                            ("tire_deflection", "tire deflection")):
             value, when = r.peak(name)
             lines.append(f"peak {label:22s} {value / ft:+8.4f} ft ({value / inch:+7.3f} in) at t = {when:.3f} s")
+        stroke = r.output("stroke")
+        for i, label in ((int(np.argmax(stroke)), "shock extension"), (int(np.argmin(stroke)), "shock compression")):
+            value = stroke[i]
+            lines.append(f"peak {label:22s} {value / ft:+8.4f} ft ({value / inch:+7.3f} in) at t = {r.time[i]:.3f} s")
         for name, label, unit in (("body_accel", "chassis acceleration", "m/s^2"), ("tire_force", "dynamic tire force", "N")):
             value, when = r.peak(name)
             extra = f" ({value / STANDARD_GRAVITY:+.3f} g)" if unit == "m/s^2" else f" ({value / 4.4482216152605:+.1f} lbf)"

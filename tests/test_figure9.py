@@ -46,7 +46,7 @@ def test_paper_case_is_within_the_extension_limit_by_both_methods(fig9):
     # regression value, agreed by both solvers above: peak stroke 1.736 in, 0.264 in of margin to 2 in
     assert (ex.peak - fig9.equilibrium) / INCH == pytest.approx(1.736, abs=2e-3)
     text = fig9.summary()
-    assert "below the limit" in text and "peak shock stroke" in text and "stays on the ground" in text
+    assert "below the limit" in text and "peak shock extension" in text and "stays on the ground" in text
 
 
 def test_exceeding_the_limit_warns_and_reports():
@@ -91,3 +91,18 @@ def test_plot_response(fig9):
     ax = plot_response(fig9.response, ("body", "stroke"), unit="mm")
     assert [l.get_label() for l in ax.get_lines()] == ["body", "stroke"]
     np.testing.assert_allclose(ax.get_lines()[0].get_ydata(), fig9.response.output("body") * 1e3)
+
+
+def test_demo_writes_figure9_and_peaks(tmp_path):
+    import io
+
+    from suspension_ss.cli import run_demo
+
+    out = io.StringIO()
+    written = run_demo(tmp_path, out=out)
+    assert tmp_path / "figure9_time_response.png" in written
+    assert (tmp_path / "figure9_time_response.png").stat().st_size > 10_000
+    text = out.getvalue()
+    assert "peak shock extension" in text and "below the limit" in text
+    data = paper_figure9()
+    assert f"{np.max(data.response.output('stroke')) / INCH:+7.3f} in" in text
