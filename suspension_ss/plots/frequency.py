@@ -1,0 +1,374 @@
+"""Frequency-domain and Fourier plots: Bode, transmissibility, design curves, Figure 4.
+
+Computing is done by :mod:`suspension_ss.frequency` and
+:mod:`suspension_ss.fourier`; these functions only draw.  Each takes
+``ax=None`` (or ``axes=None``), returns the axes or the figure, and never calls
+``plt.show()``.  Frequencies are in Hz on log axes, with the undamped natural
+frequencies marked.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from .._statespace import output_matrices, resolve_model
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..frequency import frequency_array, frequency_response, ratio_unit, transmissibility
+
+__all__ = [
+    "bode_plot",
+    "plot_transmissibility",
+    "plot_damping_family",
+    "plot_ride_transmissibility",
+    "plot_fourier_reconstruction",
+    "RIDE_OUTPUTS",
+]
+
+#: The three ride outputs of a quarter car: comfort, rattle space, road holding.
+RIDE_OUTPUTS = ("body_accel", "suspension_travel", "tire_deflection")
+
+_TITLES = {
+    "body_accel": "Body acceleration (comfort)",
+    "suspension_travel": "Suspension travel (rattle space)",
+    "tire_deflection": "Tire deflection (road holding)",
+    "body": "Body displacement",
+    "wheel": "Wheel displacement",
+    "stroke": "Shock stroke",
+    "tire_force": "Dynamic tire force",
+}
+
+
+def _modal(model):
+    """The model itself for a ModalModel/MechanicalSystem; ``.modal()`` is not called here."""
+    return resolve_model(model)
+
+
+def _natural_hz(model) -> np.ndarray:
+    from ..modal import ModalModel
+
+    modal = model if isinstance(model, ModalModel) else model.modal()
+    f = np.asarray(modal.natural_frequencies_hz)
+    return f[f > 0]
+
+
+def _default_f(model, f):
+    if f is not None:
+        return frequency_array(f, "f", "Hz", positive=True)
+    fn = _natural_hz(model)
+    lo, hi = (fn.min() / 10, fn.max() * 10) if fn.size else (0.01, 100.0)
+    return np.logspace(np.log10(lo), np.log10(hi), 600)
+
+
+def _mark(ax, freqs_hz, *, scale: float = 1.0, label: bool = True) -> None:
+    """Dotted vertical lines at the natural frequencies, labelled along the top."""
+    trans = ax.get_xaxis_transform()
+    for i, f in enumerate(freqs_hz):
+        ax.axvline(f * scale, color="0.35", ls=":", lw=1.0, zorder=0)
+        if label:
+            ax.text(f * scale, 0.98, f" $f_{{{i + 1}}}$ = {f:.3g} Hz", transform=trans, rotation=90,
+                    va="top", ha="right", fontsize=8, color="0.25")
+
+
+def _axes(ax):
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6.4, 4.2))
+    return ax
+
+
+def _ylabel(system, output, input):
+    unit = ratio_unit(system, output, input)
+    return f"|{output} / {input}| [{unit}]"
+
+
+def bode_plot(model, omega=None, output="body", input: str = "road", ax=None, *, hz: bool = True):
+    """Bode diagram (magnitude and phase) of outputs to one input, by :func:`control.bode_plot`.
+
+    Parameters
+    ----------
+    model : ModalModel or MechanicalSystem
+        The model.
+    omega : array_like, optional
+        Angular frequencies (rad/s), positive; default a decade below the first
+        to a decade above the last natural frequency.
+    output : str or sequence of str
+        Output name(s); several give one magnitude/phase pair of rows each.
+    input : str
+        The input (default ``"road"``).
+    ax : array of matplotlib.axes.Axes, optional
+        Axes as :func:`control.bode_plot` expects (2 rows per output, 1 column);
+        default a new figure (never the current one, which python-control would reuse).
+    hz : bool
+        Frequency axis in Hz (default) or rad/s.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    InvalidParameterError
+        For unknown names or frequencies that are not positive.
+    """
+    import control as ct
+    import matplotlib.pyplot as plt
+
+    model = _modal(model)
+    system = output_matrices(model)[2]
+    outputs = [output] if isinstance(output, str) else list(output)
+    for name in outputs:
+        if name not in model.output_names:
+            raise InvalidParameterError(
+                f"output={name!r} is not an output of {system.name}; choose from {list(model.output_names)}"
+            )
+    if input not in system.input_names:
+        raise InvalidParameterError(f"input={input!r} is not an input of {system.name}; choose from {list(system.input_names)}")
+    w = (2 * np.pi * _default_f(model, None)) if omega is None else frequency_array(omega, "omega", "rad/s", positive=True)
+    resp = frequency_response(model, w)[outputs, [input]]
+    if ax is None:
+        fig = plt.figure(figsize=(6.4, 2.6 + 2.4 * len(outputs)))
+        ax = np.array(fig.subplots(2 * len(outputs), 1, sharex=True)).reshape(-1, 1)
+    cplt = ct.bode_plot(resp, ax=ax, Hz=hz, title=f"Bode diagram: {system.name}", label=None)
+    for text in cplt.figure.texts:  # python-control's "To <output>" row labels: the y labels say it
+        if text.get_text().startswith("To "):
+            text.set_visible(False)
+    scale = 1.0 if hz else 2 * np.pi
+    for i, a in enumerate(np.ravel(cplt.axes)):
+        _mark(a, _natural_hz(model), scale=scale, label=(i == 0))
+        a.grid(True, which="both", alpha=0.3)
+    for i, name in enumerate(outputs):
+        np.ravel(cplt.axes)[2 * i].set_ylabel(_ylabel(system, name, input))
+        np.ravel(cplt.axes)[2 * i + 1].set_ylabel("phase [deg]")
+    np.ravel(cplt.axes)[-1].set_xlabel("frequency [Hz]" if hz else "frequency [rad/s]")
+    return cplt.figure
+
+
+def plot_transmissibility(model, f=None, output: str = "body", input: str = "road", ax=None, *,
+                          label: str | None = None, mark_modes: bool = True, ratio: bool = False):
+    """Transmissibility magnitude on log-log axes against frequency in Hz.
+
+    Parameters
+    ----------
+    model : ModalModel or MechanicalSystem
+        The model.
+    f : array_like, optional
+        Frequencies (Hz), positive; default a decade either side of the modes.
+    output, input : str
+        Output and input names (default ``"body"`` over ``"road"``).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; default a new figure.
+    label : str, optional
+        Legend entry for the curve.
+    mark_modes : bool
+        Mark the undamped natural frequencies (default).
+    ratio : bool
+        Plot against the frequency ratio ``r = f / f_1`` instead of Hz.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+
+    Raises
+    ------
+    InvalidParameterError
+        For frequencies that are not positive (a log axis) or unknown names.
+    """
+    model = _modal(model)
+    system = output_matrices(model)[2]
+    freq = _default_f(model, f)
+    h = transmissibility(model, freq, output=output, input=input)
+    ax = _axes(ax)
+    fn = _natural_hz(model)
+    scale = 1.0 / fn[0] if ratio else 1.0
+    ax.loglog(freq * scale, np.abs(h), label=label)
+    if mark_modes and not getattr(ax, "_ss_modes_marked", False):
+        _mark(ax, fn, scale=scale)
+        ax._ss_modes_marked = True
+    ax.set_xlabel(r"frequency ratio $r = f / f_1$ [-]" if ratio else "frequency [Hz]")
+    ax.set_ylabel(_ylabel(system, output, input))
+    ax.grid(True, which="both", alpha=0.3)
+    if label is not None:
+        ax.legend(fontsize=8)
+    return ax
+
+
+def _label_zeta(zeta) -> str:
+    if np.ndim(zeta) == 0:
+        return rf"$\zeta$ = {float(zeta):g}"
+    return r"$\zeta$ = (" + ", ".join(f"{float(z):g}" for z in zeta) + ")"
+
+
+def plot_damping_family(model, zetas, f=None, output: str = "body", input: str = "road", ax=None, *,
+                        ratio: bool = False):
+    """Design transmissibility curves: one curve per damping ratio on one axes.
+
+    Parameters
+    ----------
+    model : QuarterCar, MechanicalSystem, ModalModel or callable
+        Anything whose modal model can be rebuilt with other damping ratios
+        (``model.modal(zeta)``, or ``model.system.modal(zeta)`` for a ModalModel),
+        or a function ``zeta -> model`` (e.g. an SDOF whose damper to the road
+        changes with ``zeta``, which modal damping ratios alone do not change).
+    zetas : sequence
+        Damping ratios: each a float (every mode) or one per mode.
+    f : array_like, optional
+        Frequencies (Hz), positive.
+    output, input : str
+        Output and input names.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; default a new figure.
+    ratio : bool
+        Plot against ``r = f / f_1`` (the textbook's SDOF design chart).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+
+    Raises
+    ------
+    InvalidParameterError
+        For an empty *zetas* or bad frequencies.
+    ParameterTypeError
+        For a model that cannot be rebuilt with damping ratios.
+    """
+    from ..modal import ModalModel
+
+    if isinstance(model, ModalModel):
+        build = model.system.modal
+    elif callable(getattr(model, "modal", None)):
+        build = model.modal
+    elif callable(model):
+        build = model
+    else:
+        raise ParameterTypeError(
+            f"model={describe(model)}: expected a QuarterCar, MechanicalSystem, ModalModel "
+            "or a function zeta -> model"
+        )
+    if isinstance(zetas, (str, bytes)) or not isinstance(zetas, Sequence | np.ndarray) or len(zetas) == 0:
+        raise InvalidParameterError(f"zetas={describe(zetas)}: give a non-empty list of damping ratios")
+    models = [build(z) for z in zetas]
+    freq = _default_f(models[0], f)
+    ax = _axes(ax)
+    for z, m in zip(zetas, models):
+        plot_transmissibility(m, freq, output, input, ax=ax, label=_label_zeta(z), ratio=ratio)
+    name = output_matrices(models[0])[2].name
+    ax.set_title(f"Design transmissibility: {output} / {input}, {name}", fontsize=10)
+    return ax
+
+
+def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=RIDE_OUTPUTS, input: str = "road",
+                               label: str | None = None):
+    """Body acceleration, suspension travel and tire deflection transmissibility side by side.
+
+    Parameters
+    ----------
+    model : ModalModel or MechanicalSystem
+        The model.
+    f : array_like, optional
+        Frequencies (Hz), positive.
+    axes : sequence of matplotlib.axes.Axes, optional
+        One axes per output; pass the same axes again to overlay another model.
+    outputs : sequence of str
+        The outputs (default :data:`RIDE_OUTPUTS`).
+    input : str
+        The input (default ``"road"``).
+    label : str, optional
+        Legend entry for this model's curves.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    InvalidParameterError
+        For a wrong number of axes, unknown names or bad frequencies.
+    """
+    import matplotlib.pyplot as plt
+
+    model = _modal(model)
+    outputs = list(outputs)
+    if axes is None:
+        fig, axes = plt.subplots(1, len(outputs), figsize=(4.2 * len(outputs), 3.8), squeeze=False)
+        axes = axes[0]
+    else:
+        axes = np.ravel(np.asarray(axes, dtype=object))
+        if axes.size != len(outputs):
+            raise InvalidParameterError(f"axes has {axes.size} axes for {len(outputs)} outputs: give one per output")
+        fig = axes[0].figure
+    freq = _default_f(model, f)
+    for a, name in zip(axes, outputs):
+        plot_transmissibility(model, freq, name, input, ax=a, label=label)
+        a.set_title(_TITLES.get(name, name), fontsize=10)
+    fig.suptitle(f"Ride transmissibility: {output_matrices(model)[2].name}")
+    fig.tight_layout()
+    return fig
+
+
+def plot_fourier_reconstruction(series, signal=None, t=None, axes=None):
+    """The paper's Figure 4: a periodic signal, its truncated series ``G(t)``, and the error.
+
+    Parameters
+    ----------
+    series : FourierSeries or sequence of FourierSeries
+        One or several truncations (e.g. ``n_max`` = 8, 12, 16, 20) of one signal.
+    signal : callable, optional
+        The signal ``F(t)``; drawn, and the error ``|G - F|`` plotted on a log axis below.
+    t : array_like, optional
+        Times (s); default one period of the first series in 1001 points.
+    axes : sequence of two matplotlib.axes.Axes, optional
+        Axes for the signal and the error; default a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    InvalidParameterError
+        For an empty sequence or a wrong number of axes.
+    """
+    import matplotlib.pyplot as plt
+
+    from ..fourier import FourierSeries, sample
+
+    items = [series] if isinstance(series, FourierSeries) else list(series)
+    if not items or not all(isinstance(s, FourierSeries) for s in items):
+        raise InvalidParameterError(f"series={describe(series)}: give a FourierSeries or a non-empty list of them")
+    time = np.linspace(0.0, items[0].period, 1001) if t is None else np.asarray(t, dtype=float)
+    rows = 2 if signal is not None else 1
+    if axes is None:
+        fig, axes = plt.subplots(rows, 1, figsize=(6.4, 2.6 + 2.2 * rows), sharex=True, squeeze=False)
+        axes = axes[:, 0]
+    else:
+        axes = np.ravel(np.asarray(axes, dtype=object))
+        if axes.size != rows:
+            raise InvalidParameterError(f"axes has {axes.size} axes: give {rows} (signal{' and error' if rows == 2 else ''})")
+        fig = axes[0].figure
+    top = axes[0]
+    values = None
+    if signal is not None:
+        values = sample(signal, time, "signal")
+        top.plot(time, values, color="k", lw=2.4, alpha=0.35, label="F(t)")
+    for s in items:
+        g = s(time)
+        top.plot(time, g, lw=1.1, label=f"G(t), $n_{{max}}$ = {s.n_max}")
+        if values is not None:
+            err = np.abs(g - values)
+            # rounding can make the error exactly 0 somewhere: floor at the double's resolution
+            floor = np.finfo(float).eps * max(np.max(np.abs(values)), np.finfo(float).tiny)
+            axes[1].semilogy(time, np.maximum(err, floor * 1e-2), lw=1.0, label=f"$n_{{max}}$ = {s.n_max}")
+    top.set_ylabel("F(t), G(t)")
+    top.set_title(f"Truncated Fourier series, T = {items[0].period:.4g} s")
+    top.legend(fontsize=8, loc="best")
+    top.grid(True, alpha=0.3)
+    if values is not None:
+        axes[1].set_ylabel("|G(t) - F(t)|")
+        axes[1].grid(True, which="both", alpha=0.3)
+        axes[1].legend(fontsize=8, loc="center right")
+    axes[-1].set_xlabel("time t [s]")
+    fig.tight_layout()
+    return fig
