@@ -20,7 +20,7 @@ from .half_car import HalfCar
 from .periodic import periodic_response
 from .quarter_car import Linkage, QuarterCar, wheel_rate_factor
 from .report import Worksheet, modal_worksheet
-from .roads import RoadProfile, paper_road
+from .roads import ISO8608Road, RoadProfile, paper_road
 from .simulate import Exceedance, TimeStepWarning, exceedance, simulate
 from .units import to_si, unit_registry
 
@@ -31,6 +31,7 @@ __all__ = [
     "Exceedance",
     "TimeStepWarning",
     "RoadProfile",
+    "ISO8608Road",
     "paper_road",
     "FourierSeries",
     "fourier_series",

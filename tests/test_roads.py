@@ -187,3 +187,82 @@ def test_profile_parameter_validation():
     with pytest.raises(UnitError, match="length"):
         CosineBump(0.1, "1 s")
     assert np.all(Flat().elevation(np.ones(4)) == 0)
+
+
+# ------------------------------------------------------------------ ISO 8608
+from suspension_ss.roads import CLASSES, ISO8608Road, iso8608_psd, iso8608_time_psd  # noqa: E402
+
+
+def test_iso8608_levels():
+    # ISO 8608 geometric means at n0 = 0.1 cycles/m, 1e-6 m^3: A 16 ... H 262144 (factor 4 per class)
+    expected = dict(A=16, B=64, C=256, D=1024, E=4096, F=16384, G=65536, H=262144)
+    for cls, value in expected.items():
+        assert CLASSES[cls] == pytest.approx(value * 1e-6)
+        assert float(iso8608_psd(0.1, cls)) == pytest.approx(value * 1e-6)
+    # G_d(n) = G_d(n0) (n/n0)^-2: a decade up in n is 100x down
+    assert float(iso8608_psd(1.0, "D")) == pytest.approx(1024e-6 / 100)
+    assert float(iso8608_psd(0.1, 3e-4)) == pytest.approx(3e-4)
+
+
+@pytest.mark.parametrize("cls", ["A", "C", "E"])
+def test_iso8608_psd_matches_class_by_welch(cls):
+    from scipy.signal import welch
+
+    road = ISO8608Road(cls, length=400, seed=3)
+    dx = 0.05  # Nyquist 10 cycles/m > n_max = 2.83
+    s = np.arange(0, 400, dx)
+    y = road.elevation(s)
+    # mean square over one period is exactly sum A_k^2 / 2 (discrete orthogonality)
+    assert np.mean(y**2) == pytest.approx(road.variance, rel=1e-9)
+    # ... which approximates the integral of G_d over the band: G_d(n0) n0^2 (1/n_min - 1/n_max)
+    band_power = CLASSES[cls] * 0.1**2 * (1 / 0.011 - 1 / 2.83)
+    assert road.variance == pytest.approx(band_power, rel=0.05)
+    f, p = welch(y, fs=1 / dx, nperseg=int(50 / dx))
+    band = (f >= 0.05) & (f <= 1.5)
+    ratio = p[band] / iso8608_psd(f[band], cls)
+    # random phases give a Welch estimate within ~30% per bin (8 segments x several harmonics a bin);
+    # the median over the band is much tighter
+    assert np.median(ratio) == pytest.approx(1.0, abs=0.1)
+    assert np.all((ratio > 0.6) & (ratio < 1.6))
+    slope = np.polyfit(np.log(f[band]), np.log(p[band]), 1)[0]
+    assert slope == pytest.approx(-2.0, abs=0.1)
+
+
+def test_iso8608_time_domain_psd():
+    from scipy.signal import welch
+
+    speed = 20.0
+    road = ISO8608Road("D", length=800, seed=11)
+    t = np.arange(0, 40, 1 / 200)  # one period of road at 20 m/s
+    y, ydot = road.time_signal(t, speed)
+    f, p = welch(y, fs=200, nperseg=1000)
+    band = (f >= 1.0) & (f <= 30.0)
+    # G_d(f) = G_d(f/v) / v
+    ratio = p[band] / iso8608_time_psd(f[band], speed, "D")
+    assert np.median(ratio) == pytest.approx(1.0, abs=0.1)
+    # the exact slope: ydot against a central difference of the profile in distance
+    s = speed * t[:200]
+    fd = (road.elevation(s + 1e-6) - road.elevation(s - 1e-6)) / 2e-6
+    np.testing.assert_allclose(ydot[:200], speed * fd, rtol=0, atol=1e-6 * np.max(np.abs(ydot)))
+
+
+def test_iso8608_reproducible_and_validated():
+    a = ISO8608Road("B", seed=42).elevation(np.linspace(0, 50, 101))
+    b = ISO8608Road("B", seed=42).elevation(np.linspace(0, 50, 101))
+    c = ISO8608Road("B", seed=43).elevation(np.linspace(0, 50, 101))
+    np.testing.assert_array_equal(a, b)
+    assert not np.allclose(a, c)
+    g1 = ISO8608Road("B", seed=np.random.default_rng(5))
+    g2 = ISO8608Road("B", seed=np.random.default_rng(5))
+    np.testing.assert_array_equal(g1.phases, g2.phases)
+    # periodic with period L
+    road = ISO8608Road("C", length=100, seed=1)
+    np.testing.assert_allclose(road.elevation([3.0]), road.elevation([103.0]), atol=1e-12)
+    with pytest.raises(InvalidParameterError, match="road_class='Z'.*'A'"):
+        ISO8608Road("Z")
+    with pytest.raises(ParameterTypeError, match="seed="):
+        ISO8608Road("A", seed="abc")
+    with pytest.raises(InvalidParameterError, match="n_min=.*n_max="):
+        ISO8608Road("A", n_min=3.0, n_max=1.0)
+    with pytest.raises(InvalidParameterError, match="road_class=-1"):
+        ISO8608Road(-1.0)

@@ -235,3 +235,30 @@ def test_mapping_road_and_callable_profile():
     a = simulate(car.modal(), {"road": bump}, speed=4.0, t=t)
     b = simulate(car.modal(), CallableProfile(bump.elevation, bump.slope), speed=4.0, t=t)
     np.testing.assert_array_equal(a.output("tire_force"), b.output("tire_force"))
+
+
+@pytest.mark.parametrize("method", BOTH)
+def test_random_road_mean_square_matches_frequency_domain(method):
+    # an ISO 8608 road is a sum of harmonics A_k cos(2 pi n_k s + phi_k): in steady state the
+    # mean square of an output over one period is exactly sum |H(j 2 pi n_k v)|^2 A_k^2 / 2
+    from suspension_ss.roads import ISO8608Road
+
+    car = QuarterCar.mini_baja()
+    modal = car.modal()
+    road = ISO8608Road("C", length=50, seed=7, n_max=1.0)
+    v = 10.0
+    period = 50 / v
+    t = np.linspace(0, 3 * period, 7501)  # dt = 2 ms; transients (tau = 1/(zeta w) = 0.23 s) gone after 1 period
+    resp = simulate(modal, road, speed=v, t=t, method=method)
+    sys = modal.state_space()
+    a, b, c, d = (np.asarray(m) for m in (sys.A, sys.B, sys.C, sys.D))
+    late = t >= period
+    for name in ("body", "stroke", "body_accel"):
+        i = sys.output_labels.index(name)
+        w = 2 * np.pi * road.frequencies * v
+        h = np.array([c[i] @ np.linalg.solve(1j * wk * np.eye(4) - a, b[:, 0]) + d[i, 0] for wk in w])
+        expected = np.sum(np.abs(h) ** 2 * road.amplitudes**2 / 2)
+        got = np.mean(resp.output(name)[late][:-1] ** 2)  # two whole periods
+        # the mean over whole periods of a periodic signal is spectrally accurate; what remains is
+        # the solvers' O(dt^2) error, below (w2 dt)^2 / 12 = 1.9e-3 at the wheel-hop mode w2 = 75 rad/s
+        assert got == pytest.approx(expected, rel=2e-3), name

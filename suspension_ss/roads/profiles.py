@@ -18,7 +18,7 @@ as ``"10 ft"``):
   :class:`CallableProfile` (any vectorised Python function of distance);
 * sums ``p + q``, scaling ``2 * p``, shifts :meth:`RoadProfile.shifted` and
   :func:`sequence`;
-* :class:`~suspension_ss.iso8608.ISO8608Road` random roads (module :mod:`suspension_ss.iso8608`).
+* :class:`~suspension_ss.roads.ISO8608Road` random roads (:mod:`suspension_ss.roads.iso8608`).
 
 Profiles are frozen dataclasses; they are evaluated vectorised on numpy arrays.
 """
@@ -32,9 +32,9 @@ from typing import Any
 
 import numpy as np
 
-from ._checks import positive, real_array
-from .errors import InvalidParameterError, ParameterTypeError, describe
-from .units import to_si
+from .._checks import positive, real_array
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..units import to_si
 
 __all__ = [
     "RoadProfile",
@@ -55,6 +55,7 @@ __all__ = [
     "sequence",
     "paper_road",
     "as_profile",
+    "distance_travelled",
 ]
 
 
@@ -71,7 +72,7 @@ def _distance_array(distance) -> np.ndarray:
         try:
             distance = distance.m_as("m")
         except pint.errors.DimensionalityError:
-            from .errors import UnitError
+            from ..errors import UnitError
 
             raise UnitError(f"distance={distance!s}: expected a length") from None
     return np.asarray(real_array(distance, "distance"), dtype=float)

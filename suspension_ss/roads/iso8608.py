@@ -1,0 +1,220 @@
+"""Reproducible ISO 8608 random road profiles (classes A-H).
+
+ISO 8608 gives the one-sided displacement PSD of a road as
+
+.. math::
+
+    G_d(n) = G_d(n_0) (n / n_0)^{-w}, \\qquad n_0 = 0.1 \\text{ cycles/m}, \\; w = 2,
+
+with ``n`` the spatial frequency in cycles/m.  The geometric-mean levels
+``G_d(n_0)`` per class, in 1e-6 m^3, are A 16, B 64, C 256, D 1024, E 4096,
+F 16384, G 65536, H 262144 (:data:`CLASSES`).  These are at ``n0 = 0.1
+cycles/m``; tables quoted at ``Omega_0 = 1 rad/m`` use other numbers, and
+mixing the two is a 16x error.  Driven at speed ``v`` the road's time-domain PSD
+is ``G_d(f) = G_d(n = f/v) / v``.
+
+A profile is synthesised as a sum of harmonics (Shinozuka's spectral
+representation) with exactly the class's power in each band:
+
+.. math::
+
+    y(s) = \\sum_k \\sqrt{2 G_d(n_k) \\Delta n} \\cos(2 \\pi n_k s + \\varphi_k),
+    \\qquad n_k = k \\Delta n, \\; \\Delta n = 1 / L,
+
+for ``n_min <= n_k <= n_max`` and independent uniform phases ``phi_k`` drawn from
+a seeded generator.  It is periodic with period ``L``, evaluated exactly at any
+distance, and its exact slope is the term-by-term derivative.
+"""
+
+from __future__ import annotations
+
+import numbers
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..units import to_si
+from .profiles import RoadProfile, _length
+
+__all__ = ["ISO8608Road", "CLASSES", "N0", "iso8608_psd", "iso8608_time_psd"]
+
+#: Reference spatial frequency n0 (cycles/m).
+N0 = 0.1
+
+#: Geometric-mean displacement PSD G_d(n0) of each class (m^3), at n0 = 0.1 cycles/m.
+CLASSES = MappingProxyType({c: 16e-6 * 4**i for i, c in enumerate("ABCDEFGH")})
+
+#: Elements of the harmonic sum evaluated at once (memory bound of an evaluation chunk).
+_CHUNK = 2_000_000
+
+
+def _level(road_class) -> float:
+    if isinstance(road_class, str):
+        key = road_class.strip().upper()
+        if key not in CLASSES:
+            raise InvalidParameterError(
+                f"road_class={road_class!r}: expected one of {list(CLASSES)} or a level G_d(n0) in m^3"
+            )
+        return CLASSES[key]
+    if isinstance(road_class, bool) or not isinstance(road_class, numbers.Real):
+        raise ParameterTypeError(
+            f"road_class={describe(road_class)}: expected a class letter 'A'-'H' or a level G_d(n0) in m^3"
+        )
+    value = float(road_class)
+    if not np.isfinite(value) or value <= 0:
+        raise InvalidParameterError(f"road_class={value}: a PSD level G_d(n0) must be positive (m^3)")
+    return value
+
+
+def iso8608_psd(n, road_class="C", waviness: float = 2.0) -> np.ndarray:
+    """ISO 8608 displacement PSD ``G_d(n) = G_d(n0) (n/n0)^-w`` (m^3) at spatial frequencies *n*.
+
+    Parameters
+    ----------
+    n : array_like
+        Spatial frequencies (cycles/m), positive.
+    road_class : str or float
+        ``"A"`` ... ``"H"`` (the geometric-mean level of :data:`CLASSES`) or ``G_d(n0)`` in m^3.
+    waviness : float
+        The exponent ``w`` (2 in ISO 8608).
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Examples
+    --------
+    >>> float(iso8608_psd(0.1, "C")), float(iso8608_psd(1.0, "A"))
+    (0.000256, 1.6e-07)
+    """
+    return _level(road_class) * (np.asarray(n, float) / N0) ** (-float(waviness))
+
+
+def iso8608_time_psd(f, speed, road_class="C", waviness: float = 2.0) -> np.ndarray:
+    """Time-domain PSD ``G_d(f) = G_d(f / v) / v`` (m^2/Hz) of the road driven at *speed*.
+
+    Parameters
+    ----------
+    f : array_like
+        Temporal frequencies (Hz), positive.
+    speed : float, quantity or str
+        Vehicle speed (m/s or with units).
+    road_class : str or float
+        As for :func:`iso8608_psd`.
+    waviness : float
+        As for :func:`iso8608_psd`.
+
+    Returns
+    -------
+    numpy.ndarray
+    """
+    from .._checks import positive
+
+    v = positive(speed, "speed", "speed")
+    return iso8608_psd(np.asarray(f, float) / v, road_class, waviness) / v
+
+
+@dataclass(frozen=True, eq=False)
+class ISO8608Road(RoadProfile):
+    """A random road of an ISO 8608 class, reproducible from a seed.
+
+    Parameters
+    ----------
+    road_class : str or float
+        ``"A"`` (very good) ... ``"H"`` (very poor), or a level ``G_d(n0)`` in m^3.
+    length : float or quantity
+        Period ``L`` of the synthesised road (m), default 200 m; it also sets the
+        frequency spacing ``1/L``.  Longer roads repeat after ``L``.
+    seed : int, numpy.random.Generator or None
+        The phases' source: the same integer gives the same road.  ``None`` draws
+        fresh entropy (not reproducible).
+    n_min, n_max : float
+        Band of spatial frequencies synthesised (cycles/m); default ISO 8608's
+        0.011 to 2.83.
+    waviness : float
+        PSD exponent ``w`` (2 in ISO 8608).
+
+    Attributes
+    ----------
+    level : float
+        ``G_d(n0)`` in m^3.
+    frequencies, amplitudes, phases : numpy.ndarray
+        The harmonics ``n_k`` (cycles/m), ``sqrt(2 G_d(n_k)/L)`` (m) and ``phi_k`` (rad).
+
+    Examples
+    --------
+    >>> road = ISO8608Road("C", seed=1)
+    >>> bool(np.allclose(road.elevation([0.0, 3.0]), ISO8608Road("C", seed=1).elevation([0.0, 3.0])))
+    True
+    """
+
+    road_class: Any = "C"
+    length: Any = 200.0
+    seed: Any = None
+    n_min: float = 0.011
+    n_max: float = 2.83
+    waviness: float = 2.0
+    level: float = field(init=False)
+    frequencies: np.ndarray = field(init=False, repr=False)
+    amplitudes: np.ndarray = field(init=False, repr=False)
+    phases: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        level = _level(self.road_class)
+        length = _length(self.length, "length")
+        n_min = to_si(self.n_min, "dimensionless", "n_min")
+        n_max = to_si(self.n_max, "dimensionless", "n_max")
+        if not 0 < n_min < n_max:
+            raise InvalidParameterError(
+                f"n_min={n_min:g}, n_max={n_max:g}: expected 0 < n_min < n_max (cycles/m)"
+            )
+        k = np.arange(np.ceil(n_min * length), np.floor(n_max * length) + 1)
+        if k.size == 0:
+            raise InvalidParameterError(
+                f"length={length:g} m holds no harmonic between n_min={n_min:g} and n_max={n_max:g} cycles/m: "
+                "make the road longer"
+            )
+        if isinstance(self.seed, np.random.Generator):
+            rng = self.seed
+        elif self.seed is None or (isinstance(self.seed, numbers.Integral) and not isinstance(self.seed, bool)):
+            rng = np.random.default_rng(self.seed)
+        else:
+            raise ParameterTypeError(
+                f"seed={describe(self.seed)}: expected an int, a numpy.random.Generator or None"
+            )
+        n = k / length
+        amp = np.sqrt(2.0 * level * (n / N0) ** (-float(self.waviness)) / length)
+        phases = rng.uniform(0.0, 2.0 * np.pi, n.size)
+        for name, value in (("level", level), ("length", length), ("n_min", n_min), ("n_max", n_max),
+                            ("frequencies", n), ("amplitudes", amp), ("phases", phases)):
+            if isinstance(value, np.ndarray):
+                value.setflags(write=False)
+            set_(self, name, value)
+
+    @property
+    def variance(self) -> float:
+        """``sum A_k^2 / 2`` (m^2): the profile's mean square over one period."""
+        return float(np.sum(self.amplitudes**2) / 2)
+
+    def _sum(self, s, derivative):
+        flat = s.ravel()
+        out = np.empty_like(flat)
+        w = 2 * np.pi * self.frequencies
+        step = max(1, _CHUNK // max(1, w.size))
+        for i in range(0, flat.size, step):
+            arg = np.outer(flat[i:i + step], w) + self.phases
+            if derivative:
+                out[i:i + step] = -(np.sin(arg) * (self.amplitudes * w)).sum(axis=1)
+            else:
+                out[i:i + step] = (np.cos(arg) * self.amplitudes).sum(axis=1)
+        return out.reshape(s.shape)
+
+    def _elevation(self, s):
+        return self._sum(s, derivative=False)
+
+    def _slope(self, s):
+        return self._sum(s, derivative=True)
