@@ -86,7 +86,28 @@ def run_demo(output_dir=DEFAULT_OUTPUT, out=None) -> list[Path]:
     folder = Path(output_dir)
     car = QuarterCar.mini_baja()
     _, written = _report(car, folder, out)
-    return written + _figure9(car, folder, out)
+    return written + _figure9(car, folder, out) + _transmissibility(car, folder, out)
+
+
+def _transmissibility(car, folder: Path, out) -> list[Path]:
+    """Ride transmissibility of the modal model against the physical dampers."""
+    from .plots.frequency import plot_ride_transmissibility
+
+    import numpy as np
+
+    from .frequency import transmissibility
+
+    f = np.logspace(-1, 2, 1200)
+    print("\nRide transmissibility, peak |output / road| and its frequency:", file=out)
+    for label, model in ((f"modal damping {car.zeta}", car.modal()), ("physical dampers", car.system())):
+        peaks = []
+        for name in ("body", "body_accel", "suspension_travel", "tire_deflection"):
+            mag = np.abs(transmissibility(model, f, name))
+            peaks.append(f"{name} {mag.max():.3g} at {f[np.argmax(mag)]:.3g} Hz")
+        print(f"  {label}: " + "; ".join(peaks), file=out)
+    fig = plot_ride_transmissibility(car.modal(), f, label=f"modal damping {car.zeta}")
+    plot_ride_transmissibility(car.system(), f, axes=fig.axes, label="physical dampers")
+    return [_save(fig, folder, "transmissibility.png")]
 
 
 def _figure9(car, folder: Path, out) -> list[Path]:

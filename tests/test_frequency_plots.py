@@ -163,3 +163,19 @@ def test_no_matplotlib_at_import():
             "print('matplotlib' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_demo_writes_the_transmissibility_figure(tmp_path):
+    import io
+
+    from suspension_ss.cli import run_demo
+
+    out = io.StringIO()
+    written = run_demo(tmp_path, out=out)
+    assert (tmp_path / "transmissibility.png") in written
+    assert (tmp_path / "transmissibility.png").stat().st_size > 10000
+    # the printed body peak is the library's number (1.164 at 0.99 Hz for zeta = (0.5, 0.15))
+    car = QuarterCar.mini_baja()
+    f = np.logspace(-1, 2, 1200)
+    peak = np.max(np.abs(transmissibility(car.modal(), f, "body")))
+    assert f"body {peak:.3g} at" in out.getvalue()
