@@ -262,3 +262,18 @@ def test_random_road_mean_square_matches_frequency_domain(method):
         # the mean over whole periods of a periodic signal is spectrally accurate; what remains is
         # the solvers' O(dt^2) error, below (w2 dt)^2 / 12 = 1.9e-3 at the wheel-hop mode w2 = 75 rad/s
         assert got == pytest.approx(expected, rel=2e-3), name
+
+
+def test_speed_profile():
+    # accelerating from 2 m/s at 3 m/s^2: s = 2 t + 1.5 t^2 (trapezoid exact for linear v)
+    car = QuarterCar.mini_baja()
+    t = np.linspace(0, 2, 2001)
+    road = CosineBump(0.05, 2.0, start=3.0)
+    speed = lambda tt: 2.0 + 3.0 * tt  # noqa: E731
+    a = simulate(car.modal(), road, speed=speed, t=t)
+    b = simulate(car.modal(), road, speed=speed, t=t, method="convolution")
+    s = 2 * t + 1.5 * t**2
+    np.testing.assert_allclose(a.distance, s, atol=1e-12)
+    np.testing.assert_allclose(a.output("road_elevation"), road.elevation(s), atol=1e-12)
+    np.testing.assert_allclose(a.inputs[1], road.slope(s) * (2 + 3 * t), atol=1e-12)  # road_rate = slope * v
+    np.testing.assert_allclose(a.output("body"), b.output("body"), atol=1e-3 * np.max(np.abs(a.output("body"))))
