@@ -29,8 +29,8 @@ def main():
     rows = []
     for n in (2**12, 2**14, 2**16):
         t = np.linspace(0.0, 2.0, n + 1)
-        lsim = _best(lambda: ss.simulate(modal, road, speed="10 mph", t=t))
-        conv = _best(lambda: ss.simulate(modal, road, speed="10 mph", t=t, method="convolution"))
+        lsim = _best(lambda t=t: ss.simulate(modal, road, speed="10 mph", t=t))
+        conv = _best(lambda t=t: ss.simulate(modal, road, speed="10 mph", t=t, method="convolution"))
         rows.append((n, lsim, conv))
     base_n, base_l, base_c = rows[0]
     print(f"{'n':>8} {'lsim/lsim(n0)':>14} {'conv/conv(n0)':>14} {'conv/lsim':>10}")

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["impulse_response", "trapezoid_convolution", "modal_convolution", "QUADRATURE_ORDER"]
+__all__ = ["QUADRATURE_ORDER", "impulse_response", "modal_convolution", "trapezoid_convolution"]
 
 #: Order of accuracy in dt of :func:`trapezoid_convolution` for smooth inputs.
 QUADRATURE_ORDER = 2

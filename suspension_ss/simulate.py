@@ -32,21 +32,26 @@ import numpy as np
 
 from ._checks import real_array
 from ._statespace import output_matrices, resolve_model
-from .errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
-from .roads import RoadProfile, as_profile, distance_travelled
+from .errors import (
+    InvalidParameterError,
+    ParameterTypeError,
+    SuspensionWarning,
+    describe,
+)
+from .roads import as_profile, distance_travelled
 from .units import to_si
 
 __all__ = [
-    "simulate",
-    "SimulationResponse",
-    "TimeStepWarning",
-    "Exceedance",
-    "exceedance",
-    "time_grid",
     "METHODS",
     "STEPS_PER_PERIOD",
+    "Exceedance",
     "Figure9",
+    "SimulationResponse",  # noqa: F822 - provided lazily by __getattr__
+    "TimeStepWarning",
+    "exceedance",
     "paper_figure9",
+    "simulate",
+    "time_grid",
 ]
 
 #: Solvers accepted by :func:`simulate`.

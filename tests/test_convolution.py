@@ -79,7 +79,7 @@ def test_modal_convolution_free_and_forced():
     exact_d = np.exp(-s * t) * np.sin(wd * t) * (s * s + wd * wd) / (wd * k)
     # Euler-Maclaurin: the trapezoid rule errs by dt^2/12 [F'(t) - F'(0)] + O(dt^4) with F = h
     # (for r) or F = h' (for r'); bound |F'(t) - F'(0)| by 2 max|F'|
-    h, hd, hdd = impulse_response(k, c, t)
+    _, hd, hdd = impulse_response(k, c, t)
     dt = t[1]
     np.testing.assert_allclose(r[0], exact, rtol=0, atol=dt**2 / 6 * np.max(np.abs(hd)))
     np.testing.assert_allclose(rdot[0], exact_d, rtol=0, atol=dt**2 / 6 * np.max(np.abs(hdd)))
@@ -130,7 +130,7 @@ def test_convolution_with_initial_conditions_and_proportional_system():
     car = QuarterCar.mini_baja()
     sysm = car.modal().full_state_system()
     t = np.linspace(0, 1, 2001)
-    kw = dict(speed="10 mph", t=t, x0=[0.01, -0.005], v0=[0.0, 0.2])
+    kw = {"speed": "10 mph", "t": t, "x0": [0.01, -0.005], "v0": [0.0, 0.2]}
     a = simulate(sysm, paper_road(), **kw)
     b = simulate(sysm, paper_road(), method="convolution", **kw)
     assert a.state_labels == b.state_labels

@@ -164,7 +164,7 @@ def test_callable_profile_slope_and_errors():
 
 def test_speed_and_distance():
     t = np.linspace(0, 2, 201)
-    s, v = distance_travelled(t, "10 mph")
+    s, _ = distance_travelled(t, "10 mph")
     np.testing.assert_allclose(s, 10 * MPH * t)
     # a speed profile v = 1 + t integrates to s = t + t^2/2; trapezoid error is zero for linear v
     s2, v2 = distance_travelled(t, lambda tt: 1.0 + tt)
@@ -190,12 +190,12 @@ def test_profile_parameter_validation():
 
 
 # ------------------------------------------------------------------ ISO 8608
-from suspension_ss.roads import CLASSES, ISO8608Road, iso8608_psd, iso8608_time_psd  # noqa: E402
+from suspension_ss.roads import CLASSES, ISO8608Road, iso8608_psd, iso8608_time_psd
 
 
 def test_iso8608_levels():
     # ISO 8608 geometric means at n0 = 0.1 cycles/m, 1e-6 m^3: A 16 ... H 262144 (factor 4 per class)
-    expected = dict(A=16, B=64, C=256, D=1024, E=4096, F=16384, G=65536, H=262144)
+    expected = {"A": 16, "B": 64, "C": 256, "D": 1024, "E": 4096, "F": 16384, "G": 65536, "H": 262144}
     for cls, value in expected.items():
         assert CLASSES[cls] == pytest.approx(value * 1e-6)
         assert float(iso8608_psd(0.1, cls)) == pytest.approx(value * 1e-6)

@@ -5,7 +5,12 @@ import warnings
 import numpy as np
 import pytest
 
-from suspension_ss import InvalidParameterError, MechanicalSystem, ParameterTypeError, RoadInput
+from suspension_ss import (
+    InvalidParameterError,
+    MechanicalSystem,
+    ParameterTypeError,
+    RoadInput,
+)
 from suspension_ss.mechanical import Output
 from suspension_ss.quarter_car import QuarterCar
 from suspension_ss.roads import CallableProfile, CosineBump, SineWave, Step, paper_road
@@ -134,7 +139,7 @@ def test_outputs_named_and_pandas():
     np.testing.assert_allclose(df["road_rate"], ydot)
     assert resp.speed == pytest.approx(10 * MPH)
     np.testing.assert_allclose(resp.distance, 10 * MPH * t)
-    value, when = resp.peak("body")
+    value, _ = resp.peak("body")
     assert abs(value) == pytest.approx(np.max(np.abs(df["body"])))
 
 
@@ -269,7 +274,7 @@ def test_speed_profile():
     car = QuarterCar.mini_baja()
     t = np.linspace(0, 2, 2001)
     road = CosineBump(0.05, 2.0, start=3.0)
-    speed = lambda tt: 2.0 + 3.0 * tt  # noqa: E731
+    speed = lambda tt: 2.0 + 3.0 * tt
     a = simulate(car.modal(), road, speed=speed, t=t)
     b = simulate(car.modal(), road, speed=speed, t=t, method="convolution")
     s = 2 * t + 1.5 * t**2

@@ -7,7 +7,7 @@ import numpy as np
 from ..errors import InvalidParameterError
 from ..units import to_si
 
-__all__ = ["plot_response", "plot_figure9"]
+__all__ = ["plot_figure9", "plot_response"]
 
 
 def _scale(unit: str) -> float:

@@ -5,7 +5,7 @@ random roads in :mod:`suspension_ss.roads.iso8608`; every public name is
 re-exported here, e.g. ``from suspension_ss.roads import paper_road, ISO8608Road``.
 """
 
-from .iso8608 import CLASSES, ISO8608Road, iso8608_psd, iso8608_time_psd
+from .iso8608 import CLASSES, N0, ISO8608Road, iso8608_psd, iso8608_time_psd
 from .profiles import (
     CallableProfile,
     CosineBump,
@@ -28,7 +28,29 @@ from .profiles import (
     sequence,
 )
 
-from . import iso8608 as _iso, profiles as _profiles
-
-__all__ = list(_profiles.__all__) + list(_iso.__all__)
-del _iso, _profiles
+__all__ = [
+    "CLASSES",
+    "N0",
+    "CallableProfile",
+    "CosineBump",
+    "Flat",
+    "HalfSineBump",
+    "ISO8608Road",
+    "Log",
+    "Pothole",
+    "Ramp",
+    "RoadProfile",
+    "SampledProfile",
+    "ScaledProfile",
+    "ShiftedProfile",
+    "SineBumpTrain",
+    "SineWave",
+    "Step",
+    "SumProfile",
+    "as_profile",
+    "distance_travelled",
+    "iso8608_psd",
+    "iso8608_time_psd",
+    "paper_road",
+    "sequence",
+]

@@ -39,7 +39,7 @@ from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .profiles import RoadProfile, _length
 
-__all__ = ["ISO8608Road", "CLASSES", "N0", "iso8608_psd", "iso8608_time_psd"]
+__all__ = ["CLASSES", "N0", "ISO8608Road", "iso8608_psd", "iso8608_time_psd"]
 
 #: Reference spatial frequency n0 (cycles/m).
 N0 = 0.1

@@ -37,25 +37,25 @@ from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 
 __all__ = [
-    "RoadProfile",
-    "SineBumpTrain",
-    "HalfSineBump",
+    "CallableProfile",
     "CosineBump",
-    "Step",
-    "Ramp",
+    "Flat",
+    "HalfSineBump",
     "Log",
     "Pothole",
-    "SineWave",
+    "Ramp",
+    "RoadProfile",
     "SampledProfile",
-    "CallableProfile",
-    "SumProfile",
     "ScaledProfile",
     "ShiftedProfile",
-    "Flat",
-    "sequence",
-    "paper_road",
+    "SineBumpTrain",
+    "SineWave",
+    "Step",
+    "SumProfile",
     "as_profile",
     "distance_travelled",
+    "paper_road",
+    "sequence",
 ]
 
 
@@ -209,8 +209,8 @@ def distance_travelled(t, speed) -> tuple[np.ndarray, np.ndarray]:
         refine = 8
         t0 = min(0.0, float(t[0]))
         grid = np.unique(np.concatenate([[t0, 0.0], t]))
-        fine = np.concatenate([np.linspace(a, b, refine, endpoint=False) for a, b in zip(grid[:-1], grid[1:])]
-                              + [grid[-1:]])
+        frac = np.arange(refine) / refine
+        fine = np.append((grid[:-1, None] + np.diff(grid)[:, None] * frac).ravel(), grid[-1])
         vf = np.broadcast_to(np.asarray(speed(fine), float), fine.shape)
         if not np.all(np.isfinite(vf)) or np.any(vf <= 0):
             bad = fine[~(np.isfinite(vf) & (vf > 0))][0]
@@ -718,7 +718,7 @@ class CallableProfile(RoadProfile):
         if self.slope_func is not None:
             return self.slope_func(s)
         h = np.finfo(float).eps ** 0.2 * np.maximum(1.0, np.abs(s))
-        f = lambda x: _checked(self.func(x), x, self, "elevation")  # noqa: E731
+        f = lambda x: _checked(self.func(x), x, self, "elevation")
         return (8 * (f(s + h) - f(s - h)) - (f(s + 2 * h) - f(s - 2 * h))) / (12 * h)
 
 
