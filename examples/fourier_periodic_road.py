@@ -20,13 +20,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import control as ct  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import control as ct
+import matplotlib.pyplot as plt
+import numpy as np
 
-from suspension_ss import QuarterCar, fourier_series, periodic_response, to_si  # noqa: E402
-from suspension_ss.fourier import FIGURE4_PERIOD, figure4_forcing  # noqa: E402
-from suspension_ss.plots.frequency import plot_fourier_reconstruction  # noqa: E402
+from suspension_ss import QuarterCar, fourier_series, periodic_response, to_si
+from suspension_ss.fourier import FIGURE4_PERIOD, figure4_forcing
+from suspension_ss.plots.frequency import plot_fourier_reconstruction
 
 
 def figure4(output_dir: Path) -> Path:

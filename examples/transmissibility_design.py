@@ -17,11 +17,15 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from suspension_ss import QuarterCar, transmissibility  # noqa: E402
-from suspension_ss.plots.frequency import bode_plot, plot_damping_family, plot_ride_transmissibility  # noqa: E402
+from suspension_ss import QuarterCar, transmissibility
+from suspension_ss.plots.frequency import (
+    bode_plot,
+    plot_damping_family,
+    plot_ride_transmissibility,
+)
 
 ZETAS = [0.1, 0.2, 0.3, 0.5, 0.7, 1.0, (0.5, 0.15)]
 
@@ -39,7 +43,7 @@ def main(output_dir: Path) -> list[Path]:
         body = np.abs(transmissibility(m, f, "body"))
         tire = np.abs(transmissibility(m, f, "tire_deflection"))
         k = int(np.argmax(body))
-        print(f" {str(zeta):14s}  {body[k]:12.3f}  {f[k]:9.3f}   {abs(transmissibility(m, 5.0)):11.4f}"
+        print(f" {zeta!s:14s}  {body[k]:12.3f}  {f[k]:9.3f}   {abs(transmissibility(m, 5.0)):11.4f}"
               f"   {tire.max():10.3f}")
 
     written = []

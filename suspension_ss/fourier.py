@@ -27,7 +27,7 @@ import numpy as np
 from ._checks import positive, real_array
 from .errors import InvalidParameterError, ParameterTypeError, describe
 
-__all__ = ["FourierSeries", "fourier_series", "figure4_forcing", "FIGURE4_PERIOD", "PERIODIC_RTOL"]
+__all__ = ["FIGURE4_PERIOD", "PERIODIC_RTOL", "FourierSeries", "figure4_forcing", "fourier_series"]
 
 #: ``max |F(t + T) - F(t)|`` above this fraction of ``max |F|`` means F is not T-periodic.
 PERIODIC_RTOL = 1e-8

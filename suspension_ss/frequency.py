@@ -26,7 +26,7 @@ import numpy as np
 from ._statespace import output_matrices, resolve_model
 from .errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 
-__all__ = ["frequency_response", "modal_frf", "transmissibility", "frequency_array"]
+__all__ = ["frequency_array", "frequency_response", "modal_frf", "transmissibility"]
 
 
 def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> np.ndarray:

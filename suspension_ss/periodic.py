@@ -23,10 +23,10 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from . import fourier as _fourier
 from ._checks import positive, real_array
 from ._statespace import output_matrices, resolve_model
 from .errors import InvalidParameterError, ParameterTypeError, describe
-from . import fourier as _fourier
 from .fourier import FourierSeries, fourier_series
 from .frequency import _evaluate
 

@@ -10,7 +10,12 @@ from scipy.special import iv
 
 import suspension_ss as ss
 from suspension_ss import InvalidParameterError, ParameterTypeError, UnitError
-from suspension_ss.fourier import FIGURE4_PERIOD, FourierSeries, figure4_forcing, fourier_series
+from suspension_ss.fourier import (
+    FIGURE4_PERIOD,
+    FourierSeries,
+    figure4_forcing,
+    fourier_series,
+)
 
 T = np.pi  # the paper's period
 W = 2 * np.pi / T
@@ -53,10 +58,11 @@ def test_figure4_coefficients_exact_and_by_quadrature():
     assert g.mean == pytest.approx(100 * 10395 * 3 / 10321920, rel=1e-14)
     # top harmonic: 100 * 2 / 2^16 = 100 / 2^15
     assert g.a[16] == pytest.approx(100 / 2**15, rel=1e-12)
-    # the paper's definitions integrated numerically (scipy quad, ~1e-13 accurate here)
+    # the paper's definitions integrated numerically (scipy quad with its cos/sin weight, QAWO;
+    # ~1e-14 accurate here, so 1e-12 leaves margin)
     for n in range(21):
-        a_n = 2 / T * quad(lambda t: paper_F(t) * np.cos(n * W * t), 0, T, limit=200)[0]
-        b_n = 2 / T * quad(lambda t: paper_F(t) * np.sin(n * W * t), 0, T, limit=200)[0]
+        a_n = 2 / T * quad(paper_F, 0, T, weight="cos", wvar=n * W, limit=200)[0]
+        b_n = 2 / T * quad(paper_F, 0, T, weight="sin", wvar=n * W, limit=200)[0]
         assert g.a[n] == pytest.approx(a_n, abs=1e-12)
         assert g.b[n] == pytest.approx(b_n, abs=1e-12)
 
@@ -94,7 +100,7 @@ def test_smooth_non_polynomial_signal_bessel_coefficients(phi):
 def test_sign_conventions_and_samples():
     period = 2.0
     w = np.pi
-    f = lambda t: 3 + 2 * np.cos(w * t) - 5 * np.sin(3 * w * t)  # noqa: E731
+    f = lambda t: 3 + 2 * np.cos(w * t) - 5 * np.sin(3 * w * t)
     g = fourier_series(f, period, 4)
     np.testing.assert_allclose(g.a, [6, 2, 0, 0, 0], atol=1e-14)
     np.testing.assert_allclose(g.b, [0, 0, 0, -5, 0], atol=1e-14)
@@ -121,7 +127,7 @@ def test_not_periodic_is_detected():
     with pytest.raises(InvalidParameterError, match="not periodic"):
         fourier_series(lambda t: t, 1.0, 3)  # a ramp
     # the paper's road bump sin^11(pi x / P) changes sign every P: its period is 2P, not P
-    bump = lambda t: np.sin(np.pi * t / 3.0) ** 11  # noqa: E731
+    bump = lambda t: np.sin(np.pi * t / 3.0) ** 11
     with pytest.raises(InvalidParameterError, match="period=3 s"):
         fourier_series(bump, 3.0, 20)
     assert fourier_series(bump, 6.0, 20).mean == pytest.approx(0.0, abs=1e-15)

@@ -2,19 +2,33 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import suspension_ss as ss
-from suspension_ss import InvalidParameterError, MechanicalSystem, ParameterTypeError, UnitError
-from suspension_ss.frequency import frequency_array, frequency_response, modal_frf, transmissibility
+from suspension_ss import (
+    InvalidParameterError,
+    MechanicalSystem,
+    ParameterTypeError,
+    UnitError,
+)
 from suspension_ss._statespace import output_matrices
+from suspension_ss.frequency import (
+    frequency_array,
+    frequency_response,
+    modal_frf,
+    transmissibility,
+)
 from suspension_ss.quarter_car import QuarterCar
 
 # 0.1 Hz to 100 Hz covers the ride band (ISO 2631 weights 0.5-80 Hz) and both modes (1.39, 11.9 Hz).
 OMEGA = 2 * np.pi * np.logspace(-1, 2, 301)
 
-# Relative agreement of two double-precision evaluations of the same rational function.  The worst
-# entry is the wheel acceleration at 0.1 Hz: ~ omega^2 ~ 0.4 m/s^2/m formed by cancelling terms of
-# k_t/m_u ~ 2.4e3, so ~1e-16 * 2.4e3 / 0.4 ~ 1e-12; 1e-10 (the bound) leaves a 100x margin.
+# Relative agreement of two double-precision evaluations of the same rational function (the
+# issue's bound).  Measured on the Mini-Baja over 0.1-100 Hz: 1.2e-12 (modal sum vs python-control),
+# 7e-12 (full-state model, whose dense solve amplifies rounding by cond(A) ~ 6e3).  The worst entry
+# is the wheel acceleration at 0.1 Hz, ~ omega^2 ~ 0.4 (m/s^2)/m formed by cancelling terms of
+# k_t/m_u ~ 2.4e3; below 0.1 Hz that cancellation grows as 1/omega^2 (see conditioned_err).
 RTOL = 1e-10
 
 
@@ -204,3 +218,24 @@ def test_undamped_resonance_is_an_error():
             fn(undamped, w1)
     # one part in 1e6 away the response is finite (and large: 1 / (2 * 1e-6) ~ 5e5 times static)
     assert abs(transmissibility(undamped, w1[0] * (1 + 1e-6) / (2 * np.pi))) > 1e4
+
+
+
+
+@settings(max_examples=25, deadline=None)
+@given(ms=st.floats(50, 800), mu=st.floats(5, 80), ks=st.floats(5e3, 1e5), kt=st.floats(5e4, 5e5),
+       ct_=st.floats(0, 500), z1=st.floats(0.02, 1.5), z2=st.floats(0.02, 1.5))
+def test_random_quarter_cars_three_ways(ms, mu, ks, kt, ct_, z1, z2):
+    # any quarter car, any modal damping (over-damped modes included): the modal sum, python-control
+    # on the modal realisation and on the full-state model with the equivalent damping all agree.
+    # The decoupled forms agree to ~1e-15.  The full-state A mixes rates k_t/m_u ~ 1e5 with
+    # k_s/m_s ~ 10, and python-control's dense solve of (jwI - A) x = B is backward stable, so its
+    # error scales with eps cond(A) (cond up to 5e4 here: 1e-11); over 300 random cars it stayed below
+    # 10 eps cond(A), hence the bound max(1e-10, 100 eps cond(A)).
+    model = QuarterCar(ms, mu, ks, kt, tire_damping=ct_).modal((z1, z2))
+    w = 2 * np.pi * np.logspace(-1, 2, 40)
+    h_ct = frequency_response(model, w).frdata
+    assert conditioned_err(model, modal_frf(model, w), h_ct, w) <= RTOL
+    full = model.full_state_system()
+    tol_full = max(RTOL, 100 * np.finfo(float).eps * np.linalg.cond(full.state_space().A))
+    assert conditioned_err(model, frequency_response(full, w).frdata, h_ct, w) <= tol_full

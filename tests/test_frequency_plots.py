@@ -7,14 +7,14 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
 
-from suspension_ss import InvalidParameterError, MechanicalSystem, ParameterTypeError  # noqa: E402
-from suspension_ss.fourier import figure4_forcing, fourier_series  # noqa: E402
-from suspension_ss.frequency import frequency_response, transmissibility  # noqa: E402
-from suspension_ss.plots.frequency import (  # noqa: E402
+from suspension_ss import InvalidParameterError, MechanicalSystem, ParameterTypeError
+from suspension_ss.fourier import figure4_forcing, fourier_series
+from suspension_ss.frequency import frequency_response, transmissibility
+from suspension_ss.plots.frequency import (
     RIDE_OUTPUTS,
     bode_plot,
     plot_damping_family,
@@ -22,7 +22,7 @@ from suspension_ss.plots.frequency import (  # noqa: E402
     plot_ride_transmissibility,
     plot_transmissibility,
 )
-from suspension_ss.quarter_car import QuarterCar  # noqa: E402
+from suspension_ss.quarter_car import QuarterCar
 
 
 @pytest.fixture(autouse=True)
@@ -53,7 +53,7 @@ def curves(ax):
 def test_transmissibility_plot_draws_the_numbers(car):
     model = car.modal()
     f = np.logspace(-1, 2, 120)
-    fig, given = plt.subplots()
+    _fig, given = plt.subplots()
     ax = plot_transmissibility(model, f, "body_accel", ax=given, label="modal")
     assert ax is given
     (line,) = curves(ax)

@@ -124,7 +124,7 @@ def test_sdof_sine_closed_form(zeta):
     t = np.linspace(0, 3, 301)
     for r in (0.5, 1.0, 3.0):
         w = r * wn
-        resp = periodic_response(sdof, lambda t: amp * np.sin(w * t), 2 * np.pi / w, t, n_max=3)
+        resp = periodic_response(sdof, lambda t, w=w: amp * np.sin(w * t), 2 * np.pi / w, t, n_max=3)
         mag = np.sqrt((1 + (2 * zeta * r) ** 2) / ((1 - r**2) ** 2 + (2 * zeta * r) ** 2))
         lag = np.arctan2(2 * zeta * r**3, 1 + (4 * zeta**2 - 1) * r**2)
         body = resp.outputs[list(resp.output_labels).index("body")]
@@ -134,7 +134,7 @@ def test_sdof_sine_closed_form(zeta):
 def test_road_profile_and_speed(car):
     # a periodic version of the paper's bumps: |sin(pi x / P)|^11, P = 10 ft, 0.3 ft high, at 10 mph
     period, speed, height = to_si("10 ft", "length", "P"), to_si("10 mph", "speed", "v"), to_si("0.3 ft", "length", "A")
-    profile = lambda x: height * np.abs(np.sin(np.pi * x / period)) ** 11  # noqa: E731
+    profile = lambda x: height * np.abs(np.sin(np.pi * x / period)) ** 11
     t = np.linspace(0, 2, 201)
     by_distance = periodic_response(car, profile, "10 ft", t, speed="10 mph")
     by_time = periodic_response(car, lambda t: profile(speed * t), period / speed, t)
@@ -157,8 +157,8 @@ def test_several_inputs():
                                         "road_r": {"stiffness": {"rear": k}, "damping": {"rear": c}}})
     model = two.modal(0.2)
     t = np.linspace(0, 1, 50)
-    f = lambda t: 0.01 * np.sin(2 * np.pi * 2 * t)  # noqa: E731
-    r = lambda t: 0.01 * np.sin(2 * np.pi * 2 * (t - 0.1))  # noqa: E731  the rear sees it 0.1 s later
+    f = lambda t: 0.01 * np.sin(2 * np.pi * 2 * t)
+    r = lambda t: 0.01 * np.sin(2 * np.pi * 2 * (t - 0.1))
     both = periodic_response(model, {"road_f": f, "road_r": r}, 0.5, t, n_max=2)
     front = periodic_response(model, f, 0.5, t, n_max=2, input="road_f")
     rear = periodic_response(model, r, 0.5, t, n_max=2, input="road_r")

@@ -15,15 +15,20 @@ import numpy as np
 
 from .._statespace import output_matrices, resolve_model
 from ..errors import InvalidParameterError, ParameterTypeError, describe
-from ..frequency import frequency_array, frequency_response, ratio_unit, transmissibility
+from ..frequency import (
+    frequency_array,
+    frequency_response,
+    ratio_unit,
+    transmissibility,
+)
 
 __all__ = [
-    "bode_plot",
-    "plot_transmissibility",
-    "plot_damping_family",
-    "plot_ride_transmissibility",
-    "plot_fourier_reconstruction",
     "RIDE_OUTPUTS",
+    "bode_plot",
+    "plot_damping_family",
+    "plot_fourier_reconstruction",
+    "plot_ride_transmissibility",
+    "plot_transmissibility",
 ]
 
 #: The three ride outputs of a quarter car: comfort, rattle space, road holding.
@@ -38,11 +43,6 @@ _TITLES = {
     "stroke": "Shock stroke",
     "tire_force": "Dynamic tire force",
 }
-
-
-def _modal(model):
-    """The model itself for a ModalModel/MechanicalSystem; ``.modal()`` is not called here."""
-    return resolve_model(model)
 
 
 def _natural_hz(model) -> np.ndarray:
@@ -116,7 +116,7 @@ def bode_plot(model, omega=None, output="body", input: str = "road", ax=None, *,
     import control as ct
     import matplotlib.pyplot as plt
 
-    model = _modal(model)
+    model = resolve_model(model)
     system = output_matrices(model)[2]
     outputs = [output] if isinstance(output, str) else list(output)
     for name in outputs:
@@ -176,7 +176,7 @@ def plot_transmissibility(model, f=None, output: str = "body", input: str = "roa
     InvalidParameterError
         For frequencies that are not positive (a log axis) or unknown names.
     """
-    model = _modal(model)
+    model = resolve_model(model)
     system = output_matrices(model)[2]
     freq = _default_f(model, f)
     h = transmissibility(model, freq, output=output, input=input)
@@ -289,7 +289,7 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=RIDE_OUTPUTS
     """
     import matplotlib.pyplot as plt
 
-    model = _modal(model)
+    model = resolve_model(model)
     outputs = list(outputs)
     if axes is None:
         fig, axes = plt.subplots(1, len(outputs), figsize=(4.2 * len(outputs), 3.8), squeeze=False)
