@@ -138,3 +138,31 @@ def test_convolution_with_initial_conditions_and_proportional_system():
         ya, yb = a.output(name), b.output(name)
         assert np.max(np.abs(ya - yb)) < 2e-3 * np.max(np.abs(ya)), name
     np.testing.assert_allclose(b.states[:, 0], a.states[:, 0], atol=1e-14)
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=15, deadline=None)
+@given(zeta=st.floats(0.0, 4.0), omega=st.floats(1.0, 60.0), forcing=st.floats(0.2, 3.0))
+def test_convolution_vs_lsim_any_damping(zeta, omega, forcing):
+    # an SDOF under a smooth force sin(W t) (W = forcing * omega), from rest: two independent
+    # second-order methods, so their difference falls by ~4 when dt halves
+    from suspension_ss import MechanicalSystem
+
+    c = 2 * zeta * omega
+    sysm = MechanicalSystem([[1.0]], [[omega**2]], [[c]], force_inputs={"F": "x1"})
+    fast = max(omega, zeta * omega + omega * np.sqrt(max(zeta**2 - 1, 0.0)), forcing * omega)
+    diffs = []
+    for refine in (1, 2):
+        dt = 2 * np.pi / (40 * fast) / refine
+        t = np.arange(0, 2000 * refine + 1) * dt
+        f = np.sin(forcing * omega * t)
+        a = simulate(sysm, None, t=t, forces={"F": f})
+        b = simulate(sysm, None, t=t, forces={"F": f}, method="convolution")
+        ya, yb = a.output("x1"), b.output("x1")
+        diffs.append(np.max(np.abs(ya - yb)) / np.max(np.abs(ya)))
+    # (lambda dt)^2 = (2 pi / 40)^2 = 0.025: both errors are a small multiple of it over 12
+    assert diffs[0] < 0.025
+    assert 2.5 < diffs[0] / diffs[1] < 5.5
