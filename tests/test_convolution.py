@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from suspension_ss.convolution import (
     QUADRATURE_ORDER,
@@ -138,10 +140,6 @@ def test_convolution_with_initial_conditions_and_proportional_system():
         ya, yb = a.output(name), b.output(name)
         assert np.max(np.abs(ya - yb)) < 2e-3 * np.max(np.abs(ya)), name
     np.testing.assert_allclose(b.states[:, 0], a.states[:, 0], atol=1e-14)
-
-
-from hypothesis import given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
 
 
 @settings(max_examples=15, deadline=None)
