@@ -47,9 +47,8 @@ def _series(signal, period, n_max, speed, n_samples, check_periodic, label):
                     f"period={given:g} s but the FourierSeries {label} has period {signal.period:g} s; "
                     "pass period=None to use the series' own"
                 )
-        if n_max is not None and n_max != signal.n_max:
-            signal = signal.truncate(n_max)
-        return signal
+        n_max = _fourier._integer(n_max, "n_max", minimum=0)
+        return signal.truncate(n_max) if n_max < signal.n_max else signal
     if period is None:
         raise InvalidParameterError(f"period=None: give the period of {label} (or pass a FourierSeries)")
     if speed is not None:
@@ -91,7 +90,8 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     t : array_like
         Times (s) at which to evaluate the steady state.
     n_max : int
-        Highest harmonic kept (default 20, the paper's).
+        Highest harmonic kept (default 20, the paper's); a FourierSeries with
+        fewer harmonics is used as it is.
     input : str, optional
         The input *signal* drives; default the model's only input.
     speed : float or quantity, optional

@@ -111,6 +111,10 @@ def test_full_state_model_and_named_result(car):
     series = fourier_series(road, T, 20)
     again = periodic_response(car, series, None, t)
     np.testing.assert_allclose(again.outputs, modal.outputs, rtol=0, atol=1e-15)
+    # a shorter series is used as it is; a smaller n_max truncates it
+    short = periodic_response(car, series.truncate(8), None, t)
+    np.testing.assert_allclose(short.outputs, periodic_response(car, series, T, t, n_max=8).outputs, atol=1e-15)
+    np.testing.assert_allclose(short.inputs[0], series.truncate(8)(t), atol=1e-16)
 
 
 @pytest.mark.parametrize("zeta", [0.1, 0.7])
