@@ -423,26 +423,39 @@ class Exceedance:
         return float(sum(b - a for a, b in self.intervals))
 
 
-def exceedance(response, output: str, limit, *, upper: bool = True, dimension: str = "length") -> Exceedance:
+def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedance:
     """Find where *output* of a :class:`SimulationResponse` goes beyond *limit*.
 
     Parameters
     ----------
     response : SimulationResponse
+        From :func:`simulate`.
     output : str
-        E.g. ``"stroke"``.
+        E.g. ``"stroke"``, ``"body_accel"``, ``"tire_force"``.
     limit : float, quantity or str
-        E.g. ``"2 in"`` (SI float otherwise).
+        A float is in the output's SI unit; a quantity or string such as
+        ``"2 in"``, ``"0.5 g0"`` or ``"100 lbf"`` is converted to it.
     upper : bool
         True (default): a maximum; False: a minimum.
-    dimension : str
-        Dimension of the limit for unit conversion.
 
     Returns
     -------
     Exceedance
+
+    Raises
+    ------
+    UnitError
+        If *limit* has a dimension other than the output's.
+
+    Examples
+    --------
+    >>> from suspension_ss.quarter_car import QuarterCar
+    >>> from suspension_ss.roads import paper_road
+    >>> resp = simulate(QuarterCar.mini_baja().modal(), paper_road(), speed="10 mph", t=np.linspace(0, 2, 2001))
+    >>> exceedance(resp, "stroke", "2 in").exceeded
+    False
     """
-    lim = to_si(limit, dimension, "limit")
+    lim = _limit_in_output_unit(response, output, limit)
     y = response.output(output)
     tt = np.asarray(response.time)
     over = (y - lim) if upper else (lim - y)
@@ -541,6 +554,22 @@ class Figure9:
             lines.append(f"shock extension stays {-ex.excess / inch:.3f} in ({-ex.excess * 1000:.2f} mm) below the "
                          f"limit ({limit / inch:.3g} in past equilibrium); peak at t = {ex.peak_time:.3f} s")
         return "\n".join(lines)
+
+
+def _limit_in_output_unit(response, output: str, limit) -> float:
+    from .errors import UnitError
+    from .units import unit_registry
+
+    unit = "m" if output.endswith("_elevation") else response.model.system.output_unit(output)
+    if isinstance(limit, str) or (hasattr(limit, "magnitude") and hasattr(limit, "dimensionality")):
+        import pint
+
+        quantity = unit_registry()(limit) if isinstance(limit, str) else limit
+        try:
+            return float(quantity.m_as(unit.replace("^", "**")))
+        except (pint.errors.DimensionalityError, AttributeError):
+            raise UnitError(f"limit={limit!s} cannot be compared with {output!r}, which is in {unit}") from None
+    return to_si(limit, "dimensionless", "limit")
 
 
 def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = "lsim",

@@ -282,3 +282,20 @@ def test_speed_profile():
     np.testing.assert_allclose(a.output("road_elevation"), road.elevation(s), atol=1e-12)
     np.testing.assert_allclose(a.inputs[1], road.slope(s) * (2 + 3 * t), atol=1e-12)  # road_rate = slope * v
     np.testing.assert_allclose(a.output("body"), b.output("body"), atol=1e-3 * np.max(np.abs(a.output("body"))))
+
+
+def test_exceedance_limits_take_the_outputs_unit():
+    from suspension_ss.errors import UnitError
+
+    car = QuarterCar.mini_baja()
+    resp = simulate(car.modal(), paper_road(), speed="10 mph", t=np.linspace(0, 2, 2001))
+    acc = exceedance(resp, "body_accel", "0.3 g0")
+    assert acc.limit == pytest.approx(0.3 * 9.80665)
+    assert acc.excess == pytest.approx(np.max(resp.output("body_accel")) - 0.3 * 9.80665)
+    force = exceedance(resp, "tire_force", "80 lbf")
+    assert force.limit == pytest.approx(80 * 4.4482216152605)
+    road = exceedance(resp, "road_elevation", "0.25 ft")
+    # sin^11 bumps cross 0.25 ft where sin(pi s / P)^11 = 0.25/0.3: twice per positive bump
+    assert len(road.intervals) == 2
+    with pytest.raises(UnitError, match="limit=3 kg cannot be compared with 'stroke', which is in m"):
+        exceedance(resp, "stroke", "3 kg")
