@@ -299,3 +299,18 @@ def test_exceedance_limits_take_the_outputs_unit():
     assert len(road.intervals) == 2
     with pytest.raises(UnitError, match="limit=3 kg cannot be compared with 'stroke', which is in m"):
         exceedance(resp, "stroke", "3 kg")
+
+
+@pytest.mark.parametrize("method", BOTH)
+def test_accelerations_are_derivatives_of_velocities(method):
+    # second way to the accelerations (wheel_accel needs the exact road rate c_t y'/m_u):
+    # a central difference of the velocity outputs, error ~ dt^2/6 |x''''| ~ 1e-5 relative here
+    car = QuarterCar.mini_baja()
+    t = np.linspace(0, 1, 10001)
+    resp = simulate(car.modal(), paper_road(), speed="10 mph", t=t, method=method)
+    for pos, vel, acc in (("body", "body_vel", "body_accel"), ("wheel", "wheel_vel", "wheel_accel")):
+        a = resp.output(acc)
+        fd = np.gradient(resp.output(vel), t)[1:-1]
+        assert np.max(np.abs(a[1:-1] - fd)) < 1e-4 * np.max(np.abs(a)), acc
+        fdx = np.gradient(resp.output(pos), t)[1:-1]
+        assert np.max(np.abs(resp.output(vel)[1:-1] - fdx)) < 1e-4 * np.max(np.abs(resp.output(vel))), vel
