@@ -16,7 +16,7 @@ Two independent solvers:
   (:mod:`suspension_ss.convolution`), trapezoidal rule, also O(dt^2).
 
 Time-step rule: ``dt <= 1 / (10 f_max)``, ``f_max = max |lambda(A)| / 2 pi`` the
-fastest pole of the model in Hz (11.93 Hz, i.e. dt <= 8.4 ms, for the paper's
+fastest pole of the model in Hz (11.93 Hz, i.e. dt <= 8.38 ms, for the paper's
 car).  A coarser step raises :class:`TimeStepWarning`.
 """
 
@@ -107,6 +107,7 @@ def _response_class():
             return float(y[i]), float(self.time[i])
 
     SimulationResponse.__module__ = __name__
+    SimulationResponse.__qualname__ = "SimulationResponse"  # importable by this name
     return SimulationResponse
 
 
@@ -119,6 +120,18 @@ def __getattr__(name):
 # ---------------------------------------------------------------- validation
 def time_grid(t, name: str = "t") -> np.ndarray:
     """Validate a simulation time grid: 1-D, at least 2 points, increasing, uniform.
+
+    Parameters
+    ----------
+    t : array_like or pint.Quantity
+        Times (s).
+    name : str
+        Parameter name for the messages.
+
+    Returns
+    -------
+    numpy.ndarray
+        The grid as floats in seconds.
 
     Raises
     ------

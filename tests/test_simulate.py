@@ -314,3 +314,15 @@ def test_accelerations_are_derivatives_of_velocities(method):
         assert np.max(np.abs(a[1:-1] - fd)) < 1e-4 * np.max(np.abs(a)), acc
         fdx = np.gradient(resp.output(pos), t)[1:-1]
         assert np.max(np.abs(resp.output(vel)[1:-1] - fdx)) < 1e-4 * np.max(np.abs(resp.output(vel))), vel
+
+
+def test_response_type():
+    import control as ct
+
+    from suspension_ss.simulate import SimulationResponse
+
+    resp = simulate(QuarterCar.mini_baja().modal(), paper_road(), speed="10 mph", t=np.linspace(0, 1, 201))
+    assert isinstance(resp, SimulationResponse) and isinstance(resp, ct.TimeResponseData)
+    assert resp.method == "lsim" and resp.dt == pytest.approx(0.005)
+    with pytest.raises(InvalidParameterError, match="output='chassis' is not an output"):
+        resp.output("chassis")
