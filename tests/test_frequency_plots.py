@@ -128,6 +128,18 @@ def test_bode_plot_uses_python_control(car):
     np.testing.assert_allclose(curves(fig.axes[0])[0].get_xdata(), w / (2 * np.pi), rtol=1e-12)  # Hz
     assert all(len(vline_positions(a)) == 2 for a in fig.axes)
     assert fig.axes[-1].get_xlabel() == "frequency [Hz]"
+    assert [a.get_xlabel() for a in fig.axes[:3]] == ["", "", ""]
+    # each phase starts on its own branch in (-180, 180]: tire force ~ +90 deg at 0.1 Hz, not -270
+    for k, name in ((1, "body"), (3, "tire_force")):
+        phase0 = curves(fig.axes[k])[0].get_ydata()[0]
+        h0 = resp.frdata[list(resp.output_labels).index(name), 0, 0]
+        assert phase0 == pytest.approx(np.degrees(np.angle(h0)), abs=1e-9)
+    # rad/s axis on request
+    fig = bode_plot(model, w, output="body", hz=False)
+    np.testing.assert_allclose(curves(fig.axes[0])[0].get_xdata(), w, rtol=1e-12)
+    assert fig.axes[-1].get_xlabel() == "frequency [rad/s]"
+    with pytest.raises(InvalidParameterError, match="two \\(magnitude, phase\\) per output"):
+        bode_plot(model, w, output=["body", "wheel"], ax=fig.axes)
     with pytest.raises(InvalidParameterError, match="positive"):
         bode_plot(model, np.array([0.0, 1.0]))
     with pytest.raises(InvalidParameterError, match="output='chassis'"):

@@ -62,13 +62,17 @@ def _default_f(model, f):
 
 
 def _mark(ax, freqs_hz, *, scale: float = 1.0, label: bool = True) -> None:
-    """Dotted vertical lines at the natural frequencies, labelled along the top."""
-    trans = ax.get_xaxis_transform()
-    for i, f in enumerate(freqs_hz):
+    """Dotted vertical lines at the natural frequencies, named on a top axis (clear of the curves)."""
+    from matplotlib.ticker import NullLocator
+
+    for f in freqs_hz:
         ax.axvline(f * scale, color="0.35", ls=":", lw=1.0, zorder=0)
-        if label:
-            ax.text(f * scale, 0.98, f" $f_{{{i + 1}}}$ = {f:.3g} Hz", transform=trans, rotation=90,
-                    va="top", ha="right", fontsize=8, color="0.25")
+    if label and len(freqs_hz):
+        top = ax.secondary_xaxis("top")
+        top.set_xticks(np.asarray(freqs_hz) * scale,
+                       labels=[f"$f_{{{i + 1}}}$ = {f:.3g} Hz" for i, f in enumerate(freqs_hz)])
+        top.xaxis.set_minor_locator(NullLocator())
+        top.tick_params(labelsize=8, colors="0.25")
 
 
 def _axes(ax):
@@ -131,19 +135,32 @@ def bode_plot(model, omega=None, output="body", input: str = "road", ax=None, *,
     if ax is None:
         fig = plt.figure(figsize=(6.4, 2.6 + 2.4 * len(outputs)))
         ax = np.array(fig.subplots(2 * len(outputs), 1, sharex=True)).reshape(-1, 1)
-    cplt = ct.bode_plot(resp, ax=ax, Hz=hz, title=f"Bode diagram: {system.name}", label=None)
-    for text in cplt.figure.texts:  # python-control's "To <output>" row labels: the y labels say it
+    axes = np.asarray(ax, dtype=object).reshape(-1, 1)
+    if axes.shape[0] != 2 * len(outputs):
+        raise InvalidParameterError(
+            f"ax has {axes.shape[0]} axes for {len(outputs)} outputs: give two (magnitude, phase) per output"
+        )
+    for i, name in enumerate(outputs):
+        # one call per output, so each phase curve starts on its own branch in (-180, 180] deg
+        start = float(np.degrees(np.angle(resp.frdata[i, 0, 0])))
+        ct.bode_plot(resp[[name], [input]], ax=axes[2 * i:2 * i + 2], Hz=hz, initial_phase=start,
+                     title=f"Bode diagram: {system.name}", label=None)
+    fig = axes[0, 0].figure
+    for text in fig.texts:  # python-control's "To <output>" row labels: the y labels say it
         if text.get_text().startswith("To "):
             text.set_visible(False)
     scale = 1.0 if hz else 2 * np.pi
-    for i, a in enumerate(np.ravel(cplt.axes)):
+    for i, a in enumerate(axes[:, 0]):
         _mark(a, _natural_hz(model), scale=scale, label=(i == 0))
         a.grid(True, which="both", alpha=0.3)
     for i, name in enumerate(outputs):
-        np.ravel(cplt.axes)[2 * i].set_ylabel(_ylabel(system, name, input))
-        np.ravel(cplt.axes)[2 * i + 1].set_ylabel("phase [deg]")
-    np.ravel(cplt.axes)[-1].set_xlabel("frequency [Hz]" if hz else "frequency [rad/s]")
-    return cplt.figure
+        axes[2 * i, 0].set_ylabel(_ylabel(system, name, input))
+        axes[2 * i + 1, 0].set_ylabel("phase [deg]")
+    for a in axes[:-1, 0]:
+        a.set_xlabel("")
+    axes[-1, 0].set_xlabel("frequency [Hz]" if hz else "frequency [rad/s]")
+    fig.suptitle(f"Bode diagram: {system.name} (from {input})")
+    return fig
 
 
 def plot_transmissibility(model, f=None, output: str = "body", input: str = "road", ax=None, *,
