@@ -102,7 +102,7 @@ class SecondOrderForm:
         b_road = np.vstack([self.road_rate_gain, self.road_gain - self.damping @ self.road_rate_gain])
         b_force = np.vstack([np.zeros_like(self.force_gain), self.force_gain])
         c = np.hstack([out.position, out.velocity])
-        d_road = out.road + out.velocity @ self.road_rate_gain
+        d_road = _combine(out.road, out.velocity, self.road_rate_gain)
         order = np.arange(2 * n)
         if interleave:
             order = np.ravel(np.column_stack([np.arange(n), n + np.arange(n)]))

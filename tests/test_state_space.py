@@ -123,3 +123,11 @@ def test_property_orthogonality_reconstruction_and_frf(data):
     np.testing.assert_allclose(ms @ np.diag(model.eigenvalues) @ ms.T, system.stiffness,
                                atol=1e-9 * np.abs(system.stiffness).max())
     assert_same_frf(model.state_space(), model.full_state_system().state_space(), rtol=1e-8)
+
+
+def test_feedthrough_is_exactly_zero_where_the_physics_says_so():
+    # the body has no damper to the road, so body_vel has no road feedthrough: exactly, not 1e-16
+    g = ss.QuarterCar.mini_baja().modal().state_space()
+    d = g.D[g.output_labels.index("body_vel"), 0]
+    assert d == 0.0
+    assert g.D[g.output_labels.index("wheel_vel"), 0] != 0.0  # c_t / m_u through w = r' - g_c y
