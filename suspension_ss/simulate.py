@@ -91,7 +91,17 @@ def _response_class():
         """
 
         def output(self, name: str) -> np.ndarray:
-            """The output *name* as a 1-D array over :attr:`time`."""
+            """The output *name* as a 1-D array over :attr:`time`.
+
+            Parameters
+            ----------
+            name : str
+                An entry of ``output_labels``.
+
+            Returns
+            -------
+            numpy.ndarray
+            """
             try:
                 i = self.output_labels.index(name)
             except ValueError:
@@ -101,7 +111,18 @@ def _response_class():
             return np.asarray(self.y[i])
 
         def peak(self, name: str) -> tuple[float, float]:
-            """``(value, time)`` of the largest magnitude of output *name*."""
+            """``(value, time)`` of the largest magnitude of output *name*.
+
+            Parameters
+            ----------
+            name : str
+                An entry of ``output_labels``.
+
+            Returns
+            -------
+            (float, float)
+                The signed value at the peak and its time (s).
+            """
             y = self.output(name)
             i = int(np.argmax(np.abs(y)))
             return float(y[i]), float(self.time[i])

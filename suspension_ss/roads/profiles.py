@@ -199,6 +199,18 @@ def distance_travelled(t, speed) -> tuple[np.ndarray, np.ndarray]:
     integrated from ``s(0) = 0`` by the trapezoidal rule on *t*, refined 8 times
     between samples (error O((dt/8)^2) times ``v''``); the speed must stay positive.
 
+    Parameters
+    ----------
+    t : array_like
+        Times (s).
+    speed : float, quantity, str or callable
+        Constant speed, or ``v(t)`` in m/s.
+
+    Returns
+    -------
+    s, v : numpy.ndarray
+        Distance (m) and speed (m/s) at each time.
+
     Raises
     ------
     InvalidParameterError
@@ -349,7 +361,16 @@ def paper_road(speed="10 mph", duration="4 s") -> SineBumpTrain:
 class HalfSineBump(RoadProfile):
     """A half-sine bump ``y = height sin(pi (s - start)/length)`` on ``[start, start + length]``.
 
-    Negative *height* makes a dip.  Its slope jumps at both ends (mean value there).
+    Its slope jumps at both ends (the mean value is returned there).
+
+    Parameters
+    ----------
+    height : float or quantity
+        Peak height (m); negative makes a dip.
+    length : float or quantity
+        Base length along the road (m).
+    start : float or quantity
+        Where the bump begins (m).
     """
 
     height: Any
@@ -378,6 +399,15 @@ class CosineBump(RoadProfile):
     """A smooth (1 - cos) bump ``y = height/2 (1 - cos(2 pi (s - start)/length))``.
 
     Slope continuous everywhere; the standard "haversine" test bump.
+
+    Parameters
+    ----------
+    height : float or quantity
+        Peak height (m); negative makes a dip.
+    length : float or quantity
+        Base length (m).
+    start : float or quantity
+        Where the bump begins (m).
     """
 
     height: Any
@@ -405,8 +435,15 @@ class Step(RoadProfile):
 
     The slope is 0 everywhere: the Dirac impulse of the true derivative at the
     jump is not represented (a tire damper would transmit an infinite force).
-    Sampled in time the solver sees a one-step ramp; use :class:`Ramp` for a
-    finite ramp.
+    Sampled in time the solver sees a one-step ramp, so results converge only
+    at first order in dt; use :class:`Ramp` for a finite ramp.
+
+    Parameters
+    ----------
+    height : float or quantity
+        Kerb height (m); negative steps down.
+    at : float or quantity
+        Where the step is (m).
     """
 
     height: Any
@@ -425,7 +462,17 @@ class Step(RoadProfile):
 
 @dataclass(frozen=True)
 class Ramp(RoadProfile):
-    """A linear ramp rising *height* over *length* from *start*, level afterwards."""
+    """A linear ramp rising *height* over *length* from *start*, level afterwards.
+
+    Parameters
+    ----------
+    height : float or quantity
+        Total rise (m); negative descends.
+    length : float or quantity
+        Horizontal length of the ramp (m).
+    start : float or quantity
+        Where the ramp begins (m).
+    """
 
     height: Any
     length: Any
@@ -456,6 +503,16 @@ class Log(RoadProfile):
     (slope infinite there; the slope returned is that of the arc, clipped where it
     would be infinite).  A real tire envelops the log; this point-follower model
     is the worst case.
+
+    Parameters
+    ----------
+    diameter : float or quantity
+        Log diameter (m).
+    at : float or quantity
+        Position of the log's axis along the road (m).
+    base : bool
+        True: the log lies on the road (top at *diameter*); False: only the
+        upper half-circle above road level.
     """
 
     diameter: Any
@@ -487,7 +544,17 @@ class Log(RoadProfile):
 class Pothole(RoadProfile):
     """A pothole of *depth* and *length* from *start*: a flat-bottomed rectangular dip.
 
-    With ``rounded=True`` the dip is a (1 - cos) shape instead (smooth edges).
+    Parameters
+    ----------
+    depth : float or quantity
+        Depth (m), positive.
+    length : float or quantity
+        Length along the road (m).
+    start : float or quantity
+        Where the pothole begins (m).
+    rounded : bool
+        False (default): vertical edges (slope 0, jumps ignored); True: a smooth
+        (1 - cos) dip of the same depth and length.
     """
 
     depth: Any
@@ -513,7 +580,17 @@ class Pothole(RoadProfile):
 
 @dataclass(frozen=True)
 class SineWave(RoadProfile):
-    """A periodic road ``y = amplitude sin(2 pi s / wavelength + phase)``."""
+    """A periodic road ``y = amplitude sin(2 pi s / wavelength + phase)``.
+
+    Parameters
+    ----------
+    amplitude : float or quantity
+        Amplitude (m).
+    wavelength : float or quantity
+        Wavelength (m); the tire sees the frequency ``speed / wavelength``.
+    phase : float or quantity
+        Phase (rad, or e.g. ``"90 deg"``).
+    """
 
     amplitude: Any
     wavelength: Any
@@ -543,8 +620,9 @@ class SampledProfile(RoadProfile):
 
     Parameters
     ----------
-    distance, elevation : array_like
-        Strictly increasing distances (m) and elevations (m), at least 2 points.
+    distance, elevation_data : array_like or pint.Quantity
+        Strictly increasing distances (m) and elevations (m), at least 2 points
+        (``elevation_data``, because :meth:`elevation` is the interpolant).
     kind : {"linear", "cubic", "pchip"}
         ``"linear"`` (default): piecewise linear, slope piecewise constant with the
         mean of the two neighbouring slopes at a data point (the derivative of the
@@ -725,7 +803,13 @@ class CallableProfile(RoadProfile):
 # ----------------------------------------------------------------- combinators
 @dataclass(frozen=True)
 class SumProfile(RoadProfile):
-    """The sum of several profiles (superposed obstacles)."""
+    """The sum of several profiles (superposed obstacles); also made by ``p + q``.
+
+    Parameters
+    ----------
+    profiles : tuple of RoadProfile
+        The terms.
+    """
 
     profiles: tuple
 
@@ -738,7 +822,15 @@ class SumProfile(RoadProfile):
 
 @dataclass(frozen=True)
 class ScaledProfile(RoadProfile):
-    """``factor * profile``."""
+    """``factor * profile``; also made by ``factor * p``.
+
+    Parameters
+    ----------
+    profile : RoadProfile
+        The profile scaled.
+    factor : float
+        The factor.
+    """
 
     profile: RoadProfile
     factor: float
@@ -752,7 +844,15 @@ class ScaledProfile(RoadProfile):
 
 @dataclass(frozen=True)
 class ShiftedProfile(RoadProfile):
-    """``profile(s - offset)``: the profile moved *offset* metres down the road."""
+    """``profile(s - offset)``: the profile moved *offset* metres down the road.
+
+    Parameters
+    ----------
+    profile : RoadProfile
+        The profile moved.
+    offset : float
+        Distance (m); see :meth:`RoadProfile.shifted`.
+    """
 
     profile: RoadProfile
     offset: float
@@ -771,6 +871,15 @@ def sequence(*items) -> RoadProfile:
     distance 0 falls at *start* (m or a quantity); the results are summed.  Build
     the obstacles with ``start=0`` and let :func:`sequence` place them.
 
+    Parameters
+    ----------
+    *items : tuple of (float or quantity, RoadProfile)
+        The obstacles and where each begins.
+
+    Returns
+    -------
+    SumProfile
+
     Examples
     --------
     >>> road = sequence((0.0, CosineBump(0.05, 1.0)), (5.0, Pothole(0.03, 0.5)))
@@ -788,7 +897,19 @@ def sequence(*items) -> RoadProfile:
 
 
 def as_profile(road, name: str = "road") -> RoadProfile:
-    """Return *road* as a :class:`RoadProfile` (a plain callable is wrapped in :class:`CallableProfile`)."""
+    """Return *road* as a :class:`RoadProfile` (a plain callable is wrapped in :class:`CallableProfile`).
+
+    Parameters
+    ----------
+    road : RoadProfile or callable
+        The road.
+    name : str
+        Parameter name for the error message.
+
+    Returns
+    -------
+    RoadProfile
+    """
     if isinstance(road, RoadProfile):
         return road
     if callable(road):
