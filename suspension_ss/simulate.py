@@ -276,8 +276,9 @@ def simulate(model, road=None, *, speed=None, t, method: str = "lsim", x0=None, 
     road : RoadProfile, callable, mapping or None
         Elevation (m) as a function of distance (m): a
         :class:`~suspension_ss.roads.RoadProfile`, any vectorised callable, or a
-        mapping ``{road_input_name: profile}`` for several road inputs.  ``None``:
-        no road motion (forced or free response).
+        mapping ``{road_input_name: profile}`` for several road inputs (inputs left
+        out of the mapping stay flat).  ``None``: no road motion (forced or free
+        response).
     speed : float, quantity, str or callable
         Vehicle speed (m/s, or e.g. ``"10 mph"``), or a callable ``v(t)`` in m/s.
         The tire is at distance ``s = v t`` at time ``t`` (``s(0) = 0``).

@@ -326,3 +326,25 @@ def test_response_type():
     assert resp.method == "lsim" and resp.dt == pytest.approx(0.005)
     with pytest.raises(InvalidParameterError, match="output='chassis' is not an output"):
         resp.output("chassis")
+
+
+def test_half_car_two_roads_with_wheelbase_delay():
+    from suspension_ss import HalfCar
+
+    car = HalfCar(1200, 1800, 1.2, 1.5, 30000, 32000, 2000, 2200, 40, 45, 2e5, 2e5, 50, 50, zeta=0.3)
+    modal = car.modal()
+    front, rear = modal.system.road_names
+    bump = CosineBump(0.05, 0.5, start=2.0)
+    t = np.linspace(0, 2, 2001)
+    roads = {front: bump, rear: bump.shifted(2.7)}
+    a = simulate(modal, roads, speed=10.0, t=t)
+    b = simulate(modal, roads, speed=10.0, t=t, method="convolution")
+    # the rear tire meets the bump 2.7 m / 10 m/s = 0.27 s after the front (270 samples)
+    np.testing.assert_allclose(a.output(f"{rear}_elevation")[270:], a.output(f"{front}_elevation")[:-270], atol=1e-12)
+    for name in ("heave", "pitch", "tire_force_front", "tire_force_rear"):
+        ya, yb = a.output(name), b.output(name)
+        # wheel hop at ~70 rad/s, dt = 1 ms: (w dt)^2 / 12 = 4e-4; allow 2.5x
+        assert np.max(np.abs(ya - yb)) < 1e-3 * np.max(np.abs(ya)), name
+    # a road left out of the mapping is flat
+    only_front = simulate(modal, {front: bump}, speed=10.0, t=t)
+    assert np.all(only_front.output(f"{rear}_elevation") == 0)
