@@ -20,21 +20,31 @@ by road displacement through the kernel ``g_k h + g_c h'``.
 
 Quadrature
 ----------
-The integrals are evaluated on a uniform grid by the **trapezoidal rule**, as one
-FFT convolution per kernel (:func:`scipy.signal.fftconvolve`, O(n log n)) with
-the two end corrections.  Its error is O(dt^2) for a twice-differentiable
-integrand: second order even though the kernel ``h'`` does not vanish at
-``tau = 0`` (where the rectangle rule would be first order).
+The integrals are evaluated on a uniform grid as one FFT convolution per kernel
+(:func:`scipy.signal.fftconvolve`, O(n log n)) plus end corrections:
+
+* ``order=2`` (default, :data:`QUADRATURE_ORDER`): the **trapezoidal rule**,
+  error O(dt^2) for a twice-differentiable integrand -- second order even though
+  the kernel ``h'`` does not vanish at ``tau = 0`` (where the rectangle rule
+  would be first order);
+* ``order=4``: **Gregory's** end corrections with second differences
+  (Simpson's rule for two intervals, the 3/8 rule for three), error O(dt^4) for a
+  smooth integrand; the first interval uses the three-point rule
+  ``dt (5 F_0 + 8 F_1 - F_2) / 12`` with the signal extrapolated quadratically
+  one step before ``t_0``.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["QUADRATURE_ORDER", "impulse_response", "modal_convolution", "trapezoid_convolution"]
+__all__ = ["ORDERS", "QUADRATURE_ORDER", "impulse_response", "modal_convolution", "trapezoid_convolution"]
 
-#: Order of accuracy in dt of :func:`trapezoid_convolution` for smooth inputs.
+#: Default order of accuracy in dt of :func:`trapezoid_convolution` for smooth inputs.
 QUADRATURE_ORDER = 2
+
+#: Orders :func:`trapezoid_convolution` offers.
+ORDERS = (2, 4)
 
 
 def impulse_response(stiffness, damping, t):
@@ -94,8 +104,8 @@ def impulse_response(stiffness, damping, t):
     return h, hd, hdd
 
 
-def trapezoid_convolution(kernel, signal, dt):
-    """``int_0^{t_n} kernel(tau) signal(t_n - tau) dtau`` for every ``n`` by the trapezoidal rule.
+def trapezoid_convolution(kernel, signal, dt, order: int = QUADRATURE_ORDER):
+    """``int_0^{t_n} kernel(tau) signal(t_n - tau) dtau`` for every ``n``: trapezoid or Gregory.
 
     Parameters
     ----------
@@ -105,25 +115,49 @@ def trapezoid_convolution(kernel, signal, dt):
         Signal samples at ``t_0, t_0 + dt, ...`` (broadcast against *kernel*).
     dt : float
         Uniform step (s).
+    order : {2, 4}
+        2: the trapezoidal rule ``dt (sum_j k_j u_{n-j} - (k_0 u_n + k_n u_0)/2)``,
+        error O(dt^2); 4: with Gregory's end corrections, error O(dt^4).
 
     Returns
     -------
     numpy.ndarray, shape (..., n)
-        ``dt (sum_j k_j u_{n-j} - (k_0 u_n + k_n u_0)/2)``, error O(dt^2); FFT-based.
+        The integrals; FFT-based.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an order other than 2 or 4, or ``order=4`` with fewer than 3 samples.
     """
+    from .errors import InvalidParameterError
     from scipy.signal import fftconvolve
 
     kernel = np.asarray(kernel, float)
     signal = np.asarray(signal, float)
     kernel, signal = np.broadcast_arrays(kernel, signal)
     n = kernel.shape[-1]
+    if order not in ORDERS:
+        raise InvalidParameterError(f"order={order!r}: expected one of {list(ORDERS)}")
     full = fftconvolve(kernel, signal, mode="full", axes=-1)[..., :n]
     ends = 0.5 * (kernel[..., :1] * signal + kernel * signal[..., :1])
-    return dt * (full - ends)
+    out = dt * (full - ends)
+    if order == 2:
+        return out
+    if n < 3:
+        raise InvalidParameterError(f"order=4 needs at least 3 samples, got {n}")
+    k, u = kernel, signal
+    # F_j = k_j u_{m-j} near both ends of the integral for output index m >= 2
+    f0, f1, f2 = k[..., :1] * u[..., 2:], k[..., 1:2] * u[..., 1:-1], k[..., 2:3] * u[..., :-2]
+    fm, fm1, fm2 = k[..., 2:] * u[..., :1], k[..., 1:-1] * u[..., 1:2], k[..., :-2] * u[..., 2:3]
+    out[..., 2:] -= dt / 12 * ((fm - fm1) - (f1 - f0)) + dt / 24 * ((fm - 2 * fm1 + fm2) + (f2 - 2 * f1 + f0))
+    # first interval: three-point rule with u_{-1} = 3 u_0 - 3 u_1 + u_2 (quadratic extrapolation)
+    u_before = 3 * u[..., 0] - 3 * u[..., 1] + u[..., 2]
+    out[..., 1] = dt / 12 * (5 * k[..., 0] * u[..., 1] + 8 * k[..., 1] * u[..., 0] - k[..., 2] * u_before)
+    return out
 
 
 def modal_convolution(stiffness, damping, t, *, road=None, road_gain=None, road_rate_gain=None,
-                      force=None, force_gain=None, r0=None, rdot0=None):
+                      force=None, force_gain=None, r0=None, rdot0=None, order: int = QUADRATURE_ORDER):
     """Modal coordinates and velocities by impulse convolution, one mode at a time.
 
     Parameters
@@ -142,6 +176,8 @@ def modal_convolution(stiffness, damping, t, *, road=None, road_gain=None, road_
         ``G_f``.
     r0, rdot0 : array_like, shape (n_modes,), optional
         Modal displacement and velocity at ``t[0]``.
+    order : {2, 4}
+        Quadrature order, see :func:`trapezoid_convolution`.
 
     Returns
     -------
@@ -169,17 +205,17 @@ def modal_convolution(stiffness, damping, t, *, road=None, road_gain=None, road_
         gc = np.asarray(road_rate_gain, float)
         for j in range(road.shape[0]):
             y = road[j]
-            conv_h = trapezoid_convolution(h, y, dt)
-            conv_hd = trapezoid_convolution(hd, y, dt)
+            conv_h = trapezoid_convolution(h, y, dt, order)
+            conv_hd = trapezoid_convolution(hd, y, dt, order)
             r += gk[:, j, None] * conv_h
             rdot += gk[:, j, None] * conv_hd
             if np.any(gc[:, j]):
-                conv_hdd = trapezoid_convolution(hdd, y, dt)
+                conv_hdd = trapezoid_convolution(hdd, y, dt, order)
                 r += gc[:, j, None] * (conv_hd - h * y[0])
                 rdot += gc[:, j, None] * (y + conv_hdd - hd * y[0])
     if force is not None and force.shape[0]:
         gf = np.asarray(force_gain, float)
         for j in range(force.shape[0]):
-            r += gf[:, j, None] * trapezoid_convolution(h, force[j], dt)
-            rdot += gf[:, j, None] * trapezoid_convolution(hd, force[j], dt)
+            r += gf[:, j, None] * trapezoid_convolution(h, force[j], dt, order)
+            rdot += gf[:, j, None] * trapezoid_convolution(hd, force[j], dt, order)
     return r, rdot

@@ -13,7 +13,8 @@ Two independent solvers:
   samples (first-order hold) and steps the state exactly, so its error is
   O(dt^2) for a smooth road.
 * ``method="convolution"``: the paper's impulse convolution per mode
-  (:mod:`suspension_ss.convolution`), trapezoidal rule, also O(dt^2).
+  (:mod:`suspension_ss.convolution`), trapezoidal rule, also O(dt^2) (or
+  O(dt^4) with ``order=4``).
 
 Time-step rule: ``dt <= 1 / (10 f_max)``, ``f_max = max |lambda(A)| / 2 pi`` the
 fastest pole of the model in Hz (11.93 Hz, i.e. dt <= 8.38 ms, for the paper's
@@ -265,7 +266,7 @@ def _force_signals(system, forces, t):
 
 # ---------------------------------------------------------------- simulation
 def simulate(model, road=None, *, speed=None, t, method: str = "lsim", x0=None, v0=None,
-             forces: Mapping[str, Callable | Any] | None = None):
+             forces: Mapping[str, Callable | Any] | None = None, order: int = 2):
     """Time response of a suspension model driven over a road.
 
     Parameters
@@ -293,6 +294,11 @@ def simulate(model, road=None, *, speed=None, t, method: str = "lsim", x0=None, 
     forces : mapping, optional
         ``{force_input_name: f}`` with ``f`` a callable of time (s) returning
         newtons, or an array of samples on *t*.
+    order : {2, 4}
+        Quadrature order of ``method="convolution"``: 2 (default) the
+        trapezoidal rule, 4 Gregory's end corrections
+        (:func:`~suspension_ss.convolution.trapezoid_convolution`).  Ignored by lsim,
+        which is second order.
 
     Returns
     -------
@@ -332,6 +338,8 @@ def simulate(model, road=None, *, speed=None, t, method: str = "lsim", x0=None, 
     model = resolve_model(model)
     if method not in METHODS:
         raise InvalidParameterError(f"method={method!r}: expected one of {list(METHODS)}")
+    if order not in (2, 4) or isinstance(order, bool):
+        raise InvalidParameterError(f"order={order!r}: the convolution's quadrature order is 2 or 4")
     t = time_grid(t)
     dt = (t[-1] - t[0]) / (t.size - 1)
     _check_step(model, dt)
@@ -342,7 +350,7 @@ def simulate(model, road=None, *, speed=None, t, method: str = "lsim", x0=None, 
     if method == "lsim":
         outputs, states, state_names = _lsim(model, t, y, yd, f, state0)
     else:
-        outputs, states, state_names = _convolution(model, t, y, yd, f, x0, v0)
+        outputs, states, state_names = _convolution(model, t, y, yd, f, x0, v0, order)
     _, om, _ = output_matrices(model)
     names = list(om.names) + [f"{r}_elevation" for r in system.road_names]
     outputs = np.vstack([outputs, y])
@@ -374,7 +382,7 @@ def _lsim(model, t, y, yd, f, state0):
     return np.asarray(res.outputs), np.asarray(res.states), list(sys.state_labels)
 
 
-def _convolution(model, t, y, yd, f, x0, v0):
+def _convolution(model, t, y, yd, f, x0, v0, order):
     from .convolution import modal_convolution
     from .mechanical import MechanicalSystem
     from .modal import ModalModel
@@ -397,7 +405,7 @@ def _convolution(model, t, y, yd, f, x0, v0):
     k = np.diag(form.stiffness)
     c = np.diag(form.damping)
     r, rdot = modal_convolution(k, c, t, road=y, road_gain=form.road_gain, road_rate_gain=form.road_rate_gain,
-                                force=f, force_gain=form.force_gain, r0=r0, rdot0=rdot0)
+                                force=f, force_gain=form.force_gain, r0=r0, rdot0=rdot0, order=order)
     outputs = om.position @ r + om.velocity @ rdot + om.road @ y + om.road_rate @ yd + om.force @ f
     w = rdot - form.road_rate_gain @ y
     if physical:  # x = S r and w_x = x' - M^-1 B_c y = S w (since S S^T = M^-1)

@@ -11,6 +11,7 @@ from suspension_ss.convolution import (
     modal_convolution,
     trapezoid_convolution,
 )
+from suspension_ss.errors import InvalidParameterError
 from suspension_ss.quarter_car import QuarterCar
 from suspension_ss.roads import paper_road
 from suspension_ss.simulate import simulate
@@ -65,6 +66,19 @@ def test_trapezoid_is_second_order():
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     assert QUADRATURE_ORDER == 2
     np.testing.assert_allclose(orders, 2.0, atol=0.05)
+    # Gregory's end corrections: fourth order on the same integral, and on a step signal
+    # (u(0) != 0, so the first interval's three-point rule matters)
+    for signal, exact_of in (
+        (np.cos, lambda t: (np.cos(t) + np.sin(t) - np.exp(-t)) / 2),
+        (np.ones_like, lambda t: 1 - np.exp(-t)),
+    ):
+        errs4 = []
+        for n in (100, 200, 400):
+            t = np.linspace(0, 5, n + 1)
+            errs4.append(np.max(np.abs(trapezoid_convolution(np.exp(-t), signal(t), t[1], order=4) - exact_of(t))))
+        np.testing.assert_allclose(np.log2(np.array(errs4[:-1]) / np.array(errs4[1:])), 4.0, atol=0.1)
+    with pytest.raises(InvalidParameterError, match="order=3: expected one of \\[2, 4\\]"):
+        trapezoid_convolution(np.ones(5), np.ones(5), 0.1, order=3)
     # a rectangle rule on the same integral would be first order: check that we are not one
     t = np.linspace(0, 5, 201)
     rect = t[1] * np.convolve(np.exp(-t), np.cos(t))[:201]
@@ -164,3 +178,21 @@ def test_convolution_vs_lsim_any_damping(zeta, omega, forcing):
     # (lambda dt)^2 = (2 pi / 40)^2 = 0.025: both errors are a small multiple of it over 12
     assert diffs[0] < 0.025
     assert 2.5 < diffs[0] / diffs[1] < 5.5
+
+
+def test_fourth_order_convolution_on_paper_road():
+    # reference: order 4 at dt = 62.5 us (its own error ~ 1e-12 of peak by the rate measured here)
+    car = QuarterCar.mini_baja()
+    kw = {"speed": "10 mph", "method": "convolution", "order": 4}
+    ref = simulate(car.modal(), paper_road(), t=np.linspace(0, 2, 32001), **kw)
+    errs4, errs_lsim = [], []
+    for n in (1000, 2000):
+        t = np.linspace(0, 2, n + 1)
+        y4 = simulate(car.modal(), paper_road(), t=t, **kw).output("stroke")
+        yl = simulate(car.modal(), paper_road(), speed="10 mph", t=t).output("stroke")
+        yr = ref.output("stroke")[:: 32000 // n]
+        errs4.append(np.max(np.abs(y4 - yr)) / np.max(np.abs(yr)))
+        errs_lsim.append(np.max(np.abs(yl - yr)) / np.max(np.abs(yr)))
+    assert abs(np.log2(errs4[0] / errs4[1]) - 4) < 0.25  # Gregory: fourth order
+    assert abs(np.log2(errs_lsim[0] / errs_lsim[1]) - 2) < 0.1  # lsim (FOH): second order
+    assert errs4[0] < 1e-5 < errs_lsim[0]

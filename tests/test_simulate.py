@@ -217,6 +217,8 @@ def test_bad_input():
         simulate(modal, road, speed=5.0, t=t, x0=[0, 0, 0])
     with pytest.raises(InvalidParameterError, match="v0 has shape \\(1,\\)"):
         simulate(modal, road, speed=5.0, t=t, v0=[0.1], method="convolution")
+    with pytest.raises(InvalidParameterError, match="order=3: the convolution's quadrature order is 2 or 4"):
+        simulate(modal, road, speed=5.0, t=t, method="convolution", order=3)
     with pytest.raises(InvalidParameterError, match="method='euler'"):
         simulate(modal, road, speed=5.0, t=t, method="euler")
     with pytest.raises(ParameterTypeError, match="car.modal\\(\\)|model.modal\\(\\)"):
