@@ -129,8 +129,9 @@ def trapezoid_convolution(kernel, signal, dt, order: int = QUADRATURE_ORDER):
     InvalidParameterError
         For an order other than 2 or 4, or ``order=4`` with fewer than 3 samples.
     """
-    from .errors import InvalidParameterError
     from scipy.signal import fftconvolve
+
+    from .errors import InvalidParameterError
 
     kernel = np.asarray(kernel, float)
     signal = np.asarray(signal, float)
