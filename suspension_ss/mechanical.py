@@ -269,6 +269,18 @@ class MechanicalSystem:
         set_("outputs", MappingProxyType(dict(outputs or {})))
         set_("_spec", self._build_spec())
 
+    def _constructor_args(self) -> dict:
+        return {
+            "mass": self.mass, "stiffness": self.stiffness, "damping": self.damping, "dof_names": self.dof_names,
+            "road_inputs": {k: RoadInput(v.stiffness, v.damping) for k, v in self.road_inputs.items()},
+            "force_inputs": dict(self.force_inputs), "outputs": dict(self.outputs), "name": self.name,
+            "dof_units": self.dof_units,
+        }
+
+    def __reduce__(self):
+        # rebuilt through the constructor, so a pickled system is validated again on loading
+        return (_rebuild, (self._constructor_args(),))
+
     def __repr__(self) -> str:
         return (f"MechanicalSystem(name={self.name!r}, dof_names={self.dof_names}, "
                 f"road_inputs={self.road_names}, force_inputs={self.force_names})")
@@ -505,15 +517,14 @@ class MechanicalSystem:
         MechanicalSystem
             The new system, validated afresh.
         """
-        args = dict(
-            mass=self.mass, stiffness=self.stiffness, damping=self.damping, dof_names=self.dof_names,
-            road_inputs={k: RoadInput(v.stiffness, v.damping) for k, v in self.road_inputs.items()},
-            force_inputs=dict(self.force_inputs), outputs=dict(self.outputs), name=self.name,
-            dof_units=self.dof_units,
-        )
+        args = self._constructor_args()
         unknown = set(changes) - set(args)
         if unknown:
             raise InvalidParameterError(f"replace() got unknown arguments {sorted(unknown)}; valid: {sorted(args)}")
         args.update(changes)
         return MechanicalSystem(**args)
 
+
+def _rebuild(kwargs: dict) -> MechanicalSystem:
+    """Unpickle a :class:`MechanicalSystem` from its constructor arguments."""
+    return MechanicalSystem(**kwargs)

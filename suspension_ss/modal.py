@@ -10,6 +10,7 @@ The mode shapes ``S = M^-1/2 P`` are mass-normalised: ``S^T M S = I``.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import numbers
 from collections.abc import Mapping
@@ -157,6 +158,11 @@ class ModalModel:
     modal_damping: np.ndarray
     damping_source: str
     damping_coupling: np.ndarray
+
+    def __getstate__(self) -> dict:
+        # the fields only: cached derived values (read-only mappings) are rebuilt on demand
+        names = {f.name for f in dataclasses.fields(self)}
+        return {k: v for k, v in self.__dict__.items() if k in names}
 
     def __repr__(self) -> str:
         hz = np.array2string(self.natural_frequencies_hz, precision=4)
