@@ -10,8 +10,10 @@ from .errors import (
     ParameterTypeError,
     SuspensionError,
     SuspensionWarning,
+    TimeStepWarning,
     UnitError,
 )
+from .figure9 import Exceedance, exceedance
 from .fourier import FourierSeries, fourier_series
 from .frequency import frequency_response, modal_frf, transmissibility
 from .mechanical import MechanicalSystem, Output, RoadInput
@@ -21,7 +23,7 @@ from .periodic import periodic_response
 from .quarter_car import Linkage, QuarterCar, wheel_rate_factor
 from .report import Worksheet, modal_worksheet
 from .roads import ISO8608Road, RoadProfile, paper_road
-from .simulate import Exceedance, TimeStepWarning, exceedance, simulate
+from .simulation import simulate
 from .units import to_si, unit_registry
 
 __all__ = [

@@ -115,8 +115,8 @@ def _figure9(car, folder: Path, out) -> list[Path]:
     import warnings
 
     from .errors import LinearityWarning
+    from .figure9 import paper_figure9
     from .plots.time import plot_figure9
-    from .simulate import paper_figure9
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", LinearityWarning)  # the summary says it in words

@@ -15,6 +15,7 @@ __all__ = [
     "UnitError",
     "SuspensionWarning",
     "LinearityWarning",
+    "TimeStepWarning",
 ]
 
 
@@ -40,6 +41,10 @@ class SuspensionWarning(UserWarning):
 
 class LinearityWarning(SuspensionWarning):
     """The linear model is being asked for motions too large to trust."""
+
+
+class TimeStepWarning(SuspensionWarning):
+    """The time step is too coarse for the model's fastest mode."""
 
 
 def describe(value: object, limit: int = 60) -> str:

@@ -14,7 +14,7 @@ from suspension_ss.convolution import (
 from suspension_ss.errors import InvalidParameterError
 from suspension_ss.quarter_car import QuarterCar
 from suspension_ss.roads import paper_road
-from suspension_ss.simulate import simulate
+from suspension_ss.simulation import simulate
 
 T = np.linspace(0, 3, 3001)
 

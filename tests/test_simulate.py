@@ -10,11 +10,13 @@ from suspension_ss import (
     MechanicalSystem,
     ParameterTypeError,
     RoadInput,
+    TimeStepWarning,
+    exceedance,
+    simulate,
 )
 from suspension_ss.mechanical import Output
 from suspension_ss.quarter_car import QuarterCar
 from suspension_ss.roads import CallableProfile, CosineBump, SineWave, Step, paper_road
-from suspension_ss.simulate import TimeStepWarning, exceedance, simulate
 
 MPH = 0.44704
 BOTH = ("lsim", "convolution")
@@ -321,7 +323,7 @@ def test_accelerations_are_derivatives_of_velocities(method):
 def test_response_type():
     import control as ct
 
-    from suspension_ss.simulate import SimulationResponse
+    from suspension_ss.simulation import SimulationResponse
 
     resp = simulate(QuarterCar.mini_baja().modal(), paper_road(), speed="10 mph", t=np.linspace(0, 1, 201))
     assert isinstance(resp, SimulationResponse) and isinstance(resp, ct.TimeResponseData)

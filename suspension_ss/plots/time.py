@@ -15,7 +15,7 @@ def _scale(unit: str) -> float:
 
 
 def plot_response(response, outputs=("body", "wheel", "road_elevation"), ax=None, *, unit: str = "m"):
-    """Plot length outputs of a :class:`~suspension_ss.simulate.SimulationResponse` against time.
+    """Plot length outputs of a :class:`~suspension_ss.simulation.SimulationResponse` against time.
 
     Parameters
     ----------
@@ -59,7 +59,7 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0)):
     Parameters
     ----------
     data : Figure9, optional
-        From :func:`suspension_ss.simulate.paper_figure9`; default the paper's case.
+        From :func:`suspension_ss.figure9.paper_figure9`; default the paper's case.
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; default a new figure.
     unit : str
@@ -74,7 +74,7 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0)):
     import matplotlib.pyplot as plt
 
     if data is None:
-        from ..simulate import paper_figure9
+        from ..figure9 import paper_figure9
 
         data = paper_figure9()
     if len(window) != 2 or not window[0] < window[1]:

@@ -1,31 +1,34 @@
 """Road profiles: elevation and exact slope as functions of distance.
 
-Deterministic profiles live in :mod:`suspension_ss.roads.profiles`, ISO 8608
-random roads in :mod:`suspension_ss.roads.iso8608`; every public name is
-re-exported here, e.g. ``from suspension_ss.roads import paper_road, ISO8608Road``.
+The base class, its combinators and :func:`distance_travelled` live in
+:mod:`suspension_ss.roads.base`, deterministic obstacles and the paper's road in
+:mod:`suspension_ss.roads.obstacles`, sampled data and callables in
+:mod:`suspension_ss.roads.data`, ISO 8608 random roads in
+:mod:`suspension_ss.roads.iso8608`; every public name is re-exported here, e.g. ``from suspension_ss.roads import paper_road, ISO8608Road``.
 """
 
+from .base import (
+    RoadProfile,
+    ScaledProfile,
+    ShiftedProfile,
+    SumProfile,
+    as_profile,
+    distance_travelled,
+    sequence,
+)
+from .data import CallableProfile, SampledProfile
 from .iso8608 import CLASSES, N0, ISO8608Road, iso8608_psd, iso8608_time_psd
-from .profiles import (
-    CallableProfile,
+from .obstacles import (
     CosineBump,
     Flat,
     HalfSineBump,
     Log,
     Pothole,
     Ramp,
-    RoadProfile,
-    SampledProfile,
-    ScaledProfile,
-    ShiftedProfile,
     SineBumpTrain,
     SineWave,
     Step,
-    SumProfile,
-    as_profile,
-    distance_travelled,
     paper_road,
-    sequence,
 )
 
 __all__ = [

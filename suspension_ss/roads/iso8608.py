@@ -37,7 +37,7 @@ import numpy as np
 
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
-from .profiles import RoadProfile, _length
+from .base import RoadProfile, _length
 
 __all__ = ["CLASSES", "N0", "ISO8608Road", "iso8608_psd", "iso8608_time_psd"]
 

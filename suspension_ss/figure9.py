@@ -1,0 +1,288 @@
+"""The paper's Figure 9 and limit checks on a simulated response.
+
+:func:`exceedance` finds where an output of a
+:class:`~suspension_ss.simulation.SimulationResponse` crosses a limit (a float
+in the output's SI unit, or a quantity such as ``"2 in"``), returned as an
+:class:`Exceedance`.  :func:`paper_figure9` reproduces the signals of the
+paper's Figure 9 (chassis, wheel centre, road, A-arm mount and shock
+extension for the Mini Baja quarter car at 10 mph) and checks the shock's
+maximum-extension line, returning a :class:`Figure9`.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .simulation import simulate
+from .units import to_si
+
+__all__ = [
+    "STANDARD_GRAVITY",
+    "Exceedance",
+    "Figure9",
+    "exceedance",
+    "paper_figure9",
+]
+
+#: Standard gravity (m/s^2), for static loads.
+STANDARD_GRAVITY = 9.80665
+
+
+# ---------------------------------------------------------------- limits
+@dataclass(frozen=True)
+class Exceedance:
+    """When and by how much an output crosses a limit.
+
+    Attributes
+    ----------
+    output : str
+        Output examined.
+    limit : float
+        The limit (SI).
+    upper : bool
+        True for a maximum (the output must stay below), False for a minimum.
+    peak, peak_time : float
+        The extreme value on the limit's side and its time (s).
+    excess : float
+        ``peak - limit`` for an upper limit (``limit - peak`` for a lower one):
+        positive when the limit is exceeded.
+    intervals : tuple of (float, float)
+        Times (s) at which the output crosses the limit out and back in
+        (linearly interpolated between samples).
+    """
+
+    output: str
+    limit: float
+    upper: bool
+    peak: float
+    peak_time: float
+    excess: float
+    intervals: tuple
+
+    @property
+    def exceeded(self) -> bool:
+        """True if the limit is crossed anywhere."""
+        return self.excess > 0
+
+    @property
+    def first_time(self) -> float | None:
+        """First crossing time (s), or None."""
+        return self.intervals[0][0] if self.intervals else None
+
+    @property
+    def duration(self) -> float:
+        """Total time beyond the limit (s)."""
+        return float(sum(b - a for a, b in self.intervals))
+
+
+def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedance:
+    """Find where *output* of a :class:`~suspension_ss.simulation.SimulationResponse` goes beyond *limit*.
+
+    Parameters
+    ----------
+    response : SimulationResponse
+        From :func:`~suspension_ss.simulation.simulate`.
+    output : str
+        E.g. ``"stroke"``, ``"body_accel"``, ``"tire_force"``.
+    limit : float, quantity or str
+        A float is in the output's SI unit; a quantity or string such as
+        ``"2 in"``, ``"0.5 g0"`` or ``"100 lbf"`` is converted to it.
+    upper : bool
+        True (default): a maximum; False: a minimum.
+
+    Returns
+    -------
+    Exceedance
+
+    Raises
+    ------
+    UnitError
+        If *limit* has a dimension other than the output's.
+
+    Examples
+    --------
+    >>> from suspension_ss.quarter_car import QuarterCar
+    >>> from suspension_ss.roads import paper_road
+    >>> resp = simulate(QuarterCar.mini_baja().modal(), paper_road(), speed="10 mph", t=np.linspace(0, 2, 2001))
+    >>> exceedance(resp, "stroke", "2 in").exceeded
+    False
+    """
+    lim = _limit_in_output_unit(response, output, limit)
+    y = response.output(output)
+    tt = np.asarray(response.time)
+    over = (y - lim) if upper else (lim - y)
+    i = int(np.argmax(over))
+    intervals = []
+    inside = over > 0
+    edges = np.flatnonzero(np.diff(inside.astype(int)))
+    start = tt[0] if inside[0] else None
+
+    def cross(j):
+        return float(tt[j] + (tt[j + 1] - tt[j]) * over[j] / (over[j] - over[j + 1]))
+
+    for j in edges:
+        if not inside[j]:
+            start = cross(j)
+        else:
+            intervals.append((start, cross(j)))
+            start = None
+    if start is not None:
+        intervals.append((float(start), float(tt[-1])))
+    return Exceedance(output, lim, upper, float(y[i]), float(tt[i]), float(over[i]), tuple(intervals))
+
+
+# ---------------------------------------------------------------- Figure 9
+@dataclass(frozen=True, eq=False)
+class Figure9:
+    """The signals of the paper's Figure 9 (SI units, metres and seconds).
+
+    Attributes
+    ----------
+    response : SimulationResponse
+        The simulation they come from.
+    time : numpy.ndarray
+        Times (s).
+    chassis : numpy.ndarray
+        ``b = x_body + equilibrium``, the chassis position.
+    wheel_centre : numpy.ndarray
+        ``x_wheel + wheel_radius``.
+    road : numpy.ndarray
+        The road profile under the tire.
+    mount : numpy.ndarray
+        ``a = (l1/l2) x_wheel``, the lower A-arm mounting point.
+    shock : numpy.ndarray
+        Shock extension ``b - a`` (= stroke + equilibrium).
+    equilibrium : float
+        The sheet's equilibrium shock position, 0.75 ft.
+    max_extension : float
+        The maximum-extension line, equilibrium + 2 in.
+    exceedance : Exceedance
+        Where ``shock`` passes ``max_extension`` (``exceedance.exceeded``).
+    static_tire_load : float
+        ``(m_s + m_u) g`` (N): a dynamic tire force below minus this lifts the tire.
+    """
+
+    response: Any
+    time: np.ndarray
+    chassis: np.ndarray
+    wheel_centre: np.ndarray
+    road: np.ndarray
+    mount: np.ndarray
+    shock: np.ndarray
+    equilibrium: float
+    max_extension: float
+    exceedance: Exceedance
+    static_tire_load: float
+
+    def summary(self) -> str:
+        """Peak values and the extension check, in the paper's feet and inches."""
+        ft, inch = 0.3048, 0.0254
+        r = self.response
+        lines = []
+        for name, label in (("body", "chassis displacement"), ("wheel", "wheel displacement"),
+                            ("tire_deflection", "tire deflection")):
+            value, when = r.peak(name)
+            lines.append(f"peak {label:22s} {value / ft:+8.4f} ft ({value / inch:+7.3f} in) at t = {when:.3f} s")
+        stroke = r.output("stroke")
+        for i, label in ((int(np.argmax(stroke)), "shock extension"), (int(np.argmin(stroke)), "shock compression")):
+            value = stroke[i]
+            lines.append(f"peak {label:22s} {value / ft:+8.4f} ft ({value / inch:+7.3f} in) at t = {r.time[i]:.3f} s")
+        for name, label, unit in (("body_accel", "chassis acceleration", "m/s^2"), ("tire_force", "dynamic tire force", "N")):
+            value, when = r.peak(name)
+            extra = f" ({value / STANDARD_GRAVITY:+.3f} g)" if unit == "m/s^2" else f" ({value / 4.4482216152605:+.1f} lbf)"
+            lines.append(f"peak {label:22s} {value:+8.4g} {unit}{extra} at t = {when:.3f} s")
+        # the tire lifts off when the dynamic force (compression positive) cancels the static load
+        low = float(np.min(r.output("tire_force")))
+        state = "LIFTS OFF (the linear tire model no longer holds)" if -low > self.static_tire_load else "stays on the ground"
+        lines.append(f"tire {state}: least dynamic tire force {low:+.1f} N, static load {self.static_tire_load:.1f} N")
+        ex = self.exceedance
+        limit = self.max_extension - self.equilibrium
+        if ex.exceeded:
+            spans = ", ".join(f"{a:.3f}-{b:.3f} s" for a, b in ex.intervals)
+            lines.append(f"shock extension EXCEEDS the limit ({limit / inch:.3g} in past equilibrium) by "
+                         f"{ex.excess / inch:.3f} in ({ex.excess * 1000:.2f} mm), first at t = {ex.first_time:.3f} s, "
+                         f"during {spans}: the linear model is being asked for too much")
+        else:
+            lines.append(f"shock extension stays {-ex.excess / inch:.3f} in ({-ex.excess * 1000:.2f} mm) below the "
+                         f"limit ({limit / inch:.3g} in past equilibrium); peak at t = {ex.peak_time:.3f} s")
+        return "\n".join(lines)
+
+
+def _limit_in_output_unit(response, output: str, limit) -> float:
+    from .errors import UnitError
+    from .units import unit_registry
+
+    unit = "m" if output.endswith("_elevation") else response.model.system.output_unit(output)
+    if isinstance(limit, str) or (hasattr(limit, "magnitude") and hasattr(limit, "dimensionality")):
+        import pint
+
+        quantity = unit_registry()(limit) if isinstance(limit, str) else limit
+        try:
+            return float(quantity.m_as(unit.replace("^", "**")))
+        except (pint.errors.DimensionalityError, AttributeError):
+            raise UnitError(f"limit={limit!s} cannot be compared with {output!r}, which is in {unit}") from None
+    return to_si(limit, "dimensionless", "limit")
+
+
+def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = "lsim",
+                  equilibrium="0.75 ft", max_extension="2 in") -> Figure9:
+    """Reproduce the signals of the paper's Figure 9 and check the shock's extension limit.
+
+    Parameters
+    ----------
+    car : QuarterCar, optional
+        Default :meth:`QuarterCar.mini_baja` (its modal model is simulated).
+    t : array_like, optional
+        Time grid; default 0 to 2 s with dt = 1 ms (the sheet plots 0-2 s in
+        0.04 s steps, which is too coarse for the 11.9 Hz wheel-hop mode).
+    speed : float, quantity or str
+        Vehicle speed (default the paper's 10 mph).
+    road : RoadProfile, optional
+        Default :func:`~suspension_ss.roads.paper_road` at *speed*.
+    method : {"lsim", "convolution"}
+        Solver.
+    equilibrium : float, quantity or str
+        The chassis equilibrium height of the sheet, 0.75 ft.
+    max_extension : float, quantity or str
+        Extension allowed beyond equilibrium, 2 in.
+
+    Returns
+    -------
+    Figure9
+
+    Warns
+    -----
+    LinearityWarning
+        If the shock extends past the maximum-extension line.
+    """
+    from .errors import LinearityWarning
+    from .quarter_car import QuarterCar
+    from .roads import paper_road
+
+    if car is None:
+        car = QuarterCar.mini_baja()
+    if t is None:
+        t = np.linspace(0.0, 2.0, 2001)
+    if road is None:
+        road = paper_road(speed)
+    eq = to_si(equilibrium, "length", "equilibrium")
+    travel = to_si(max_extension, "length", "max_extension")
+    resp = simulate(car.modal(), road, speed=speed, t=t, method=method)
+    body, wheel = resp.output("body"), resp.output("wheel")
+    mount = car.motion_ratio * wheel
+    shock = resp.output("stroke") + eq
+    ex = exceedance(resp, "stroke", travel)
+    ex = Exceedance("shock", eq + travel, True, ex.peak + eq, ex.peak_time, ex.excess, ex.intervals)
+    if ex.exceeded:
+        warnings.warn(
+            f"the shock extends {ex.excess * 1000:.2f} mm past its maximum extension (first at "
+            f"t = {ex.first_time:.3f} s): the linear model is valid for small motions only",
+            LinearityWarning, stacklevel=2,
+        )
+    radius = car.wheel_radius or 0.0
+    return Figure9(resp, np.asarray(resp.time), body + eq, wheel + radius, resp.output("road_elevation"),
+                   mount, shock, eq, eq + travel, ex, (car.sprung_mass + car.unsprung_mass) * STANDARD_GRAVITY)

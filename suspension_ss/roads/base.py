@@ -1,0 +1,369 @@
+"""The road-profile base class, its algebra and distance along the road.
+
+A :class:`RoadProfile` gives the road elevation ``y(s)`` (m, upward) at the
+distance ``s`` (m) along the path of a tire, and its slope ``dy/ds``.  Driven at
+a speed ``v`` it becomes the time signal ``y(t) = y(s(t))`` with rate
+``y'(t) = (dy/ds)(s(t)) v(t)``; :func:`suspension_ss.simulate` uses both, so the
+tire damper's share of the tire force comes from the exact derivative of the
+road the solver sees, never from a finite difference of samples.
+
+This module holds the base class, :func:`distance_travelled`, and the
+combinators: sums ``p + q`` (:class:`SumProfile`), scaling ``2 * p``
+(:class:`ScaledProfile`), shifts :meth:`RoadProfile.shifted`
+(:class:`ShiftedProfile`), :func:`sequence` and :func:`as_profile`.  The
+profiles themselves are in :mod:`suspension_ss.roads.obstacles` (bumps, steps,
+the paper's road), :mod:`suspension_ss.roads.data` (sampled data and Python
+callables) and :mod:`suspension_ss.roads.iso8608` (random roads).
+
+Profiles are frozen dataclasses; they are evaluated vectorised on numpy arrays.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._checks import positive, real_array
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..units import to_si
+
+__all__ = [
+    "RoadProfile",
+    "ScaledProfile",
+    "ShiftedProfile",
+    "SumProfile",
+    "as_profile",
+    "distance_travelled",
+    "sequence",
+]
+
+
+def _length(value, name, *, allow_zero=False, signed=False) -> float:
+    if signed:
+        return to_si(value, "length", name)
+    return positive(value, "length", name, allow_zero=allow_zero)
+
+
+def _distance_array(distance) -> np.ndarray:
+    if hasattr(distance, "magnitude") and hasattr(distance, "dimensionality"):
+        import pint
+
+        try:
+            distance = distance.m_as("m")
+        except pint.errors.DimensionalityError:
+            from ..errors import UnitError
+
+            raise UnitError(f"distance={distance!s}: expected a length") from None
+    return np.asarray(real_array(distance, "distance"), dtype=float)
+
+
+class RoadProfile:
+    """Base class of road profiles: ``elevation(s)`` and ``slope(s)`` in SI units.
+
+    Subclasses implement :meth:`_elevation` and :meth:`_slope` on float arrays.
+    At a kink (a slope discontinuity) :meth:`slope` returns the mean of the left
+    and right slopes, the value a Fourier series converges to; at a jump in
+    elevation (:class:`~suspension_ss.roads.Step`, :class:`~suspension_ss.roads.Pothole` edges) the slope ignores the Dirac
+    impulse of the true derivative.
+    """
+
+    def elevation(self, distance) -> np.ndarray:
+        """Road elevation (m) at *distance*.
+
+        Parameters
+        ----------
+        distance : array_like or pint.Quantity
+            Distances along the road (m).
+
+        Returns
+        -------
+        numpy.ndarray
+            Elevations (m), the shape of *distance*.
+
+        Raises
+        ------
+        InvalidParameterError
+            If the profile returns a non-finite value or the wrong shape.
+        """
+        s = _distance_array(distance)
+        return _checked(self._elevation(s), s, self, "elevation")
+
+    def slope(self, distance) -> np.ndarray:
+        """Exact road slope ``dy/ds`` (dimensionless) at *distance*.
+
+        Parameters
+        ----------
+        distance : array_like or pint.Quantity
+            Distances along the road (m).
+
+        Returns
+        -------
+        numpy.ndarray
+            Slopes (m/m), the shape of *distance*.
+        """
+        s = _distance_array(distance)
+        return _checked(self._slope(s), s, self, "slope")
+
+    __call__ = elevation
+
+    def _elevation(self, s: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _slope(self, s: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    # ------------------------------------------------------------ algebra
+    def __add__(self, other) -> RoadProfile:
+        if not isinstance(other, RoadProfile):
+            return NotImplemented
+        return SumProfile((self, other))
+
+    def __radd__(self, other) -> RoadProfile:
+        if isinstance(other, (int, float)) and other == 0:  # sum([...]) starts from 0
+            return self
+        return NotImplemented
+
+    def __mul__(self, factor) -> RoadProfile:
+        if isinstance(factor, bool) or not isinstance(factor, (int, float, np.floating, np.integer)):
+            return NotImplemented
+        return ScaledProfile(self, float(factor))
+
+    __rmul__ = __mul__
+
+    def __neg__(self) -> RoadProfile:
+        return ScaledProfile(self, -1.0)
+
+    def shifted(self, offset) -> RoadProfile:
+        """The same profile moved *offset* further along the road: ``q(s) = p(s - offset)``.
+
+        Parameters
+        ----------
+        offset : float or quantity
+            Distance (m); negative moves the profile towards the start.  A rear
+            tire a wheelbase ``L`` behind the front one is at ``s - L`` when the
+            front is at ``s``: it sees ``p.shifted(L)``.
+
+        Returns
+        -------
+        RoadProfile
+        """
+        return ShiftedProfile(self, _length(offset, "offset", signed=True))
+
+    # ------------------------------------------------------------ in time
+    def time_signal(self, t, speed) -> tuple[np.ndarray, np.ndarray]:
+        """Elevation ``y(t)`` (m) and rate ``y'(t)`` (m/s) driven at *speed* from s = 0 at t = 0.
+
+        Parameters
+        ----------
+        t : array_like
+            Times (s), increasing.
+        speed : float, quantity or callable
+            Constant speed (m/s, or e.g. ``"10 mph"``), or a callable ``v(t)`` in m/s;
+            see :func:`distance_travelled`.
+
+        Returns
+        -------
+        y, ydot : numpy.ndarray
+            ``y(s(t))`` and ``(dy/ds)(s(t)) * v(t)``: the exact slope, not a finite difference.
+        """
+        t = np.asarray(t, float)
+        s, v = distance_travelled(t, speed)
+        return self.elevation(s), self.slope(s) * v
+
+
+def distance_travelled(t, speed) -> tuple[np.ndarray, np.ndarray]:
+    """Distance ``s(t)`` (m) and speed ``v(t)`` (m/s) on the time grid *t*.
+
+    A constant *speed* gives ``s = v t`` exactly.  A callable ``v(t)`` (m/s) is
+    integrated from ``s(0) = 0`` by the trapezoidal rule on *t*, refined 8 times
+    between samples (error O((dt/8)^2) times ``v''``); the speed must stay positive.
+
+    Parameters
+    ----------
+    t : array_like
+        Times (s).
+    speed : float, quantity, str or callable
+        Constant speed, or ``v(t)`` in m/s.
+
+    Returns
+    -------
+    s, v : numpy.ndarray
+        Distance (m) and speed (m/s) at each time.
+
+    Raises
+    ------
+    InvalidParameterError
+        If the speed is zero or negative anywhere.
+    """
+    t = np.asarray(t, float)
+    if callable(speed) and not isinstance(speed, str):
+        refine = 8
+        t0 = min(0.0, float(t[0]))
+        grid = np.unique(np.concatenate([[t0, 0.0], t]))
+        frac = np.arange(refine) / refine
+        fine = np.append((grid[:-1, None] + np.diff(grid)[:, None] * frac).ravel(), grid[-1])
+        vf = np.broadcast_to(np.asarray(speed(fine), float), fine.shape)
+        if not np.all(np.isfinite(vf)) or np.any(vf <= 0):
+            bad = fine[~(np.isfinite(vf) & (vf > 0))][0]
+            raise InvalidParameterError(
+                f"speed(t) returned {float(np.broadcast_to(speed(np.array([bad])), (1,))[0])} at t={bad:g} s: "
+                "a speed profile must be positive and finite (reverse by mirroring the road instead)"
+            )
+        sf = np.concatenate([[0.0], np.cumsum(0.5 * (vf[1:] + vf[:-1]) * np.diff(fine))])
+        sf -= np.interp(0.0, fine, sf)
+        return np.interp(t, fine, sf), np.interp(t, fine, vf)
+    v = positive(speed, "speed", "speed")
+    return v * t, np.full(t.shape, v)
+
+
+def _checked(values, s: np.ndarray, profile, what: str) -> np.ndarray:
+    arr = np.asarray(values, dtype=float)
+    if arr.shape != s.shape:
+        raise InvalidParameterError(
+            f"road {describe(profile)} returned {what} of shape {arr.shape} for distances of shape "
+            f"{s.shape}: a road callable must be vectorised (numpy functions, or wrap it in numpy.vectorize)"
+        )
+    bad = ~np.isfinite(arr)
+    if np.any(bad):
+        i = np.flatnonzero(bad.ravel())[0]
+        raise InvalidParameterError(
+            f"road {describe(profile)} returned {what} {arr.ravel()[i]} at distance {s.ravel()[i]:g} m: "
+            "every elevation must be finite"
+        )
+    return arr
+
+
+def _window(s, start, length):
+    return (s >= start) & (s < start + length)
+
+
+def _at_kinks(s, slope, kinks):
+    """*slope* with the value at each kink ``(position, left, right)`` set to the mean of the sides."""
+    out = np.array(slope, dtype=float)
+    for pos, left, right in kinks:
+        out = np.where(s == pos, 0.5 * (left + right), out)
+    return out
+
+
+# ----------------------------------------------------------------- combinators
+@dataclass(frozen=True)
+class SumProfile(RoadProfile):
+    """The sum of several profiles (superposed obstacles); also made by ``p + q``.
+
+    Parameters
+    ----------
+    profiles : tuple of RoadProfile
+        The terms.
+    """
+
+    profiles: tuple
+
+    def _elevation(self, s):
+        return sum((p.elevation(s) for p in self.profiles), np.zeros_like(s))
+
+    def _slope(self, s):
+        return sum((p.slope(s) for p in self.profiles), np.zeros_like(s))
+
+
+@dataclass(frozen=True)
+class ScaledProfile(RoadProfile):
+    """``factor * profile``; also made by ``factor * p``.
+
+    Parameters
+    ----------
+    profile : RoadProfile
+        The profile scaled.
+    factor : float
+        The factor.
+    """
+
+    profile: RoadProfile
+    factor: float
+
+    def _elevation(self, s):
+        return self.factor * self.profile.elevation(s)
+
+    def _slope(self, s):
+        return self.factor * self.profile.slope(s)
+
+
+@dataclass(frozen=True)
+class ShiftedProfile(RoadProfile):
+    """``profile(s - offset)``: the profile moved *offset* metres down the road.
+
+    Parameters
+    ----------
+    profile : RoadProfile
+        The profile moved.
+    offset : float
+        Distance (m); see :meth:`RoadProfile.shifted`.
+    """
+
+    profile: RoadProfile
+    offset: float
+
+    def _elevation(self, s):
+        return self.profile.elevation(s - self.offset)
+
+    def _slope(self, s):
+        return self.profile.slope(s - self.offset)
+
+
+def sequence(*items) -> RoadProfile:
+    """Obstacles one after another: ``sequence((0, bump), (12, "3 m", log), ...)``.
+
+    Each item is ``(start, profile)``: *profile* is shifted so that its own
+    distance 0 falls at *start* (m or a quantity); the results are summed.  Build
+    the obstacles with ``start=0`` and let :func:`sequence` place them.
+
+    Parameters
+    ----------
+    *items : tuple of (float or quantity, RoadProfile)
+        The obstacles and where each begins.
+
+    Returns
+    -------
+    SumProfile
+
+    Examples
+    --------
+    >>> from suspension_ss.roads import CosineBump, Pothole
+    >>> road = sequence((0.0, CosineBump(0.05, 1.0)), (5.0, Pothole(0.03, 0.5)))
+    >>> road.elevation([0.5, 5.25]).round(3)
+    array([ 0.05, -0.03])
+    """
+    parts = []
+    for k, item in enumerate(items):
+        if not (isinstance(item, tuple) and len(item) == 2 and isinstance(item[1], RoadProfile)):
+            raise ParameterTypeError(f"sequence item {k}={describe(item)}: expected (start, RoadProfile)")
+        parts.append(item[1].shifted(_length(item[0], f"start of item {k}", signed=True)))
+    if not parts:
+        raise InvalidParameterError("sequence() needs at least one (start, profile) item")
+    return SumProfile(tuple(parts))
+
+
+def as_profile(road, name: str = "road") -> RoadProfile:
+    """Return *road* as a :class:`RoadProfile` (a plain callable is wrapped in :class:`~suspension_ss.roads.CallableProfile`).
+
+    Parameters
+    ----------
+    road : RoadProfile or callable
+        The road.
+    name : str
+        Parameter name for the error message.
+
+    Returns
+    -------
+    RoadProfile
+    """
+    if isinstance(road, RoadProfile):
+        return road
+    if callable(road):
+        # data.py subclasses RoadProfile, so it is imported on use, not at the top
+        from .data import CallableProfile
+
+        return CallableProfile(road)
+    raise ParameterTypeError(
+        f"{name}={describe(road)}: expected a suspension_ss.roads.RoadProfile or a callable of distance (m)"
+    )

@@ -1,0 +1,211 @@
+"""Road profiles from data and code: measured samples and Python callables.
+
+* :class:`SampledProfile`: elevations at distances (arrays, or a CSV file with
+  :meth:`SampledProfile.from_csv`), interpolated linearly or by cubic splines;
+* :class:`CallableProfile`: any vectorised Python function of distance, with
+  its exact slope or a fourth-order central difference of the function.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .._checks import real_array
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..units import to_si
+from .base import RoadProfile, _checked, _distance_array
+
+__all__ = ["CallableProfile", "SampledProfile"]
+
+_KINDS = ("linear", "cubic", "pchip")
+_OUTSIDE = ("error", "hold", "zero")
+
+
+@dataclass(frozen=True, eq=False)
+class SampledProfile(RoadProfile):
+    """A measured road: elevations at distances, interpolated.
+
+    Parameters
+    ----------
+    distance, elevation_data : array_like or pint.Quantity
+        Strictly increasing distances (m) and elevations (m), at least 2 points
+        (``elevation_data``, because :meth:`elevation` is the interpolant).
+    kind : {"linear", "cubic", "pchip"}
+        ``"linear"`` (default): piecewise linear, slope piecewise constant with the
+        mean of the two neighbouring slopes at a data point (the derivative of the
+        interpolant is undefined there; the mean is its Fourier-series value and a
+        second-order estimate where the road is smooth).  ``"cubic"``: a
+        not-a-knot cubic spline (:class:`scipy.interpolate.CubicSpline`);
+        ``"pchip"``: monotone cubic (:class:`scipy.interpolate.PchipInterpolator`).
+        Both have a continuous exact derivative.
+    outside : {"error", "hold", "zero"}
+        Beyond the data: raise (default), hold the end values, or use 0.
+
+    Raises
+    ------
+    InvalidParameterError
+        For mismatched, non-finite, too short or non-increasing data.
+    """
+
+    distance: Any
+    elevation_data: Any
+    kind: str = "linear"
+    outside: str = "error"
+    _interp: Any = field(init=False, repr=False, default=None)
+
+    def __post_init__(self):
+        x = _distance_array(self.distance)
+        y = np.asarray(real_array(self.elevation_data, "elevation"), float)
+        if hasattr(self.elevation_data, "dimensionality"):
+            y = np.asarray(self.elevation_data.m_as("m"), float)
+        if x.ndim != 1 or x.shape != y.shape or x.size < 2:
+            raise InvalidParameterError(
+                f"distance has shape {x.shape} and elevation {y.shape}: expected two 1-D arrays "
+                "of the same length, at least 2 points"
+            )
+        if np.any(np.diff(x) <= 0):
+            i = int(np.flatnonzero(np.diff(x) <= 0)[0])
+            raise InvalidParameterError(
+                f"distance must be strictly increasing: distance[{i}]={x[i]:g} m, distance[{i + 1}]={x[i + 1]:g} m; "
+                "sort the data and remove duplicates"
+            )
+        if self.kind not in _KINDS:
+            raise InvalidParameterError(f"kind={self.kind!r}: expected one of {list(_KINDS)}")
+        if self.outside not in _OUTSIDE:
+            raise InvalidParameterError(f"outside={self.outside!r}: expected one of {list(_OUTSIDE)}")
+        x.setflags(write=False)
+        y.setflags(write=False)
+        object.__setattr__(self, "distance", x)
+        object.__setattr__(self, "elevation_data", y)
+        if self.kind != "linear":
+            from scipy.interpolate import CubicSpline, PchipInterpolator
+
+            cls = CubicSpline if self.kind == "cubic" else PchipInterpolator
+            object.__setattr__(self, "_interp", cls(x, y))
+
+    @classmethod
+    def from_csv(cls, path, *, distance_column=0, elevation_column=1, distance_unit="m",
+                 elevation_unit="m", delimiter=",", skip_header=None, **kwargs) -> SampledProfile:
+        """Read distance and elevation columns from a CSV file.
+
+        Parameters
+        ----------
+        path : str or path-like
+            The file.  A first line that is not numeric is taken as a header.
+        distance_column, elevation_column : int or str
+            Column indices, or header names.
+        distance_unit, elevation_unit : str
+            Units of the columns, e.g. ``"ft"`` or ``"mm"``.
+        delimiter : str
+            Column separator.
+        skip_header : int, optional
+            Lines to skip; default: 1 if the first line is a header, else 0.
+        **kwargs
+            ``kind`` and ``outside``, as for the constructor.
+        """
+        import csv
+
+        with open(path, newline="") as fh:
+            rows = [r for r in csv.reader(fh, delimiter=delimiter) if r and any(c.strip() for c in r)]
+        if not rows:
+            raise InvalidParameterError(f"path={str(path)!r}: the CSV file has no data")
+        header = None
+        if skip_header is None:
+            try:
+                [float(c) for c in rows[0]]
+                skip_header = 0
+            except ValueError:
+                skip_header = 1
+        if skip_header:
+            header = [c.strip() for c in rows[skip_header - 1]]
+        cols = []
+        for col, label in ((distance_column, "distance_column"), (elevation_column, "elevation_column")):
+            if isinstance(col, str):
+                if header is None or col not in header:
+                    raise InvalidParameterError(
+                        f"{label}={col!r} is not a column of {str(path)!r}; its header is {header}"
+                    )
+                col = header.index(col)
+            cols.append(col)
+        try:
+            data = np.array([[float(r[c]) for c in cols] for r in rows[skip_header:]])
+        except (ValueError, IndexError) as err:
+            raise InvalidParameterError(f"path={str(path)!r}: could not read numeric columns {cols} ({err})") from None
+        sx = to_si(f"1 {distance_unit}", "length", "distance_unit")
+        sy = to_si(f"1 {elevation_unit}", "length", "elevation_unit")
+        return cls(data[:, 0] * sx, data[:, 1] * sy, **kwargs)
+
+    def _outside(self, s):
+        lo, hi = self.distance[0], self.distance[-1]
+        out = (s < lo) | (s > hi)
+        if self.outside == "error" and np.any(out):
+            bad = s[out]
+            raise InvalidParameterError(
+                f"the road data covers {lo:g} to {hi:g} m but distances {bad.min():g} to {bad.max():g} m "
+                "were asked for: shorten the simulation, extend the data, or pass outside='hold' or 'zero'"
+            )
+        return out
+
+    def _elevation(self, s):
+        out = self._outside(s)
+        sc = np.clip(s, self.distance[0], self.distance[-1])
+        y = np.interp(sc, self.distance, self.elevation_data) if self._interp is None else self._interp(sc)
+        return np.where(out & (self.outside == "zero"), 0.0, y)
+
+    def _slope(self, s):
+        out = self._outside(s)
+        x, y = self.distance, self.elevation_data
+        if self._interp is not None:
+            d = self._interp(np.clip(s, x[0], x[-1]), 1)
+        else:
+            g = np.diff(y) / np.diff(x)
+            i = np.clip(np.searchsorted(x, s, side="right") - 1, 0, g.size - 1)
+            d = g[i]
+            at = np.searchsorted(x, s)
+            on_knot = (at < x.size) & (x[np.minimum(at, x.size - 1)] == s)
+            k = np.minimum(at, x.size - 1)
+            left = g[np.clip(k - 1, 0, g.size - 1)]
+            right = g[np.clip(k, 0, g.size - 1)]
+            mean = np.where(k == 0, 0.5 * right if self.outside != "error" else right,
+                            np.where(k == x.size - 1, 0.5 * left if self.outside != "error" else left,
+                                     0.5 * (left + right)))
+            d = np.where(on_knot, mean, d)
+        return np.where(out, 0.0, d)
+
+
+@dataclass(frozen=True, eq=False)
+class CallableProfile(RoadProfile):
+    """Any vectorised Python function of distance (m) returning elevation (m).
+
+    Parameters
+    ----------
+    func : callable
+        ``func(s)`` for a float array ``s``, returning an array of the same shape.
+    slope : callable, optional
+        Its exact derivative ``dy/ds``.  If omitted, the slope is a fourth-order
+        central difference *of the function itself* (evaluated off the grid, not a
+        difference of samples) with step ``h = eps^(1/5) max(1 m, |s|)`` (about
+        7e-4 m): error near 1e-11 m/m for a smooth road.  Give *slope_func* for a
+        function with kinks.
+    """
+
+    func: Callable
+    slope_func: Callable | None = None
+
+    def __post_init__(self):
+        if not callable(self.func):
+            raise ParameterTypeError(f"road={describe(self.func)}: expected a callable of distance")
+
+    def _elevation(self, s):
+        return self.func(s)
+
+    def _slope(self, s):
+        if self.slope_func is not None:
+            return self.slope_func(s)
+        h = np.finfo(float).eps ** 0.2 * np.maximum(1.0, np.abs(s))
+        f = lambda x: _checked(self.func(x), x, self, "elevation")
+        return (8 * (f(s + h) - f(s - h)) - (f(s + 2 * h) - f(s - 2 * h))) / (12 * h)
