@@ -27,9 +27,23 @@ def test_doctests(module):
     assert result.failed == 0
 
 
+def _public_objects():
+    import suspension_ss.plots.frequency
+    import suspension_ss.plots.modes
+    import suspension_ss.plots.time
+
+    for module in (suspension_ss, suspension_ss.roads, suspension_ss.plots.frequency,
+                   suspension_ss.plots.modes, suspension_ss.plots.time):
+        for name in module.__all__:
+            yield f"{module.__name__.removeprefix('suspension_ss').lstrip('.') or 'ss'}.{name}", getattr(module, name)
+
+
 def _public_callables():
-    for name in suspension_ss.__all__:
-        obj = getattr(suspension_ss, name)
+    seen = set()
+    for name, obj in _public_objects():
+        if id(obj) in seen or not callable(obj):
+            continue
+        seen.add(id(obj))
         if inspect.isclass(obj) and issubclass(obj, BaseException):
             continue
         yield name, obj

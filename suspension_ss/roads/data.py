@@ -185,7 +185,7 @@ class CallableProfile(RoadProfile):
     ----------
     func : callable
         ``func(s)`` for a float array ``s``, returning an array of the same shape.
-    slope : callable, optional
+    slope_func : callable, optional
         Its exact derivative ``dy/ds``.  If omitted, the slope is a fourth-order
         central difference *of the function itself* (evaluated off the grid, not a
         difference of samples) with step ``h = eps^(1/5) max(1 m, |s|)`` (about
