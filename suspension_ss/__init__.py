@@ -16,9 +16,9 @@ from .errors import (
 from .figure9 import Exceedance, exceedance
 from .fourier import FourierSeries, fourier_series
 from .frequency import frequency_response, modal_frf, transmissibility
+from .half_car import HalfCar
 from .mechanical import MechanicalSystem, Output, RoadInput
 from .modal import ModalInput, ModalModel, Rayleigh
-from .half_car import HalfCar
 from .periodic import periodic_response
 from .quarter_car import Linkage, QuarterCar, wheel_rate_factor
 from .report import Worksheet, modal_worksheet
