@@ -228,6 +228,9 @@ class MechanicalSystem:
                 raise InvalidParameterError(
                     f"dof_names has {len(dofs)} names for {n} degrees of freedom: give one name each"
                 )
+            if len(set(dofs)) != n:
+                twice = sorted({d for d in dofs if dofs.count(d) > 1})
+                raise InvalidParameterError(f"dof_names={list(dofs)} repeats {twice}: every name must be unique")
         set_("mass", m)
         set_("stiffness", k)
         set_("damping", c)
@@ -244,6 +247,12 @@ class MechanicalSystem:
         for rname, spec in dict(road_inputs or {}).items():
             _checks.signal_name(rname, "road_inputs")
             if isinstance(spec, Mapping):
+                unknown = set(spec) - {"stiffness", "damping"}
+                if unknown or "stiffness" not in spec:
+                    raise InvalidParameterError(
+                        f"road_inputs[{rname!r}] has keys {sorted(spec)}: expected 'stiffness' "
+                        "and optionally 'damping'"
+                    )
                 spec = RoadInput(**spec)
             if not isinstance(spec, RoadInput):
                 raise ParameterTypeError(
