@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._checks import positive, real_array
+from ._quantity import magnitude
 from .errors import InvalidParameterError, ParameterTypeError, describe
 
 __all__ = ["FIGURE4_PERIOD", "PERIODIC_RTOL", "FourierSeries", "figure4_forcing", "fourier_series"]
@@ -172,15 +173,20 @@ class FourierSeries:
 
         Parameters
         ----------
-        t : float or array_like
+        t : float, array_like or pint.Quantity
             Time (s), any shape.
 
         Returns
         -------
         float or numpy.ndarray
             ``G(t)`` in the shape of *t*.
+
+        Raises
+        ------
+        UnitError
+            If *t* is a quantity that is not a time.
         """
-        tt = real_array(t, "t")
+        tt = real_array(magnitude(t, "s", "t", "time"), "t")
         phase = np.multiply.outer(tt, self.harmonics)
         g = np.cos(phase) @ self.a + np.sin(phase) @ self.b - self.a[0] / 2
         return float(g) if tt.ndim == 0 else g
@@ -199,7 +205,7 @@ class FourierSeries:
         -------
         numpy.ndarray
         """
-        t = np.linspace(0.0, self.period, 1001) if t is None else real_array(t, "t")
+        t = np.linspace(0.0, self.period, 1001) if t is None else real_array(magnitude(t, "s", "t", "time"), "t")
         return self(t) - sample(signal, t, "signal")
 
 
@@ -208,8 +214,17 @@ def sample(signal, t: np.ndarray, name: str) -> np.ndarray:
     if not callable(signal):
         raise ParameterTypeError(f"{name}={describe(signal)}: expected a callable of time")
     try:
-        values = np.asarray(signal(t), dtype=float)
-        if values.shape != t.shape:
+        raw = np.asarray(signal(t))
+    except (TypeError, ValueError):
+        raw = None
+    if raw is not None and np.iscomplexobj(raw):
+        raise ParameterTypeError(
+            f"{name}(t) returned complex values ({describe(raw)}): the signal must be real; "
+            "pass its real part (or decompose the real and imaginary parts separately)"
+        )
+    try:
+        values = None if raw is None else raw.astype(float)
+        if values is not None and values.shape != t.shape:
             values = np.broadcast_to(values, t.shape).copy() if values.ndim == 0 else None
     except (TypeError, ValueError):
         values = None

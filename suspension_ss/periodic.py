@@ -25,6 +25,7 @@ import numpy as np
 
 from . import fourier as _fourier
 from ._checks import positive, real_array
+from ._quantity import magnitude
 from ._statespace import output_matrices, resolve_model
 from .errors import InvalidParameterError, ParameterTypeError, describe
 from .fourier import FourierSeries, fourier_series
@@ -87,7 +88,7 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     period : float or quantity
         The period in time (s), or with *speed* the spatial period of the
         profile (m).  ``None`` for a FourierSeries (its own period).
-    t : array_like
+    t : array_like or pint.Quantity
         Times (s) at which to evaluate the steady state.
     n_max : int
         Highest harmonic kept (default 20, the paper's); a FourierSeries with
@@ -118,6 +119,8 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
         times, or a model with an undamped or rigid-body mode hit by a harmonic.
     ParameterTypeError
         For a non-integer ``n_max`` or a signal that is not callable.
+    UnitError
+        For a period, speed or times of the wrong dimension.
 
     Examples
     --------
@@ -155,7 +158,7 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
             raise InvalidParameterError(f"input={name!r} is not an input of {system.name!r}; choose one of {inputs}")
     if not drives:
         raise InvalidParameterError("signal is an empty mapping: name at least one input and its signal")
-    time = real_array(t, "t")
+    time = real_array(magnitude(t, "s", "t", "time"), "t")
     if time.ndim == 0:
         time = time.reshape(1)
     if time.ndim != 1 or time.size == 0:

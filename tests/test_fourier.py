@@ -171,3 +171,16 @@ def test_bad_input():
 
 def test_public_names():
     assert ss.fourier_series is fourier_series and ss.FourierSeries is FourierSeries
+
+
+def test_times_with_units_and_complex_signals():
+    # G(t) of a quantity used to strip the unit (250 ms read as 250 s): here sin(2 pi t) at 1/4 s = 1
+    g = fourier_series(lambda t: np.sin(2 * np.pi * t), 1.0, 3)
+    q = ss.unit_registry().Quantity
+    assert g(q(250.0, "ms")) == pytest.approx(1.0, abs=1e-14)
+    np.testing.assert_allclose(g(q([0.25, 0.5], "s")), g(np.array([0.25, 0.5])), rtol=0, atol=0)
+    with pytest.raises(UnitError, match="t=.*expected a time"):
+        g(q(1.0, "m"))
+    # a complex signal used to lose its imaginary part silently
+    with pytest.raises(ParameterTypeError, match="complex"):
+        fourier_series(lambda t: np.exp(2j * np.pi * t), 1.0, 3)

@@ -208,3 +208,15 @@ def test_bad_input(car):
 
 def test_public_name():
     assert ss.periodic_response is periodic_response
+
+
+def test_times_with_units(car):
+    # times in ms used to be stripped to their magnitude (read as seconds): a wrong steady state
+    q = ss.unit_registry().Quantity
+    t = np.linspace(0.0, 1.0, 11)
+    in_s = periodic_response(car, road, T, t)
+    in_ms = periodic_response(car, road, T, q(1000 * t, "ms"))
+    np.testing.assert_allclose(in_ms.outputs, in_s.outputs, rtol=0, atol=1e-15 * np.abs(in_s.outputs).max())
+    np.testing.assert_allclose(in_ms.time, t)
+    with pytest.raises(ss.UnitError, match="t=.*expected a time"):
+        periodic_response(car, road, T, q(t, "m"))
