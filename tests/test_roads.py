@@ -266,3 +266,26 @@ def test_iso8608_reproducible_and_validated():
         ISO8608Road("A", n_min=3.0, n_max=1.0)
     with pytest.raises(InvalidParameterError, match="road_class=-1"):
         ISO8608Road(-1.0)
+
+
+def test_quantities_and_callables_found_in_review():
+    from suspension_ss.units import unit_registry
+
+    q = unit_registry().Quantity
+    bump = CosineBump(0.1, 1.0)
+    # times in ms are converted, not stripped (250 ms at 2 m/s is the bump's crest at 0.5 m)
+    y, ydot = bump.time_signal(q([250.0, 100.0], "ms"), 2.0)
+    np.testing.assert_allclose(y, bump.elevation([0.5, 0.2]))
+    np.testing.assert_allclose(ydot, 2.0 * bump.slope([0.5, 0.2]))
+    with pytest.raises(UnitError, match="t=.*expected a time"):
+        bump.time_signal(q([1.0], "m"), 2.0)
+    # sampled elevations with units: mm converted, kg refused with the package's error
+    np.testing.assert_allclose(SampledProfile([0, 1, 2], q([0, 10, 0], "mm")).elevation([0.5]), [0.005])
+    with pytest.raises(UnitError, match="elevation=.*expected a length"):
+        SampledProfile([0, 1, 2], q([0, 10, 0], "kg"))
+    with pytest.raises(ParameterTypeError, match="slope_func=3"):
+        CallableProfile(np.sin, 3)
+    with pytest.raises(ParameterTypeError, match="complex"):
+        as_profile(lambda s: 1j * s).elevation([1.0])
+    with pytest.raises(InvalidParameterError, match="waviness=nan"):
+        ISO8608Road("C", waviness=float("nan"))

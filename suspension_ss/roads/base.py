@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._checks import positive, real_array
+from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 
@@ -85,6 +86,8 @@ class RoadProfile:
         ------
         InvalidParameterError
             If the profile returns a non-finite value or the wrong shape.
+        ParameterTypeError
+            If the profile returns complex or non-numeric values.
         """
         s = _distance_array(distance)
         return _checked(self._elevation(s), s, self, "elevation")
@@ -166,8 +169,13 @@ class RoadProfile:
         -------
         y, ydot : numpy.ndarray
             ``y(s(t))`` and ``(dy/ds)(s(t)) * v(t)``: the exact slope, not a finite difference.
+
+        Raises
+        ------
+        UnitError
+            If *t* is a quantity that is not a time.
         """
-        t = np.asarray(t, float)
+        t = np.asarray(real_array(magnitude(t, "s", "t", "time"), "t"), float)
         s, v = distance_travelled(t, speed)
         return self.elevation(s), self.slope(s) * v
 
@@ -194,7 +202,10 @@ def distance_travelled(t, speed) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     InvalidParameterError
-        If the speed is zero or negative anywhere.
+        If the speed is zero, negative or not finite anywhere, or a speed profile
+        returns the wrong shape.
+    ParameterTypeError
+        If a speed profile returns complex or non-numeric values.
     """
     t = np.asarray(t, float)
     if callable(speed) and not isinstance(speed, str):
@@ -203,7 +214,17 @@ def distance_travelled(t, speed) -> tuple[np.ndarray, np.ndarray]:
         grid = np.unique(np.concatenate([[t0, 0.0], t]))
         frac = np.arange(refine) / refine
         fine = np.append((grid[:-1, None] + np.diff(grid)[:, None] * frac).ravel(), grid[-1])
-        vf = np.broadcast_to(np.asarray(speed(fine), float), fine.shape)
+        raw = np.asarray(speed(fine))
+        if np.iscomplexobj(raw) or raw.dtype.kind not in "biuf":
+            raise ParameterTypeError(
+                f"speed(t) returned {describe(raw)} ({raw.dtype}): a speed profile must return real speeds in m/s"
+            )
+        if raw.shape not in ((), fine.shape):
+            raise InvalidParameterError(
+                f"speed(t) returned shape {raw.shape} for times of shape {fine.shape}: a speed profile must "
+                "be vectorised, returning one speed (m/s) per time"
+            )
+        vf = np.broadcast_to(raw.astype(float), fine.shape)
         if not np.all(np.isfinite(vf)) or np.any(vf <= 0):
             bad = fine[~(np.isfinite(vf) & (vf > 0))][0]
             raise InvalidParameterError(
@@ -218,7 +239,13 @@ def distance_travelled(t, speed) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _checked(values, s: np.ndarray, profile, what: str) -> np.ndarray:
-    arr = np.asarray(values, dtype=float)
+    raw = np.asarray(values)
+    if np.iscomplexobj(raw) or raw.dtype.kind not in "biuf":
+        raise ParameterTypeError(
+            f"road {describe(profile)} returned {what} {describe(raw)} of type {raw.dtype}: "
+            f"a road callable must return real {what}s (m, or m/m for a slope) as floats"
+        )
+    arr = raw.astype(float)
     if arr.shape != s.shape:
         raise InvalidParameterError(
             f"road {describe(profile)} returned {what} of shape {arr.shape} for distances of shape "
@@ -229,7 +256,7 @@ def _checked(values, s: np.ndarray, profile, what: str) -> np.ndarray:
         i = np.flatnonzero(bad.ravel())[0]
         raise InvalidParameterError(
             f"road {describe(profile)} returned {what} {arr.ravel()[i]} at distance {s.ravel()[i]:g} m: "
-            "every elevation must be finite"
+            f"every {what} must be finite"
         )
     return arr
 

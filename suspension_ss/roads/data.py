@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from .._checks import real_array
+from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .base import RoadProfile, _checked, _distance_array
@@ -49,6 +50,8 @@ class SampledProfile(RoadProfile):
     ------
     InvalidParameterError
         For mismatched, non-finite, too short or non-increasing data.
+    UnitError
+        For quantities that are not lengths.
     """
 
     distance: Any
@@ -59,9 +62,7 @@ class SampledProfile(RoadProfile):
 
     def __post_init__(self):
         x = _distance_array(self.distance)
-        y = np.asarray(real_array(self.elevation_data, "elevation"), float)
-        if hasattr(self.elevation_data, "dimensionality"):
-            y = np.asarray(self.elevation_data.m_as("m"), float)
+        y = np.asarray(real_array(magnitude(self.elevation_data, "m", "elevation", "length"), "elevation"), float)
         if x.ndim != 1 or x.shape != y.shape or x.size < 2:
             raise InvalidParameterError(
                 f"distance has shape {x.shape} and elevation {y.shape}: expected two 1-D arrays "
@@ -191,6 +192,11 @@ class CallableProfile(RoadProfile):
         difference of samples) with step ``h = eps^(1/5) max(1 m, |s|)`` (about
         7e-4 m): error near 1e-11 m/m for a smooth road.  Give *slope_func* for a
         function with kinks.
+
+    Raises
+    ------
+    ParameterTypeError
+        If *func* or *slope_func* is not callable.
     """
 
     func: Callable
@@ -199,6 +205,10 @@ class CallableProfile(RoadProfile):
     def __post_init__(self):
         if not callable(self.func):
             raise ParameterTypeError(f"road={describe(self.func)}: expected a callable of distance")
+        if self.slope_func is not None and not callable(self.slope_func):
+            raise ParameterTypeError(
+                f"slope_func={describe(self.slope_func)}: expected a callable of distance returning dy/ds, or None"
+            )
 
     def _elevation(self, s):
         return self.func(s)

@@ -168,6 +168,7 @@ class ISO8608Road(RoadProfile):
         length = _length(self.length, "length")
         n_min = to_si(self.n_min, "dimensionless", "n_min")
         n_max = to_si(self.n_max, "dimensionless", "n_max")
+        waviness = to_si(self.waviness, "dimensionless", "waviness")
         if not 0 < n_min < n_max:
             raise InvalidParameterError(
                 f"n_min={n_min:g}, n_max={n_max:g}: expected 0 < n_min < n_max (cycles/m)"
@@ -187,9 +188,10 @@ class ISO8608Road(RoadProfile):
                 f"seed={describe(self.seed)}: expected an int, a numpy.random.Generator or None"
             )
         n = k / length
-        amp = np.sqrt(2.0 * level * (n / N0) ** (-float(self.waviness)) / length)
+        amp = np.sqrt(2.0 * level * (n / N0) ** (-waviness) / length)
         phases = rng.uniform(0.0, 2.0 * np.pi, n.size)
         for name, value in (("level", level), ("length", length), ("n_min", n_min), ("n_max", n_max),
+                            ("waviness", waviness),
                             ("frequencies", n), ("amplitudes", amp), ("phases", phases)):
             if isinstance(value, np.ndarray):
                 value.setflags(write=False)
