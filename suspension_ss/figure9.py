@@ -102,6 +102,10 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
     ------
     UnitError
         If *limit* has a dimension other than the output's.
+    InvalidParameterError
+        If *output* is not an output of the response.
+    ParameterTypeError
+        If *response* is not a simulation response or *upper* not a bool.
 
     Examples
     --------
@@ -111,8 +115,16 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
     >>> exceedance(resp, "stroke", "2 in").exceeded
     False
     """
+    from .errors import ParameterTypeError, describe
+
+    if not (hasattr(response, "output") and hasattr(response, "model") and hasattr(response, "time")):
+        raise ParameterTypeError(
+            f"response={describe(response)}: expected a SimulationResponse from suspension_ss.simulate"
+        )
+    if not isinstance(upper, (bool, np.bool_)):
+        raise ParameterTypeError(f"upper={describe(upper)}: expected True (a maximum) or False (a minimum)")
+    y = response.output(output)  # an unknown name fails here, naming the outputs
     lim = _limit_in_output_unit(response, output, limit)
-    y = response.output(output)
     tt = np.asarray(response.time)
     over = (y - lim) if upper else (lim - y)
     i = int(np.argmax(over))
@@ -132,6 +144,7 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
             start = None
     if start is not None:
         intervals.append((float(start), float(tt[-1])))
+    intervals = [(float(a), float(b)) for a, b in intervals]
     return Exceedance(output, lim, upper, float(y[i]), float(tt[i]), float(over[i]), tuple(intervals))
 
 
@@ -214,9 +227,12 @@ class Figure9:
 
 def _limit_in_output_unit(response, output: str, limit) -> float:
     from .errors import UnitError
+    from .modal import ModalModel
     from .units import unit_registry
 
-    unit = "m" if output.endswith("_elevation") else response.model.system.output_unit(output)
+    model = response.model
+    system = model.system if isinstance(model, ModalModel) else model  # a MechanicalSystem is its own
+    unit = "m" if output.endswith("_elevation") else system.output_unit(output)
     if isinstance(limit, str) or (hasattr(limit, "magnitude") and hasattr(limit, "dimensionality")):
         import pint
 
@@ -254,6 +270,11 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     -------
     Figure9
 
+    Raises
+    ------
+    ParameterTypeError
+        If *car* is not a QuarterCar.
+
     Warns
     -----
     LinearityWarning
@@ -265,6 +286,13 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
 
     if car is None:
         car = QuarterCar.mini_baja()
+    if not isinstance(car, QuarterCar):
+        from .errors import ParameterTypeError, describe
+
+        raise ParameterTypeError(
+            f"car={describe(car)}: Figure 9 is the quarter car's (its A-arm mount and wheel radius); "
+            "pass a QuarterCar, or use simulate() and exceedance() for other models"
+        )
     if t is None:
         t = np.linspace(0.0, 2.0, 2001)
     if road is None:

@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from ._checks import real_array
+from ._quantity import magnitude
 from ._statespace import output_matrices, resolve_model
 from .errors import (
     InvalidParameterError,
@@ -146,10 +147,10 @@ def time_grid(t, name: str = "t") -> np.ndarray:
     ------
     InvalidParameterError
         Naming *name*, for an empty, too short, non-increasing or non-uniform grid.
+    UnitError
+        For a quantity that is not a time.
     """
-    if hasattr(t, "magnitude") and hasattr(t, "dimensionality"):
-        t = np.asarray(t.m_as("s"), float)
-    arr = np.asarray(real_array(t, name), float)
+    arr = np.asarray(real_array(magnitude(t, "s", name, "time"), name), float)
     if arr.ndim != 1 or arr.size < 2:
         raise InvalidParameterError(
             f"{name} has shape {arr.shape}: expected a 1-D array of at least 2 times, "
@@ -208,10 +209,11 @@ def _road_signals(system, road, speed, t):
     elif len(names) == 1:
         profiles = {names[0]: as_profile(road)}
     else:
+        first, second = names[0], names[1]
         raise InvalidParameterError(
             f"{system.name} has road inputs {list(names)}: pass road as a mapping "
-            "{input_name: profile}, e.g. {'front': p, 'rear': p.shifted(wheelbase)} "
-            "(the rear tire meets the road a wheelbase later)"
+            f"{{input_name: profile}}, e.g. {{{first!r}: p, {second!r}: p.shifted(wheelbase)}} "
+            "(a tire behind another meets the road a wheelbase later)"
         )
     if speed is None:
         raise InvalidParameterError("speed=None: a road needs a vehicle speed, e.g. speed='10 mph'")

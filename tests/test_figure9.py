@@ -106,3 +106,22 @@ def test_demo_writes_figure9_and_peaks(tmp_path):
     assert "peak shock extension" in text and "below the limit" in text
     data = paper_figure9()
     assert f"{np.max(data.response.output('stroke')) / INCH:+7.3f} in" in text
+
+
+def test_bad_models_and_outputs():
+    from suspension_ss.errors import ParameterTypeError
+
+    car = QuarterCar.mini_baja()
+    for wrong in (car.modal(), car.system()):
+        with pytest.raises(ParameterTypeError, match="pass a QuarterCar"):
+            paper_figure9(wrong)
+
+
+def test_plot_response_refuses_non_lengths(fig9):
+    # a body acceleration drawn on a "displacement [mm]" axis, scaled by 1e3, would be a wrong plot
+    with pytest.raises(InvalidParameterError, match="'body_accel', which is in m/s\\^2, not a length"):
+        plot_response(fig9.response, ("body", "body_accel"), unit="mm")
+    with pytest.raises(InvalidParameterError, match="output='chassis' is not an output"):
+        plot_response(fig9.response, ("chassis",))
+    ax = plot_response(fig9.response, "stroke", unit="in")  # one name as a string
+    np.testing.assert_allclose(ax.get_lines()[0].get_ydata(), fig9.response.output("stroke") / INCH)

@@ -352,3 +352,46 @@ def test_half_car_two_roads_with_wheelbase_delay():
     # a road left out of the mapping is flat
     only_front = simulate(modal, {front: bump}, speed=10.0, t=t)
     assert np.all(only_front.output(f"{rear}_elevation") == 0)
+
+
+def test_bad_input_found_in_review():
+    # each of these used to give a deep numpy/pint traceback or, for a complex road, a silently
+    # discarded imaginary part
+    from suspension_ss import HalfCar, UnitError
+    from suspension_ss.units import unit_registry
+
+    modal = QuarterCar.mini_baja().modal()
+    t = np.linspace(0, 1, 1001)
+    with pytest.raises(UnitError, match="t=.*meter.*expected a time"):
+        simulate(modal, paper_road(), speed=5.0, t=unit_registry().Quantity(t, "m"))
+    with pytest.raises(ParameterTypeError, match="returned elevation.*complex128.*real"):
+        simulate(modal, lambda s: 0.01 * np.exp(1j * s), speed=5.0, t=t)
+    with pytest.raises(ParameterTypeError, match="returned elevation.*real"):
+        simulate(modal, lambda s: np.full(s.shape, "a"), speed=5.0, t=t)
+    with pytest.raises(InvalidParameterError, match=r"speed\(t\) returned shape \(3,\).*vectorised"):
+        simulate(modal, paper_road(), speed=lambda tt: [5.0, 5.0, 5.0], t=t)
+    # the half car's message shows its own input names, not keys that would be refused
+    half = HalfCar(250, 180, 1.1, 1.3, 18e3, 20e3, 900, 1000, 20, 22, 150e3, 160e3).modal()
+    with pytest.raises(InvalidParameterError, match=r"e.g. \{'road_front': p, 'road_rear': p.shifted"):
+        simulate(half, CosineBump(0.05, 0.5), speed=10.0, t=t)
+
+
+def test_exceedance_of_a_full_state_response():
+    # simulate() accepts a MechanicalSystem; exceedance() used to fail on its response
+    # (AttributeError: no .system).  Second way to the numbers: the stroke samples themselves.
+    car = QuarterCar.mini_baja()
+    resp = simulate(car.system(), paper_road(), speed="10 mph", t=np.linspace(0, 2, 2001))
+    stroke = resp.output("stroke")
+    ex = exceedance(resp, "stroke", "2 in")
+    assert ex.limit == pytest.approx(2 * 0.0254)
+    assert ex.peak == stroke.max() and ex.excess == pytest.approx(stroke.max() - 2 * 0.0254)
+    # linear interpolation puts each crossing inside the sample interval where the sign changes
+    above = np.flatnonzero(stroke > 2 * 0.0254)
+    assert ex.first_time == pytest.approx(resp.time[above[0]], abs=1e-3)
+    assert all(type(a) is float and type(b) is float for a, b in ex.intervals)
+    with pytest.raises(ParameterTypeError, match="response=None"):
+        exceedance(None, "stroke", 0.05)
+    with pytest.raises(ParameterTypeError, match="upper='no'"):
+        exceedance(resp, "stroke", 0.05, upper="no")
+    with pytest.raises(InvalidParameterError, match="output='chassis' is not an output"):
+        exceedance(resp, "chassis", "2 in")

@@ -31,10 +31,28 @@ def plot_response(response, outputs=("body", "wheel", "road_elevation"), ax=None
     Returns
     -------
     matplotlib.axes.Axes
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown output or one that is not a length.
     """
     import matplotlib.pyplot as plt
 
+    from ..modal import ModalModel
+
     scale = _scale(unit)
+    outputs = [outputs] if isinstance(outputs, str) else list(outputs)
+    model = response.model
+    system = model.system if isinstance(model, ModalModel) else model
+    for name in outputs:
+        response.output(name)  # an unknown name fails here, naming the outputs
+        out_unit = "m" if name.endswith("_elevation") else system.output_unit(name)
+        if out_unit != "m":
+            raise InvalidParameterError(
+                f"outputs includes {name!r}, which is in {out_unit}, not a length: plot_response draws "
+                f"lengths on one axis in {unit}; plot {name!r} on its own axes from response.output({name!r})"
+            )
     if ax is None:
         _, ax = plt.subplots(figsize=(7, 4))
     for name in outputs:
