@@ -34,8 +34,9 @@ def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> n
 
     Parameters
     ----------
-    value : array_like or pint.Quantity
-        Frequencies; a bare number or array is taken to be in *unit* already.
+    value : array_like, pint.Quantity or str
+        Frequencies; a bare number or array is taken to be in *unit* already, a
+        string such as ``"2 Hz"`` or ``"600 rpm"`` is parsed with its unit.
     name : str
         Parameter name for error messages.
     unit : {"rad/s", "Hz"}
@@ -57,6 +58,8 @@ def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> n
     ParameterTypeError
         If the values are not numbers.
     """
+    if isinstance(value, str):  # "2 Hz", "600 rpm": a quantity, as everywhere at the boundary
+        value = _parse_frequency(value, name, unit)
     if hasattr(value, "m_as") and hasattr(value, "dimensionality"):
         value = _quantity_frequency(value, name, unit)
     try:
@@ -80,6 +83,21 @@ def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> n
             "use numpy.logspace for a log-spaced range"
         )
     return arr
+
+
+def _parse_frequency(text: str, name: str, unit: str):
+    """A string with a unit as a pint quantity; anything else is not a frequency."""
+    from .units import unit_registry
+
+    try:
+        quantity = unit_registry()(text)
+    except Exception:  # noqa: BLE001 - pint's parser raises assorted errors on junk
+        quantity = None
+    if not (hasattr(quantity, "m_as") and hasattr(quantity, "dimensionality")):
+        raise ParameterTypeError(
+            f"{name}={text!r}: expected real frequencies in {unit}, or a string with a unit such as '2 Hz'"
+        )
+    return quantity
 
 
 def _quantity_frequency(value, name: str, unit: str):

@@ -176,6 +176,11 @@ def test_frequency_quantities(car_modal):
     assert transmissibility(car_modal, q(1.3, "Hz")) == transmissibility(car_modal, 1.3)
     with pytest.raises(UnitError, match="expected a frequency"):
         transmissibility(car_modal, q(2.0, "m"))
+    # strings with units, as at every other public boundary
+    assert transmissibility(car_modal, "1.3 Hz") == transmissibility(car_modal, 1.3)
+    np.testing.assert_allclose(frequency_array("600 rpm", "f", "Hz"), [10.0], rtol=1e-15)
+    with pytest.raises(UnitError, match="expected a frequency"):
+        transmissibility(car_modal, "2 m")
 
 
 def test_bad_inputs(car_modal):
