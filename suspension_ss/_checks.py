@@ -6,7 +6,7 @@ import numbers
 
 import numpy as np
 
-from .errors import InvalidParameterError, ParameterTypeError, describe
+from .errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 from .units import to_si
 
 #: Relative tolerance for symmetry and definiteness checks of M, K and C.
@@ -15,6 +15,11 @@ MATRIX_RTOL = 1e-10
 
 def real_array(value, name: str, ndim: int | None = None) -> np.ndarray:
     """Return *value* as a finite float array, or raise naming *name*."""
+    if hasattr(value, "magnitude") and hasattr(value, "dimensionality"):
+        raise UnitError(
+            f"{name} is a pint quantity ({value.units}): matrix and array parameters take SI floats; "
+            f"convert it first, e.g. {name}.m_as('kg') or .m_as('N/m')"
+        )
     try:
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError):

@@ -36,8 +36,11 @@ DIMENSIONS: dict[str, str] = {
     "time": "s",
     "frequency": "Hz",
     "inertia": "kg*m**2",
+    "spatial frequency": "1/m",
     "dimensionless": "",
 }
+
+_ANGLES = ("radian", "turn", "cycle", "degree", "revolution")
 
 
 @functools.cache
@@ -79,7 +82,9 @@ def to_si(value: Any, dimension: str, name: str) -> float:
     value : float, int, pint.Quantity or str
         The value.  A bare number is taken to be SI already.
     dimension : str
-        One of the keys of :data:`DIMENSIONS`, e.g. ``"stiffness"``.
+        One of the keys of :data:`DIMENSIONS`, e.g. ``"stiffness"``.  A
+        ``"spatial frequency"`` is returned in cycles per metre: ``"0.1 1/m"`` and
+        ``"0.1 cycle/m"`` give 0.1, an angular ``"1 rad/m"`` gives ``1/(2 pi)``.
     name : str
         The parameter's name, used in error messages.
 
@@ -113,6 +118,9 @@ def to_si(value: Any, dimension: str, name: str) -> float:
         import pint
 
         try:
+            if dimension == "spatial frequency" and any(a in str(value.units) for a in _ANGLES):
+                # pint takes the radian as 1: read an angle per metre as cycles per metre (ISO 8608's n)
+                si_unit = "turn/m"
             magnitude = value.m_as(si_unit) if si_unit else value.m_as("")
         except pint.errors.DimensionalityError:
             raise UnitError(

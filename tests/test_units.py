@@ -36,3 +36,20 @@ def test_quarter_car_units_give_same_model_as_si():
 def test_malformed_string():
     with pytest.raises(ss.UnitError, match=r"k='200 lbf/\)in'"):
         to_si("200 lbf/)in", "stiffness", "k")
+
+
+def test_spatial_frequency_is_cycles_per_metre():
+    # ISO 8608 writes n in cycles/m; pint counts the radian as 1, so angles per metre need care
+    assert to_si("0.1 1/m", "spatial frequency", "n") == pytest.approx(0.1)
+    assert to_si("0.1 cycle/m", "spatial frequency", "n") == pytest.approx(0.1)
+    assert to_si("1 rad/m", "spatial frequency", "n") == pytest.approx(1 / (2 * 3.141592653589793))
+    road = ss.ISO8608Road("C", length=50, seed=1, n_min="0.05 1/m", n_max="2 cycle/m")
+    assert road.frequencies.min() >= 0.05 and road.frequencies.max() <= 2.0
+    with pytest.raises(ss.UnitError, match="n_min=0.05 meter.*expected a spatial frequency"):
+        ss.ISO8608Road("C", length=50, seed=1, n_min="0.05 m")
+
+
+def test_array_quantities_are_refused_with_the_fix():
+    q = ss.unit_registry().Quantity([[2.0, 0.0], [0.0, 1.0]], "kg")
+    with pytest.raises(ss.UnitError, match=r"mass is a pint quantity \(kilogram\).*m_as"):
+        ss.MechanicalSystem(q, [[30.0, -10.0], [-10.0, 10.0]])

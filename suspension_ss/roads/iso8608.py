@@ -166,8 +166,8 @@ class ISO8608Road(RoadProfile):
         set_ = object.__setattr__
         level = _level(self.road_class)
         length = _length(self.length, "length")
-        n_min = to_si(self.n_min, "dimensionless", "n_min")
-        n_max = to_si(self.n_max, "dimensionless", "n_max")
+        n_min = to_si(self.n_min, "spatial frequency", "n_min")
+        n_max = to_si(self.n_max, "spatial frequency", "n_max")
         waviness = to_si(self.waviness, "dimensionless", "waviness")
         if not 0 < n_min < n_max:
             raise InvalidParameterError(

@@ -270,10 +270,12 @@ class Log(RoadProfile):
     The upper half of the log's circular section: ``y = sqrt(R^2 - (s - at)^2)``
     for ``|s - at| < R`` with ``R = diameter/2``; the log rests on the road, so its
     top is at elevation *diameter* when ``base=True`` (default): then
-    ``y = R + sqrt(...)`` and the profile has vertical faces of height ``R``
-    (slope infinite there; the slope returned is that of the arc, clipped where it
-    would be infinite).  A real tire envelops the log; this point-follower model
-    is the worst case.
+    ``y = R + sqrt(...)`` and the profile has vertical faces of height ``R``.
+    The slope returned is the arc's exact ``-u / sqrt(R^2 - u^2)``, which grows
+    without bound (as ``1/sqrt(R - |u|)``) toward the faces, so a tire damper's
+    force spikes there; like :class:`Step`, the jump at a face itself carries no
+    impulse in the slope.  A real tire envelops the log; this point-follower
+    model is the worst case.
 
     Parameters
     ----------
