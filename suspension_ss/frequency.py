@@ -135,6 +135,12 @@ def _check_finite(h: np.ndarray, omega: np.ndarray, model) -> None:
     if np.any(bad):
         w = omega[bad][0]
         name = output_matrices(model)[2].name
+        if w == 0:
+            raise InvalidParameterError(
+                f"omega=0 rad/s (the static or mean term) meets a rigid-body mode of {name!r}: a free "
+                "mode has no static response, so there is no static gain and no unique periodic steady "
+                "state; restrain the mode (a spring to ground) or use simulate() from initial conditions"
+            )
         raise InvalidParameterError(
             f"omega={w:g} rad/s hits an undamped resonance or a rigid-body mode of {name!r}: "
             "the response is unbounded there; add damping or leave that frequency out"

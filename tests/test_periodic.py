@@ -220,3 +220,11 @@ def test_times_with_units(car):
     np.testing.assert_allclose(in_ms.time, t)
     with pytest.raises(ss.UnitError, match="t=.*expected a time"):
         periodic_response(car, road, T, q(t, "m"))
+
+
+def test_free_mode_has_no_periodic_steady_state():
+    # a free-free pair of masses pushed periodically drifts: the n = 0 term meets the rigid-body mode
+    free = ss.MechanicalSystem(np.diag([1.0, 2.0]), [[5.0, -5.0], [-5.0, 5.0]], np.diag([0.1, 0.1]),
+                               force_inputs={"F": "x1"})
+    with pytest.raises(ss.InvalidParameterError, match="no unique periodic steady state"):
+        ss.periodic_response(free.modal(), np.sin, 2 * np.pi, np.linspace(0, 1, 11))
