@@ -43,8 +43,29 @@ def test_paper_case_is_within_the_extension_limit_by_both_methods(fig9):
     # the two solvers agree on the peak extension to O(dt^2) (~5e-4 of it at dt = 1 ms)
     assert conv.exceedance.peak == pytest.approx(ex.peak, rel=5e-4)
     assert conv.exceedance.peak_time == pytest.approx(ex.peak_time, abs=2e-3)
-    # regression value, agreed by both solvers above: peak stroke 1.736 in, 0.264 in of margin to 2 in
-    assert (ex.peak - fig9.equilibrium) / INCH == pytest.approx(1.736, abs=2e-3)
+    # a third, independent solver: scipy's adaptive RK on M x'' + C_eq x' + K x = B_k y + B_c y' with the
+    # road's exact slope (C_eq = the modal damping's equivalent matrix); rtol 1e-10 makes it the reference,
+    # so the lsim peak must match it to lsim's own O(dt^2) error, at most (w2 dt)^2 / 12 = 5e-4 at dt = 1 ms
+    # for the fastest mode (9e-6 observed: the stroke peak is mostly the slow mode)
+    from scipy.integrate import solve_ivp
+
+    from suspension_ss import paper_road
+
+    car = QuarterCar.mini_baja()
+    sysm = car.modal().full_state_system()
+    minv = np.linalg.inv(sysm.mass)
+    road, v = paper_road(), 10 * 0.44704
+
+    def rhs(t, z):
+        x, xd = z[:2], z[2:]
+        y, yd = road.elevation(v * t), v * road.slope(v * t)
+        force = sysm.road_stiffness[:, 0] * y + sysm.road_damping[:, 0] * yd
+        return np.concatenate([xd, minv @ (force - sysm.damping @ xd - sysm.stiffness @ x)])
+
+    sol = solve_ivp(rhs, (0, 2), np.zeros(4), t_eval=fig9.time, rtol=1e-10, atol=1e-12, method="DOP853")
+    stroke = sol.y[0] - car.motion_ratio * sol.y[1]
+    assert ex.peak - fig9.equilibrium == pytest.approx(stroke.max(), rel=5e-4)
+    assert ex.peak_time == pytest.approx(fig9.time[np.argmax(stroke)], abs=2e-3)
     text = fig9.summary()
     assert "below the limit" in text and "peak shock extension" in text and "stays on the ground" in text
 
