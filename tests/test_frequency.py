@@ -83,19 +83,18 @@ def test_force_inputs_and_rayleigh_damping_three_ways():
     three = MechanicalSystem(mass3, k3, force_inputs={"push": [1.0, 0.0, -1.0]},
                              road_inputs={"ground": {"stiffness": [100.0, 0, 0], "damping": [3.0, 0, 0]}})
     w = np.logspace(-1, 2, 200)
+    np.testing.assert_allclose(inman.modal().natural_frequencies, [np.sqrt(2), 2.0], rtol=1e-14)
     for system, damping in ((inman, ss.Rayleigh(0.05, 0.02)), (three, (0.02, 0.1, 0.3))):
         modal = system.modal(damping)
-        np.testing.assert_allclose(
-            modal.natural_frequencies[:2], [np.sqrt(2), 2.0], rtol=1e-14) if system is inman else None
         h_sum = modal_frf(modal, w)
         h_ct = frequency_response(modal, w).frdata
         h_full = frequency_response(modal.full_state_system(), w).frdata
         assert h_sum.shape == (len(system.output_names), len(system.input_names), w.size)
         assert conditioned_err(modal, h_sum, h_ct, w) <= RTOL
         assert conditioned_err(modal, h_full, h_ct, w) <= RTOL
-    # and elementwise wherever |H| is not a cancellation (all but accelerations at low frequency)
-    keep = [i for i, n in enumerate(system.output_names) if not n.endswith("_accel")]
-    assert rel_err(h_sum[keep], h_ct[keep]) <= RTOL
+        # and elementwise wherever |H| is not a cancellation (all but accelerations at low frequency)
+        keep = [i for i, n in enumerate(system.output_names) if not n.endswith("_accel")]
+        assert rel_err(h_sum[keep], h_ct[keep]) <= RTOL
 
 
 def sdof(m=250.0, k=16000.0, zeta=0.3):
