@@ -18,7 +18,7 @@ class CarModel:
         """
         return self._system
 
-    def modal(self, zeta=None):
+    def modal(self, zeta=None, *, rayleigh=None):
         """The modal model of the car.
 
         Parameters
@@ -26,11 +26,15 @@ class CarModel:
         zeta : None, float, sequence of float or Rayleigh
             ``None`` uses the car's ``zeta`` or, if that is unset, projects the
             physical dampers; otherwise as for :meth:`MechanicalSystem.modal`.
+        rayleigh : (float, float) or Rayleigh, optional
+            Proportional damping ``(alpha, beta)`` instead of *zeta*.
 
         Returns
         -------
         ModalModel
         """
+        if rayleigh is not None:
+            return self._system.modal(zeta, rayleigh=rayleigh)
         return self._system.modal(self.zeta if zeta is None else zeta)
 
     def state_space(self, **kwargs):

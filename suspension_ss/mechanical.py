@@ -493,7 +493,7 @@ class MechanicalSystem:
 
         return physical_initial_state(self, self._second_order, x0, v0, road0, interleave=False)
 
-    def modal(self, zeta=None):
+    def modal(self, zeta=None, *, rayleigh=None):
         """Modal analysis (the paper's Section III) with the chosen damping.
 
         Parameters
@@ -504,13 +504,28 @@ class MechanicalSystem:
             a float gives every mode that damping ratio; a sequence gives one ratio
             per mode in ascending order of frequency; a :class:`Rayleigh` gives
             ``C = alpha M + beta K``.
+        rayleigh : (float, float) or Rayleigh, optional
+            Proportional damping ``(alpha, beta)``, the same as
+            ``zeta=Rayleigh(alpha, beta)``; give either this or *zeta*.
 
         Returns
         -------
         ModalModel
-        """
-        from .modal import modal_analysis
 
+        Examples
+        --------
+        >>> sys = MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]])
+        >>> sys.modal(rayleigh=(0.1, 0.02)).damping_ratios.round(4)
+        array([0.0495, 0.045 ])
+        """
+        from .modal import modal_analysis, rayleigh_damping
+
+        if rayleigh is not None:
+            if zeta is not None:
+                raise InvalidParameterError(
+                    f"zeta={describe(zeta)} and rayleigh={describe(rayleigh)} both given: choose one damping"
+                )
+            zeta = rayleigh_damping(rayleigh)
         return modal_analysis(self, zeta)
 
     def replace(self, **changes) -> MechanicalSystem:

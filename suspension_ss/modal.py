@@ -394,6 +394,15 @@ def _damping(zeta, omega, s, system):
     return 2 * z * omega, "ratios", coupling
 
 
+def rayleigh_damping(value) -> Rayleigh:
+    """A :class:`Rayleigh` from itself or an ``(alpha, beta)`` pair (the ``rayleigh=`` argument)."""
+    if isinstance(value, Rayleigh):
+        return value
+    if isinstance(value, (tuple, list, np.ndarray)) and len(value) == 2:
+        return Rayleigh(*(v.item() if isinstance(v, np.generic) else v for v in value))
+    raise ParameterTypeError(f"rayleigh={describe(value)}: expected (alpha, beta) or a Rayleigh")
+
+
 def modal_analysis(system, zeta=None) -> ModalModel:
     """Modal analysis of *system*; see :meth:`MechanicalSystem.modal`."""
     m_inv_sqrt = _inverse_sqrt(system.mass)

@@ -157,3 +157,17 @@ def test_equivalent_damping_matrix_reproduces_modal_damping():
     c = model.equivalent_damping_matrix()
     s = model.mode_shapes
     np.testing.assert_allclose(s.T @ c @ s, np.diag(model.modal_damping), atol=1e-10 * c.max())
+
+
+def test_rayleigh_keyword_is_the_same_damping():
+    sys_ = ss.MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]])
+    a = sys_.modal(rayleigh=(0.1, 0.02))
+    b = sys_.modal(ss.Rayleigh(0.1, 0.02))
+    np.testing.assert_array_equal(a.modal_damping, b.modal_damping)
+    # 2 zeta w = alpha + beta w^2 at w = sqrt(2): zeta = (0.1 + 0.04) / (2 sqrt(2))
+    assert a.damping_ratios[0] == pytest.approx(0.14 / (2 * np.sqrt(2)), rel=1e-14)
+    assert ss.QuarterCar.mini_baja().modal(rayleigh=(0.0, 0.001)).damping_source == "rayleigh"
+    with pytest.raises(ss.InvalidParameterError, match="both given"):
+        sys_.modal(0.1, rayleigh=(0.1, 0.02))
+    with pytest.raises(ss.ParameterTypeError, match="rayleigh=0.1: expected"):
+        sys_.modal(rayleigh=0.1)
