@@ -129,7 +129,21 @@ def paper_road(speed="10 mph", duration="4 s") -> SineBumpTrain:
 
 
 @dataclass(frozen=True)
-class HalfSineBump(RoadProfile):
+class _Feature(RoadProfile):
+    """A feature of signed *height* over a positive *length* from *start* (shared fields)."""
+
+    height: Any
+    length: Any
+    start: Any = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "height", _length(self.height, "height", signed=True))
+        object.__setattr__(self, "length", _length(self.length, "length"))
+        object.__setattr__(self, "start", _length(self.start, "start", signed=True))
+
+
+@dataclass(frozen=True)
+class HalfSineBump(_Feature):
     """A half-sine bump ``y = height sin(pi (s - start)/length)`` on ``[start, start + length]``.
 
     Its slope jumps at both ends (the mean value is returned there).
@@ -144,15 +158,6 @@ class HalfSineBump(RoadProfile):
         Where the bump begins (m).
     """
 
-    height: Any
-    length: Any
-    start: Any = 0.0
-
-    def __post_init__(self):
-        object.__setattr__(self, "height", _length(self.height, "height", signed=True))
-        object.__setattr__(self, "length", _length(self.length, "length"))
-        object.__setattr__(self, "start", _length(self.start, "start", signed=True))
-
     def _elevation(self, s):
         inside = (s >= self.start) & (s <= self.start + self.length)
         return np.where(inside, self.height * np.sin(np.pi * (s - self.start) / self.length), 0.0)
@@ -166,7 +171,7 @@ class HalfSineBump(RoadProfile):
 
 
 @dataclass(frozen=True)
-class CosineBump(RoadProfile):
+class CosineBump(_Feature):
     """A smooth (1 - cos) bump ``y = height/2 (1 - cos(2 pi (s - start)/length))``.
 
     Slope continuous everywhere; the standard "haversine" test bump.
@@ -180,15 +185,6 @@ class CosineBump(RoadProfile):
     start : float or quantity
         Where the bump begins (m).
     """
-
-    height: Any
-    length: Any
-    start: Any = 0.0
-
-    def __post_init__(self):
-        object.__setattr__(self, "height", _length(self.height, "height", signed=True))
-        object.__setattr__(self, "length", _length(self.length, "length"))
-        object.__setattr__(self, "start", _length(self.start, "start", signed=True))
 
     def _elevation(self, s):
         inside = _window(s, self.start, self.length)
@@ -232,7 +228,7 @@ class Step(RoadProfile):
 
 
 @dataclass(frozen=True)
-class Ramp(RoadProfile):
+class Ramp(_Feature):
     """A linear ramp rising *height* over *length* from *start*, level afterwards.
 
     Parameters
@@ -244,15 +240,6 @@ class Ramp(RoadProfile):
     start : float or quantity
         Where the ramp begins (m).
     """
-
-    height: Any
-    length: Any
-    start: Any = 0.0
-
-    def __post_init__(self):
-        object.__setattr__(self, "height", _length(self.height, "height", signed=True))
-        object.__setattr__(self, "length", _length(self.length, "length"))
-        object.__setattr__(self, "start", _length(self.start, "start", signed=True))
 
     def _elevation(self, s):
         return self.height * np.clip((s - self.start) / self.length, 0.0, 1.0)
