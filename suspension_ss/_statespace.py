@@ -38,22 +38,21 @@ def physical_initial_state(system, form, x0, v0, road0, *, interleave):
     """State vector for physical initial displacement, velocity and road position."""
     n = system.n_dof
 
-    def vec(value, label, size):
+    def vec(value, label, names, kind):
         if value is None:
-            return np.zeros(size)
+            return np.zeros(len(names))
         arr = real_array(value, label)
-        if arr.ndim == 0 and size == 1:
+        if arr.ndim == 0 and len(names) == 1:
             arr = arr.reshape(1)
-        if arr.shape != (size,):
+        if arr.shape != (len(names),):
             raise InvalidParameterError(
-                f"{label} has shape {arr.shape}: expected {size} values "
-                f"({'one per degree of freedom ' + str(list(system.dof_names)) if label != 'road0' else 'one per road input ' + str(list(system.road_names))})"
+                f"{label} has shape {arr.shape}: expected {len(names)} values, one per {kind} {list(names)}"
             )
         return arr
 
-    x = vec(x0, "x0", n)
-    v = vec(v0, "v0", n)
-    y = vec(road0, "road0", len(system.road_names))
+    x = vec(x0, "x0", system.dof_names, "degree of freedom")
+    v = vec(v0, "v0", system.dof_names, "degree of freedom")
+    y = vec(road0, "road0", system.road_names, "road input")
     state = form.state_from_physical(x, v, y, system.mass)
     if interleave:
         state = np.ravel(np.column_stack([state[:n], state[n:]]))

@@ -87,8 +87,13 @@ def test_initial_state_maps_physical_conditions():
     s = model.mode_shapes
     np.testing.assert_allclose(s @ z[0::2], x0, atol=1e-15)
     np.testing.assert_allclose(s @ z[1::2], v0, atol=1e-14)  # road0 = 0: w = r'
-    with pytest.raises(ss.InvalidParameterError, match="x0 has shape"):
+    with pytest.raises(ss.InvalidParameterError, match=r"x0 has shape \(3,\): expected 2 values, one per degree"):
         model.initial_state([0.0, 0.0, 0.0])
+    with pytest.raises(ss.InvalidParameterError, match=r"road0 has shape \(2,\).*one per road input \['road'\]"):
+        model.initial_state(road0=[0.0, 0.0])
+    # the road-rate shift: w = r' - g_c y, so a road at y0 lowers w by g_c y0
+    shifted = model.initial_state(road0=[0.1])
+    np.testing.assert_allclose(shifted[1::2], -model.modal_inputs["road"].rate_gain * 0.1, rtol=1e-15)
 
 
 @st.composite
