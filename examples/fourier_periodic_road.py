@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from suspension_ss import QuarterCar, fourier_series, periodic_response, to_si
-from suspension_ss.fourier import FIGURE4_PERIOD, figure4_forcing
+from suspension_ss.analysis.fourier import FIGURE4_PERIOD, figure4_forcing
 from suspension_ss.plots.frequency import plot_fourier_reconstruction
 
 

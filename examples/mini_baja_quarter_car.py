@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 import suspension_ss as ss
-from suspension_ss.figure9 import paper_figure9
+from suspension_ss.paper.figure9 import paper_figure9
 
 FT, INCH = 0.3048, 0.0254
 

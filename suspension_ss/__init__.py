@@ -1,7 +1,12 @@
 """suspension_ss: vehicle suspension ride dynamics by linear modal analysis.
 
 The public names are re-exported here; importing the package has no side
-effects (no plotting style, no unit registry until first use).
+effects (no plotting style, no figure, no unit registry until first use).
+
+The package is laid out in layers, each importing only from those below it:
+``errors``/``units`` (0), ``core`` (unit-free numerics on stacks, 1), ``models``
+and ``roads`` (2), ``results`` (3), ``vehicles`` and ``solvers`` (4),
+``analysis`` (5), ``paper`` (6), ``plots`` (7) and ``cli`` (8).
 """
 
 from .errors import (
@@ -13,22 +18,26 @@ from .errors import (
     TimeStepWarning,
     UnitError,
 )
-from .figure9 import Exceedance, exceedance
-from .fourier import FourierSeries, fourier_series
-from .frequency import frequency_response, modal_frf, transmissibility
-from .half_car import HalfCar
-from .mechanical import MechanicalSystem, Output, RoadInput
-from .modal import ModalInput, ModalModel, Rayleigh
-from .periodic import periodic_response
-from .quarter_car import Linkage, QuarterCar, wheel_rate_factor
-from .report import Worksheet, modal_worksheet
+from .analysis.fourier import FourierSeries, fourier_series
+from .analysis.periodic import periodic_response
+from .analysis.worksheet import Worksheet, modal_worksheet
+from .models import MechanicalSystem, ModalInput, ModalModel, Output, Rayleigh, RoadInput
+from .models.stack import ModelStack, stack
+from .paper.figure9 import Exceedance, exceedance
+from .results import SimulationResponse
 from .roads import ISO8608Road, RoadProfile, paper_road
-from .simulation import simulate
+from .solvers import OutputChunk, frequency_response, modal_frf, simulate, stream, transmissibility
 from .units import to_si, unit_registry
+from .vehicles import HalfCar, Linkage, QuarterCar, wheel_rate_factor
 
 __all__ = [
     "periodic_response",
     "simulate",
+    "stream",
+    "OutputChunk",
+    "stack",
+    "ModelStack",
+    "SimulationResponse",
     "exceedance",
     "Exceedance",
     "TimeStepWarning",

@@ -9,6 +9,7 @@ unit the numerical core expects, or raises :class:`~suspension_ss.errors.UnitErr
 from __future__ import annotations
 
 import numpy as np
+import pint
 
 from .errors import UnitError
 
@@ -28,8 +29,6 @@ def magnitude(value, unit: str, name: str, dimension: str):
     """
     if not is_quantity(value):
         return value
-    import pint
-
     try:
         return np.asarray(value.m_as(unit))
     except pint.errors.DimensionalityError:

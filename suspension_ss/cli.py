@@ -8,7 +8,21 @@ from __future__ import annotations
 
 import argparse
 import sys
+import warnings
 from pathlib import Path
+
+import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .analysis.worksheet import modal_worksheet
+from .errors import LinearityWarning, SuspensionError
+from .paper.figure9 import paper_figure9
+from .plots.frequency import plot_ride_transmissibility
+from .plots.modes import plot_mode_shapes
+from .plots.time import plot_figure9
+from .solvers.frequency import transmissibility
+from .vehicles.quarter_car import QuarterCar
 
 __all__ = ["main"]
 
@@ -18,15 +32,11 @@ DEFAULT_OUTPUT = "suspension_ss_output"
 def _save(fig, folder: Path, name: str) -> Path:
     path = folder / name
     fig.savefig(path, dpi=120)
-    import matplotlib.pyplot as plt
-
     plt.close(fig)
     return path
 
 
 def _modes_figure(model, folder: Path) -> list[Path]:
-    from .plots.modes import plot_mode_shapes
-
     return [_save(plot_mode_shapes(model), folder, "mode_shapes.png")]
 
 
@@ -54,8 +64,6 @@ def _car_parameters(car) -> list[tuple[str, str]]:
 
 
 def _report(car, folder: Path, out) -> tuple:
-    from .report import modal_worksheet
-
     model = car.modal()
     print(modal_worksheet(model, parameters=_car_parameters(car)), file=out)
     folder.mkdir(parents=True, exist_ok=True)
@@ -77,11 +85,7 @@ def run_demo(output_dir=DEFAULT_OUTPUT, out=None) -> list[Path]:
     list of Path
         The files written.
     """
-    import matplotlib
-
     matplotlib.use("Agg")
-    from .quarter_car import QuarterCar
-
     out = out or sys.stdout
     folder = Path(output_dir)
     car = QuarterCar.mini_baja()
@@ -91,12 +95,6 @@ def run_demo(output_dir=DEFAULT_OUTPUT, out=None) -> list[Path]:
 
 def _transmissibility(car, folder: Path, out) -> list[Path]:
     """Ride transmissibility of the modal model against the physical dampers."""
-    from .plots.frequency import plot_ride_transmissibility
-
-    import numpy as np
-
-    from .frequency import transmissibility
-
     f = np.logspace(-1, 2, 1200)
     print("\nRide transmissibility, peak |output / road| and its frequency:", file=out)
     for label, model in ((f"modal damping {car.zeta}", car.modal()), ("physical dampers", car.system())):
@@ -112,12 +110,6 @@ def _transmissibility(car, folder: Path, out) -> list[Path]:
 
 def _figure9(car, folder: Path, out) -> list[Path]:
     """The paper's Figure 9 (road response at 10 mph) and its peak values."""
-    import warnings
-
-    from .errors import LinearityWarning
-    from .figure9 import paper_figure9
-    from .plots.time import plot_figure9
-
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", LinearityWarning)  # the summary says it in words
         data = paper_figure9(car)
@@ -128,11 +120,7 @@ def _figure9(car, folder: Path, out) -> list[Path]:
 
 def run_modes(args, out=None) -> list[Path]:
     """Worksheet and mode-shape figure for a quarter car given on the command line."""
-    import matplotlib
-
     matplotlib.use("Agg")
-    from .quarter_car import QuarterCar
-
     out = out or sys.stdout
     common = dict(zeta=args.zeta if args.zeta is None or len(args.zeta) != 1 else args.zeta[0])
     if args.shock_stiffness is not None:
@@ -178,8 +166,6 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     """Entry point of the ``suspension-ss`` console script."""
-    from .errors import SuspensionError
-
     parser = _parser()
     args = parser.parse_args(argv)
     try:

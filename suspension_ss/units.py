@@ -20,6 +20,7 @@ import numbers
 from typing import Any
 
 import numpy as np
+import pint
 
 from .errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 
@@ -52,14 +53,10 @@ def unit_registry():
     pint.UnitRegistry
         The shared registry; quantities made from it interoperate with the package.
     """
-    import pint
-
     return pint.UnitRegistry()
 
 
 def _parse(text: str, name: str):
-    import pint
-
     try:
         return unit_registry()(text)
     except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError) as err:
@@ -115,8 +112,6 @@ def to_si(value: Any, dimension: str, name: str) -> float:
     if isinstance(value, (bool, np.bool_)):
         raise ParameterTypeError(f"{name}={value!r}: expected a number or a quantity, not a bool")
     if hasattr(value, "magnitude") and hasattr(value, "dimensionality"):
-        import pint
-
         try:
             if dimension == "spatial frequency" and any(a in str(value.units) for a in _ANGLES):
                 # pint takes the radian as 1: read an angle per metre as cycles per metre (ISO 8608's n)

@@ -7,9 +7,9 @@ import pytest
 
 from suspension_ss import LinearityWarning
 from suspension_ss.errors import InvalidParameterError
-from suspension_ss.figure9 import paper_figure9
+from suspension_ss.paper.figure9 import paper_figure9
 from suspension_ss.plots.time import plot_figure9, plot_response
-from suspension_ss.quarter_car import QuarterCar
+from suspension_ss.vehicles.quarter_car import QuarterCar
 
 FT, INCH = 0.3048, 0.0254
 

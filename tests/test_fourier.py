@@ -10,7 +10,7 @@ from scipy.special import iv
 
 import suspension_ss as ss
 from suspension_ss import InvalidParameterError, ParameterTypeError, UnitError
-from suspension_ss.fourier import (
+from suspension_ss.analysis.fourier import (
     FIGURE4_PERIOD,
     FourierSeries,
     figure4_forcing,

@@ -12,14 +12,14 @@ from suspension_ss import (
     ParameterTypeError,
     UnitError,
 )
-from suspension_ss._statespace import output_matrices
-from suspension_ss.frequency import (
+
+from suspension_ss.solvers.frequency import (
     frequency_array,
     frequency_response,
     modal_frf,
     transmissibility,
 )
-from suspension_ss.quarter_car import QuarterCar
+from suspension_ss.vehicles.quarter_car import QuarterCar
 
 # 0.1 Hz to 100 Hz covers the ride band (ISO 2631 weights 0.5-80 Hz) and both modes (1.39, 11.9 Hz).
 OMEGA = 2 * np.pi * np.logspace(-1, 2, 301)
@@ -43,7 +43,7 @@ def conditioned_err(model, a, b, w):
     acceleration FRF ~ omega^2 -> 0 is formed by cancelling a direct term 1/m against the modal
     terms (x1_accel of a force at 0.1 rad/s is 6e-8 from terms of 0.3), that, not |H|, is the scale.
     """
-    form, out, _ = output_matrices(model)
+    form, out = model.form, model.output_matrices
     jw = 1j * w
     den = np.abs(np.diag(form.stiffness)[:, None] - w**2 + jw * np.diag(form.damping)[:, None])
     obs = np.abs(out.position[:, :, None] + jw * out.velocity[:, :, None])

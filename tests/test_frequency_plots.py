@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from suspension_ss import InvalidParameterError, MechanicalSystem, ParameterTypeError
-from suspension_ss.fourier import figure4_forcing, fourier_series
-from suspension_ss.frequency import frequency_response, transmissibility
+from suspension_ss.analysis.fourier import figure4_forcing, fourier_series
+from suspension_ss.solvers.frequency import frequency_response, transmissibility
 from suspension_ss.plots.frequency import (
     RIDE_OUTPUTS,
     bode_plot,
@@ -22,7 +22,7 @@ from suspension_ss.plots.frequency import (
     plot_ride_transmissibility,
     plot_transmissibility,
 )
-from suspension_ss.quarter_car import QuarterCar
+from suspension_ss.vehicles.quarter_car import QuarterCar
 
 
 @pytest.fixture(autouse=True)
@@ -170,11 +170,15 @@ def test_log_axes_reject_non_positive_frequencies(car):
             plot_damping_family(car, [0.3], bad)
 
 
-def test_no_matplotlib_at_import():
-    code = ("import sys, suspension_ss.plots.frequency, suspension_ss.frequency, suspension_ss.periodic; "
-            "print('matplotlib' in sys.modules)")
+def test_no_figure_or_style_at_import():
+    # python-control imports matplotlib.pyplot, so matplotlib is loaded; importing must not open a figure
+    # or change a style setting (rcParams compared with a fresh matplotlib's)
+    code = ("import matplotlib as mpl; before = dict(mpl.rcParams); "
+            "import suspension_ss.plots.frequency, suspension_ss.solvers.frequency, suspension_ss.analysis.periodic; "
+            "import matplotlib.pyplot as plt; "
+            "print(len(plt.get_fignums()), sum(before[k] != v for k, v in mpl.rcParams.items() if k != 'backend'))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "False"
+    assert out.stdout.split() == ["0", "0"]
 
 
 def test_demo_writes_the_transmissibility_figure(tmp_path):

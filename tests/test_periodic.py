@@ -6,9 +6,9 @@ import pytest
 
 import suspension_ss as ss
 from suspension_ss import InvalidParameterError, MechanicalSystem, ParameterTypeError
-from suspension_ss.fourier import figure4_forcing, fourier_series
-from suspension_ss.periodic import periodic_response
-from suspension_ss.quarter_car import QuarterCar
+from suspension_ss.analysis.fourier import figure4_forcing, fourier_series
+from suspension_ss.analysis.periodic import periodic_response
+from suspension_ss.vehicles.quarter_car import QuarterCar
 from suspension_ss.units import to_si
 
 T = np.pi  # the paper's Figure 4 period

@@ -14,8 +14,8 @@ from suspension_ss import (
     exceedance,
     simulate,
 )
-from suspension_ss.mechanical import Output
-from suspension_ss.quarter_car import QuarterCar
+from suspension_ss.models.mechanical import Output
+from suspension_ss.vehicles.quarter_car import QuarterCar
 from suspension_ss.roads import CallableProfile, CosineBump, SineWave, Step, paper_road
 
 MPH = 0.44704
@@ -219,7 +219,7 @@ def test_bad_input():
         simulate(modal, road, speed=5.0, t=t, x0=[0, 0, 0])
     with pytest.raises(InvalidParameterError, match="v0 has shape \\(1,\\)"):
         simulate(modal, road, speed=5.0, t=t, v0=[0.1], method="convolution")
-    with pytest.raises(InvalidParameterError, match="order=3: the convolution's quadrature order is 2 or 4"):
+    with pytest.raises(TypeError, match="order"):  # the exact convolution has no quadrature order
         simulate(modal, road, speed=5.0, t=t, method="convolution", order=3)
     with pytest.raises(InvalidParameterError, match="method='euler'"):
         simulate(modal, road, speed=5.0, t=t, method="euler")
@@ -231,7 +231,7 @@ def test_bad_input():
         simulate(modal, road, speed=5.0, t=t, forces={"F": np.zeros(1001)})
     with pytest.raises(InvalidParameterError, match="forces\\['F'\\] has shape \\(3,\\)"):
         simulate(sdof(), None, t=t, forces={"F": np.zeros(3)})
-    with pytest.raises(InvalidParameterError, match="not proportionally damped.*method='lsim'"):
+    with pytest.raises(InvalidParameterError, match="not proportionally damped.*'lsim'"):
         simulate(car.system(), road, speed=5.0, t=t, method="convolution")
     with pytest.raises(InvalidParameterError, match="road names the inputs \\['front'\\]"):
         simulate(modal, {"front": road}, speed=5.0, t=t)
@@ -323,11 +323,11 @@ def test_accelerations_are_derivatives_of_velocities(method):
 def test_response_type():
     import control as ct
 
-    from suspension_ss.simulation import SimulationResponse
+    from suspension_ss import SimulationResponse
 
     resp = simulate(QuarterCar.mini_baja().modal(), paper_road(), speed="10 mph", t=np.linspace(0, 1, 201))
     assert isinstance(resp, SimulationResponse) and isinstance(resp, ct.TimeResponseData)
-    assert resp.method == "lsim" and resp.dt == pytest.approx(0.005)
+    assert resp.method == "recursive" and resp.dt == pytest.approx(0.005)
     with pytest.raises(InvalidParameterError, match="output='chassis' is not an output"):
         resp.output("chassis")
 

@@ -1,7 +1,7 @@
 """Frequency-domain and Fourier plots: Bode, transmissibility, design curves, Figure 4.
 
-Computing is done by :mod:`suspension_ss.frequency` and
-:mod:`suspension_ss.fourier`; these functions only draw.  Each takes
+Computing is done by :mod:`suspension_ss.solvers.frequency` and
+:mod:`suspension_ss.analysis.fourier`; these functions only draw.  Each takes
 ``ax=None`` (or ``axes=None``), returns the axes or the figure, and never calls
 ``plt.show()``.  Frequencies are in Hz on log axes, with the undamped natural
 frequencies marked.
@@ -11,11 +11,16 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import control as ct
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import NullLocator
 
-from .._statespace import output_matrices, resolve_model
+from ..analysis.fourier import FourierSeries, sample
 from ..errors import InvalidParameterError, ParameterTypeError, describe
-from ..frequency import (
+from ..models.modal import ModalModel
+from ..models.protocol import resolve_model
+from ..solvers.frequency import (
     frequency_array,
     frequency_response,
     ratio_unit,
@@ -46,8 +51,6 @@ _TITLES = {
 
 
 def _natural_hz(model) -> np.ndarray:
-    from ..modal import ModalModel
-
     modal = model if isinstance(model, ModalModel) else model.modal()
     f = np.asarray(modal.natural_frequencies_hz)
     return f[f > 0]
@@ -63,8 +66,6 @@ def _default_f(model, f):
 
 def _mark(ax, freqs_hz, *, scale: float = 1.0, label: bool = True) -> None:
     """Dotted vertical lines at the natural frequencies, named on a top axis (clear of the curves)."""
-    from matplotlib.ticker import NullLocator
-
     for f in freqs_hz:
         ax.axvline(f * scale, color="0.35", ls=":", lw=1.0, zorder=0)
     if label and len(freqs_hz):
@@ -76,8 +77,6 @@ def _mark(ax, freqs_hz, *, scale: float = 1.0, label: bool = True) -> None:
 
 
 def _axes(ax):
-    import matplotlib.pyplot as plt
-
     if ax is None:
         _, ax = plt.subplots(figsize=(6.4, 4.2))
     return ax
@@ -117,11 +116,8 @@ def bode_plot(model, omega=None, output="body", input: str = "road", ax=None, *,
     InvalidParameterError
         For unknown names or frequencies that are not positive.
     """
-    import control as ct
-    import matplotlib.pyplot as plt
-
     model = resolve_model(model)
-    system = output_matrices(model)[2]
+    system = model.system
     outputs = [output] if isinstance(output, str) else list(output)
     for name in outputs:
         if name not in model.output_names:
@@ -194,7 +190,7 @@ def plot_transmissibility(model, f=None, output: str = "body", input: str = "roa
         For frequencies that are not positive (a log axis) or unknown names.
     """
     model = resolve_model(model)
-    system = output_matrices(model)[2]
+    system = model.system
     freq = _default_f(model, f)
     h = transmissibility(model, freq, output=output, input=input)
     ax = _axes(ax)
@@ -251,8 +247,6 @@ def plot_damping_family(model, zetas, f=None, output: str = "body", input: str =
     ParameterTypeError
         For a model that cannot be rebuilt with damping ratios.
     """
-    from ..modal import ModalModel
-
     if isinstance(model, ModalModel):
         build = model.system.modal
     elif callable(getattr(model, "modal", None)):
@@ -271,7 +265,7 @@ def plot_damping_family(model, zetas, f=None, output: str = "body", input: str =
     ax = _axes(ax)
     for z, m in zip(zetas, models):
         plot_transmissibility(m, freq, output, input, ax=ax, label=_label_zeta(z), ratio=ratio)
-    name = output_matrices(models[0])[2].name
+    name = models[0].system.name
     ax.set_title(f"Design transmissibility: {output} / {input}, {name}", fontsize=10)
     return ax
 
@@ -304,8 +298,6 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=RIDE_OUTPUTS
     InvalidParameterError
         For a wrong number of axes, unknown names or bad frequencies.
     """
-    import matplotlib.pyplot as plt
-
     model = resolve_model(model)
     outputs = list(outputs)
     if axes is None:
@@ -320,7 +312,7 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=RIDE_OUTPUTS
     for a, name in zip(axes, outputs):
         plot_transmissibility(model, freq, name, input, ax=a, label=label)
         a.set_title(_TITLES.get(name, name), fontsize=10)
-    fig.suptitle(f"Ride transmissibility: {output_matrices(model)[2].name}")
+    fig.suptitle(f"Ride transmissibility: {model.system.name}")
     fig.tight_layout()
     return fig
 
@@ -348,10 +340,6 @@ def plot_fourier_reconstruction(series, signal=None, t=None, axes=None):
     InvalidParameterError
         For an empty sequence or a wrong number of axes.
     """
-    import matplotlib.pyplot as plt
-
-    from ..fourier import FourierSeries, sample
-
     items = [series] if isinstance(series, FourierSeries) else list(series)
     if not items or not all(isinstance(s, FourierSeries) for s in items):
         raise InvalidParameterError(f"series={describe(series)}: give a FourierSeries or a non-empty list of them")

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
+
+from ..errors import InvalidParameterError
 
 __all__ = ["plot_mode_shapes"]
 
@@ -28,8 +31,6 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
-
     shapes = np.array(model.mode_shapes)
     if normalize:
         shapes = shapes / np.max(np.abs(shapes), axis=0)
@@ -40,8 +41,6 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True):
     else:
         axes = np.atleast_1d(ax)
         if axes.size != n:
-            from ..errors import InvalidParameterError
-
             raise InvalidParameterError(f"ax has {axes.size} axes for {n} modes: give one per mode")
         fig = axes[0].figure
     names = model.system.dof_names

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
 
 from ..errors import InvalidParameterError
+from ..paper.figure9 import paper_figure9
 from ..units import to_si
 
 __all__ = ["plot_figure9", "plot_response"]
@@ -15,7 +17,7 @@ def _scale(unit: str) -> float:
 
 
 def plot_response(response, outputs=("body", "wheel", "road_elevation"), ax=None, *, unit: str = "m"):
-    """Plot length outputs of a :class:`~suspension_ss.simulation.SimulationResponse` against time.
+    """Plot length outputs of a :class:`~suspension_ss.solvers.simulate.SimulationResponse` against time.
 
     Parameters
     ----------
@@ -37,14 +39,10 @@ def plot_response(response, outputs=("body", "wheel", "road_elevation"), ax=None
     InvalidParameterError
         For an unknown output or one that is not a length.
     """
-    import matplotlib.pyplot as plt
-
-    from ..modal import ModalModel
-
     scale = _scale(unit)
     outputs = [outputs] if isinstance(outputs, str) else list(outputs)
     model = response.model
-    system = model.system if isinstance(model, ModalModel) else model
+    system = model.system
     for name in outputs:
         response.output(name)  # an unknown name fails here, naming the outputs
         out_unit = "m" if name.endswith("_elevation") else system.output_unit(name)
@@ -77,7 +75,7 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0)):
     Parameters
     ----------
     data : Figure9, optional
-        From :func:`suspension_ss.figure9.paper_figure9`; default the paper's case.
+        From :func:`suspension_ss.paper.figure9.paper_figure9`; default the paper's case.
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; default a new figure.
     unit : str
@@ -89,11 +87,7 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0)):
     -------
     matplotlib.axes.Axes
     """
-    import matplotlib.pyplot as plt
-
     if data is None:
-        from ..figure9 import paper_figure9
-
         data = paper_figure9()
     if len(window) != 2 or not window[0] < window[1]:
         raise InvalidParameterError(f"window={window!r}: expected (start, end) with start < end, in seconds")

@@ -12,11 +12,10 @@ from .base import (
     ScaledProfile,
     ShiftedProfile,
     SumProfile,
-    as_profile,
     distance_travelled,
     sequence,
 )
-from .data import CallableProfile, SampledProfile
+from .data import CallableProfile, SampledProfile, as_profile
 from .iso8608 import CLASSES, N0, ISO8608Road, iso8608_psd, iso8608_time_psd
 from .obstacles import (
     CosineBump,

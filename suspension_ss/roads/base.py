@@ -10,7 +10,7 @@ road the solver sees, never from a finite difference of samples.
 This module holds the base class, :func:`distance_travelled`, and the
 combinators: sums ``p + q`` (:class:`SumProfile`), scaling ``2 * p``
 (:class:`ScaledProfile`), shifts :meth:`RoadProfile.shifted`
-(:class:`ShiftedProfile`), :func:`sequence` and :func:`as_profile`.  The
+(:class:`ShiftedProfile`) and :func:`sequence`.  The
 profiles themselves are in :mod:`suspension_ss.roads.obstacles` (bumps, steps,
 the paper's road), :mod:`suspension_ss.roads.data` (sampled data and Python
 callables) and :mod:`suspension_ss.roads.iso8608` (random roads).
@@ -23,10 +23,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pint
 
 from .._checks import positive, real_array
 from .._quantity import magnitude
-from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 from ..units import to_si
 
 __all__ = [
@@ -34,7 +35,6 @@ __all__ = [
     "ScaledProfile",
     "ShiftedProfile",
     "SumProfile",
-    "as_profile",
     "distance_travelled",
     "sequence",
 ]
@@ -48,13 +48,9 @@ def _length(value, name, *, allow_zero=False, signed=False) -> float:
 
 def _distance_array(distance) -> np.ndarray:
     if hasattr(distance, "magnitude") and hasattr(distance, "dimensionality"):
-        import pint
-
         try:
             distance = distance.m_as("m")
         except pint.errors.DimensionalityError:
-            from ..errors import UnitError
-
             raise UnitError(f"distance={distance!s}: expected a length") from None
     return np.asarray(real_array(distance, "distance"), dtype=float)
 
@@ -368,29 +364,3 @@ def sequence(*items) -> RoadProfile:
     if not parts:
         raise InvalidParameterError("sequence() needs at least one (start, profile) item")
     return SumProfile(tuple(parts))
-
-
-def as_profile(road, name: str = "road") -> RoadProfile:
-    """Return *road* as a :class:`RoadProfile` (a plain callable is wrapped in :class:`~suspension_ss.roads.CallableProfile`).
-
-    Parameters
-    ----------
-    road : RoadProfile or callable
-        The road.
-    name : str
-        Parameter name for the error message.
-
-    Returns
-    -------
-    RoadProfile
-    """
-    if isinstance(road, RoadProfile):
-        return road
-    if callable(road):
-        # data.py subclasses RoadProfile, so it is imported on use, not at the top
-        from .data import CallableProfile
-
-        return CallableProfile(road)
-    raise ParameterTypeError(
-        f"{name}={describe(road)}: expected a suspension_ss.roads.RoadProfile or a callable of distance (m)"
-    )

@@ -8,6 +8,7 @@
 
 from __future__ import annotations
 
+import csv
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -20,7 +21,7 @@ from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .base import RoadProfile, _checked, _distance_array
 
-__all__ = ["CallableProfile", "SampledProfile"]
+__all__ = ["CallableProfile", "SampledProfile", "as_profile"]
 
 _KINDS = ("linear", "cubic", "pchip")
 _OUTSIDE = ("error", "hold", "zero")
@@ -108,8 +109,6 @@ class SampledProfile(RoadProfile):
         **kwargs
             ``kind`` and ``outside``, as for the constructor.
         """
-        import csv
-
         with open(path, newline="") as fh:
             rows = [r for r in csv.reader(fh, delimiter=delimiter) if r and any(c.strip() for c in r)]
         if not rows:
@@ -219,3 +218,26 @@ class CallableProfile(RoadProfile):
         h = np.finfo(float).eps ** 0.2 * np.maximum(1.0, np.abs(s))
         f = lambda x: _checked(self.func(x), x, self, "elevation")
         return (8 * (f(s + h) - f(s - h)) - (f(s + 2 * h) - f(s - 2 * h))) / (12 * h)
+
+
+def as_profile(road, name: str = "road") -> RoadProfile:
+    """Return *road* as a :class:`RoadProfile` (a plain callable is wrapped in :class:`~suspension_ss.roads.CallableProfile`).
+
+    Parameters
+    ----------
+    road : RoadProfile or callable
+        The road.
+    name : str
+        Parameter name for the error message.
+
+    Returns
+    -------
+    RoadProfile
+    """
+    if isinstance(road, RoadProfile):
+        return road
+    if callable(road):
+        return CallableProfile(road)
+    raise ParameterTypeError(
+        f"{name}={describe(road)}: expected a suspension_ss.roads.RoadProfile or a callable of distance (m)"
+    )

@@ -35,6 +35,7 @@ from typing import Any
 
 import numpy as np
 
+from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .base import RoadProfile, _length
@@ -111,8 +112,6 @@ def iso8608_time_psd(f, speed, road_class="C", waviness: float = 2.0) -> np.ndar
     -------
     numpy.ndarray
     """
-    from .._checks import positive
-
     v = positive(speed, "speed", "speed")
     return iso8608_psd(np.asarray(f, float) / v, road_class, waviness) / v
 

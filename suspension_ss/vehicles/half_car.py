@@ -15,10 +15,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._car import CarModel
-from ._checks import positive
-from .errors import InvalidParameterError
-from .mechanical import MechanicalSystem, Output, RoadInput
+from .._checks import positive
+from ..errors import InvalidParameterError
+from ..models import MechanicalSystem, Output, RoadInput
+from .base import CarModel
 
 __all__ = ["HalfCar"]
 

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import control as ct
 import numpy as np
 
-from ._checks import real_array
-from .errors import InvalidParameterError
+from .._checks import real_array
+from ..errors import InvalidParameterError
 
 
 def build_state_space(system, form, *, interleave, state_names, road_rate_inputs, name):
@@ -15,9 +16,7 @@ def build_state_space(system, form, *, interleave, state_names, road_rate_inputs
     dynamics.  Returns outputs in the system's order; rate-dependent outputs are
     included only when *road_rate_inputs* adds the ``<road>_rate`` inputs.
     """
-    import control as ct
-
-    out = form.outputs(system._spec)
+    out = form.outputs(system.output_spec)
     a, b_road, b_force, c, d_road, d_rate, d_force, order = form.state_matrices(out, interleave=interleave)
     keep = np.ones(len(out.names), bool) if road_rate_inputs else ~out.rate_dependent()
     b = [b_road, b_force]
@@ -57,38 +56,3 @@ def physical_initial_state(system, form, x0, v0, road0, *, interleave):
     if interleave:
         state = np.ravel(np.column_stack([state[:n], state[n:]]))
     return state
-
-
-def resolve_model(model, name: str = "model"):
-    """Return *model* if it is a ModalModel or MechanicalSystem, else raise a helpful error."""
-    from .errors import ParameterTypeError
-    from .mechanical import MechanicalSystem
-    from .modal import ModalModel
-
-    if isinstance(model, (ModalModel, MechanicalSystem)):
-        return model
-    if hasattr(model, "modal") and hasattr(model, "system"):
-        raise ParameterTypeError(
-            f"{name}={type(model).__name__}: pass {name}.modal() for the modal model or "
-            f"{name}.system() for the full-state model with the physical dampers"
-        )
-    raise ParameterTypeError(
-        f"{name}={type(model).__name__}: expected a ModalModel or a MechanicalSystem"
-    )
-
-
-def output_matrices(model):
-    """Physical output matrices of a ModalModel or MechanicalSystem in its own coordinates.
-
-    Returns ``(form, outputs, system)``: the :class:`SecondOrderForm` (``z`` is the
-    modal coordinate ``r`` for a ModalModel, ``x`` for a MechanicalSystem), the
-    :class:`OutputMatrices` ``o = O_z z + O_v z' + D_y y + D_yd y' + D_f f`` with
-    accelerations eliminated by the model's own damping, and the system that
-    names the signals.
-    """
-    from .modal import ModalModel
-
-    model = resolve_model(model)
-    system = model.system if isinstance(model, ModalModel) else model
-    form = model._second_order
-    return form, form.outputs(system._spec), system

@@ -1,7 +1,7 @@
 """The paper's Figure 9 and limit checks on a simulated response.
 
 :func:`exceedance` finds where an output of a
-:class:`~suspension_ss.simulation.SimulationResponse` crosses a limit (a float
+:class:`~suspension_ss.solvers.simulate.SimulationResponse` crosses a limit (a float
 in the output's SI unit, or a quantity such as ``"2 in"``), returned as an
 :class:`Exceedance`.  :func:`paper_figure9` reproduces the signals of the
 paper's Figure 9 (chassis, wheel centre, road, A-arm mount and shock
@@ -16,9 +16,13 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import pint
 
-from .simulation import simulate
-from .units import to_si
+from ..errors import LinearityWarning, ParameterTypeError, UnitError, describe
+from ..roads import paper_road
+from ..solvers.simulate import simulate
+from ..units import to_si, unit_registry
+from ..vehicles.quarter_car import QuarterCar
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -80,12 +84,12 @@ class Exceedance:
 
 
 def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedance:
-    """Find where *output* of a :class:`~suspension_ss.simulation.SimulationResponse` goes beyond *limit*.
+    """Find where *output* of a :class:`~suspension_ss.solvers.simulate.SimulationResponse` goes beyond *limit*.
 
     Parameters
     ----------
     response : SimulationResponse
-        From :func:`~suspension_ss.simulation.simulate`.
+        From :func:`~suspension_ss.solvers.simulate.simulate`.
     output : str
         E.g. ``"stroke"``, ``"body_accel"``, ``"tire_force"``.
     limit : float, quantity or str
@@ -109,14 +113,12 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
 
     Examples
     --------
-    >>> from suspension_ss.quarter_car import QuarterCar
+    >>> from suspension_ss.vehicles.quarter_car import QuarterCar
     >>> from suspension_ss.roads import paper_road
     >>> resp = simulate(QuarterCar.mini_baja().modal(), paper_road(), speed="10 mph", t=np.linspace(0, 2, 2001))
     >>> exceedance(resp, "stroke", "2 in").exceeded
     False
     """
-    from .errors import ParameterTypeError, describe
-
     if not (hasattr(response, "output") and hasattr(response, "model") and hasattr(response, "time")):
         raise ParameterTypeError(
             f"response={describe(response)}: expected a SimulationResponse from suspension_ss.simulate"
@@ -226,16 +228,10 @@ class Figure9:
 
 
 def _limit_in_output_unit(response, output: str, limit) -> float:
-    from .errors import UnitError
-    from .modal import ModalModel
-    from .units import unit_registry
-
     model = response.model
-    system = model.system if isinstance(model, ModalModel) else model  # a MechanicalSystem is its own
+    system = model.system
     unit = "m" if output.endswith("_elevation") else system.output_unit(output)
     if isinstance(limit, str) or (hasattr(limit, "magnitude") and hasattr(limit, "dimensionality")):
-        import pint
-
         quantity = unit_registry()(limit) if isinstance(limit, str) else limit
         try:
             return float(quantity.m_as(unit.replace("^", "**")))
@@ -280,16 +276,10 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     LinearityWarning
         If the shock extends past the maximum-extension line.
     """
-    from .errors import LinearityWarning
-    from .quarter_car import QuarterCar
-    from .roads import paper_road
-
     if car is None:
         car = QuarterCar.mini_baja()
     if not isinstance(car, QuarterCar):
-        from .errors import ParameterTypeError, describe
-
-        raise ParameterTypeError(
+            raise ParameterTypeError(
             f"car={describe(car)}: Figure 9 is the quarter car's (its A-arm mount and wheel radius); "
             "pass a QuarterCar, or use simulate() and exceedance() for other models"
         )

@@ -2,7 +2,7 @@
 
 Every physical output ``o`` of a model is ``o = O_z z + O_v z' + D_y y + D_yd y'
 + D_f f`` with ``z'' = -K_z z - C_z z' + G_k y + G_c y' + G_f f`` (see
-:func:`suspension_ss._statespace.output_matrices`).  For harmonic motion at
+:attr:`suspension_ss.ModalModel.output_matrices`).  For harmonic motion at
 ``omega`` the road rate is exactly ``j omega`` times the road, so in the
 frequency domain *every* output has a proper, finite response, including those
 (such as a tire force with a tire damper) that the time-domain realisation can
@@ -21,10 +21,17 @@ return all outputs:
 
 from __future__ import annotations
 
-import numpy as np
+import warnings
 
-from ._statespace import output_matrices, resolve_model
-from .errors import InvalidParameterError, ParameterTypeError, UnitError, describe
+import control as ct
+import numpy as np
+import pint
+
+from ..core.form import select_outputs
+from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
+from ..models.protocol import resolve_model
+from ..models.stack import ModelStack
+from ..units import unit_registry
 
 __all__ = ["frequency_array", "frequency_response", "modal_frf", "transmissibility"]
 
@@ -87,8 +94,6 @@ def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> n
 
 def _parse_frequency(text: str, name: str, unit: str):
     """A string with a unit as a pint quantity; anything else is not a frequency."""
-    from .units import unit_registry
-
     try:
         quantity = unit_registry()(text)
     except Exception:  # noqa: BLE001 - pint's parser raises assorted errors on junk
@@ -107,8 +112,6 @@ def _quantity_frequency(value, name: str, unit: str):
     containing ``hertz`` is read as cycles per second, any other (rad/s, rpm,
     deg/s, 1/s) as an angular frequency.
     """
-    import pint
-
     try:
         if "hertz" in str(value.units):
             hz = np.asarray(value.m_as("Hz"), dtype=float)
@@ -131,10 +134,10 @@ def _combine_rates(system, h_aug: np.ndarray, omega: np.ndarray) -> np.ndarray:
 
 
 def _check_finite(h: np.ndarray, omega: np.ndarray, model) -> None:
-    bad = ~np.all(np.isfinite(h), axis=(0, 1))
+    bad = ~np.all(np.isfinite(h.reshape(-1, h.shape[-1])), axis=0)
     if np.any(bad):
         w = omega[bad][0]
-        name = output_matrices(model)[2].name
+        name = model.system.name
         if w == 0:
             raise InvalidParameterError(
                 f"omega=0 rad/s (the static or mean term) meets a rigid-body mode of {name!r}: a free "
@@ -154,24 +157,22 @@ SINGULAR_COND = 1e15
 
 def _check_singular(model, omega: np.ndarray) -> None:
     """Raise before python-control meets a pole on the imaginary axis (it fails on non-square systems)."""
-    form = output_matrices(model)[0]
-    dyn = (form.stiffness[None] - (omega**2)[:, None, None] * np.eye(form.size)[None]
-           + 1j * omega[:, None, None] * form.damping[None])
+    form = model.form
+    dyn = (form.stiffness[..., None, :, :] - (omega**2)[:, None, None] * np.eye(form.size)
+           + 1j * omega[:, None, None] * form.damping[..., None, :, :])
     with np.errstate(all="ignore"):
-        cond = np.linalg.cond(dyn)
+        cond = np.linalg.cond(dyn)  # (..., n_w)
     bad = ~(cond < SINGULAR_COND)
     if np.any(bad):
-        _check_finite(np.where(bad, np.inf, 0.0)[None, None, :], omega, model)
+        _check_finite(np.where(bad, np.inf, 0.0).reshape(-1, omega.size), omega, model)
 
 
 def _evaluate(model, omega: np.ndarray) -> np.ndarray:
     """All outputs x all inputs at *omega* (rad/s, any order) via python-control, shape (n_out, n_in, n_w)."""
     model = resolve_model(model)
-    system = output_matrices(model)[2]
+    system = model.system
     _check_singular(model, omega)
     sys_aug = model.state_space(road_rate_inputs=True)
-    import warnings
-
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # poles on the axis: reported below
         h_aug = np.asarray(sys_aug(1j * omega, squeeze=False, warn_infinite=False)).reshape(
@@ -192,8 +193,9 @@ def frequency_response(model, omega):
 
     Parameters
     ----------
-    model : ModalModel or MechanicalSystem
-        The modal model (``car.modal()``) or the full-state model (``car.system()``).
+    model : ModalModel, MechanicalSystem or ModelStack
+        The modal model (``car.modal()``), the full-state model (``car.system()``)
+        or a stack of designs.
     omega : array_like or pint.Quantity
         Angular frequencies (rad/s), non-negative.  Always treated as an array
         of points (python-control reads a 2-element *list* as limits; this
@@ -201,9 +203,12 @@ def frequency_response(model, omega):
 
     Returns
     -------
-    control.FrequencyResponseData
+    control.FrequencyResponseData or numpy.ndarray
         Outputs named as ``model.output_names`` and inputs as the system's
         ``input_names``; frequencies sorted ascending (as python-control does).
+        For a :class:`~suspension_ss.ModelStack`, a complex array of shape
+        ``(n_designs, n_outputs, n_inputs, n_omega)`` evaluated in one vectorised
+        pass (the modal sum, or a batched solve for full-state designs).
         ``.frdata`` has shape (n_outputs, n_inputs, n_omega); index by name,
         e.g. ``resp["body", "road"]``, and plot with :func:`control.bode_plot`.
 
@@ -218,20 +223,20 @@ def frequency_response(model, omega):
     Examples
     --------
     >>> import numpy as np
-    >>> from suspension_ss.quarter_car import QuarterCar
+    >>> from suspension_ss import QuarterCar
     >>> resp = frequency_response(QuarterCar.mini_baja().modal(), np.array([0.0, 1.0]))
     >>> round(float(abs(resp.frdata[resp.output_labels.index("body"), 0, 0])), 12)  # static gain
     1.0
     """
-    import control as ct
-
     model = resolve_model(model)
     w = np.sort(frequency_array(omega, "omega", "rad/s"))
-    system = output_matrices(model)[2]
+    system = model.system
     _check_singular(model, w)
+    if isinstance(model, ModelStack):
+        h = form_frf(model.form, model.output_matrices, w)
+        _check_finite(h, w, model)
+        return h
     sys_aug = model.state_space(road_rate_inputs=True)
-    import warnings
-
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # poles on the axis: reported below
         resp = ct.frequency_response(sys_aug, w, squeeze=False)
@@ -271,26 +276,55 @@ def modal_frf(model, omega) -> np.ndarray:
     InvalidParameterError
         For bad frequencies or a frequency on an undamped resonance.
     """
-    from .modal import ModalModel
-
     model = resolve_model(model)
-    if not isinstance(model, ModalModel):
+    if not model.form.modal or isinstance(model, ModelStack):
         raise ParameterTypeError(
             f"model={type(model).__name__}: modal_frf needs a ModalModel; call model.modal(zeta) first"
         )
     w = frequency_array(omega, "omega", "rad/s")
-    form, out, _ = output_matrices(model)
-    jw = 1j * w  # (n_w,)
-    wk2 = np.diag(form.stiffness)  # w_k^2
-    ck = np.diag(form.damping)  # 2 zeta_k w_k
     _check_singular(model, w)
-    den = wk2[:, None] - w[None, :] ** 2 + jw[None, :] * ck[:, None]  # (n_modes, n_w)
-    obs = out.position[:, :, None] + jw * out.velocity[:, :, None]  # (n_out, n_modes, n_w)
-    road_in = (form.road_gain[:, :, None] + jw * form.road_rate_gain[:, :, None]) / den[:, None, :]
-    force_in = form.force_gain[:, :, None] / den[:, None, :]
-    h_road = np.einsum("okw,kiw->oiw", obs, road_in) + out.road[:, :, None] + jw * out.road_rate[:, :, None]
-    h_force = np.einsum("okw,kiw->oiw", obs, force_in) + out.force[:, :, None]
-    return np.concatenate([h_road, h_force], axis=1)
+    return form_frf(model.form, model.output_matrices, w)
+
+
+def form_frf(form, out, omega: np.ndarray) -> np.ndarray:
+    """Frequency response of a (batched) second-order form, evaluated with numpy.
+
+    A decoupled form is summed mode by mode (the modal sum above); a coupled one
+    solves ``(K_z - w^2 I + j w C_z) Z = G_k + j w G_c`` (and ``G_f``) at each frequency.
+
+    Parameters
+    ----------
+    form : SecondOrderForm
+        Leading axes (designs) allowed.
+    out : OutputMatrices
+        The outputs wanted, batched like *form*.
+    omega : numpy.ndarray
+        Angular frequencies (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(..., n_outputs, n_inputs, n_omega)``, road inputs then forces.
+    """
+    jw = 1j * omega
+    obs = out.position[..., None] + jw * out.velocity[..., None]  # (..., O, n, W)
+    gain_road = form.road_gain[..., None] + jw * form.road_rate_gain[..., None]  # (..., n, R, W)
+    gain = np.concatenate([gain_road, np.broadcast_to(form.force_gain[..., None], form.force_gain.shape + jw.shape)],
+                          axis=-2)
+    if form.modal:
+        wk2 = np.diagonal(form.stiffness, axis1=-2, axis2=-1)[..., None]
+        ck = np.diagonal(form.damping, axis1=-2, axis2=-1)[..., None]
+        den = wk2 - omega**2 + jw * ck  # (..., n, W)
+        z = gain / den[..., :, None, :]
+    else:
+        n = form.size
+        dyn = (form.stiffness[..., None, :, :] - (omega**2)[:, None, None] * np.eye(n)
+               + jw[:, None, None] * form.damping[..., None, :, :])  # (..., W, n, n)
+        z = np.moveaxis(np.linalg.solve(dyn, np.moveaxis(gain, -1, -3)), -3, -1)  # (..., n, J, W)
+    h = np.einsum("...onw,...njw->...ojw", obs, z)
+    direct_road = out.road[..., None] + jw * out.road_rate[..., None]
+    direct = np.concatenate([direct_road, np.broadcast_to(out.force[..., None], out.force.shape + jw.shape)], axis=-2)
+    return h + direct
 
 
 def transmissibility(model, f, output: str = "body", input: str = "road"):
@@ -298,8 +332,8 @@ def transmissibility(model, f, output: str = "body", input: str = "road"):
 
     Parameters
     ----------
-    model : ModalModel or MechanicalSystem
-        The model.
+    model : ModalModel, MechanicalSystem or ModelStack
+        The model, or a stack of designs.
     f : float, array_like or pint.Quantity
         Frequencies (Hz), non-negative.
     output : str
@@ -312,7 +346,7 @@ def transmissibility(model, f, output: str = "body", input: str = "road"):
     -------
     numpy.ndarray or complex
         ``H(j 2 pi f)`` in the order and shape of *f* (a complex scalar for a
-        scalar *f*).  Its unit is the output's unit per the input's (m/m for
+        scalar *f*); for a stack, shape ``(n_designs, n_f)`` (``(n_designs,)`` for a scalar *f*).  Its unit is the output's unit per the input's (m/m for
         ``body``/``road``, (m/s^2)/m for ``body_accel``, N/m for ``tire_force``).
 
     Raises
@@ -324,12 +358,12 @@ def transmissibility(model, f, output: str = "body", input: str = "road"):
     --------
     Displacement transmissibility of the paper's car well above the body mode:
 
-    >>> from suspension_ss.quarter_car import QuarterCar
+    >>> from suspension_ss import QuarterCar
     >>> abs(transmissibility(QuarterCar.mini_baja().modal(), 5.0)) < 0.3
     True
     """
     model = resolve_model(model)
-    system = output_matrices(model)[2]
+    system = model.system
     names = list(model.output_names)
     if output not in names:
         raise InvalidParameterError(
@@ -342,7 +376,15 @@ def transmissibility(model, f, output: str = "body", input: str = "road"):
         )
     scalar = np.ndim(getattr(f, "magnitude", f)) == 0
     hz = frequency_array(f, "f", "Hz")
-    h = _evaluate(model, 2 * np.pi * hz)[names.index(output), inputs.index(input)]
+    w = 2 * np.pi * hz
+    if isinstance(model, ModelStack):  # one output, one input, every design in one pass
+        _check_singular(model, w)
+        form = model.form
+        col = inputs.index(input)
+        h = form_frf(form, select_outputs(model.output_matrices, [names.index(output)]), w)[:, 0, col]
+        _check_finite(h, w, model)
+        return h[:, 0] if scalar else h
+    h = _evaluate(model, w)[names.index(output), inputs.index(input)]
     return complex(h[0]) if scalar else h
 
 

@@ -19,11 +19,12 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ._checks import _finite_number, real_array
-from ._realisation import SecondOrderForm
-from .errors import InvalidParameterError, ParameterTypeError, describe
+from .._checks import _finite_number, real_array
+from ..core.form import OutputMatrices, SecondOrderForm
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from .realisation import build_state_space, physical_initial_state
 
-__all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis"]
+__all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis", "batched_modal_analysis", "decompose"]
 
 #: Eigenvalues of Y below this fraction of the largest are rigid-body (zero) modes.
 RIGID_BODY_RTOL = 1e-9
@@ -268,7 +269,13 @@ class ModalModel:
 
     # ------------------------------------------------------------- dynamics
     @functools.cached_property
-    def _second_order(self) -> SecondOrderForm:
+    def output_matrices(self) -> OutputMatrices:
+        """The outputs in the modal coordinates ``r`` (accelerations eliminated with the modal damping)."""
+        return self.form.outputs(self.system.output_spec)
+
+    @functools.cached_property
+    def form(self) -> SecondOrderForm:
+        """The decoupled second-order form ``r'' = -diag(w^2) r - diag(2 zeta w) r' + S^T (...)``."""
         s = self.mode_shapes
         sysm = self.system
         return SecondOrderForm(
@@ -289,7 +296,7 @@ class ModalModel:
     @property
     def rate_dependent_outputs(self) -> tuple[str, ...]:
         """Outputs with a direct road-velocity term (left out of ``state_space()`` by default)."""
-        om = self._second_order.outputs(self.system._spec)
+        om = self.output_matrices
         return tuple(n for n, dep in zip(om.names, om.rate_dependent()) if dep)
 
     @property
@@ -316,10 +323,8 @@ class ModalModel:
         -------
         control.StateSpace
         """
-        from ._statespace import build_state_space
-
         base = [f"r{i + 1}" for i in range(self.n_modes)] + [f"w{i + 1}" for i in range(self.n_modes)]
-        return build_state_space(self.system, self._second_order, interleave=True, state_names=base,
+        return build_state_space(self.system, self.form, interleave=True, state_names=base,
                                  road_rate_inputs=road_rate_inputs, name=f"{self.system.name}_modal")
 
     def initial_state(self, x0=None, v0=None, road0=None) -> np.ndarray:
@@ -339,27 +344,48 @@ class ModalModel:
         numpy.ndarray
             The state ``[r1, w1, r2, w2, ...]``.
         """
-        from ._statespace import physical_initial_state
-
-        return physical_initial_state(self.system, self._second_order, x0, v0, road0, interleave=True)
+        return physical_initial_state(self.system, self.form, x0, v0, road0, interleave=True)
 
 
 # -------------------------------------------------------------------- analysis
 def _inverse_sqrt(mass: np.ndarray) -> np.ndarray:
-    if np.count_nonzero(mass - np.diag(np.diag(mass))) == 0:
-        return np.diag(1.0 / np.sqrt(np.diag(mass)))  # the paper's elementwise M^-1/2
+    """``M^-1/2`` of a stack of mass matrices (D, n, n): elementwise where every M is diagonal."""
+    diag = np.diagonal(mass, axis1=-2, axis2=-1)
+    if np.count_nonzero(mass - diag[..., :, None] * np.eye(mass.shape[-1])) == 0:
+        return (1.0 / np.sqrt(diag))[..., :, None] * np.eye(mass.shape[-1])  # the paper's elementwise M^-1/2
     vals, vecs = np.linalg.eigh(mass)
-    out = vecs @ np.diag(1.0 / np.sqrt(vals)) @ vecs.T
-    return 0.5 * (out + out.T)
+    out = (vecs / np.sqrt(vals)[..., None, :]) @ np.swapaxes(vecs, -1, -2)
+    return 0.5 * (out + np.swapaxes(out, -1, -2))
 
 
 def _fix_signs(p: np.ndarray, s: np.ndarray) -> None:
-    for j in range(s.shape[1]):
-        mag = np.abs(s[:, j])
-        k = int(np.flatnonzero(mag >= mag.max() * (1 - 1e-9))[0])
-        if s[k, j] < 0:
-            s[:, j] *= -1
-            p[:, j] *= -1
+    """Make the largest entry of every column of ``S`` positive (the first, where they tie to 1e-9)."""
+    mag = np.abs(s)
+    first = np.argmax(mag >= mag.max(axis=-2, keepdims=True) * (1 - 1e-9), axis=-2)
+    sign = np.sign(np.take_along_axis(s, first[..., None, :], axis=-2))
+    sign[sign == 0] = 1.0
+    s *= sign
+    p *= sign
+
+
+def decompose(mass: np.ndarray, stiffness: np.ndarray):
+    """Eigen-solution of ``Y = M^-1/2 K M^-1/2`` for a stack of systems (D, n, n), batched.
+
+    Returns
+    -------
+    lam, p, m_inv_sqrt, s : numpy.ndarray
+        Eigenvalues (D, n) ascending with rigid-body ones set to 0, ``P``, ``M^-1/2`` and ``S = M^-1/2 P``.
+    """
+    m_inv_sqrt = _inverse_sqrt(mass)
+    y = m_inv_sqrt @ stiffness @ m_inv_sqrt
+    y = 0.5 * (y + np.swapaxes(y, -1, -2))
+    lam, p = np.linalg.eigh(y)
+    scale = np.maximum(np.max(np.abs(lam), axis=-1, keepdims=True), np.finfo(float).tiny)
+    lam = np.where(np.abs(lam) <= RIGID_BODY_RTOL * scale, 0.0, lam)
+    lam = np.maximum(lam, 0.0)  # K is validated PSD; remaining negatives are round-off
+    s = m_inv_sqrt @ p
+    _fix_signs(p, s)
+    return lam, p, m_inv_sqrt, s
 
 
 def _damping(zeta, omega, s, system):
@@ -405,16 +431,31 @@ def rayleigh_damping(value) -> Rayleigh:
 
 def modal_analysis(system, zeta=None) -> ModalModel:
     """Modal analysis of *system*; see :meth:`MechanicalSystem.modal`."""
-    m_inv_sqrt = _inverse_sqrt(system.mass)
-    y = m_inv_sqrt @ system.stiffness @ m_inv_sqrt
-    y = 0.5 * (y + y.T)
-    lam, p = np.linalg.eigh(y)
-    scale = max(float(np.max(np.abs(lam))), np.finfo(float).tiny)
-    lam = np.where(np.abs(lam) <= RIGID_BODY_RTOL * scale, 0.0, lam)
-    lam = np.maximum(lam, 0.0)  # K is validated PSD; remaining negatives are round-off
-    s = m_inv_sqrt @ p
-    _fix_signs(p, s)
-    damping, source, coupling = _damping(zeta, np.sqrt(lam), s, system)
-    for arr in (lam, p, m_inv_sqrt, damping, coupling):
-        arr.setflags(write=False)
-    return ModalModel(system, lam, p, m_inv_sqrt, damping, source, coupling)
+    return batched_modal_analysis([system], [zeta])[0]
+
+
+def batched_modal_analysis(systems, zetas) -> tuple[ModalModel, ...]:
+    """Modal analysis of systems of one size in one batched eigen-decomposition.
+
+    Parameters
+    ----------
+    systems : sequence of MechanicalSystem
+        Systems with the same number of degrees of freedom.
+    zetas : sequence
+        The damping of each (as *zeta* of :meth:`MechanicalSystem.modal`).
+
+    Returns
+    -------
+    tuple of ModalModel
+    """
+    mass = np.stack([sysm.mass for sysm in systems])
+    stiffness = np.stack([sysm.stiffness for sysm in systems])
+    lam, p, m_inv_sqrt, s = decompose(mass, stiffness)
+    models = []
+    for i, (sysm, zeta) in enumerate(zip(systems, zetas)):
+        li, pi, mi = lam[i].copy(), p[i].copy(), m_inv_sqrt[i].copy()
+        damping, source, coupling = _damping(zeta, np.sqrt(li), s[i], sysm)
+        for arr in (li, pi, mi, damping, coupling):
+            arr.setflags(write=False)
+        models.append(ModalModel(sysm, li, pi, mi, damping, source, coupling))
+    return tuple(models)

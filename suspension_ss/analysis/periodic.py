@@ -10,7 +10,7 @@ settles to
 
     o(t) = \\mathrm{Re} \\sum_{n=0}^{n_{max}} H_o(j n w_0)\\, c_n\\, e^{j n w_0 t},
 
-with ``H`` the frequency response of :mod:`suspension_ss.frequency` (every
+with ``H`` the frequency response of :mod:`suspension_ss.solvers.frequency` (every
 output, including those with a direct road-rate term: for harmonic motion the
 road rate is exactly ``j n w0`` times the road).  This is the state the model
 reaches once the free response has decayed, i.e. after a few multiples of
@@ -21,15 +21,16 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import control as ct
 import numpy as np
 
+from .._checks import positive, real_array
+from .._quantity import magnitude
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..models.protocol import resolve_model
+from ..solvers.frequency import _evaluate
 from . import fourier as _fourier
-from ._checks import positive, real_array
-from ._quantity import magnitude
-from ._statespace import output_matrices, resolve_model
-from .errors import InvalidParameterError, ParameterTypeError, describe
 from .fourier import FourierSeries, fourier_series
-from .frequency import _evaluate
 
 __all__ = ["periodic_response"]
 
@@ -81,7 +82,7 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
         A stable model (``car.modal()`` or ``car.system()``).
     signal : callable, FourierSeries or mapping
         The periodic input: a function of time (road displacement in m, or force
-        in N), a :class:`~suspension_ss.fourier.FourierSeries`, or, with
+        in N), a :class:`~suspension_ss.analysis.fourier.FourierSeries`, or, with
         *speed*, a road profile as a function of distance (m -> m).  A mapping
         ``{input_name: signal}`` drives several inputs at once (all with the
         same *period*); inputs not named stay at zero.
@@ -127,18 +128,16 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     A sine of the road at 2 Hz: the steady body motion is ``|T| sin(w t + arg T)``.
 
     >>> import numpy as np
-    >>> from suspension_ss.quarter_car import QuarterCar
-    >>> from suspension_ss.frequency import transmissibility
+    >>> from suspension_ss.vehicles.quarter_car import QuarterCar
+    >>> from suspension_ss.solvers.frequency import transmissibility
     >>> car = QuarterCar.mini_baja().modal()
     >>> resp = periodic_response(car, lambda t: np.sin(4 * np.pi * t), 0.5, [0.1], n_max=2)
     >>> h = transmissibility(car, 2.0)
     >>> bool(np.isclose(resp.outputs[0, 0], abs(h) * np.sin(0.4 * np.pi + np.angle(h))))
     True
     """
-    import control as ct
-
     model = resolve_model(model)
-    system = output_matrices(model)[2]
+    system = model.system
     inputs = list(system.input_names)
     if isinstance(signal, Mapping):
         drives = dict(signal)

@@ -13,11 +13,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._car import CarModel
-from ._checks import positive
-from .errors import InvalidParameterError, ParameterTypeError
-from .mechanical import MechanicalSystem, Output, RoadInput
-from .units import to_si
+from .._checks import positive
+from ..errors import InvalidParameterError, ParameterTypeError
+from ..models import MechanicalSystem, Output, RoadInput
+from ..units import to_si
+from .base import CarModel
 
 __all__ = ["QuarterCar", "Linkage", "wheel_rate_factor", "CONVENTIONS"]
 

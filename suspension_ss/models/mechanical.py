@@ -17,9 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from . import _checks
-from ._realisation import SecondOrderForm
-from .errors import InvalidParameterError, ParameterTypeError, describe
+from .. import _checks
+from ..core.form import OutputMatrices, SecondOrderForm
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from .modal import ModalModel, modal_analysis, rayleigh_damping
+from .realisation import build_state_space, physical_initial_state
 
 __all__ = ["MechanicalSystem", "RoadInput", "Output"]
 
@@ -431,8 +433,24 @@ class MechanicalSystem:
             ) from None
 
     # ------------------------------------------------------------- dynamics
+    @property
+    def system(self) -> MechanicalSystem:
+        """The system itself (every model has a ``system``: the one that names its signals)."""
+        return self
+
+    @property
+    def output_spec(self):
+        """The output definitions on the physical coordinates (rows follow :attr:`output_names`)."""
+        return self._spec
+
     @functools.cached_property
-    def _second_order(self) -> SecondOrderForm:
+    def output_matrices(self) -> OutputMatrices:
+        """The outputs in the full-state coordinates ``x`` (accelerations eliminated with ``C``)."""
+        return self.form.outputs(self._spec)
+
+    @functools.cached_property
+    def form(self) -> SecondOrderForm:
+        """The full-state second-order form ``x'' = -M^-1 K x - M^-1 C x' + M^-1 (B_k y + B_c y' + B_f f)``."""
         minv = np.linalg.inv(self.mass)
         return SecondOrderForm(
             transform=np.eye(self.n_dof),
@@ -462,16 +480,14 @@ class MechanicalSystem:
             road-rate feedthrough ``(M^-1 B_c y)_<dof>``; the velocity itself for a
             degree of freedom with no damper to the road), inputs and outputs named.
         """
-        from ._statespace import build_state_space
-
-        return build_state_space(self, self._second_order, interleave=False,
+        return build_state_space(self, self.form, interleave=False,
                                  state_names=[f"x_{d}" for d in self.dof_names] + [f"w_{d}" for d in self.dof_names],
                                  road_rate_inputs=road_rate_inputs, name=self.name)
 
     @property
     def rate_dependent_outputs(self) -> tuple[str, ...]:
         """Outputs with a direct road-velocity term (left out of ``state_space()`` by default)."""
-        om = self._second_order.outputs(self._spec)
+        om = self.output_matrices
         return tuple(n for n, dep in zip(om.names, om.rate_dependent()) if dep)
 
     def initial_state(self, x0=None, v0=None, road0=None) -> np.ndarray:
@@ -489,9 +505,7 @@ class MechanicalSystem:
         numpy.ndarray
             The state ``[x, w]``.
         """
-        from ._statespace import physical_initial_state
-
-        return physical_initial_state(self, self._second_order, x0, v0, road0, interleave=False)
+        return physical_initial_state(self, self.form, x0, v0, road0, interleave=False)
 
     def modal(self, zeta=None, *, rayleigh=None):
         """Modal analysis (the paper's Section III) with the chosen damping.
@@ -518,8 +532,6 @@ class MechanicalSystem:
         >>> sys.modal(rayleigh=(0.1, 0.02)).damping_ratios.round(4)
         array([0.0495, 0.045 ])
         """
-        from .modal import modal_analysis, rayleigh_damping
-
         if rayleigh is not None:
             if zeta is not None:
                 raise InvalidParameterError(

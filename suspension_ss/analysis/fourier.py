@@ -24,9 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import positive, real_array
-from ._quantity import magnitude
-from .errors import InvalidParameterError, ParameterTypeError, describe
+from .._checks import positive, real_array
+from .._quantity import magnitude
+from ..errors import InvalidParameterError, ParameterTypeError, describe
 
 __all__ = ["FIGURE4_PERIOD", "PERIODIC_RTOL", "FourierSeries", "figure4_forcing", "fourier_series"]
 

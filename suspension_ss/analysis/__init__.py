@@ -1,0 +1,1 @@
+"""Analyses built on the models and solvers: frequency responses, periodic responses, ride metrics."""

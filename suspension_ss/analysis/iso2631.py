@@ -1,0 +1,615 @@
+"""ISO 2631-1 whole-body vibration: frequency weightings and ride-comfort metrics.
+
+The weightings are built from the blocks of ISO 2631-1:1997 Annex A / ISO
+8041 (``s`` in rad/s, ``f`` in Hz, ``w = 2 pi f``, ``Q1 = 1/sqrt(2)``)::
+
+    high-pass  H_h = s^2 / (s^2 + w1 s/Q1 + w1^2)
+    low-pass   H_l = w2^2 / (s^2 + w2 s/Q1 + w2^2)
+    a-v transition  H_t = (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2)
+    upward step     H_s = K (1 + s/(Q5 w5) + s^2/w5^2) / (1 + s/(Q6 w6) + s^2/w6^2) (w5/w6)^2
+
+``W = H_h H_l H_t H_s``; a block whose frequency is ``None`` in
+:data:`WEIGHTINGS` (``-`` or infinity in the standard) is absent, and
+``f3 = None`` alone drops the numerator ``1 + s/w3``.
+
+:func:`evaluate` weights an acceleration record and returns the basic
+(weighted r.m.s.) and additional (running r.m.s. / MTVV, fourth-power VDV)
+evaluation values of ISO 2631-1 clause 6 together with the Annex C comfort
+label.
+
+Filtering is exact for the straight-line (first-order hold) interpolation of the
+samples, starting from rest at ``t[0]``.  The discrete system is not applied as
+one polynomial ``lfilter(b, a)``: the weightings' poles cluster near ``z = 1``
+(for ``Wf`` at ``dt = 10 ms`` the degree-8 denominator's computed roots lie
+outside the unit circle), so the first-order-hold state-space model is reduced
+to complex Schur (triangular) form and run as a cascade of first-order
+``scipy.signal.lfilter`` sections along the time axis.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+
+import control
+import numpy as np
+import scipy.linalg
+import scipy.signal
+
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+
+__all__ = [
+    "WeightingParameters",
+    "WEIGHTINGS",
+    "COMFORT_BANDS",
+    "SETTLE_FRACTION",
+    "MTVV_WINDOW",
+    "ADDITIONAL_EVALUATION_LIMITS",
+    "EvaluationRatios",
+    "ComfortResult",
+    "weighting",
+    "weighting_factor",
+    "settling_time",
+    "weighted_signal",
+    "comfort_label",
+    "evaluate",
+]
+
+Q1 = 1.0 / math.sqrt(2.0)
+"""Quality factor of the Butterworth band-limiting filters (ISO 8041: 1/sqrt 2)."""
+
+SETTLE_FRACTION = 1e-3
+"""The default settling time is when ``exp(-sigma t)`` of the slowest pole falls to this."""
+
+MTVV_WINDOW = 1.0
+"""Integration time (s) of the linear running r.m.s. behind the MTVV (ISO 2631-1 6.3.2.1)."""
+
+UNIFORM_RTOL = 1e-6
+"""Largest relative deviation of a time step from the mean step for a grid to count as uniform."""
+
+
+@dataclasses.dataclass(frozen=True)
+class WeightingParameters:
+    """Parameters of one ISO 2631 / ISO 8041 frequency weighting.
+
+    Frequencies in Hz; ``None`` marks a block the standard leaves out.
+
+    Attributes
+    ----------
+    name : str
+        ``"Wk"``, ``"Wd"``, ...
+    description : str
+        What the weighting is for.
+    f1, f2 : float
+        High-pass and low-pass (band-limiting) corner frequencies.
+    f3, f4, q4 : float or None
+        Acceleration-velocity transition: numerator corner ``f3`` (``None``:
+        numerator 1), pole frequency ``f4`` and quality factor ``q4`` (``f4 =
+        None``: no transition block).
+    f5, q5, f6, q6 : float or None
+        Upward step: zero pair ``f5, q5`` and pole pair ``f6, q6`` (``None``: no step).
+    k : float
+        Gain of the upward step.
+    source : str
+        Where the numbers come from.
+    """
+
+    name: str
+    description: str
+    f1: float
+    f2: float
+    f3: float | None
+    f4: float | None
+    q4: float | None
+    f5: float | None = None
+    q5: float | None = None
+    f6: float | None = None
+    q6: float | None = None
+    k: float = 1.0
+    source: str = "ISO 2631-1:1997 Table A.2 / ISO 8041:2005 Table 3"
+
+
+_LD = "ISO 8041 Table 3 as printed in the Larson Davis HVM200 Reference Manual, Table 3.1"
+
+WEIGHTINGS: dict[str, WeightingParameters] = {
+    p.name: p
+    for p in (
+        WeightingParameters("Wk", "vertical (z) whole-body, seat/standing/recumbent", 0.4, 100.0,
+                            12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91),
+        WeightingParameters("Wd", "horizontal (x, y) whole-body", 0.4, 100.0, 2.0, 2.0, 0.63),
+        WeightingParameters("Wf", "motion sickness (z)", 0.08, 0.63, None, 0.25, 0.86,
+                            0.0625, 0.80, 0.10, 0.80),
+        WeightingParameters("Wc", "seat-back (x)", 0.4, 100.0, 8.0, 8.0, 0.63),
+        WeightingParameters("We", "rotational (rx, ry, rz)", 0.4, 100.0, 1.0, 1.0, 0.63),
+        WeightingParameters("Wj", "vertical under the head, recumbent (ISO 2631-1 Table 4)", 0.4, 100.0,
+                            None, None, None, 3.75, 0.91, 5.32, 0.91, source=_LD),
+        WeightingParameters("Wb", "vertical, railway vehicles (ISO 2631-4)", 0.4, 100.0,
+                            16.0, 16.0, 0.55, 2.5, 0.90, 4.0, 0.95, 1.024, source=_LD),
+        WeightingParameters("Wm", "vibration in buildings, any direction (ISO 2631-2:2003)",
+                            10.0 ** -0.1, 100.0, 1.0 / (0.028 * 2.0 * math.pi),
+                            1.0 / (0.028 * 2.0 * math.pi), 0.5, source=_LD),
+    )
+}
+"""The weightings by name (``Wk, Wd, Wf, Wc, We`` from ISO 2631-1; ``Wj, Wb, Wm`` from ISO 8041)."""
+
+COMFORT_BANDS: tuple[tuple[str, float, float], ...] = (
+    ("not uncomfortable", 0.0, 0.315),
+    ("a little uncomfortable", 0.315, 0.63),
+    ("fairly uncomfortable", 0.5, 1.0),
+    ("uncomfortable", 0.8, 1.6),
+    ("very uncomfortable", 1.25, 2.5),
+    ("extremely uncomfortable", 2.0, math.inf),
+)
+"""ISO 2631-1 Annex C comfort reactions ``(label, low, high)`` in m/s^2; neighbours overlap."""
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class EvaluationRatios:
+    """The three ratios ISO 2631-1 6.3.3 compares to decide on the additional methods.
+
+    Attributes
+    ----------
+    crest_factor : float or numpy.ndarray
+        Peak ``|a_w|`` over ``a_w`` (limit 9, clause 6.2.1).
+    mtvv : float or numpy.ndarray
+        ``MTVV / a_w`` (limit 1.5).
+    vdv : float or numpy.ndarray
+        ``VDV / (a_w T^(1/4))`` (limit 1.75).
+    """
+
+    crest_factor: float | np.ndarray
+    mtvv: float | np.ndarray
+    vdv: float | np.ndarray
+
+
+ADDITIONAL_EVALUATION_LIMITS = EvaluationRatios(crest_factor=9.0, mtvv=1.5, vdv=1.75)
+"""Above any of these the standard asks for the running r.m.s. or VDV method as well."""
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class ComfortResult:
+    """ISO 2631-1 evaluation of one acceleration record, or one per design.
+
+    For a record of shape ``(n_t,)`` the attributes are floats (``comfort`` a
+    str, ``additional_evaluation`` a bool); for ``(n_designs, n_t)`` each is an
+    array over designs.
+
+    Attributes
+    ----------
+    a_w : float or numpy.ndarray
+        Weighted r.m.s. acceleration (m/s^2) over the evaluated part.
+    vdv : float or numpy.ndarray
+        Vibration dose value ``(integral a_w^4 dt)^(1/4)`` (m/s^1.75).
+    mtvv : float or numpy.ndarray
+        Maximum transient vibration value: the largest 1 s linear running
+        r.m.s. (m/s^2).
+    crest_factor : float or numpy.ndarray
+        Peak ``|a_w(t)|`` over ``a_w`` (``nan`` for a zero record).
+    comfort : str or numpy.ndarray
+        Annex C label of ``a_w`` (see :func:`comfort_label`).
+    additional_evaluation : bool or numpy.ndarray
+        Whether any of :attr:`ratios` exceeds :data:`ADDITIONAL_EVALUATION_LIMITS`,
+        i.e. whether the standard asks for the MTVV or VDV methods.
+    ratios : EvaluationRatios
+        Crest factor, ``MTVV / a_w`` and ``VDV / (a_w T^(1/4))``.
+    weighting : str
+        Name of the weighting applied.
+    settle : float
+        Time (s) discarded at the start of the weighted record.
+    duration : float
+        Length ``T`` (s) of the evaluated part (samples kept times ``dt``).
+    """
+
+    a_w: float | np.ndarray
+    vdv: float | np.ndarray
+    mtvv: float | np.ndarray
+    crest_factor: float | np.ndarray
+    comfort: str | np.ndarray
+    additional_evaluation: bool | np.ndarray
+    ratios: EvaluationRatios
+    weighting: str
+    settle: float
+    duration: float
+
+
+# ------------------------------------------------------------------ weightings
+
+
+def _parameters(name) -> WeightingParameters:
+    """The parameters of weighting *name* (case-insensitive), with a typed error."""
+    if not isinstance(name, str):
+        raise ParameterTypeError(
+            f"weighting must be a str naming a weighting, got {describe(name)}; use one of {list(WEIGHTINGS)}"
+        )
+    for key, params in WEIGHTINGS.items():
+        if key.lower() == name.strip().lower():
+            return params
+    raise InvalidParameterError(
+        f"weighting={name!r} is not a known frequency weighting; use one of {list(WEIGHTINGS)}"
+    )
+
+
+def _blocks(p: WeightingParameters, band_limiting: bool) -> list[tuple[np.ndarray, np.ndarray]]:
+    """``(num, den)`` polynomials in ``s`` (highest power first) of each block present."""
+    blocks = []
+    if band_limiting:
+        w1, w2 = 2 * math.pi * p.f1, 2 * math.pi * p.f2
+        blocks.append((np.array([1.0, 0.0, 0.0]), np.array([1.0, w1 / Q1, w1**2])))
+        blocks.append((np.array([w2**2]), np.array([1.0, w2 / Q1, w2**2])))
+    if p.f4 is not None:
+        w4 = 2 * math.pi * p.f4
+        num = np.array([1.0]) if p.f3 is None else np.array([1.0 / (2 * math.pi * p.f3), 1.0])
+        blocks.append((num, np.array([1.0 / w4**2, 1.0 / (p.q4 * w4), 1.0])))
+    if p.f5 is not None:
+        w5, w6 = 2 * math.pi * p.f5, 2 * math.pi * p.f6
+        gain = p.k * (w5 / w6) ** 2
+        blocks.append((gain * np.array([1.0 / w5**2, 1.0 / (p.q5 * w5), 1.0]),
+                       np.array([1.0 / w6**2, 1.0 / (p.q6 * w6), 1.0])))
+    return blocks
+
+
+def weighting(name: str, *, band_limiting: bool = True) -> control.TransferFunction:
+    """The frequency weighting *name* as a continuous transfer function.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`WEIGHTINGS` (``"Wk"`` vertical, ``"Wd"`` horizontal,
+        ``"Wf"`` motion sickness, ``"Wc"`` seat back, ``"We"`` rotational,
+        ``"Wj"``, ``"Wb"``, ``"Wm"``); case-insensitive.
+    band_limiting : bool, optional
+        Include the 2nd-order Butterworth high-pass ``f1`` and low-pass ``f2``
+        (default).  Without them the result is the "weighting proper" of ISO 8041.
+
+    Returns
+    -------
+    control.TransferFunction
+        ``W(s)`` with input ``"a"`` (acceleration) and output ``"a_w"``
+        (weighted acceleration), ``s`` in rad/s, denominator monic.
+    """
+    p = _parameters(name)
+    num, den = np.array([1.0]), np.array([1.0])
+    for b, a in _blocks(p, bool(band_limiting)):
+        num, den = np.polymul(num, b), np.polymul(den, a)
+    return control.tf(num / den[0], den / den[0], inputs="a", outputs="a_w", name=p.name)
+
+
+def weighting_factor(name: str, f_hz, *, band_limiting: bool = True):
+    """Magnitude ``|W(j 2 pi f)|`` of weighting *name* (the standard's "weighting factor").
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`WEIGHTINGS`.
+    f_hz : float or array_like
+        Frequencies (Hz), finite and non-negative.
+    band_limiting : bool, optional
+        Include the band-limiting filters (default, as in the standard's tables).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The factor at each frequency, same shape as *f_hz* (a float for a scalar).
+
+    Examples
+    --------
+    >>> round(weighting_factor("Wk", 1.0), 3), round(weighting_factor("Wd", 1.0), 3)
+    (0.482, 1.011)
+    """
+    p = _parameters(name)
+    f = _real_array(f_hz, "f_hz")
+    if not np.all(np.isfinite(f)) or np.any(f < 0):
+        raise InvalidParameterError(
+            f"f_hz must be finite and non-negative (Hz), got {describe(f_hz)}; pass frequencies >= 0"
+        )
+    s = 2j * math.pi * f
+    h = np.ones_like(s)
+    for b, a in _blocks(p, bool(band_limiting)):
+        h = h * np.polyval(b, s) / np.polyval(a, s)
+    mag = np.abs(h)
+    return float(mag) if mag.ndim == 0 else mag
+
+
+def _poles(p: WeightingParameters, band_limiting: bool) -> np.ndarray:
+    """Poles (rad/s) of the weighting, from each block's own quadratic."""
+    return np.concatenate([np.roots(a) for _, a in _blocks(p, band_limiting)])
+
+
+def settling_time(name: str) -> float:
+    """Default time (s) discarded at the start of a weighted record.
+
+    The time for ``exp(-sigma t)`` of the weighting's slowest pole (smallest
+    ``sigma = -Re p``, band-limiting included) to fall to
+    :data:`SETTLE_FRACTION`: ``ln(1000) / sigma``.  For ``Wk`` that is the
+    0.4 Hz high-pass, 3.89 s; for ``Wf`` the 0.08 Hz high-pass, 19.4 s.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`WEIGHTINGS`.
+
+    Returns
+    -------
+    float
+        Settling time in seconds.
+    """
+    sigma = float(np.min(-_poles(_parameters(name), True).real))
+    return math.log(1.0 / SETTLE_FRACTION) / sigma
+
+
+def _cascade(p: WeightingParameters):
+    """Balanced continuous state-space ``(A, B, C, D)`` of the band-limited blocks in series."""
+    A, B, C, D = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
+    for num, den in _blocks(p, True):
+        a2, b2, c2, d2 = scipy.signal.tf2ss(num, den)
+        n1, n2 = A.shape[0], a2.shape[0]
+        A = np.block([[A, np.zeros((n1, n2))], [b2 @ C, a2]])
+        B = np.vstack([B, b2 @ D])
+        C = np.hstack([d2 @ C, c2])
+        D = d2 @ D
+    _, (scale, _) = scipy.linalg.matrix_balance(A, permute=False, separate=True)
+    return A * scale[None, :] / scale[:, None], B / scale[:, None], C * scale[None, :], D
+
+
+@functools.lru_cache(maxsize=64)
+def _discrete(name: str, dt: float):
+    """First-order-hold discretisation of weighting *name* in complex Schur coordinates.
+
+    Returns ``(T, b, c, d, g)``: ``xi[k+1] = T xi[k] + b u[k]``, ``y[k] = Re(c xi[k]) +
+    d u[k]`` with ``T`` upper triangular, and ``xi[0] = -g u[0]`` for a system at rest.
+    """
+    A, B, C, D = _cascade(WEIGHTINGS[name])
+    n = A.shape[0]
+    # The triangle-hold construction of scipy.signal.cont2discrete(method="foh")
+    # (Franklin, Powell & Workman, Digital Control of Dynamic Systems, 6.3.2),
+    # done here to keep gamma2, the state shift x~ = x - gamma2 u.
+    em = np.zeros((n + 2, n + 2))
+    em[:n, :n], em[:n, n:n + 1], em[n, n + 1] = A * dt, B * dt, 1.0
+    ms = scipy.linalg.expm(em)
+    phi, gamma1, gamma2 = ms[:n, :n], ms[:n, n:n + 1], ms[:n, n + 1:]
+    bd = gamma1 - gamma2 + phi @ gamma2
+    dd = D + C @ gamma2
+    tri, z = scipy.linalg.schur(phi, output="complex")
+    zh = z.conj().T
+    return tri, (zh @ bd)[:, 0], (C @ z)[0], float(dd[0, 0]), (zh @ gamma2)[:, 0]
+
+
+def _filter(name: str, dt: float, a: np.ndarray) -> np.ndarray:
+    """Weight *a* (``(..., n_t)``, uniform step *dt*) through weighting *name*, from rest."""
+    tri, b, c, d, g = _discrete(name, dt)
+    n = tri.shape[0]
+    xi = [None] * n
+    y = d * a
+    for i in range(n - 1, -1, -1):
+        drive = b[i] * a
+        for j in range(i + 1, n):
+            drive = drive + tri[i, j] * xi[j]
+        zi = -g[i] * a[..., :1]
+        xi[i], _ = scipy.signal.lfilter([0.0, 1.0], [1.0, -tri[i, i]], drive, axis=-1, zi=zi)
+        y = y + (c[i] * xi[i]).real
+    return y
+
+
+# ------------------------------------------------------------------ input checks
+
+
+def _real_array(value, name: str) -> np.ndarray:
+    """*value* as a float array, or a ParameterTypeError naming *name*."""
+    if isinstance(value, (str, bytes)) or np.iscomplexobj(value):
+        raise ParameterTypeError(f"{name} must be real numbers, got {describe(value)}")
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ParameterTypeError(f"{name} must be an array of real numbers, got {describe(value)}") from None
+
+
+def _time_grid(t) -> tuple[np.ndarray, float]:
+    """Validated 1-D uniform increasing time vector and its step."""
+    t = _real_array(t, "t")
+    if t.ndim != 1 or t.size < 2:
+        raise InvalidParameterError(
+            f"t must be a 1-D array of at least 2 times (s), got shape {t.shape}; "
+            "pass the record's time vector"
+        )
+    if not np.all(np.isfinite(t)):
+        i = int(np.flatnonzero(~np.isfinite(t))[0])
+        raise InvalidParameterError(f"t must be finite; t[{i}] = {t[i]!r}; remove or fix that sample")
+    steps = np.diff(t)
+    if np.any(steps <= 0):
+        i = int(np.flatnonzero(steps <= 0)[0])
+        raise InvalidParameterError(
+            f"t must be strictly increasing; t[{i + 1}] = {t[i + 1]!r} <= t[{i}] = {t[i]!r}; sort the record "
+            "and drop repeated times"
+        )
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    spread = float(np.max(np.abs(steps - dt)) / dt)
+    if spread > UNIFORM_RTOL:
+        raise InvalidParameterError(
+            f"t must be uniformly spaced: steps range from {steps.min():.6g} s to {steps.max():.6g} s "
+            f"(relative spread {spread:.3g} > {UNIFORM_RTOL:g}); "
+            "resample onto a uniform grid, e.g. numpy.interp"
+        )
+    return t, float(dt)
+
+
+def _record(response, output) -> tuple[np.ndarray, np.ndarray]:
+    """``(t, a)`` from a ``(t, a)`` pair or from a response's ``.time`` and ``.output(output)``."""
+    if isinstance(response, (tuple, list)):
+        if len(response) != 2:
+            raise ParameterTypeError(
+                f"response as a sequence must be a pair (t, a), got {len(response)} items; pass (t, a)"
+            )
+        return response[0], response[1]
+    if not (hasattr(response, "time") and callable(getattr(response, "output", None))):
+        raise ParameterTypeError(
+            f"response must have .time and .output(name) (e.g. a SimulationResponse) or be a pair (t, a), "
+            f"got {describe(response)}"
+        )
+    if not isinstance(output, str):
+        raise ParameterTypeError(f"output must be a str naming an output, got {describe(output)}")
+    try:
+        a = response.output(output)
+    except (KeyError, IndexError, ValueError) as err:
+        labels = getattr(response, "output_labels", None)
+        known = f"; outputs are {list(labels)}" if labels is not None else ""
+        raise InvalidParameterError(
+            f"output={output!r} is not an output of this response{known}; pass one of them as output="
+        ) from err
+    return response.time, a
+
+
+def _acceleration(a, n_t: int) -> np.ndarray:
+    """Validated acceleration record of shape ``(n_t,)`` or ``(n_designs, n_t)``."""
+    a = _real_array(a, "a")
+    if a.ndim not in (1, 2) or a.shape[-1] != n_t:
+        raise InvalidParameterError(
+            f"a has shape {a.shape} but t has {n_t} samples; a must have shape ({n_t},) or (n_designs, {n_t})"
+        )
+    bad = ~np.isfinite(a)
+    if np.any(bad):
+        where = tuple(int(i) for i in np.argwhere(bad)[0])
+        index = where if a.ndim == 2 else where[0]
+        raise InvalidParameterError(
+            f"a contains {float(a[where])!r} (NaN or infinite) at index {index}; "
+            "clean the record before weighting it"
+        )
+    return a
+
+
+def _settle(settle, name: str) -> float:
+    """The settle time: default from the weighting, else a finite non-negative number."""
+    if settle is None:
+        return settling_time(name)
+    if isinstance(settle, (bool, np.bool_)) or not isinstance(settle, (int, float, np.integer, np.floating)):
+        raise ParameterTypeError(f"settle must be a number of seconds or None, got {describe(settle)}")
+    if not math.isfinite(settle) or settle < 0:
+        raise InvalidParameterError(
+            f"settle must be finite and >= 0 s, got {settle!r}; pass None for the weighting's settling time"
+        )
+    return float(settle)
+
+
+# ------------------------------------------------------------------ evaluation
+
+
+def weighted_signal(t, a, weighting: str = "Wk") -> np.ndarray:
+    """Frequency-weighted acceleration ``a_w(t)`` of a record, band-limiting included.
+
+    The weighting starts at rest at ``t[0]`` and sees the straight line through
+    consecutive samples (first-order hold), so the result is the exact response
+    to that piecewise-linear input.  Nothing is discarded.
+
+    Parameters
+    ----------
+    t : array_like
+        Uniform, increasing times (s), shape ``(n_t,)``.
+    a : array_like
+        Acceleration (m/s^2), shape ``(n_t,)`` or ``(n_designs, n_t)``.
+    weighting : str, optional
+        One of :data:`WEIGHTINGS` (default ``"Wk"``).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``a_w`` with the shape of *a*.
+    """
+    name = _parameters(weighting).name
+    t, dt = _time_grid(t)
+    return _filter(name, dt, _acceleration(a, t.size))
+
+
+def comfort_label(a_w):
+    """ISO 2631-1 Annex C comfort reaction to a weighted r.m.s. acceleration.
+
+    Annex C's bands overlap (0.315-0.63, 0.5-1, 0.8-1.6, 1.25-2.5, > 2 m/s^2);
+    where two apply the **more severe** one is reported, i.e. a band starts at
+    its lower limit: below 0.315 "not uncomfortable", [0.315, 0.5) "a little
+    uncomfortable", [0.5, 0.8) "fairly uncomfortable", [0.8, 1.25)
+    "uncomfortable", [1.25, 2) "very uncomfortable", from 2 "extremely
+    uncomfortable".  :data:`COMFORT_BANDS` holds the bands for another rule.
+
+    Parameters
+    ----------
+    a_w : float or array_like
+        Weighted r.m.s. acceleration (m/s^2), non-negative.
+
+    Returns
+    -------
+    str or numpy.ndarray
+        The label, or an array of labels of the shape of *a_w*.
+    """
+    values = _real_array(a_w, "a_w")
+    if np.any(~(values >= 0)):
+        raise InvalidParameterError(f"a_w must be >= 0 m/s^2, got {describe(a_w)}")
+    lows = np.array([low for _, low, _ in COMFORT_BANDS[1:]])
+    labels = np.array([label for label, _, _ in COMFORT_BANDS])
+    out = labels[np.searchsorted(lows, values, side="right")]
+    return str(out) if out.ndim == 0 else out
+
+
+def evaluate(response, output: str = "body_accel", weighting: str = "Wk", *, settle=None) -> ComfortResult:
+    """ISO 2631-1 ride-comfort values of an acceleration record.
+
+    The record is weighted (:func:`weighted_signal`), its first *settle*
+    seconds dropped, and over the remaining ``T`` seconds (``n`` samples of
+    step ``dt``, ``T = n dt``): ``a_w = sqrt(mean(a_w^2))``, ``VDV =
+    (sum(a_w^4) dt)^(1/4)``, ``MTVV`` = largest r.m.s. over any window of
+    ``round(1 s / dt)`` consecutive samples, crest factor = ``max|a_w| / a_w``.
+
+    Parameters
+    ----------
+    response : object or (t, a)
+        Anything with ``.time`` (1-D, s) and ``.output(name)`` returning shape
+        ``(n_t,)`` or ``(n_designs, n_t)`` (e.g. a ``SimulationResponse``), or a
+        pair ``(t, a)`` with ``a`` of one of those shapes (m/s^2).
+    output : str, optional
+        The output of *response* to evaluate (default ``"body_accel"``);
+        ignored for a ``(t, a)`` pair.
+    weighting : str, optional
+        One of :data:`WEIGHTINGS` (default ``"Wk"``, vertical).
+    settle : float, optional
+        Seconds of weighted record to discard before the statistics (filter
+        start-up transient).  Default :func:`settling_time` of the weighting.
+        The record must last at least ``settle + 1 s`` (the MTVV window).
+
+    Returns
+    -------
+    ComfortResult
+        Scalars for a 1-D record, arrays over designs for a 2-D one.
+    """
+    name = _parameters(weighting).name
+    t, a = _record(response, output)
+    t, dt = _time_grid(t)
+    a = _acceleration(a, t.size)
+    settle = _settle(settle, name)
+    window = max(1, round(MTVV_WINDOW / dt))
+    start = max(0, math.ceil(settle / dt - 1e-9))
+    if t.size - start < window:
+        raise InvalidParameterError(
+            f"the record is {t.size * dt:.6g} s long (n_t={t.size}, dt={dt:.6g} s) but weighting {name} "
+            f"needs at least settle + {MTVV_WINDOW:g} s = {settle + MTVV_WINDOW:.6g} s "
+            f"(settle={settle:.6g} s for the filter transient, {MTVV_WINDOW:g} s for the MTVV window); "
+            "lengthen the record or pass a smaller settle="
+        )
+    aw = _filter(name, dt, np.atleast_2d(a))[:, start:]
+    duration = aw.shape[-1] * dt
+    sq = aw**2
+    rms = np.sqrt(np.mean(sq, axis=-1))
+    vdv = (np.sum(sq**2, axis=-1) * dt) ** 0.25
+    csum = np.concatenate([np.zeros((aw.shape[0], 1)), np.cumsum(sq, axis=-1)], axis=-1)
+    running = (csum[:, window:] - csum[:, :-window]) / window
+    mtvv = np.sqrt(np.max(np.maximum(running, 0.0), axis=-1))
+    peak = np.max(np.abs(aw), axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratios = EvaluationRatios(peak / rms, mtvv / rms, vdv / (rms * duration**0.25))
+    limits = ADDITIONAL_EVALUATION_LIMITS
+    extra = ((ratios.crest_factor > limits.crest_factor) | (ratios.mtvv > limits.mtvv)
+             | (ratios.vdv > limits.vdv))
+    labels = comfort_label(rms)
+
+    if a.ndim == 1:
+        ratios = EvaluationRatios(*(float(getattr(ratios, f.name)[0]) for f in dataclasses.fields(ratios)))
+        return ComfortResult(float(rms[0]), float(vdv[0]), float(mtvv[0]), ratios.crest_factor,
+                             str(labels[0]), bool(extra[0]), ratios, name, settle, duration)
+    return ComfortResult(rms, vdv, mtvv, ratios.crest_factor, labels, extra, ratios, name, settle, duration)

@@ -1,0 +1,1 @@
+"""Unit-free numerical core on SI floats: second-order forms, FOH recursion, convolution kernels."""

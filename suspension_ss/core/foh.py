@@ -1,0 +1,436 @@
+r"""Exact first-order-hold (FOH) stepping of decoupled second-order modal blocks.
+
+Each block (design ``d``, mode ``i``) has the state ``s = [r, w]`` and
+
+.. math::
+
+    s' = A s + B u, \qquad A = \begin{bmatrix} 0 & 1 \\ -k & -c \end{bmatrix},
+
+with ``k = omega^2 >= 0`` (``k = 0``: a rigid-body mode) and
+``c = 2 zeta omega >= 0`` (undamped, under-, critically or over-damped), ``B``
+a ``(2, J)`` input matrix and ``J`` inputs sampled on a uniform grid
+``t_n = n h`` and **linear between samples** (a first-order hold, the
+assumption of :func:`scipy.signal.lsim` and :func:`control.forced_response`).
+
+Exact step
+----------
+Integrating ``s' = A s + B u`` over one step with ``u`` linear on it gives,
+with no discretisation error,
+
+.. math::
+
+    s_{n+1} = \Phi s_n + \Gamma_0 B u_n + \Gamma_1 B u_{n+1}, \qquad
+    \Phi = e^{A h}, \quad
+    \Gamma_0 = h (\varphi_1(hA) - \varphi_2(hA)), \quad
+    \Gamma_1 = h \varphi_2(hA),
+
+with ``phi1(z) = (e^z - 1)/z`` and ``phi2(z) = (e^z - 1 - z)/z^2``.  All three
+come from one matrix exponential of a ``6 x 6`` augmented matrix,
+
+.. math::
+
+    \exp \begin{bmatrix} hA & I & 0 \\ 0 & 0 & I \\ 0 & 0 & 0 \end{bmatrix}
+    = \begin{bmatrix} e^{hA} & \varphi_1(hA) & \varphi_2(hA) \\
+                      0 & I & I \\ 0 & 0 & I \end{bmatrix},
+
+evaluated for every block at once by one batched :func:`scipy.linalg.expm`.
+
+Accuracy
+--------
+Two measures keep the coefficients and the recursion exact to round-off in
+every regime:
+
+* **Balancing.**  ``hA`` is badly scaled for stiff modes (``|k h| >> |h|``),
+  and scaling-and-squaring of the raw matrix returns ``e^{hA}`` with an error of
+  order ``eps`` *in the largest entry's units*: for a stiff, well-damped step
+  (``omega = 2 pi 100 rad/s``, ``zeta = 0.3``, ``h = 0.1 s``) the error was
+  ``3e-8`` of ``|e^{hA}|``, and ``1e16`` times the tiny ``|e^{hA}|`` of a
+  critically damped ``omega = 6e4 rad/s`` mode with ``omega h = 76``.  The
+  exponential is therefore taken in the balanced coordinates ``[sigma r, w]``
+  with ``sigma = 2^round(log2 omega)`` (``sigma = 1`` for ``k = 0``), where
+  ``hA = [[0, sigma h], [-k h / sigma, -c h]]`` has entries of one size; the
+  power-of-two scaling is undone exactly.  The error then stays at a few
+  ``eps`` times ``omega h`` (the conditioning of a rotation by ``omega h``
+  radians, e.g. ``2e-12`` at ``omega h = 2450``).
+* **Increment form.**  For short steps ``e^{hA} = I + O(omega h)`` and storing
+  ``Phi`` rounds away most digits of ``Phi - I``, which carries the dynamics: a
+  ``1 rad/s`` mode at ``h = 1e-5 s`` then drifts in phase by ``~1e-11`` over
+  ``1e6`` steps.  The recursion is therefore written
+  ``s_{n+1} = s_n + ((Phi - I) s_n + G_0 u_n + G_1 u_{n+1})`` with
+  ``Phi - I = hA phi1(hA)`` (an exact identity, free of cancellation for
+  ``h (omega + c) <= 1``; for longer steps ``Phi - I`` is formed by
+  subtraction, which is then as accurate), and the drift falls to ``~6e-14``.
+
+Recursion and streaming
+-----------------------
+:func:`foh_recursion` precomputes ``G_0 = Gamma_0 B`` and ``G_1 = Gamma_1 B``
+and runs the time loop in compiled code (numba), in parallel over independent
+designs (each design's arithmetic is the same whatever the thread count, so
+results are bit-identical).  By default ``state0`` is the state at the time of
+``u[:, 0]``, so the first output is ``C state0``.  To feed a long input in
+non-overlapping chunks, pass the last input sample of the previous chunk as
+``u_prev`` and its ``final_state`` as ``state0``: ``state0`` is then the state
+at the time of ``u_prev`` and every returned sample is one step later.  The
+result equals the one-shot run (the arithmetic is identical).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+import scipy.linalg
+
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+
+__all__ = ["FOHCoefficients", "FOHResult", "foh_coefficients", "foh_recursion"]
+
+#: ``h (omega + c)`` up to which ``Phi - I`` is formed as ``hA phi1(hA)``.
+INCREMENT_SPAN = 1.0
+
+
+def _readonly(value: np.ndarray) -> np.ndarray:
+    """Return a C-contiguous float64 copy of *value* that cannot be written."""
+    arr = np.array(value, dtype=np.float64, order="C")
+    arr.setflags(write=False)
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class FOHCoefficients:
+    """Exact FOH step matrices of a batch of ``2 x 2`` modal blocks.
+
+    One step reads ``s[n+1] = phi s[n] + gamma0 B u[n] + gamma1 B u[n+1]``.
+
+    Parameters
+    ----------
+    phi : numpy.ndarray, shape (..., 2, 2)
+        Transition matrices ``e^{A h}``.
+    gamma0, gamma1 : numpy.ndarray, shape (..., 2, 2)
+        FOH input weights ``h (phi1(hA) - phi2(hA))`` and ``h phi2(hA)``.
+    dt : float
+        Step ``h`` (s).
+    phi_minus_identity : numpy.ndarray, shape (..., 2, 2), optional
+        ``phi - I`` to full relative accuracy (see the module notes); computed
+        as ``phi - I`` when omitted.
+    """
+
+    phi: np.ndarray
+    gamma0: np.ndarray
+    gamma1: np.ndarray
+    dt: float
+    phi_minus_identity: np.ndarray | None = None
+
+    def __post_init__(self):
+        phi = _readonly(self.phi)
+        if phi.ndim < 2 or phi.shape[-2:] != (2, 2):
+            raise InvalidParameterError(f"phi: shape {phi.shape}, expected (..., 2, 2)")
+        object.__setattr__(self, "phi", phi)
+        delta = phi - np.eye(2) if self.phi_minus_identity is None else self.phi_minus_identity
+        for name, value in (("gamma0", self.gamma0), ("gamma1", self.gamma1), ("phi_minus_identity", delta)):
+            arr = _readonly(value)
+            if arr.shape != phi.shape:
+                raise InvalidParameterError(f"{name}: shape {arr.shape}, expected {phi.shape} (the shape of phi)")
+            object.__setattr__(self, name, arr)
+        object.__setattr__(self, "dt", _time_step(self.dt))
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """Batch shape ``(...)`` of the blocks."""
+        return self.phi.shape[:-2]
+
+
+@dataclass(frozen=True, eq=False)
+class FOHResult:
+    """Result of :func:`foh_recursion`.
+
+    Parameters
+    ----------
+    outputs : numpy.ndarray or None, shape (D, O, T)
+        ``sum_i C[d, o, i, :] . s_{d, i}[n]`` (no feedthrough), C-contiguous
+        float64; ``None`` without an output matrix.
+    states : numpy.ndarray or None, shape (D, N, 2, T)
+        The block states, if requested.
+    final_state : numpy.ndarray, shape (D, N, 2)
+        The state at the last sample, to continue with the next chunk.
+    """
+
+    outputs: np.ndarray | None
+    states: np.ndarray | None
+    final_state: np.ndarray
+
+
+def _time_step(dt) -> float:
+    """Validate the time step: a finite positive scalar."""
+    value = np.asarray(dt, dtype=float)
+    if value.ndim or not np.isfinite(value) or value <= 0:
+        raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0")
+    return float(value)
+
+
+def _finite_array(value, name: str) -> np.ndarray:
+    """Return *value* as a C-contiguous float64 array, or raise unless it is finite."""
+    try:
+        arr = np.ascontiguousarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ParameterTypeError(f"{name}={describe(value)}: expected a real numeric array") from None
+    if not np.all(np.isfinite(arr)):
+        raise InvalidParameterError(f"{name}: contains non-finite values, expected finite floats")
+    return arr
+
+
+def _check_shape(name: str, arr: np.ndarray, expected: tuple, labels: str) -> None:
+    """Raise unless ``arr.shape`` matches *expected* (``None`` entries are free)."""
+    ok = arr.ndim == len(expected) and all(e is None or s == e for s, e in zip(arr.shape, expected))
+    if not ok:
+        text = ", ".join(str(e) if e is not None else label for e, label in zip(expected, labels.split(",")))
+        raise InvalidParameterError(f"{name}: shape {arr.shape}, expected ({text})")
+
+
+def _unscale(blocks: np.ndarray, sigma: np.ndarray) -> np.ndarray:
+    """Undo the balancing ``X~ = S X S^-1``, ``S = diag(sigma, 1)`` (exact: sigma is a power of 2)."""
+    out = blocks.copy()
+    out[..., 0, 1] /= sigma
+    out[..., 1, 0] *= sigma
+    return out
+
+
+def foh_coefficients(stiffness, damping, dt) -> FOHCoefficients:
+    """Exact FOH step matrices of ``s' = [[0, 1], [-k, -c]] s + B u`` for a batch of blocks.
+
+    Parameters
+    ----------
+    stiffness : array_like, shape (...)
+        ``k = omega^2`` (1/s^2), finite and ``>= 0``.
+    damping : array_like, shape (...)
+        ``c = 2 zeta omega`` (1/s), finite and ``>= 0``; broadcast with *stiffness*.
+    dt : float
+        Step ``h`` (s), finite and ``> 0``.
+
+    Returns
+    -------
+    FOHCoefficients
+        ``phi``, ``gamma0``, ``gamma1`` and ``phi_minus_identity``, each of shape
+        ``broadcast(stiffness, damping).shape + (2, 2)``.
+
+    Raises
+    ------
+    InvalidParameterError
+        If the shapes do not broadcast, a value is negative or not finite, or
+        *dt* is not a positive scalar.
+
+    Notes
+    -----
+    One batched :func:`scipy.linalg.expm` of the balanced ``6 x 6`` augmented
+    matrices (see the module notes).
+
+    Examples
+    --------
+    A free mass (``k = c = 0``): ``phi = [[1, h], [0, 1]]``,
+    ``gamma1 = h phi2 = [[h/2, h^2/6], [0, h/2]]``.
+
+    >>> co = foh_coefficients(0.0, 0.0, 0.1)
+    >>> co.phi, co.gamma1.round(12)
+    (array([[1. , 0.1],
+           [0. , 1. ]]), array([[0.05      , 0.00166667],
+           [0.        , 0.05      ]]))
+    """
+    k = _finite_array(stiffness, "stiffness")
+    c = _finite_array(damping, "damping")
+    for name, value in (("stiffness", k), ("damping", c)):
+        if np.any(value < 0):
+            raise InvalidParameterError(f"{name}={describe(value)}: expected values >= 0")
+    try:
+        k, c = np.broadcast_arrays(k, c)
+    except ValueError:
+        raise InvalidParameterError(
+            f"damping: shape {c.shape} does not broadcast with the shape {k.shape} of stiffness"
+        ) from None
+    h = _time_step(dt)
+    # balancing S = diag(sigma, 1), sigma = 2^round(log2 omega): S A S^-1 = [[0, sigma], [-k/sigma, -c]]
+    with np.errstate(divide="ignore"):
+        exponent = np.where(k > 0, np.round(0.5 * np.log2(np.where(k > 0, k, 1.0))), 0.0)
+    sigma = np.ldexp(1.0, exponent.astype(int))
+    hk = k * h
+    aug = np.zeros(k.shape + (6, 6))
+    aug[..., 0, 1] = h * sigma
+    aug[..., 1, 0] = -hk / sigma
+    aug[..., 1, 1] = -c * h
+    aug[..., 0, 2] = aug[..., 1, 3] = aug[..., 2, 4] = aug[..., 3, 5] = 1.0
+    ex = scipy.linalg.expm(aug)
+    phi1_bal = ex[..., 0:2, 2:4]
+    # Phi - I = hA phi1(hA) (exact identity; no cancellation for short steps)
+    product = np.einsum("...ab,...bc->...ac", aug[..., 0:2, 0:2], phi1_bal)
+    short = h * (np.sqrt(k) + c) <= INCREMENT_SPAN
+    delta = np.where(short[..., None, None], product, ex[..., 0:2, 0:2] - np.eye(2))
+    phi = _unscale(ex[..., 0:2, 0:2], sigma)
+    phi1 = _unscale(phi1_bal, sigma)
+    phi2 = _unscale(ex[..., 0:2, 4:6], sigma)
+    return FOHCoefficients(
+        phi=phi,
+        gamma0=h * (phi1 - phi2),
+        gamma1=h * phi2,
+        dt=h,
+        phi_minus_identity=_unscale(delta, sigma),
+    )
+
+
+@numba.njit(cache=True)
+def _run_design(d, delta, g0, g1, u, u_prev, has_prev, c_out, want_outputs, want_states, outputs, states, state):
+    """Run design *d* in place: ``state[d]`` holds ``state0`` on entry and the final state on exit.
+
+    Modes are stepped two at a time (``i`` and ``k = i + 1``, or ``k = i`` for the
+    last of an odd count) with the states in registers: the two independent
+    dependency chains overlap, which halves the time of one mode at a time.
+    """
+    n_modes = state.shape[1]
+    n_inputs, n_samples = u.shape
+    n_out = c_out.shape[1]
+    for i in range(0, n_modes, 2):
+        k = min(i + 1, n_modes - 1)
+        r1, w1, r2, w2 = state[d, i, 0], state[d, i, 1], state[d, k, 0], state[d, k, 1]
+        a00, a01, a10, a11 = delta[d, i, 0, 0], delta[d, i, 0, 1], delta[d, i, 1, 0], delta[d, i, 1, 1]
+        b00, b01, b10, b11 = delta[d, k, 0, 0], delta[d, k, 0, 1], delta[d, k, 1, 0], delta[d, k, 1, 1]
+        for n in range(n_samples):
+            if n > 0 or has_prev:
+                # increment (Phi - I) s + G0 u[n-1] + G1 u[n], added to s once
+                dr1 = a00 * r1 + a01 * w1
+                dw1 = a10 * r1 + a11 * w1
+                dr2 = b00 * r2 + b01 * w2
+                dw2 = b10 * r2 + b11 * w2
+                for j in range(n_inputs):
+                    ua = u[j, n - 1] if n > 0 else u_prev[j]
+                    ub = u[j, n]
+                    dr1 += g0[d, i, 0, j] * ua + g1[d, i, 0, j] * ub
+                    dw1 += g0[d, i, 1, j] * ua + g1[d, i, 1, j] * ub
+                    dr2 += g0[d, k, 0, j] * ua + g1[d, k, 0, j] * ub
+                    dw2 += g0[d, k, 1, j] * ua + g1[d, k, 1, j] * ub
+                r1 += dr1
+                w1 += dw1
+                r2 += dr2
+                w2 += dw2
+            if want_outputs:
+                # modes are summed in index order: y = ((C_0 s_0 + C_1 s_1) + C_2 s_2) + ...
+                for o in range(n_out):
+                    y = c_out[d, o, i, 0] * r1 + c_out[d, o, i, 1] * w1
+                    if i > 0:
+                        y = outputs[d, o, n] + y
+                    if k > i:
+                        y += c_out[d, o, k, 0] * r2 + c_out[d, o, k, 1] * w2
+                    outputs[d, o, n] = y
+            if want_states:
+                states[d, i, 0, n] = r1
+                states[d, i, 1, n] = w1
+                states[d, k, 0, n] = r2
+                states[d, k, 1, n] = w2
+        state[d, i, 0], state[d, i, 1], state[d, k, 0], state[d, k, 1] = r1, w1, r2, w2
+
+
+@numba.njit(cache=True, parallel=True)
+def _foh_loop(delta, g0, g1, u, u_prev, has_prev, c_out, want_outputs, want_states, outputs, states, state):
+    """Run every design in place, in parallel over the independent designs."""
+    for d in numba.prange(state.shape[0]):
+        _run_design(d, delta, g0, g1, u, u_prev, has_prev, c_out, want_outputs, want_states, outputs, states, state)
+
+
+def foh_recursion(coeffs, input_matrix, u, state0=None, *, u_prev=None, output_matrix=None, return_states=False):
+    """Step batched modal blocks exactly under a first-order-hold input.
+
+    For design ``d`` and mode ``i``,
+    ``s[n+1] = phi s[n] + gamma0 B u[n] + gamma1 B u[n+1]`` with
+    ``B = input_matrix[d, i]``; the inputs ``u`` are shared by all designs.
+
+    Parameters
+    ----------
+    coeffs : FOHCoefficients
+        Step matrices of shape ``(D, N, 2, 2)`` (:func:`foh_coefficients`).
+    input_matrix : array_like, shape (D, N, 2, J)
+        ``B`` of each block.
+    u : array_like, shape (J, T)
+        Input samples, ``T >= 1``, linear between samples.
+    state0 : array_like, shape (D, N, 2), optional
+        Initial state (zeros by default): the state at the time of ``u[:, 0]``,
+        or at the time of *u_prev* if that is given.
+    u_prev : array_like, shape (J,), optional
+        The input sample one step before ``u[:, 0]``, for streaming: pass the
+        last column of the previous chunk and its ``final_state`` as *state0*
+        to continue a run with a non-overlapping chunk.  Every returned sample
+        is then one step after *state0*.
+    output_matrix : array_like, shape (D, O, N, 2), optional
+        ``C``: output ``o`` of design ``d`` is ``sum_i C[d, o, i, :] . s_{d,i}``
+        (a feedthrough ``D u`` is not included).  Without it ``outputs`` is None.
+    return_states : bool, optional
+        Also return the states at every sample.
+
+    Returns
+    -------
+    FOHResult
+        ``outputs`` (D, O, T) or None, ``states`` (D, N, 2, T) or None and
+        ``final_state`` (D, N, 2), the state at the time of ``u[:, -1]``.
+
+    Raises
+    ------
+    InvalidParameterError
+        If a shape does not match (the message names the parameter, the shape
+        seen and the one expected) or a value is not finite.
+    ParameterTypeError
+        If *coeffs* is not an :class:`FOHCoefficients`.
+
+    Notes
+    -----
+    Running over ``u[:, :m]`` and then over ``u[:, m-1:]`` with
+    ``state0=final_state`` (overlapping by one sample), or over ``u[:, m:]``
+    with ``state0=final_state, u_prev=u[:, m-1]``, reproduces the one-shot run
+    exactly.
+
+    Examples
+    --------
+    A free mass pushed by a unit force from rest: ``r = t^2 / 2`` exactly.
+
+    >>> co = foh_coefficients([[0.0]], [[0.0]], 0.5)
+    >>> res = foh_recursion(co, [[[[0.0], [1.0]]]], np.ones((1, 5)),
+    ...                     output_matrix=[[[[1.0, 0.0]]]])
+    >>> res.outputs
+    array([[[0.   , 0.125, 0.5  , 1.125, 2.   ]]])
+    """
+    if not isinstance(coeffs, FOHCoefficients):
+        raise ParameterTypeError(f"coeffs={describe(coeffs)}: expected an FOHCoefficients (see foh_coefficients)")
+    if coeffs.phi.ndim != 4:
+        raise InvalidParameterError(f"coeffs: shape {coeffs.phi.shape}, expected (D, N, 2, 2)")
+    n_designs, n_modes = coeffs.phi.shape[:2]
+    u = _finite_array(u, "u")
+    if u.ndim != 2 or u.shape[1] < 1:
+        raise InvalidParameterError(f"u: shape {u.shape}, expected (J, T) with T >= 1")
+    n_inputs, n_samples = u.shape
+    b = _finite_array(input_matrix, "input_matrix")
+    _check_shape("input_matrix", b, (n_designs, n_modes, 2, n_inputs), "D,N,2,J")
+    if state0 is None:
+        state = np.zeros((n_designs, n_modes, 2))
+    else:
+        state = np.array(_finite_array(state0, "state0"), order="C", copy=True)
+        _check_shape("state0", state, (n_designs, n_modes, 2), "D,N,2")
+    has_prev = u_prev is not None
+    if has_prev:
+        previous = _finite_array(u_prev, "u_prev")
+        _check_shape("u_prev", previous, (n_inputs,), "J")
+    else:
+        previous = np.zeros(n_inputs)
+    want_outputs = output_matrix is not None
+    if want_outputs:
+        c_out = _finite_array(output_matrix, "output_matrix")
+        _check_shape("output_matrix", c_out, (n_designs, None, n_modes, 2), "D,O,N,2")
+        outputs = np.empty((n_designs, c_out.shape[1], n_samples))
+    else:
+        c_out = np.zeros((n_designs, 0, n_modes, 2))
+        outputs = np.empty((0, 0, 0))
+    states = np.empty((n_designs, n_modes, 2, n_samples) if return_states else (0, 0, 0, 0))
+    g0 = np.ascontiguousarray(np.einsum("dnab,dnbj->dnaj", coeffs.gamma0, b))
+    g1 = np.ascontiguousarray(np.einsum("dnab,dnbj->dnaj", coeffs.gamma1, b))
+    _foh_loop(coeffs.phi_minus_identity, g0, g1, u, previous, has_prev, c_out,
+              want_outputs, bool(return_states), outputs, states, state)
+    return FOHResult(
+        outputs=outputs if want_outputs else None,
+        states=states if return_states else None,
+        final_state=state,
+    )

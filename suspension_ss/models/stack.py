@@ -1,0 +1,200 @@
+"""Design stacks: many models with the same signals, solved in one vectorised pass.
+
+``ss.stack(models)`` gathers ModalModels (or MechanicalSystems) whose signal
+names agree into a :class:`ModelStack`.  The stack provides the same
+:class:`~suspension_ss.models.protocol.Model` interface as one model, with a
+leading design axis on its second-order form and output matrices, so every
+solver runs all designs at once.  ``ModelStack.modal(zeta)`` of a stack of
+MechanicalSystems does the modal analysis of every design in one batched
+eigen-decomposition.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core.form import OutputMatrices, SecondOrderForm, stack_forms, stack_outputs
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from .mechanical import MechanicalSystem
+from .modal import ModalModel, batched_modal_analysis
+
+__all__ = ["ModelStack", "stack"]
+
+
+def _signature(model) -> dict:
+    s = model.system
+    return {"degrees of freedom": s.dof_names, "road inputs": s.road_names, "force inputs": s.force_names,
+            "outputs": s.output_names, "output units": s.output_spec.units}
+
+
+@dataclass(frozen=True, eq=False)
+class ModelStack:
+    """N designs with the same signals, solved together.
+
+    Parameters
+    ----------
+    models : sequence of ModalModel or of MechanicalSystem
+        At least one; all of one kind, with the same degree-of-freedom, input and
+        output names.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an empty stack or designs whose signals differ (the message names the first mismatch).
+    ParameterTypeError
+        For items that are not models, or a mix of modal and full-state models.
+
+    Examples
+    --------
+    >>> import suspension_ss as ss
+    >>> car = ss.QuarterCar.mini_baja()
+    >>> designs = ss.stack([car.modal((z, 0.15)) for z in (0.2, 0.3, 0.4)])
+    >>> designs.n_designs
+    3
+    """
+
+    models: tuple
+
+    def __post_init__(self) -> None:
+        if isinstance(self.models, (str, bytes)) or not isinstance(self.models, (Sequence, np.ndarray)):
+            raise ParameterTypeError(f"models={describe(self.models)}: expected a sequence of models")
+        models = tuple(self.models)
+        if not models:
+            raise InvalidParameterError("models is empty: a stack needs at least one design")
+        kinds = {type(m) for m in models}
+        for i, m in enumerate(models):
+            if not isinstance(m, (ModalModel, MechanicalSystem)):
+                hint = " (pass car.modal() or car.system())" if hasattr(m, "modal") else ""
+                raise ParameterTypeError(
+                    f"models[{i}]={type(m).__name__}: expected a ModalModel or a MechanicalSystem{hint}"
+                )
+        if len(kinds) > 1:
+            raise ParameterTypeError(
+                f"models mixes {sorted(k.__name__ for k in kinds)}: a stack holds modal models only or "
+                "full-state systems only"
+            )
+        first = _signature(models[0])
+        for i, m in enumerate(models[1:], start=1):
+            sig = _signature(m)
+            for key, value in first.items():
+                if sig[key] != value:
+                    raise InvalidParameterError(
+                        f"models[{i}] has {key} {list(sig[key])} but models[0] has {list(value)}: "
+                        "every design of a stack must have the same signals"
+                    )
+        object.__setattr__(self, "models", models)
+
+    def __len__(self) -> int:
+        return len(self.models)
+
+    def __getitem__(self, index):
+        return self.models[index]
+
+    def __iter__(self):
+        return iter(self.models)
+
+    def __repr__(self) -> str:
+        return f"ModelStack(n_designs={self.n_designs}, kind={type(self.models[0]).__name__}, system={self.system.name!r})"
+
+    @property
+    def n_designs(self) -> int:
+        """Number of designs."""
+        return len(self.models)
+
+    @property
+    def system(self) -> MechanicalSystem:
+        """The first design's system: it names the signals shared by every design."""
+        return self.models[0].system
+
+    @property
+    def is_modal(self) -> bool:
+        """True for a stack of ModalModels."""
+        return isinstance(self.models[0], ModalModel)
+
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        """Output names shared by every design."""
+        return self.system.output_names
+
+    @functools.cached_property
+    def form(self) -> SecondOrderForm:
+        """The designs' second-order forms with a leading design axis."""
+        return stack_forms([m.form for m in self.models])
+
+    @functools.cached_property
+    def output_matrices(self) -> OutputMatrices:
+        """The designs' output matrices with a leading design axis."""
+        return stack_outputs([m.output_matrices for m in self.models])
+
+    @functools.cached_property
+    def _mass(self) -> np.ndarray:
+        return np.stack([m.system.mass for m in self.models])
+
+    def initial_state(self, x0=None, v0=None, road0=None) -> np.ndarray:
+        """States of every design for physical initial conditions (as each model's ``initial_state``).
+
+        Parameters
+        ----------
+        x0, v0 : array_like, shape (N,), optional
+            Initial displacements (m) and velocities (m/s), the same for every design.
+        road0 : array_like, optional
+            Road displacements at t = 0.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_designs, n_states)
+        """
+        return np.stack([m.initial_state(x0, v0, road0) for m in self.models])
+
+    def modal(self, zeta=None, *, rayleigh=None) -> ModelStack:
+        """Modal analysis of every design of a stack of MechanicalSystems, batched.
+
+        Parameters
+        ----------
+        zeta : None, float, sequence, array of shape (n_designs, N) or Rayleigh
+            As for :meth:`MechanicalSystem.modal`, the same for every design, or one
+            row of ratios per design.
+        rayleigh : (float, float) or Rayleigh, optional
+            Proportional damping instead of *zeta*.
+
+        Returns
+        -------
+        ModelStack
+            Of ModalModels, each equal to ``system.modal(zeta)`` of its design.
+        """
+        if self.is_modal:
+            raise InvalidParameterError("modal() of a stack of ModalModels: the stack is already modal")
+        systems = self.models
+        zetas = np.asarray(zeta, dtype=object) if zeta is not None and not np.isscalar(zeta) else None
+        if zetas is not None and zetas.ndim == 2:
+            if zetas.shape[0] != self.n_designs:
+                raise InvalidParameterError(
+                    f"zeta has {zetas.shape[0]} rows for {self.n_designs} designs: give one row per design"
+                )
+            per_design = [np.asarray(z, float) for z in zetas]
+        else:
+            per_design = [zeta] * self.n_designs
+        if rayleigh is not None:
+            return ModelStack(tuple(s.modal(rayleigh=rayleigh) for s in systems))
+        return ModelStack(batched_modal_analysis(systems, per_design))
+
+
+def stack(models) -> ModelStack:
+    """A :class:`ModelStack` of designs with the same signals.
+
+    Parameters
+    ----------
+    models : sequence of ModalModel or MechanicalSystem
+        The designs.
+
+    Returns
+    -------
+    ModelStack
+    """
+    if isinstance(models, ModelStack):
+        return models
+    return ModelStack(models)

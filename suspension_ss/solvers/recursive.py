@@ -1,0 +1,119 @@
+"""The exact recursive solver: first-order hold, one 2x2 recursion per mode (or the dense state).
+
+Every solver here is a function of what a model provides (its second-order
+form and output matrices, with a leading design axis for a stack) and of the
+inputs sampled on a uniform grid.  This one discretises each decoupled mode
+exactly under first-order hold -- the input linear between samples, the
+assumption of :func:`control.forced_response` -- and runs the two-state
+recursion compiled (:mod:`suspension_ss.core.foh`), over every mode and design
+in one pass.  A coupled form (a MechanicalSystem with non-proportional
+dampers) is stepped the same way on its full ``[x, w]`` state
+(:mod:`suspension_ss.core.dense`).  Only the outputs asked for are formed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core.dense import dense_foh_coefficients, dense_foh_recursion
+from ..core.foh import foh_coefficients, foh_recursion
+from ..core.form import dense_realisation, modal_blocks
+
+__all__ = ["Stepper", "stepper"]
+
+
+@dataclass(frozen=True, eq=False)
+class Stepper:
+    """A model's discretised recursion on a step, ready to run over input chunks.
+
+    Built once per model and step by :func:`stepper`; :meth:`run` may be called
+    chunk after chunk with the state carried across (streaming).
+
+    Attributes
+    ----------
+    dt : float
+        The step (s).
+    modal : bool
+        True for decoupled 2x2 blocks, False for the dense full state.
+    n_states : int
+        States per design.
+    """
+
+    dt: float
+    modal: bool
+    n_states: int
+    _coeffs: tuple
+    _output_matrix: np.ndarray
+    _feedthrough: np.ndarray
+    _rate_feedthrough: np.ndarray
+
+    def run(self, u: np.ndarray, road_rate: np.ndarray, state0: np.ndarray, *, return_states: bool = False,
+            u_before: np.ndarray | None = None):
+        """Step over the inputs; the state at ``u[:, 0]`` is *state0* unless *u_before* is given.
+
+        Parameters
+        ----------
+        u : numpy.ndarray, shape (J, T)
+            Road displacements then forces, on the uniform grid.
+        road_rate : numpy.ndarray, shape (R, T)
+            Road rates (for outputs with a direct road-rate term only).
+        state0 : numpy.ndarray, shape (D, n_states)
+            The state at the first sample of *u* or, with *u_before*, at the sample before it.
+        return_states : bool
+            Also return the states.
+        u_before : numpy.ndarray, shape (J,), optional
+            The input at the sample before ``u[:, 0]`` (a previous chunk's last): then
+            *state0* is the state there and the first output is one step later.
+
+        Returns
+        -------
+        outputs, states, final_state : numpy.ndarray
+            Shapes (D, O, T), (D, n_states, T) or None, (D, n_states).
+        """
+        if self.modal:
+            n_d = state0.shape[0]
+            res = foh_recursion(self._coeffs[0], self._coeffs[1], u, state0.reshape(n_d, -1, 2), u_prev=u_before,
+                                output_matrix=self._output_matrix, return_states=return_states)
+            out, states, final = res.outputs, res.states, res.final_state.reshape(n_d, -1)
+            if states is not None:
+                states = states.reshape(n_d, self.n_states, -1)
+        else:
+            phi, g0, g1 = self._coeffs
+            uu = u if u_before is None else np.concatenate([np.asarray(u_before, float)[:, None], u], axis=1)
+            out, states, final = dense_foh_recursion(phi, g0, g1, self._output_matrix, uu, state0,
+                                                     return_states=return_states)
+            if u_before is not None:  # the first sample is the previous chunk's last
+                out = out[..., 1:]
+                states = None if states is None else states[..., 1:]
+        out += self._feedthrough @ u
+        if self._rate_feedthrough.shape[-1] and np.any(self._rate_feedthrough):
+            out += self._rate_feedthrough @ road_rate
+        return out, states, final
+
+
+def stepper(form, out, dt: float) -> Stepper:
+    """Discretise a (batched) form and its outputs on the step *dt*.
+
+    Parameters
+    ----------
+    form : SecondOrderForm
+        With a leading design axis (use ``[None]`` arrays for one model).
+    out : OutputMatrices
+        The outputs wanted, batched like *form*.
+    dt : float
+        Step (s).
+
+    Returns
+    -------
+    Stepper
+    """
+    if form.modal:
+        blocks = modal_blocks(form, out)
+        coeffs = (foh_coefficients(blocks.stiffness, blocks.damping, dt), blocks.input_matrix)
+        return Stepper(dt, True, 2 * form.size, coeffs, np.ascontiguousarray(blocks.output_matrix),
+                       blocks.feedthrough, blocks.rate_feedthrough)
+    real = dense_realisation(form, out)
+    coeffs = dense_foh_coefficients(real.a, real.b, dt)
+    return Stepper(dt, False, 2 * form.size, coeffs, real.c, real.d, real.d_rate)

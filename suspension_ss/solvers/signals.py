@@ -1,0 +1,249 @@
+"""The input signals of a simulation: time grid, roads (profiles or samples), forces.
+
+Every profile is evaluated once per call, on the time grid, whatever the
+number of designs or the solver.  Road *samples* need no speed: the road is
+taken linear between samples (first-order hold, the assumption of every solver
+here), and its rate, needed only by outputs with a direct road-velocity term
+(the tire damper's share of ``tire_force``), is the mean of the slopes of the
+two neighbouring intervals (the central difference ``(y[n+1] - y[n-1]) / 2 dt``;
+one-sided at the ends): the slope of the piecewise-linear road at a sample, as
+a Fourier series of it would converge to.  It is O(dt^2) accurate for a smooth
+road.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._checks import real_array
+from .._quantity import magnitude
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..roads import RoadProfile, as_profile, distance_travelled
+
+__all__ = ["InputSignals", "UNIFORM_RTOL", "time_grid", "road_signals", "force_signals", "sample_rate"]
+
+#: Relative tolerance on the spacing of a "uniform" time grid.
+UNIFORM_RTOL = 1e-6
+
+
+@dataclass(frozen=True, eq=False)
+class InputSignals:
+    """Road displacements ``y``, their rates ``yd`` and forces ``f`` on a time grid.
+
+    Attributes
+    ----------
+    road : numpy.ndarray, shape (n_roads, n_t)
+    road_rate : numpy.ndarray, shape (n_roads, n_t)
+    force : numpy.ndarray, shape (n_forces, n_t)
+    profiles : dict
+        The profile of each road input (``None`` for samples or a flat road).
+    distance : numpy.ndarray or None
+        Distance travelled (m), when a speed was given.
+    """
+
+    road: np.ndarray
+    road_rate: np.ndarray
+    force: np.ndarray
+    profiles: dict
+    distance: np.ndarray | None
+
+    @property
+    def stacked(self) -> np.ndarray:
+        """``[y; f]``: the inputs of the realisation (road displacement and force), shape (J, n_t)."""
+        return np.vstack([self.road, self.force])
+
+
+def time_grid(t, name: str = "t") -> np.ndarray:
+    """Validate a simulation time grid: 1-D, at least 2 points, increasing, uniform.
+
+    Parameters
+    ----------
+    t : array_like or pint.Quantity
+        Times (s).
+    name : str
+        Parameter name for the messages.
+
+    Returns
+    -------
+    numpy.ndarray
+        The grid as floats in seconds.
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming *name*, for an empty, too short, non-increasing or non-uniform grid.
+    UnitError
+        For a quantity that is not a time.
+    """
+    arr = np.asarray(real_array(magnitude(t, "s", name, "time"), name), float)
+    if arr.ndim != 1 or arr.size < 2:
+        raise InvalidParameterError(
+            f"{name} has shape {arr.shape}: expected a 1-D array of at least 2 times, "
+            "e.g. numpy.linspace(0, 2, 2001)"
+        )
+    steps = np.diff(arr)
+    if np.any(steps <= 0):
+        i = int(np.flatnonzero(steps <= 0)[0])
+        raise InvalidParameterError(
+            f"{name} must be strictly increasing: {name}[{i}]={arr[i]:g} s, {name}[{i + 1}]={arr[i + 1]:g} s"
+        )
+    dt = (arr[-1] - arr[0]) / (arr.size - 1)
+    if np.max(np.abs(steps - dt)) > UNIFORM_RTOL * dt:
+        raise InvalidParameterError(
+            f"{name} is not uniformly spaced (steps from {steps.min():.6g} to {steps.max():.6g} s): "
+            "every solver needs equal steps; use numpy.linspace(t0, t1, n)"
+        )
+    return arr
+
+
+def sample_rate(y: np.ndarray, dt: float) -> np.ndarray:
+    """The rate of road samples held linear between samples: the central difference.
+
+    Parameters
+    ----------
+    y : numpy.ndarray, shape (..., n_t)
+        Samples (m) on a uniform grid.
+    dt : float
+        Step (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(y[n+1] - y[n-1]) / (2 dt)`` inside, one-sided differences at the ends.
+    """
+    return np.gradient(y, dt, axis=-1) if y.shape[-1] > 1 else np.zeros_like(y)
+
+
+def _samples(value, label: str, n_t: int) -> np.ndarray:
+    if np.ndim(value) == 0:
+        raise ParameterTypeError(
+            f"{label}={describe(value)}: expected a RoadProfile, a callable of distance (m), "
+            f"or road samples on t (m, shape ({n_t},))"
+        )
+    arr = np.asarray(real_array(magnitude(value, "m", label, "length"), label), float)
+    if arr.shape != (n_t,):
+        raise InvalidParameterError(
+            f"{label} has shape {arr.shape}: road samples need one elevation (m) per time, shape ({n_t},)"
+        )
+    return arr
+
+
+def _is_samples(value) -> bool:
+    return not isinstance(value, RoadProfile) and not callable(value) and not isinstance(value, (str, Mapping))
+
+
+def road_signals(system, road, speed, t: np.ndarray) -> InputSignals:
+    """Road displacement and rate of every road input of *system* on *t*.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Names the road inputs.
+    road : RoadProfile, callable, array_like, mapping or None
+        A profile (function of distance), road samples on *t* (m; a 1-D array for a
+        system with one road input), a mapping ``{road_input: profile or samples}``,
+        or ``None`` (flat).
+    speed : float, quantity, str, callable or None
+        Needed for profiles, not for samples.
+    t : numpy.ndarray
+        The validated time grid.
+
+    Returns
+    -------
+    InputSignals
+        With an empty force block (see :func:`force_signals`).
+    """
+    names = system.road_names
+    n_t = t.size
+    y = np.zeros((len(names), n_t))
+    yd = np.zeros_like(y)
+    if road is None:
+        return InputSignals(y, yd, np.zeros((0, n_t)), {}, None)
+    if not names:
+        raise InvalidParameterError(
+            f"road={describe(road)} was given but {system.name} has no road inputs; pass road=None"
+        )
+    if isinstance(road, Mapping):
+        unknown = set(road) - set(names)
+        if unknown:
+            raise InvalidParameterError(
+                f"road names the inputs {sorted(unknown)}, which do not exist; the road inputs are {list(names)}"
+            )
+        given = {n: road[n] for n in names if n in road}
+    elif len(names) == 1:
+        given = {names[0]: road}
+    else:
+        first, second = names[0], names[1]
+        raise InvalidParameterError(
+            f"{system.name} has road inputs {list(names)}: pass road as a mapping "
+            f"{{input_name: profile}}, e.g. {{{first!r}: p, {second!r}: p.shifted(wheelbase)}} "
+            "(a tire behind another meets the road a wheelbase later)"
+        )
+    dt = (t[-1] - t[0]) / (n_t - 1)
+    profiles: dict = {n: None for n in names}
+    distance = None
+    for i, n in enumerate(names):
+        if n not in given:
+            continue
+        label = "road" if len(given) == 1 and not isinstance(road, Mapping) else f"road[{n!r}]"
+        value = given[n]
+        if _is_samples(value):
+            y[i] = _samples(value, label, n_t)
+            yd[i] = sample_rate(y[i], dt)
+            continue
+        profile = as_profile(value, label)
+        if speed is None:
+            raise InvalidParameterError(
+                "speed=None: a road profile needs a vehicle speed, e.g. speed='10 mph' "
+                "(road samples on t need none)"
+            )
+        if distance is None:
+            distance, _ = distance_travelled(t, speed)
+        profiles[n] = profile
+        y[i], yd[i] = profile.time_signal(t, speed)
+    return InputSignals(y, yd, np.zeros((0, n_t)), profiles, distance)
+
+
+def force_signals(system, forces, t: np.ndarray) -> np.ndarray:
+    """Force samples of every force input of *system* on *t* (zero where not given).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Names the force inputs.
+    forces : mapping or None
+        ``{force_input: callable of time (s) returning N, or samples on t}``.
+    t : numpy.ndarray
+        The validated time grid.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_forces, n_t)
+    """
+    names = system.force_names
+    f = np.zeros((len(names), t.size))
+    if forces is None:
+        return f
+    if not isinstance(forces, Mapping):
+        raise ParameterTypeError(
+            f"forces={describe(forces)}: expected a mapping {{input_name: callable of time or samples}}"
+        )
+    for key, value in forces.items():
+        if key not in names:
+            raise InvalidParameterError(
+                f"forces names the input {key!r}, which is not a force input; the force inputs are {list(names)}"
+            )
+        label = f"forces[{key!r}]"
+        samples = value(t.copy()) if callable(value) else value
+        arr = np.asarray(real_array(samples, label), float)
+        if arr.shape == ():
+            arr = np.full(t.shape, float(arr))
+        if arr.shape != t.shape:
+            raise InvalidParameterError(
+                f"{label} has shape {arr.shape}: expected one sample per time ({t.shape})"
+            )
+        f[names.index(key)] = arr
+    return f

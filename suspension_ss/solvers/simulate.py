@@ -1,0 +1,281 @@
+"""Time responses over arbitrary roads: :func:`simulate` dispatches to one of three solvers.
+
+:func:`simulate` drives a :class:`~suspension_ss.ModalModel`, the full-state
+model of a :class:`~suspension_ss.MechanicalSystem`, or a
+:class:`~suspension_ss.ModelStack` of designs over a road (a profile at a
+speed, or road samples on the time grid), with optional direct forces and
+initial conditions, and returns a :class:`~suspension_ss.SimulationResponse`.
+
+Three solvers, all under the same single assumption -- the inputs are linear
+between samples (first-order hold) -- and so equal to round-off at any step:
+
+* ``method="recursive"`` (default): each mode's 2x2 block discretised exactly
+  and run as a compiled two-state recursion over every mode and design at once
+  (:mod:`suspension_ss.solvers.recursive`); hundreds of times faster than
+  python-control for long records;
+* ``method="lsim"``: :func:`control.forced_response` on the named state space,
+  one design at a time (:mod:`suspension_ss.solvers.lsim`);
+* ``method="convolution"``: the paper's impulse convolution, exact for the
+  piecewise-linear input (:mod:`suspension_ss.solvers.convolution`).
+
+For a smooth road the only error left is the road's representation by its
+samples, O(dt^2).  Time-step rule: ``dt <= 1 / (10 f_max)``, ``f_max`` the
+fastest pole of the model in Hz (11.93 Hz, i.e. dt <= 8.38 ms, for the paper's
+car); a coarser step misses the fast mode's motion between samples and the
+road's detail, and raises :class:`TimeStepWarning`.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import numpy as np
+
+from ..core.form import select_outputs
+from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
+from ..models.protocol import resolve_model
+from ..models.stack import ModelStack
+from ..results import SimulationResponse
+from ..units import to_si
+from . import convolution, lsim
+from .recursive import stepper
+from .signals import InputSignals, force_signals, road_signals, time_grid
+
+__all__ = ["METHODS", "STEPS_PER_PERIOD", "simulate", "fastest_pole_hz", "output_rows", "batched"]
+
+#: Solvers accepted by :func:`simulate`.
+METHODS = ("recursive", "lsim", "convolution")
+
+#: The time-step rule: at least this many steps per period of the fastest pole.
+STEPS_PER_PERIOD = 10
+
+
+def batched(model):
+    """``(form, output_matrices, models)`` with a leading design axis, for one model or a stack.
+
+    Parameters
+    ----------
+    model : ModalModel, MechanicalSystem or ModelStack
+
+    Returns
+    -------
+    form : SecondOrderForm
+    outputs : OutputMatrices
+    models : tuple
+        The individual designs.
+    """
+    if isinstance(model, ModelStack):
+        return model.form, model.output_matrices, model.models
+    form, out = model.form, model.output_matrices
+    lead = lambda obj, fields: {f: getattr(obj, f)[None] for f in fields}  # noqa: E731
+    form_b = type(form)(**lead(form, ("transform", "stiffness", "damping", "road_gain", "road_rate_gain",
+                                      "force_gain")), modal=form.modal)
+    out_b = type(out)(names=out.names, units=out.units,
+                      **lead(out, ("position", "velocity", "road", "road_rate", "force")))
+    return form_b, out_b, (model,)
+
+
+def fastest_pole_hz(form) -> float:
+    """The largest ``|lambda| / 2 pi`` (Hz) of a (batched) form's state matrix.
+
+    Parameters
+    ----------
+    form : SecondOrderForm
+
+    Returns
+    -------
+    float
+    """
+    n = form.size
+    if n == 0:
+        return 0.0
+    k = form.stiffness.reshape(-1, n, n)
+    c = form.damping.reshape(-1, n, n)
+    eye = np.broadcast_to(np.eye(n), k.shape)
+    a = np.concatenate([np.concatenate([np.zeros_like(k), eye], -1), np.concatenate([-k, -c], -1)], -2)
+    return float(np.max(np.abs(np.linalg.eigvals(a)))) / (2 * np.pi)
+
+
+def _check_step(form, dt: float) -> None:
+    f_max = fastest_pole_hz(form)
+    if f_max > 0 and dt > 1.0 / (STEPS_PER_PERIOD * f_max):
+        warnings.warn(
+            f"time step dt={dt:.4g} s is coarse for the fastest mode ({f_max:.4g} Hz): the rule is "
+            f"dt <= 1/({STEPS_PER_PERIOD} f_max) = {1 / (STEPS_PER_PERIOD * f_max):.4g} s; "
+            "use a finer time grid",
+            TimeStepWarning,
+            stacklevel=3,
+        )
+
+
+def output_rows(system, outputs) -> list[int]:
+    """Row numbers of the outputs asked for (all outputs for ``None``).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Names the outputs.
+    outputs : None, str or sequence of str
+
+    Returns
+    -------
+    list of int
+    """
+    names = list(system.output_names)
+    if outputs is None:
+        return list(range(len(names)))
+    if isinstance(outputs, str):
+        outputs = [outputs]
+    try:
+        wanted = list(outputs)
+    except TypeError:
+        raise ParameterTypeError(f"outputs={describe(outputs)}: expected a list of output names") from None
+    if not wanted:
+        raise InvalidParameterError(f"outputs=[] asks for nothing: name at least one of {names}")
+    rows = []
+    for name in wanted:
+        if name not in names:
+            raise InvalidParameterError(
+                f"outputs names {name!r}, which is not an output of {system.name}; its outputs are {names}"
+            )
+        rows.append(names.index(name))
+    return rows
+
+
+def _recursive(model, t, signals: InputSignals, state0, rows, *, return_states=False):
+    form, out, _ = batched(model)
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    step = stepper(form, select_outputs(out, rows), dt)
+    return step.run(signals.stacked, signals.road_rate, state0, return_states=return_states)
+
+
+_SOLVERS = {"recursive": _recursive,
+            "lsim": lambda model, *a, **k: lsim.run(batched(model)[2], *a, **k),
+            "convolution": lambda model, *a, **k: convolution.run(batched(model)[2], *a, **k)}
+
+
+def _state_names(model) -> list[str]:
+    first = model.models[0] if isinstance(model, ModelStack) else model
+    if first.form.modal:
+        return list(first.state_names)
+    dofs = first.system.dof_names
+    return [f"x_{d}" for d in dofs] + [f"w_{d}" for d in dofs]
+
+
+def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=None, v0=None,
+             forces: Mapping[str, Callable | Any] | None = None, outputs=None, return_states: bool = True):
+    """Time response of a suspension model (or a stack of designs) driven over a road.
+
+    Parameters
+    ----------
+    model : ModalModel, MechanicalSystem or ModelStack
+        The decoupled modal model (``car.modal()``), a physical system simulated
+        with its full-state model (``car.system()``), or a stack of designs
+        (``ss.stack(models)``), all run in one vectorised pass.
+    road : RoadProfile, callable, array_like, mapping or None
+        Elevation (m) as a function of distance (m) -- a
+        :class:`~suspension_ss.roads.RoadProfile` or any vectorised callable,
+        driven at *speed* -- or road **samples** on *t* (m, shape ``(n_t,)``),
+        which need no speed: the road is linear between samples, and the rate
+        used by road-rate outputs is the FOH-consistent slope at each sample (the
+        mean of the two neighbouring intervals' slopes, see
+        :mod:`suspension_ss.solvers.signals`).  A mapping ``{road_input: profile
+        or samples}`` for several road inputs (those left out stay flat).
+        ``None``: no road motion (forced or free response).
+    speed : float, quantity, str or callable
+        Vehicle speed (m/s, or e.g. ``"10 mph"``), or a callable ``v(t)`` in m/s,
+        for road profiles.  The tire is at distance ``s = v t`` at time ``t``.
+    t : array_like or quantity
+        Uniform, increasing time grid (s).
+    method : {"recursive", "lsim", "convolution"}
+        Solver (see the module notes); all three agree to round-off.
+        ``"convolution"`` needs decoupled modes: a ModalModel, or a proportionally
+        damped MechanicalSystem.
+    x0, v0 : array_like, shape (n_dof,), optional
+        Initial physical displacements (m) and velocities (m/s) at ``t[0]``.
+    forces : mapping, optional
+        ``{force_input_name: f}`` with ``f`` a callable of time (s) returning
+        newtons, or an array of samples on *t*.
+    outputs : sequence of str, optional
+        The outputs to compute (default: all); only these are formed.
+    return_states : bool
+        Keep the state trajectories in the response (default True); False saves
+        memory and time for long records and large stacks.
+
+    Returns
+    -------
+    SimulationResponse
+        A :class:`control.TimeResponseData`: ``resp.output("stroke")``,
+        ``resp.to_pandas()``.  For a stack, ``output(name)`` has shape
+        ``(n_designs, n_t)``.  Outputs with a direct road-velocity term (the tire
+        damper's share of ``tire_force``, ``wheel_accel``) use the **exact** road
+        rate ``y'(t) = (dy/ds)(s(t)) v(t)`` of a profile.  ``<road>_elevation`` is
+        the road under the tire.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a bad time grid, zero or negative speed, a road returning NaN or the
+        wrong shape, road samples of the wrong length or with NaN, initial
+        conditions of the wrong length, unknown input or output names, or
+        ``method="convolution"`` on a non-proportionally damped system.
+    ParameterTypeError
+        For a model or road of the wrong type (a QuarterCar: pass ``car.modal()``).
+
+    Warns
+    -----
+    TimeStepWarning
+        When ``dt > 1/(10 f_max)``.
+
+    Examples
+    --------
+    >>> import suspension_ss as ss
+    >>> car = ss.QuarterCar.mini_baja()
+    >>> resp = ss.simulate(car.modal(), ss.paper_road(), speed="10 mph", t=np.linspace(0, 2, 2001))
+    >>> resp.output_labels[:3]
+    ['body', 'body_vel', 'body_accel']
+    """
+    model = resolve_model(model)
+    if not isinstance(method, str) or method not in METHODS:
+        raise InvalidParameterError(f"method={method!r}: expected one of {list(METHODS)}")
+    t = time_grid(t)
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    system = model.system
+    rows = output_rows(system, outputs)
+    _check_step(model.form, dt)
+    sig = road_signals(system, road, speed, t)
+    sig = InputSignals(sig.road, sig.road_rate, force_signals(system, forces, t), sig.profiles, sig.distance)
+    state0 = np.asarray(model.initial_state(x0, v0, road0=sig.road[:, 0] if sig.road.shape[0] else None))
+    stacked = isinstance(model, ModelStack)
+    state0 = state0 if stacked else state0[None]
+    y, states, final = _SOLVERS[method](model, t, sig, state0, rows, return_states=return_states)
+    names = [system.output_names[i] for i in rows] + [f"{r}_elevation" for r in system.road_names]
+    input_names = list(system.road_names) + [f"{r}_rate" for r in system.road_names] + list(system.force_names)
+    inputs = np.vstack([sig.road, sig.road_rate, sig.force])
+    n_d = y.shape[0]
+    if stacked:
+        out = np.concatenate([np.swapaxes(y, 0, 1), np.broadcast_to(sig.road[:, None], (sig.road.shape[0], n_d, t.size))])
+        st = None if states is None else np.swapaxes(states, 0, 1)
+        resp_inputs = None
+    else:
+        out = np.concatenate([y[0], sig.road])
+        st = None if states is None else states[0]
+        resp_inputs = inputs
+    resp = SimulationResponse(t, out, st, resp_inputs, issiso=False, output_labels=names,
+                              state_labels=_state_names(model) if st is not None else None,
+                              input_labels=input_names if resp_inputs is not None else None,
+                              title=f"{system.name}: {method}", sysname=system.name, plot_inputs=False,
+                              multi_trace=stacked)
+    resp.model = model
+    resp.method = method
+    resp.roads = sig.profiles
+    resp.speed = speed if callable(speed) and not isinstance(speed, str) else (
+        None if speed is None else to_si(speed, "speed", "speed"))
+    resp.distance = sig.distance
+    resp.dt = dt
+    resp.n_designs = n_d if stacked else None
+    resp.input_signals = (input_names, inputs)
+    resp.final_state = final if stacked else final[0]
+    return resp
