@@ -53,13 +53,13 @@ every regime:
   ``eps`` times ``omega h`` (the conditioning of a rotation by ``omega h``
   radians, e.g. ``2e-12`` at ``omega h = 2450``).
 * **Increment form.**  For short steps ``e^{hA} = I + O(omega h)`` and storing
-  ``Phi`` rounds away most digits of ``Phi - I``, which carries the dynamics: a
-  ``1 rad/s`` mode at ``h = 1e-5 s`` then drifts in phase by ``~1e-11`` over
-  ``1e6`` steps.  The recursion is therefore written
+  ``Phi`` rounds away most digits of ``Phi - I``, which carries the dynamics:
+  undamped modes of ``0.1`` to ``10 rad/s`` at ``h = 1e-5 s`` then drift by
+  ``4e-12`` to ``3e-11`` of their amplitude over ``1e6`` steps.  The recursion is therefore written
   ``s_{n+1} = s_n + ((Phi - I) s_n + G_0 u_n + G_1 u_{n+1})`` with
   ``Phi - I = hA phi1(hA)`` (an exact identity, free of cancellation for
   ``h (omega + c) <= 1``; for longer steps ``Phi - I`` is formed by
-  subtraction, which is then as accurate), and the drift falls to ``~6e-14``.
+  subtraction, which is then as accurate), and the drift falls to ``~7e-14``.
 
 Recursion and streaming
 -----------------------
@@ -172,12 +172,12 @@ def _time_step(dt) -> float:
 def _finite_array(value, name: str) -> np.ndarray:
     """Return *value* as a C-contiguous float64 array, or raise unless it is finite."""
     try:
-        arr = np.ascontiguousarray(value, dtype=np.float64)
+        arr = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError):
         raise ParameterTypeError(f"{name}={describe(value)}: expected a real numeric array") from None
     if not np.all(np.isfinite(arr)):
         raise InvalidParameterError(f"{name}: contains non-finite values, expected finite floats")
-    return arr
+    return arr if arr.flags.c_contiguous else np.ascontiguousarray(arr)
 
 
 def _check_shape(name: str, arr: np.ndarray, expected: tuple, labels: str) -> None:

@@ -197,8 +197,7 @@ def impulse_response(stiffness, damping, t):
         l1, l2 = -kk / (s + mu), -(s + mu)
         slow, fast = np.exp(l1 * tt), np.exp(l2 * tt)
         x = 2.0 * mu * tt
-        nonzero = x != 0
-        ratio = np.divide(-np.expm1(-x), x, out=np.ones_like(x), where=nonzero)
+        ratio = np.divide(-np.expm1(-x), x, out=np.ones_like(x), where=x != 0)
         ho = tt * slow * ratio
         split = mu > 0.5 * s
         hdo = np.where(split, (l1 * slow - l2 * fast) / (2.0 * mu), 0.5 * (slow + fast) - s * ho)

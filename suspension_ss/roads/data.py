@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from scipy.interpolate import CubicSpline, PchipInterpolator
 
 from .._checks import real_array
 from .._quantity import magnitude
@@ -84,8 +85,6 @@ class SampledProfile(RoadProfile):
         object.__setattr__(self, "distance", x)
         object.__setattr__(self, "elevation_data", y)
         if self.kind != "linear":
-            from scipy.interpolate import CubicSpline, PchipInterpolator
-
             cls = CubicSpline if self.kind == "cubic" else PchipInterpolator
             object.__setattr__(self, "_interp", cls(x, y))
 

@@ -170,7 +170,7 @@ def test_foh_weights_against_quad(k, c, dt):
             for j in range(2):
                 want = sum(integral(i, j, *p) for p in parts)
                 scale = sum(integral(i, j, *p, absolute=True) for p in parts)
-                # quad converges to ~1e-14 relative here; the module is exact to round-off
+                # quad (epsrel 1e-13) and the Sylvester form carry ~1e-14 of round-off (seen <= 1e-14)
                 assert abs(got[i, j] - want) <= 1e-12 * scale, (i, j, got[i, j], want)
 
 

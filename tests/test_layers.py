@@ -1,0 +1,109 @@
+"""The package's layering: imports flow one way, with no cycles and no function-local imports.
+
+Layers (each imports only from its own layer or below), from ARCHITECTURE.md:
+0 errors/units/checks, 1 core, 2 models and roads, 3 results, 4 vehicles and
+solvers (which never import each other), 5 analysis, 6 paper, 7 plots, 8 cli.
+"""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "suspension_ss"
+
+LAYERS = {
+    "errors": 0, "units": 0, "_checks": 0, "_quantity": 0,
+    "core": 1, "models": 2, "roads": 2, "results": 3, "vehicles": 4, "solvers": 4,
+    "analysis": 5, "paper": 6, "plots": 7, "cli": 8, "__init__": 9,
+}
+
+
+def _module_name(path: Path) -> str:
+    rel = path.relative_to(PACKAGE.parent).with_suffix("")
+    parts = list(rel.parts)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def _imports(path: Path):
+    """(target module, line, at module level) for every import of suspension_ss in *path*."""
+    tree = ast.parse(path.read_text())
+    top_level = {id(node) for node in tree.body}
+    me = _module_name(path).split(".")
+    is_package = path.name == "__init__.py"
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = me if is_package else me[:-1]
+                base = base[: len(base) - (node.level - 1)] if node.level > 1 else base
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ""
+            names = [target] if node.module or not node.level else [f"{target}.{a.name}" for a in node.names]
+            for name in names:
+                yield name, node.lineno, id(node) in top_level
+        elif isinstance(node, ast.Import):
+            for alias in node.names:
+                yield alias.name, node.lineno, id(node) in top_level
+
+
+def _layer(module: str) -> int:
+    parts = module.split(".")
+    key = parts[1] if len(parts) > 1 else "__init__"
+    return LAYERS[key]
+
+
+def _files():
+    return sorted(PACKAGE.rglob("*.py"))
+
+
+def test_every_module_has_a_layer():
+    for path in _files():
+        assert _layer(_module_name(path)) is not None
+
+
+@pytest.mark.parametrize("path", _files(), ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_imports_flow_down_and_sit_at_the_top(path):
+    me = _module_name(path)
+    mine = _layer(me)
+    for target, line, top in _imports(path):
+        assert top, f"{me}:{line} imports {target} inside a function"
+        if not target.startswith("suspension_ss"):
+            continue
+        theirs = _layer(target)
+        assert theirs <= mine, f"{me} (layer {mine}) imports {target} (layer {theirs}) at line {line}"
+        pair = {me.split(".")[1] if "." in me else "", target.split(".")[1] if "." in target else ""}
+        assert pair != {"vehicles", "solvers"}, f"{me} imports {target}: vehicles and solvers stay apart"
+
+
+def test_no_import_cycles():
+    graph = {}
+    for path in _files():
+        me = _module_name(path)
+        graph[me] = {t for t, _, _ in _imports(path) if t.startswith("suspension_ss") and t != me}
+    modules = set(graph)
+
+    def resolve(target):  # "pkg.mod.Name" -> the module that defines it
+        while target and target not in modules:
+            target = target.rpartition(".")[0]
+        return target
+
+    edges = {m: {resolve(t) for t in ts} - {"", m} for m, ts in graph.items()}
+    state = {}
+
+    def visit(node, stack):
+        state[node] = "open"
+        for nxt in edges.get(node, ()):
+            if nxt.startswith(node + ".") or node == "suspension_ss":
+                continue  # a package importing its own submodules is not a cycle
+            if state.get(nxt) == "open":
+                raise AssertionError(f"import cycle: {' -> '.join(stack + [node, nxt])}")
+            if nxt not in state:
+                visit(nxt, stack + [node])
+        state[node] = "done"
+
+    for module in sorted(edges):
+        if module not in state:
+            visit(module, [])
