@@ -18,6 +18,7 @@ from .errors import (
     TimeStepWarning,
     UnitError,
 )
+from .analysis import iso2631
 from .analysis.fourier import FourierSeries, fourier_series
 from .analysis.periodic import periodic_response
 from .analysis.worksheet import Worksheet, modal_worksheet
@@ -31,6 +32,7 @@ from .units import to_si, unit_registry
 from .vehicles import HalfCar, Linkage, QuarterCar, wheel_rate_factor
 
 __all__ = [
+    "iso2631",
     "periodic_response",
     "simulate",
     "stream",

@@ -185,6 +185,7 @@ def _check_shape(name: str, arr: np.ndarray, expected: tuple, labels: str) -> No
     ok = arr.ndim == len(expected) and all(e is None or s == e for s, e in zip(arr.shape, expected))
     if not ok:
         text = ", ".join(str(e) if e is not None else label for e, label in zip(expected, labels.split(",")))
+        text += "," if len(expected) == 1 else ""
         raise InvalidParameterError(f"{name}: shape {arr.shape}, expected ({text})")
 
 

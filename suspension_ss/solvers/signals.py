@@ -53,7 +53,7 @@ class InputSignals:
     @property
     def stacked(self) -> np.ndarray:
         """``[y; f]``: the inputs of the realisation (road displacement and force), shape (J, n_t)."""
-        return np.vstack([self.road, self.force])
+        return self.road if not self.force.shape[0] else np.vstack([self.road, self.force])
 
 
 def time_grid(t, name: str = "t") -> np.ndarray:
@@ -85,15 +85,16 @@ def time_grid(t, name: str = "t") -> np.ndarray:
             "e.g. numpy.linspace(0, 2, 2001)"
         )
     steps = np.diff(arr)
-    if np.any(steps <= 0):
+    low, high = float(steps.min()), float(steps.max())
+    if low <= 0:
         i = int(np.flatnonzero(steps <= 0)[0])
         raise InvalidParameterError(
             f"{name} must be strictly increasing: {name}[{i}]={arr[i]:g} s, {name}[{i + 1}]={arr[i + 1]:g} s"
         )
     dt = (arr[-1] - arr[0]) / (arr.size - 1)
-    if np.max(np.abs(steps - dt)) > UNIFORM_RTOL * dt:
+    if max(high - dt, dt - low) > UNIFORM_RTOL * dt:
         raise InvalidParameterError(
-            f"{name} is not uniformly spaced (steps from {steps.min():.6g} to {steps.max():.6g} s): "
+            f"{name} is not uniformly spaced (steps from {low:.6g} to {high:.6g} s): "
             "every solver needs equal steps; use numpy.linspace(t0, t1, n)"
         )
     return arr
@@ -114,7 +115,13 @@ def sample_rate(y: np.ndarray, dt: float) -> np.ndarray:
     numpy.ndarray
         ``(y[n+1] - y[n-1]) / (2 dt)`` inside, one-sided differences at the ends.
     """
-    return np.gradient(y, dt, axis=-1) if y.shape[-1] > 1 else np.zeros_like(y)
+    rate = np.zeros_like(y)
+    if y.shape[-1] > 1:
+        rate[..., 1:-1] = y[..., 2:] - y[..., :-2]
+        rate[..., 1:-1] *= 0.5 / dt
+        rate[..., 0] = (y[..., 1] - y[..., 0]) / dt
+        rate[..., -1] = (y[..., -1] - y[..., -2]) / dt
+    return rate
 
 
 def _samples(value, label: str, n_t: int) -> np.ndarray:

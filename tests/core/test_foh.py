@@ -317,7 +317,7 @@ def small():
         ({"u": np.ones((1, 0))}, r"u: shape \(1, 0\), expected \(J, T\) with T >= 1"),
         ({"state0": np.ones((2, 3))}, r"state0: shape \(2, 3\), expected \(2, 3, 2\)"),
         ({"output_matrix": np.ones((2, 2, 4, 2))}, r"output_matrix: shape \(2, 2, 4, 2\), expected \(2, O, 3, 2\)"),
-        ({"u_prev": np.ones(2)}, r"u_prev: shape \(2,\), expected \(1\)"),
+        ({"u_prev": np.ones(2)}, r"u_prev: shape \(2,\), expected \(1,\)"),
         ({"u": np.array([[1.0, np.nan, 0, 0, 0]])}, r"u: contains non-finite values"),
     ],
 )
