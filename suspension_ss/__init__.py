@@ -21,6 +21,8 @@ from .errors import (
 from .analysis import iso2631
 from .analysis.fourier import FourierSeries, fourier_series
 from .analysis.periodic import periodic_response
+from .analysis.ride import RoadHolding, WorkingSpace, road_holding, working_space
+from .analysis.spectral import SpectralResponse, spectral_response
 from .analysis.worksheet import Worksheet, modal_worksheet
 from .models import MechanicalSystem, ModalInput, ModalModel, Output, Rayleigh, RoadInput
 from .models.stack import ModelStack, stack
@@ -33,6 +35,12 @@ from .vehicles import HalfCar, Linkage, QuarterCar, wheel_rate_factor
 
 __all__ = [
     "iso2631",
+    "spectral_response",
+    "SpectralResponse",
+    "road_holding",
+    "RoadHolding",
+    "working_space",
+    "WorkingSpace",
     "periodic_response",
     "simulate",
     "stream",

@@ -41,6 +41,7 @@ from ..results import SimulationResponse
 from ..units import to_si
 from . import convolution, lsim
 from .recursive import stepper
+from .limits import check_linearity
 from .signals import InputSignals, force_signals, road_signals, time_grid
 
 __all__ = ["METHODS", "STEPS_PER_PERIOD", "simulate", "fastest_pole_hz", "output_rows", "batched"]
@@ -165,7 +166,8 @@ def _state_names(model) -> list[str]:
 
 
 def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=None, v0=None,
-             forces: Mapping[str, Callable | Any] | None = None, outputs=None, return_states: bool = True):
+             forces: Mapping[str, Callable | Any] | None = None, outputs=None, return_states: bool = True,
+             limits=None):
     """Time response of a suspension model (or a stack of designs) driven over a road.
 
     Parameters
@@ -203,6 +205,15 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     return_states : bool
         Keep the state trajectories in the response (default True); False saves
         memory and time for long records and large stacks.
+    limits : mapping, optional
+        Travel limits ``{travel_output: (bump, rebound)}``, e.g.
+        ``{"stroke": ("1.5 in", "2 in")}``: positive distances (m, or quantities)
+        from static equilibrium, the output (an extension, negative in bump)
+        being allowed ``[-bump, rebound]``; either side may be ``None``.  Each
+        limit passed raises a :class:`LinearityWarning` (see
+        :func:`~suspension_ss.solvers.limits.check_linearity`, which also warns
+        when a tire force falls below minus its static load, i.e. the tire
+        leaves the ground).  The outputs named must be among those simulated.
 
     Returns
     -------
@@ -228,6 +239,10 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     -----
     TimeStepWarning
         When ``dt > 1/(10 f_max)``.
+    LinearityWarning
+        When a tire leaves the ground (a ``tire_force`` output below minus the
+        static load of ``system.static_outputs``) or a travel passes one of
+        *limits*: the linear model no longer holds.
 
     Examples
     --------
@@ -278,4 +293,5 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     resp.n_designs = n_d if stacked else None
     resp.input_signals = (input_names, inputs)
     resp.final_state = final if stacked else final[0]
+    check_linearity(resp, limits, stacklevel=3)
     return resp

@@ -1,0 +1,543 @@
+"""Random-road ride response in the frequency domain: output PSDs and RMS values.
+
+A road with one-sided spatial displacement PSD ``G_d(n)`` (m^3, ``n`` in
+cycles/m), driven at a constant speed ``v``, is a stationary random input with
+the one-sided time-domain PSD
+
+.. math::
+
+    G_y(f) = G_d(f / v) / v \\qquad (\\text{m}^2/\\text{Hz}), \\qquad v n_{min} \\le f \\le v n_{max},
+
+and zero outside the road's band.  Every road input of a model sees the same
+road, the input ``k`` a distance ``d_k`` behind the first, i.e. delayed by
+``tau_k = d_k / v``.  The one-sided PSD of an output ``o`` is therefore
+
+.. math::
+
+    G_o(f) = \\Big| \\sum_k H_{ok}(j 2 \\pi f) e^{-j 2 \\pi f \\tau_k} \\Big|^2 G_y(f),
+
+which includes the cross terms between the inputs exactly (the wheelbase
+filtering of a half car), and its mean square is ``sigma_o^2 = integral G_o(f) df``
+over the band.  The frequency responses ``H_ok`` come from
+:func:`suspension_ss.solvers.frequency.form_frf` on the model's (batched)
+second-order form, so a :class:`~suspension_ss.ModelStack` of designs is
+evaluated in one vectorised pass.
+
+**Integration rule.** The band is sampled at ``n_points`` frequencies equally spaced in ``x = ln f``
+and ``integral G_o(f) df = integral G_o(e^x) e^x dx`` is summed with the
+composite Simpson rule in ``x`` (:func:`scipy.integrate.simpson`).  Its error
+is ``O(h^4)`` for a smooth integrand; it is estimated by Richardson's rule from
+the same sum on every second point, ``|I_h - I_2h| / 15``, and reported per
+output as :meth:`SpectralResponse.variance_error` and
+:meth:`SpectralResponse.rms_error` (``error(sigma^2) / (2 sigma)``).  The log
+spacing puts the same number of points on every decade, so a resonance of
+damping ratio ``zeta`` at ``f_k`` (half-power width ``~2 zeta`` in ``ln f``)
+gets ``~2 zeta / h`` points.  With the default 4001 points over the ISO 8608
+band at 10 m/s (``h = 1.4e-3``) the Mini-Baja quarter car's RMS values agree
+with a 16 times finer grid to round-off (~1e-14 relative; 401 points give
+~1e-10) and agree with the Lyapunov covariance of the state-space model to
+1e-8 or better (``tests/analysis/test_spectral.py``).
+"""
+
+from __future__ import annotations
+
+import numbers
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+import scipy.integrate
+
+from .._checks import positive
+from ..core.form import select_outputs
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..models.protocol import resolve_model
+from ..models.stack import ModelStack
+from ..roads.base import RoadProfile
+from ..roads.iso8608 import ISO8608Road, iso8608_psd
+from ..solvers.frequency import form_frf, frequency_array
+from ..units import to_si
+from .iso2631 import weighting_factor
+
+__all__ = ["DEFAULT_POINTS", "SpectralResponse", "spectral_response"]
+
+#: Default number of log-spaced frequencies over the road's band (odd, for Simpson's rule).
+DEFAULT_POINTS = 4001
+
+#: Least number of frequencies for the Simpson sum and its half-point error estimate.
+MIN_POINTS = 5
+
+#: Frequencies per block of the FRF evaluation (bounds the complex intermediates' memory).
+_BLOCK = 512
+
+
+@dataclass(frozen=True, eq=False)
+class SpectralResponse:
+    """Output PSDs and RMS values of a model on a random road at constant speed.
+
+    For a single model the per-output arrays have no design axis; for a
+    :class:`~suspension_ss.ModelStack` the design axis comes first.
+
+    Attributes
+    ----------
+    frequency : numpy.ndarray, shape (n_f,)
+        Temporal frequencies (Hz), increasing, log-spaced over the road's band
+        unless given as ``f=``.
+    road_psd : numpy.ndarray, shape (n_f,)
+        The road input's one-sided PSD ``G_y(f) = G_d(f/v)/v`` (m^2/Hz).
+    density : numpy.ndarray, shape (n_outputs, n_f) or (n_designs, n_outputs, n_f)
+        One-sided output PSDs ``G_o(f)`` (output unit squared per Hz).
+    variance : numpy.ndarray, shape (n_outputs,) or (n_designs, n_outputs)
+        Mean squares ``integral G_o df`` over the band (Simpson's rule in ``ln f``).
+    variance_errors : numpy.ndarray
+        Estimated absolute error of :attr:`variance`, ``|I_h - I_2h| / 15``.
+    output_names : tuple of str
+        Names of the outputs, in the order of the output axis.
+    output_units : tuple of str
+        Unit of each output (its PSD is in unit^2/Hz).
+    speed : float
+        Vehicle speed (m/s).
+    road : object
+        The road as given (an ISO8608Road, a callable ``G_d(n)`` or an object with ``psd``).
+    band : tuple of float
+        Spatial band ``(n_min, n_max)`` (cycles/m) of the road's PSD.
+    delays : mapping
+        Distance (m) of each road input behind the first (a float, or an array
+        over designs); the time delay is ``distance / speed``.
+    n_designs : int or None
+        Number of designs of a stack; ``None`` for a single model.
+    """
+
+    frequency: np.ndarray = field(repr=False)
+    road_psd: np.ndarray = field(repr=False)
+    density: np.ndarray = field(repr=False)
+    variance: np.ndarray = field(repr=False)
+    variance_errors: np.ndarray = field(repr=False)
+    output_names: tuple
+    output_units: tuple
+    speed: float
+    road: Any
+    band: tuple
+    delays: Mapping
+    n_designs: int | None = None
+
+    def _index(self, output) -> int:
+        if not isinstance(output, str):
+            raise ParameterTypeError(
+                f"output={describe(output)}: expected a str naming an output, one of {list(self.output_names)}"
+            )
+        if output not in self.output_names:
+            raise InvalidParameterError(
+                f"output={output!r} is not an output of this response; choose one of {list(self.output_names)} "
+                "(or pass it in outputs= to spectral_response)"
+            )
+        return self.output_names.index(output)
+
+    def _value(self, array: np.ndarray):
+        return float(array) if array.ndim == 0 else array
+
+    def rms(self, output: str):
+        """Root mean square of *output* over the road's band.
+
+        Parameters
+        ----------
+        output : str
+            One of :attr:`output_names`.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            ``sqrt(integral G_o df)`` in the output's unit; an array of shape
+            ``(n_designs,)`` for a stack.
+        """
+        return self._value(np.sqrt(self.variance[..., self._index(output)]))
+
+    def variance_error(self, output: str):
+        """Estimated absolute integration error of the mean square of *output*.
+
+        Parameters
+        ----------
+        output : str
+            One of :attr:`output_names`.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            ``|I_h - I_2h| / 15`` (output unit squared), per design for a stack.
+        """
+        return self._value(self.variance_errors[..., self._index(output)])
+
+    def rms_error(self, output: str):
+        """Estimated absolute integration error of :meth:`rms` of *output*.
+
+        Parameters
+        ----------
+        output : str
+            One of :attr:`output_names`.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            ``error(sigma^2) / (2 sigma)`` in the output's unit (``sqrt`` of the
+            variance error for a zero RMS), per design for a stack.
+        """
+        i = self._index(output)
+        var, err = self.variance[..., i], self.variance_errors[..., i]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out = np.where(var > 0, err / (2 * np.sqrt(np.where(var > 0, var, 1.0))), np.sqrt(err))
+        return self._value(out)
+
+    def psd(self, output: str) -> tuple[np.ndarray, np.ndarray]:
+        """One-sided PSD of *output* against frequency.
+
+        Parameters
+        ----------
+        output : str
+            One of :attr:`output_names`.
+
+        Returns
+        -------
+        f : numpy.ndarray, shape (n_f,)
+            Frequencies (Hz).
+        G : numpy.ndarray, shape (n_f,) or (n_designs, n_f)
+            ``G_o(f)`` (output unit squared per Hz).
+        """
+        return self.frequency, self.density[..., self._index(output), :]
+
+    def weighted_rms(self, output: str = "body_accel", weighting: str = "Wk", *, band_limiting: bool = True):
+        """Frequency-weighted RMS ``sqrt(integral |W(f)|^2 G_o(f) df)`` (ISO 2631-1 ``a_w``).
+
+        Integrated with the same rule as :meth:`rms`, on the same frequencies.
+
+        Parameters
+        ----------
+        output : str
+            An acceleration output (default ``"body_accel"``).
+        weighting : str
+            One of :data:`suspension_ss.analysis.iso2631.WEIGHTINGS` (default ``"Wk"``, vertical).
+        band_limiting : bool
+            Include the weighting's band-limiting filters (default, as the standard does).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            The weighted RMS (m/s^2 for an acceleration), per design for a stack.
+        """
+        g = self.density[..., self._index(output), :]
+        w2 = weighting_factor(weighting, self.frequency, band_limiting=band_limiting) ** 2
+        var, _ = _integrate(g * w2, self.frequency)
+        return self._value(np.sqrt(var))
+
+
+def spectral_response(model, road, *, speed, f=None, n_points: int = DEFAULT_POINTS, band=None,
+                      delays=None, wheelbase=None, outputs=None) -> SpectralResponse:
+    """Stationary response of a model to a random road: output PSDs and RMS values.
+
+    ``G_o(f) = |sum_k H_ok(j 2 pi f) exp(-j 2 pi f d_k / v)|^2 G_d(f/v) / v``
+    over ``v n_min <= f <= v n_max``, with ``d_k`` the distance of road input
+    ``k`` behind the first (see the module notes).  The mean square is the
+    composite Simpson sum in ``ln f``; its error is estimated from the sum on
+    half the points, ``|I_h - I_2h| / 15``, and reported per output.
+
+    Parameters
+    ----------
+    model : ModalModel, MechanicalSystem or ModelStack
+        The model (``car.modal()``, ``car.system()``) or a stack of designs.
+    road : ISO8608Road, callable or object with a ``psd`` method
+        An :class:`~suspension_ss.ISO8608Road` (its class level, waviness and
+        band ``n_min..n_max``); a callable ``G_d(n)`` returning the one-sided
+        spatial displacement PSD (m^3) at spatial frequencies ``n`` (cycles/m,
+        an array), with *band*; or an object with a ``psd(n)`` method (and
+        ``n_min``/``n_max`` attributes, or *band*).
+    speed : float, quantity or str
+        Constant vehicle speed (m/s, or e.g. ``"10 mph"``), positive.
+    f : array_like or quantity, optional
+        Frequencies (Hz) to evaluate and integrate on instead of the log-spaced
+        grid: increasing, at least 5, inside the band ``v n_min .. v n_max``; the
+        mean square then covers ``f[0] .. f[-1]`` only (Simpson's rule in ``ln f``
+        on the given points).
+    n_points : int
+        Number of log-spaced frequencies over the band (default 4001); an even
+        number is raised by one (Simpson's rule wants an odd count).
+    band : (float, float), optional
+        Spatial band ``(n_min, n_max)`` in cycles/m, ``0 < n_min < n_max``;
+        required for a callable road, and overrides an ISO8608Road's own limits.
+    delays : mapping, optional
+        ``{road_input: distance behind the first input (m)}`` for every road
+        input, e.g. ``{"road_front": 0.0, "road_rear": car.wheelbase}``; each
+        value a float or, for a stack, an array over designs.  Default 0 for a
+        one-input model; a multi-input model needs *delays* or *wheelbase*
+        unless its system has a ``road_offsets`` mapping.
+    wheelbase : float or quantity, optional
+        For a model with two road inputs: the second is this far behind the
+        first (shorthand for *delays*).
+    outputs : sequence of str, optional
+        The outputs to compute (default all of ``model.output_names``).
+
+    Returns
+    -------
+    SpectralResponse
+        ``rms(output)``, ``rms_error(output)``, ``psd(output)``,
+        ``weighted_rms(output, weighting)``; arrays over designs for a stack.
+
+    Raises
+    ------
+    ParameterTypeError
+        For a road without a PSD (a deterministic profile, a number), a model
+        of the wrong type, or parameters of the wrong type.
+    InvalidParameterError
+        For a non-positive speed, a missing or bad band, a PSD that is negative,
+        not finite or of the wrong shape, bad frequencies, a multi-input model
+        without delays, unknown road-input or output names, or an undamped
+        resonance inside the band.
+
+    Examples
+    --------
+    >>> import suspension_ss as ss
+    >>> car = ss.QuarterCar.mini_baja().modal()
+    >>> res = spectral_response(car, ss.ISO8608Road("C"), speed=10.0)
+    >>> bool(res.rms_error("stroke") < 1e-9 * res.rms("stroke"))
+    True
+    """
+    model = resolve_model(model)
+    system = model.system
+    v = positive(speed, "speed", "speed")
+    psd_fn, (n_lo, n_hi) = _road(road, band)
+    hz = _frequencies(f, n_points, v * n_lo, v * n_hi)
+    stacked = isinstance(model, ModelStack)
+    n_designs = model.n_designs if stacked else None
+    offsets = _offsets(system, delays, wheelbase, n_designs)
+    names = list(model.output_names)
+    index = _output_index(outputs, names, system.name)
+    out = select_outputs(model.output_matrices, index)
+
+    g_road = _road_density(psd_fn, road, hz, v)
+    road_names = system.road_names
+    tau = np.stack([np.broadcast_to(np.asarray(offsets[r], float), (n_designs or 1,)) for r in road_names],
+                   axis=-1) / v  # (D, R)
+    density = np.empty((n_designs or 1, len(index), hz.size))
+    form = model.form
+    for start in range(0, hz.size, _BLOCK):
+        sl = slice(start, start + _BLOCK)
+        w = 2 * np.pi * hz[sl]
+        h = form_frf(form, out, w)[..., :len(road_names), :]  # (..., O, R, W)
+        if not stacked:
+            h = h[None]
+        phase = np.exp(-1j * w[None, None, :] * tau[:, :, None])  # (D, R, W)
+        hc = np.einsum("dorw,drw->dow", h, phase)
+        density[..., sl] = (hc.real**2 + hc.imag**2) * g_road[sl]
+    bad = ~np.all(np.isfinite(density), axis=(0, 1))
+    if np.any(bad):
+        raise InvalidParameterError(
+            f"the response of {system.name!r} is unbounded at f={hz[bad][0]:g} Hz inside the road's band "
+            f"{hz[0]:g}..{hz[-1]:g} Hz (an undamped resonance or a rigid-body mode): add damping"
+        )
+    variance, error = _integrate(density, hz)
+    if not stacked:
+        density, variance, error = density[0], variance[0], error[0]
+    for arr in (hz, g_road, density, variance, error):
+        arr.setflags(write=False)
+    return SpectralResponse(
+        frequency=hz, road_psd=g_road, density=density, variance=variance, variance_errors=error,
+        output_names=tuple(names[i] for i in index), output_units=tuple(out.units), speed=v, road=road,
+        band=(n_lo, n_hi), delays=MappingProxyType(dict(offsets)), n_designs=n_designs,
+    )
+
+
+# ------------------------------------------------------------------ helpers
+
+
+def _integrate(g: np.ndarray, hz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Simpson's rule in ``x = ln f`` along the last axis, and ``|I_h - I_2h| / 15``."""
+    x = np.log(hz)
+    y = g * hz
+    fine = scipy.integrate.simpson(y, x=x, axis=-1)
+    keep = np.arange(0, hz.size, 2)
+    if keep[-1] != hz.size - 1:
+        keep = np.append(keep, hz.size - 1)
+    coarse = scipy.integrate.simpson(y[..., keep], x=x[keep], axis=-1)
+    return fine, np.abs(fine - coarse) / 15.0
+
+
+def _band(band, default, label: str) -> tuple[float, float]:
+    if band is None:
+        if default is None:
+            raise InvalidParameterError(
+                f"band=None: {label} has no band of its own; pass band=(n_min, n_max) in cycles/m, "
+                "e.g. band=(0.011, 2.83) (ISO 8608)"
+            )
+        band = default
+    if isinstance(band, (str, bytes)) or not hasattr(band, "__len__") or len(band) != 2:
+        raise ParameterTypeError(
+            f"band={describe(band)}: expected a pair (n_min, n_max) of spatial frequencies in cycles/m"
+        )
+    lo = to_si(band[0], "spatial frequency", "band[0]")
+    hi = to_si(band[1], "spatial frequency", "band[1]")
+    if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi):
+        raise InvalidParameterError(
+            f"band=({lo:g}, {hi:g}): expected finite 0 < n_min < n_max (cycles/m), e.g. (0.011, 2.83)"
+        )
+    return float(lo), float(hi)
+
+
+def _road(road, band):
+    """The spatial PSD callable and band of *road*."""
+    if isinstance(road, ISO8608Road):
+        level, waviness = road.level, road.waviness
+        return (lambda n: iso8608_psd(n, level, waviness)), _band(band, (road.n_min, road.n_max), "the road")
+    psd = getattr(road, "psd", None)
+    if callable(psd):
+        lo, hi = getattr(road, "n_min", None), getattr(road, "n_max", None)
+        default = (lo, hi) if lo is not None and hi is not None else None
+        return psd, _band(band, default, f"road={describe(road)}")
+    if isinstance(road, RoadProfile) or not callable(road):
+        raise ParameterTypeError(
+            f"road={describe(road)} has no displacement PSD: pass an ISO8608Road, a callable G_d(n) "
+            "returning the one-sided spatial PSD (m^3) at n cycles/m together with band=(n_min, n_max), "
+            "or an object with a psd(n) method; a deterministic profile goes to simulate() instead"
+        )
+    return road, _band(band, None, f"the callable road {describe(road)}")
+
+
+def _road_density(psd_fn, road, hz: np.ndarray, v: float) -> np.ndarray:
+    """``G_y(f) = G_d(f / v) / v`` on *hz*, checked."""
+    try:
+        g = psd_fn(hz / v)
+    except Exception as err:  # noqa: BLE001 - a user's callable may raise anything
+        raise InvalidParameterError(
+            f"road={describe(road)}: evaluating its PSD at n = f/v (an array of cycles/m) raised "
+            f"{type(err).__name__}: {err}; the PSD must accept a numpy array"
+        ) from err
+    try:
+        g = np.array(g, dtype=float)
+    except (TypeError, ValueError):
+        raise ParameterTypeError(
+            f"road={describe(road)}: its PSD returned {describe(g)}, expected real numbers (m^3)"
+        ) from None
+    if g.ndim == 0:
+        g = np.full(hz.shape, float(g))
+    if g.shape != hz.shape:
+        raise InvalidParameterError(
+            f"road={describe(road)}: its PSD returned shape {g.shape} for {hz.size} spatial frequencies; "
+            "it must return one value per frequency (vectorise it)"
+        )
+    if not np.all(np.isfinite(g)) or np.any(g < 0):
+        i = int(np.flatnonzero(~(np.isfinite(g) & (g >= 0)))[0])
+        raise InvalidParameterError(
+            f"road={describe(road)}: its PSD is {g[i]:g} at n={hz[i] / v:g} cycles/m; a PSD must be finite "
+            "and non-negative over the band"
+        )
+    return g / v
+
+
+def _frequencies(f, n_points, f_lo: float, f_hi: float) -> np.ndarray:
+    """The integration grid: log-spaced over the band, or the given *f* checked against it."""
+    if f is None:
+        if isinstance(n_points, bool) or not isinstance(n_points, numbers.Integral):
+            raise ParameterTypeError(f"n_points={describe(n_points)}: expected an int (e.g. {DEFAULT_POINTS})")
+        if n_points < MIN_POINTS:
+            raise InvalidParameterError(
+                f"n_points={n_points}: Simpson's rule and its error estimate need at least {MIN_POINTS} "
+                f"frequencies; use the default {DEFAULT_POINTS}"
+            )
+        n = int(n_points) + (1 - int(n_points) % 2)
+        hz = np.geomspace(f_lo, f_hi, n)
+        hz[0], hz[-1] = f_lo, f_hi
+        return hz
+    hz = np.array(frequency_array(f, "f", "Hz", positive=True), dtype=float)
+    if hz.size < MIN_POINTS:
+        raise InvalidParameterError(
+            f"f has {hz.size} frequencies: Simpson's rule and its error estimate need at least {MIN_POINTS}"
+        )
+    if np.any(np.diff(hz) <= 0):
+        raise InvalidParameterError("f must be strictly increasing; sort it and drop repeats (numpy.unique)")
+    tol = 1e-12 * f_hi
+    if hz[0] < f_lo - tol or hz[-1] > f_hi + tol:
+        raise InvalidParameterError(
+            f"f spans {hz[0]:g}..{hz[-1]:g} Hz but the road has power only in v*band = {f_lo:g}..{f_hi:g} Hz; "
+            "keep f inside it (or widen band=)"
+        )
+    return hz
+
+
+def _offsets(system, delays, wheelbase, n_designs) -> dict:
+    """Distance of each road input behind the first, by name."""
+    names = list(system.road_names)
+    if not names:
+        raise InvalidParameterError(
+            f"{system.name!r} has no road inputs: a random road cannot excite it"
+        )
+    if delays is not None and wheelbase is not None:
+        raise InvalidParameterError(
+            f"delays={describe(delays)} and wheelbase={describe(wheelbase)} were both given: pass one of them"
+        )
+    if wheelbase is not None:
+        if len(names) != 2:
+            raise InvalidParameterError(
+                f"wheelbase={describe(wheelbase)}: {system.name!r} has road inputs {names}, wheelbase needs "
+                "exactly two; pass delays={name: distance} instead"
+            )
+        delays = {names[0]: 0.0, names[1]: wheelbase}
+    if delays is None:
+        if len(names) == 1:
+            return {names[0]: 0.0}
+        delays = getattr(system, "road_offsets", None)
+        if delays is None:
+            raise InvalidParameterError(
+                f"{system.name!r} has road inputs {names} and no road_offsets of its own: give the distance of "
+                f"each behind the first, delays={{{names[0]!r}: 0.0, {names[1]!r}: L}} or wheelbase=L (m), "
+                "e.g. wheelbase=car.wheelbase"
+            )
+    if not isinstance(delays, Mapping):
+        raise ParameterTypeError(
+            f"delays={describe(delays)}: expected a mapping {{road_input: distance behind the first (m)}}"
+        )
+    unknown = sorted(set(delays) - set(names))
+    missing = [n for n in names if n not in delays]
+    if unknown or missing:
+        raise InvalidParameterError(
+            f"delays names {sorted(delays)} but the road inputs of {system.name!r} are {names}"
+            + (f" (unknown: {unknown})" if unknown else "") + (f" (missing: {missing})" if missing else "")
+            + "; give one distance per road input"
+        )
+    return {n: _distance(delays[n], f"delays[{n!r}]", n_designs) for n in names}
+
+
+def _distance(value, name: str, n_designs):
+    """A signed distance (m): a scalar, or an array over designs of a stack."""
+    if isinstance(value, (np.ndarray, list, tuple)):
+        arr = np.array(value, dtype=float) if not np.iscomplexobj(value) else None
+        if arr is None or arr.ndim != 1 or n_designs is None or arr.size != n_designs:
+            expected = (f"a scalar or an array of {n_designs} (one per design)" if n_designs
+                        else "a scalar (arrays, one per design, are for a ModelStack)")
+            raise InvalidParameterError(
+                f"{name}={describe(value)}: expected a distance in m, {expected}"
+            )
+        if not np.all(np.isfinite(arr)):
+            raise InvalidParameterError(f"{name}={describe(value)}: distances must be finite")
+        arr.setflags(write=False)
+        return arr
+    out = to_si(value, "length", name)
+    if not np.isfinite(out):
+        raise InvalidParameterError(f"{name}={out}: a distance must be finite")
+    return float(out)
+
+
+def _output_index(outputs, names: list, system_name: str) -> list:
+    if outputs is None:
+        return list(range(len(names)))
+    if isinstance(outputs, str):
+        outputs = [outputs]
+    try:
+        wanted = list(outputs)
+    except TypeError:
+        raise ParameterTypeError(f"outputs={describe(outputs)}: expected a sequence of output names") from None
+    unknown = [o for o in wanted if o not in names]
+    if unknown or not wanted:
+        raise InvalidParameterError(
+            f"outputs={describe(outputs)}: {unknown if unknown else 'none given'}; "
+            f"the outputs of {system_name!r} are {names}"
+        )
+    return [names.index(o) for o in wanted]
