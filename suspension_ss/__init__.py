@@ -20,10 +20,12 @@ from .errors import (
 )
 from .analysis import iso2631
 from .analysis.fourier import FourierSeries, fourier_series
+from .analysis.modal_error import ModalError, modal_error
 from .analysis.periodic import periodic_response
 from .analysis.ride import RoadHolding, WorkingSpace, road_holding, working_space
 from .analysis.spectral import SpectralResponse, spectral_response
 from .analysis.worksheet import Worksheet, modal_worksheet
+from .models.complex_modes import ComplexModes
 from .models import MechanicalSystem, ModalInput, ModalModel, Output, Rayleigh, RoadInput
 from .models.stack import ModelStack, stack
 from .paper.figure9 import Exceedance, exceedance
@@ -35,6 +37,9 @@ from .vehicles import HalfCar, Linkage, QuarterCar, wheel_rate_factor
 
 __all__ = [
     "iso2631",
+    "modal_error",
+    "ModalError",
+    "ComplexModes",
     "spectral_response",
     "SpectralResponse",
     "road_holding",

@@ -2,7 +2,7 @@
 
 Layers (each imports only from its own layer or below), from ARCHITECTURE.md:
 0 errors/units/checks, 1 core, 2 models and roads, 3 results, 4 vehicles and
-solvers (which never import each other), 5 analysis, 6 paper, 7 plots, 8 cli.
+solvers (which never import each other), 5 analysis, 6 paper and sweeps, 7 plots, 8 cli.
 """
 
 import ast
@@ -15,7 +15,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "suspension_ss"
 LAYERS = {
     "errors": 0, "units": 0, "_checks": 0, "_quantity": 0,
     "core": 1, "models": 2, "roads": 2, "results": 3, "vehicles": 4, "solvers": 4,
-    "analysis": 5, "paper": 6, "plots": 7, "cli": 8, "__init__": 9,
+    "analysis": 5, "paper": 6, "sweeps": 6, "plots": 7, "cli": 8, "__init__": 9,
 }
 
 

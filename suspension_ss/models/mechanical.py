@@ -20,6 +20,7 @@ import numpy as np
 from .. import _checks
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
+from .complex_modes import ComplexModes, complex_modes
 from .modal import ModalModel, modal_analysis, rayleigh_damping
 from .realisation import build_state_space, physical_initial_state
 
@@ -160,6 +161,11 @@ class MechanicalSystem:
     dof_units : sequence of str, optional
         SI unit of each coordinate, ``"m"`` (default) or ``"rad"`` for a rotation
         such as pitch; sets the units of the per-DOF outputs.
+    static_outputs : mapping of str to float, optional
+        The static value of outputs at the equilibrium under gravity, measured from
+        the unloaded state (e.g. ``{"tire_force": 815.8}``, N), in the output's unit;
+        the dynamic outputs are deviations from it.  Names must be outputs and
+        values finite.  Default empty.
 
     Raises
     ------
@@ -168,7 +174,7 @@ class MechanicalSystem:
         matrix that is not positive definite, stiffness or damping that is not
         positive semi-definite, or unknown or duplicate signal names.
     ParameterTypeError
-        For non-numeric matrices.
+        For non-numeric matrices, or a static output value that is not a number.
 
     Examples
     --------
@@ -189,6 +195,7 @@ class MechanicalSystem:
     outputs: Mapping[str, Output]
     name: str = "system"
     dof_units: tuple[str, ...] = ()
+    static_outputs: Mapping[str, float] = field(default_factory=dict)
     _road_k: np.ndarray = field(repr=False, default=None)
     _road_c: np.ndarray = field(repr=False, default=None)
     _force: np.ndarray = field(repr=False, default=None)
@@ -205,6 +212,7 @@ class MechanicalSystem:
         outputs: Mapping[str, Output] | None = None,
         name: str = "system",
         dof_units: Sequence[str] | None = None,
+        static_outputs: Mapping[str, float] | None = None,
     ) -> None:
         set_ = functools.partial(object.__setattr__, self)
         m = _checks.square_matrix(mass, "mass")
@@ -279,13 +287,32 @@ class MechanicalSystem:
         set_("_force", _columns(fcols, n))
         set_("outputs", MappingProxyType(dict(outputs or {})))
         set_("_spec", self._build_spec())
+        set_("static_outputs", MappingProxyType(self._check_static(static_outputs)))
+
+    def _check_static(self, static_outputs) -> dict:
+        if static_outputs is None:
+            return {}
+        if not isinstance(static_outputs, Mapping):
+            raise ParameterTypeError(
+                f"static_outputs={describe(static_outputs)}: expected a mapping {{output_name: static value}}"
+            )
+        out = {}
+        for oname, value in static_outputs.items():
+            if oname not in self._spec.names:
+                raise InvalidParameterError(
+                    f"static_outputs names {oname!r}, which is not an output of {self.name}; "
+                    f"its outputs are {list(self._spec.names)}"
+                )
+            out[oname] = _checks._finite_number(value.item() if isinstance(value, np.generic) else value,
+                                                f"static_outputs[{oname!r}]")
+        return out
 
     def _constructor_args(self) -> dict:
         return {
             "mass": self.mass, "stiffness": self.stiffness, "damping": self.damping, "dof_names": self.dof_names,
             "road_inputs": {k: RoadInput(v.stiffness, v.damping) for k, v in self.road_inputs.items()},
             "force_inputs": dict(self.force_inputs), "outputs": dict(self.outputs), "name": self.name,
-            "dof_units": self.dof_units,
+            "dof_units": self.dof_units, "static_outputs": dict(self.static_outputs),
         }
 
     def __reduce__(self):
@@ -539,6 +566,26 @@ class MechanicalSystem:
                 )
             zeta = rayleigh_damping(rayleigh)
         return modal_analysis(self, zeta)
+
+    def complex_modes(self) -> ComplexModes:
+        """The complex modes of the full-state model with the physical damping matrix.
+
+        The roots of ``(lambda^2 M + lambda C + K) phi = 0`` grouped into one entry
+        per mode (see :mod:`suspension_ss.models.complex_modes`): for a system that
+        is not proportionally damped, the exact frequencies and damping ratios that
+        :meth:`modal` with projected damping approximates.
+
+        Returns
+        -------
+        ComplexModes
+
+        Examples
+        --------
+        >>> sys = MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]], [[2.7, -0.3], [-0.3, 0.3]])
+        >>> sys.complex_modes().damping_ratios.round(4)  # C = 0.1 K: zeta = 0.05 w
+        array([0.0707, 0.1   ])
+        """
+        return complex_modes(self)
 
     def replace(self, **changes) -> MechanicalSystem:
         """Return a copy with constructor arguments changed (like :func:`dataclasses.replace`).

@@ -68,7 +68,8 @@ class ModelStack:
         kinds = {type(m) for m in models}
         for i, m in enumerate(models):
             if not isinstance(m, (ModalModel, MechanicalSystem)):
-                hint = " (pass car.modal() or car.system())" if hasattr(m, "modal") else ""
+                hint = (" (a stack of stacks: join the designs, ss.stack([*a, *b]))" if isinstance(m, ModelStack)
+                        else " (pass car.modal() or car.system())" if hasattr(m, "modal") else "")
                 raise ParameterTypeError(
                     f"models[{i}]={type(m).__name__}: expected a ModalModel or a MechanicalSystem{hint}"
                 )
@@ -179,7 +180,8 @@ class ModelStack:
         else:
             per_design = [zeta] * self.n_designs
         if rayleigh is not None:
-            return ModelStack(tuple(s.modal(rayleigh=rayleigh) for s in systems))
+            # zeta passed through so that giving both raises, as MechanicalSystem.modal does
+            return ModelStack(tuple(s.modal(z, rayleigh=rayleigh) for s, z in zip(systems, per_design)))
         return ModelStack(batched_modal_analysis(systems, per_design))
 
 

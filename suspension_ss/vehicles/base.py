@@ -1,13 +1,219 @@
-"""Methods shared by the vehicle builders (private)."""
+"""Methods shared by the vehicle builders: modal models, static loads, dampers from damping ratios.
+
+Damping ratios here are those of the **full-state** model with the physical
+dampers (:meth:`MechanicalSystem.complex_modes`), not the modal model's assumed
+ratios: a car's ``zeta`` field (for the Mini-Baja, the paper's assumed
+``(0.5, 0.15)``) describes a differently damped car, which its physical
+dampers need not be able to build.  Each car's ``check_modal_zeta`` says
+whether they can, and ``with_damping_ratio`` finds the damper for one mode.
+"""
 
 from __future__ import annotations
 
 import dataclasses
+import numbers
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.optimize
+
+from .._checks import _finite_number
+from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
+
+__all__ = ["CarModel", "DampingCheck", "DamperFamily", "GRAVITY"]
+
+#: Standard gravity (m/s^2) used for the static loads.
+GRAVITY = 9.80665
+
+#: The damper search spans this many decades either side of a family's reference value.
+SEARCH_DECADES = 4
+
+#: Points per decade of the damper search grid.
+SEARCH_PER_DECADE = 10
+
+
+@dataclass(frozen=True, eq=False)
+class DamperFamily:
+    """A one-parameter family of cars that differ in their dampers (internal to the search).
+
+    Attributes
+    ----------
+    build : callable
+        ``build(x)`` returns the car with damper parameter ``x >= 0``.
+    reference : float
+        A typical value of ``x`` (the search spans ``SEARCH_DECADES`` decades around it).
+    label : str
+        What ``x`` is, for messages, e.g. ``"suspension_damping"``.
+    unit : str
+        The unit of ``x``, e.g. ``"N s/m"``.
+    """
+
+    build: Callable
+    reference: float
+    label: str
+    unit: str = "N s/m"
+
+    def ratios(self, x: float) -> np.ndarray:
+        """Full-state damping ratios of every mode for damper parameter *x*.
+
+        Parameters
+        ----------
+        x : float
+            Damper parameter (non-negative).
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        return self.build(float(x)).system().complex_modes().damping_ratios
+
+    def scan(self) -> tuple[np.ndarray, np.ndarray]:
+        """The search grid (0, then log-spaced) and the ratios of every mode on it.
+
+        Returns
+        -------
+        x : numpy.ndarray, shape (n_x,)
+        ratios : numpy.ndarray, shape (n_x, n_modes)
+        """
+        n = 2 * SEARCH_DECADES * SEARCH_PER_DECADE + 1
+        x = np.concatenate([[0.0], self.reference * np.logspace(-SEARCH_DECADES, SEARCH_DECADES, n)])
+        return x, np.array([self.ratios(v) for v in x])
+
+    def extreme(self, x: np.ndarray, values: np.ndarray, mode: int, sign: float) -> tuple[float, float]:
+        """The largest (``sign=1``) or smallest (``sign=-1``) ratio of *mode*, refined between grid points.
+
+        Parameters
+        ----------
+        x, values : numpy.ndarray
+            From :meth:`scan`.
+        mode : int
+            Mode index.
+        sign : float
+            ``1`` for the maximum, ``-1`` for the minimum.
+
+        Returns
+        -------
+        ratio, x_at : float
+        """
+        col = np.where(np.isfinite(values[:, mode]), values[:, mode], sign * -np.inf) * sign
+        k = int(np.argmax(col))
+        if k == 0 or k == x.size - 1:
+            return float(values[k, mode]), float(x[k])
+        lo = np.log(x[k - 1]) if k > 1 else np.log(x[1]) - np.log(10.0)
+        res = scipy.optimize.minimize_scalar(lambda u: -sign * self.ratios(np.exp(u))[mode],
+                                             bounds=(lo, np.log(x[k + 1])), method="bounded",
+                                             options={"xatol": 1e-10})
+        if -res.fun >= col[k]:  # res.fun = -sign * ratio
+            return float(-sign * res.fun), float(np.exp(res.x))
+        return float(values[k, mode]), float(x[k])
+
+
+@dataclass(frozen=True)
+class DampingCheck:
+    """Whether a car's physical damper can give a set of modal damping ratios.
+
+    Built by :meth:`CarModel.check_modal_zeta`.
+
+    Attributes
+    ----------
+    requested : tuple of float
+        The modal damping ratios asked for, one per mode, ascending in frequency.
+    minimum, maximum : tuple of float
+        Per mode, the smallest and largest full-state damping ratio the damper can
+        give (over damper values from 0 to the top of the search).
+    dampers : tuple of float
+        Per mode, the smallest damper value that gives that mode its requested
+        ratio (NaN where none can).
+    achieved : tuple of tuple of float
+        Row ``i``: the full-state ratios of every mode with damper ``dampers[i]``
+        (NaN where that damper does not exist).
+    rtol : float
+        Relative tolerance within which an achieved ratio counts as the requested one.
+    buildable : bool
+        True when one damper value gives every mode its requested ratio within *rtol*.
+    damper : str
+        The damper that was varied, e.g. ``"suspension_damping"``.
+    message : str
+        What cannot be built and why (empty when buildable).
+    """
+
+    requested: tuple
+    minimum: tuple
+    maximum: tuple
+    dampers: tuple
+    achieved: tuple
+    rtol: float
+    buildable: bool
+    damper: str
+    message: str
+
+
+def _mode_index(mode, n_modes: int) -> int:
+    if isinstance(mode, bool) or not isinstance(mode, numbers.Integral):
+        raise ParameterTypeError(f"mode={describe(mode)}: expected an integer mode index")
+    if not 0 <= mode < n_modes:
+        raise InvalidParameterError(
+            f"mode={mode}: the car has {n_modes} modes, numbered 0 to {n_modes - 1} in ascending frequency"
+        )
+    return int(mode)
+
+
+def _ratio_value(zeta, name: str = "zeta") -> float:
+    if isinstance(zeta, np.generic):
+        zeta = zeta.item()
+    value = _finite_number(zeta, name)
+    if value < 0:
+        raise InvalidParameterError(f"{name}={value:g}: a damping ratio must be non-negative")
+    return value
+
+
+def _solve(family: DamperFamily, zeta: float, mode: int, scan=None) -> float:
+    """The smallest damper value that gives *mode* the full-state ratio *zeta* (raises when none does)."""
+    x, values = family.scan() if scan is None else scan
+    top, x_top = family.extreme(x, values, mode, 1.0)
+    low, x_low = family.extreme(x, values, mode, -1.0)
+    w = family.build(0.0).system().complex_modes().natural_frequencies_hz[mode]
+    if not low - 1e-12 <= zeta <= top + 1e-12:
+        rising = ", still rising at the top of the search" if x_top == x[-1] else ""
+        side = "above the largest" if zeta > top else "below the smallest"
+        raise InvalidParameterError(
+            f"zeta={zeta:g} for mode {mode} ({w:.4g} Hz with {family.label}=0) cannot be reached with "
+            f"{family.label}: it is {side} ratio that damper gives the full-state model's mode {mode}, "
+            f"which ranges from {low:.4g} (at {family.label}={x_low:.4g} {family.unit}) to a maximum attainable "
+            f"{top:.4g} (at {x_top:.4g} {family.unit}{rising}) for {family.label} from 0 to "
+            f"{x[-1]:.3g} {family.unit}"
+        )
+    # the grid with the two refined extremes, in order
+    xs = np.concatenate([x, [x_top, x_low]])
+    vs = np.concatenate([values[:, mode], [top, low]])
+    order = np.argsort(xs, kind="stable")
+    xs, vs = xs[order], vs[order] - zeta
+    hit = np.flatnonzero(vs == 0)
+    change = np.flatnonzero(np.sign(vs[:-1]) * np.sign(vs[1:]) < 0)
+    candidates = [float(xs[hit[0]])] if hit.size else []
+    if change.size:
+        i = int(change[0])
+        if not hit.size or xs[i] < candidates[0]:
+            candidates = [scipy.optimize.brentq(lambda v: family.ratios(v)[mode] - zeta, xs[i], xs[i + 1],
+                                                xtol=1e-13 * family.reference, rtol=1e-14, maxiter=200)]
+    if not candidates:  # within 1e-12 of an extreme
+        candidates = [x_top if abs(zeta - top) <= abs(zeta - low) else x_low]
+    found = candidates[0]
+    got = family.ratios(found)[mode]
+    if not abs(got - zeta) <= 1e-9 * max(1.0, zeta):
+        raise InvalidParameterError(
+            f"zeta={zeta:g} for mode {mode}: no {family.label} gives it exactly (the nearest found, "
+            f"{found:.6g} {family.unit}, gives {got:.6g}); the mode ordering changes over the damper range"
+        )
+    return float(found)
 
 
 class CarModel:
     """Base of the frozen car dataclasses: each builds a ``_system`` in ``__post_init__``
     and has a ``zeta`` field of default modal damping ratios."""
+
 
     def system(self):
         """The :class:`MechanicalSystem` with the physical dampers.
@@ -64,3 +270,67 @@ class CarModel:
         same type as the car
         """
         return dataclasses.replace(self, **changes)
+
+    # ------------------------------------------------ dampers from damping ratios
+    def _with_ratio(self, family: DamperFamily, zeta, mode):
+        """The car of *family* whose full-state mode *mode* has damping ratio *zeta*."""
+        zeta = _ratio_value(zeta)
+        mode = _mode_index(mode, self._system.n_dof)
+        # the car returned has no modal ratios: its modal() projects the damper just chosen
+        return dataclasses.replace(family.build(_solve(family, zeta, mode)), zeta=None)
+
+    def _ratio_range(self, family: DamperFamily, mode) -> tuple[float, float]:
+        mode = _mode_index(mode, self._system.n_dof)
+        x, values = family.scan()
+        return family.extreme(x, values, mode, -1.0)[0], family.extreme(x, values, mode, 1.0)[0]
+
+    def _check_zeta(self, family: DamperFamily, zeta, rtol, stacklevel: int = 3) -> DampingCheck:
+        n = self._system.n_dof
+        if zeta is None:
+            zeta = self.zeta
+        if zeta is None:
+            raise InvalidParameterError(
+                f"zeta=None and the car has no modal damping ratios (its zeta field is None): "
+                f"give the {n} ratios to check"
+            )
+        if isinstance(zeta, numbers.Real) and not isinstance(zeta, bool):
+            zeta = (zeta,) * n
+        if isinstance(zeta, (str, bytes)) or not hasattr(zeta, "__len__"):
+            raise ParameterTypeError(f"zeta={describe(zeta)}: expected one modal damping ratio per mode ({n})")
+        if len(zeta) != n:
+            raise InvalidParameterError(f"zeta has {len(zeta)} values for {n} modes: give one ratio per mode")
+        requested = tuple(_ratio_value(z, f"zeta[{i}]") for i, z in enumerate(zeta))
+        rtol = _finite_number(rtol, "rtol")
+        if rtol <= 0:
+            raise InvalidParameterError(f"rtol={rtol:g}: expected a positive relative tolerance")
+        scan = family.scan()
+        lows, tops, dampers, achieved, problems = [], [], [], [], []
+        for mode, z in enumerate(requested):
+            lows.append(family.extreme(*scan, mode, -1.0)[0])
+            tops.append(family.extreme(*scan, mode, 1.0)[0])
+            try:
+                x = _solve(family, z, mode, scan)
+            except InvalidParameterError:
+                dampers.append(np.nan)
+                achieved.append((np.nan,) * n)
+                problems.append(f"mode {mode}: zeta={z:g} is outside the attainable range "
+                                f"[{lows[-1]:.4g}, {tops[-1]:.4g}]")
+                continue
+            dampers.append(x)
+            achieved.append(tuple(float(v) for v in family.ratios(x)))
+        ok = [i for i, row in enumerate(achieved)
+              if np.all(np.abs(np.array(row) - requested) <= rtol * np.array(requested) + 1e-12)]
+        buildable = bool(ok)
+        if not buildable:
+            for i, row in enumerate(achieved):
+                if np.isfinite(dampers[i]):
+                    got = ", ".join(f"{v:.4g}" for v in row)
+                    problems.append(f"the {family.label}={dampers[i]:.4g} {family.unit} that gives mode {i} "
+                                    f"zeta={requested[i]:g} gives the modes ({got})")
+        message = "" if buildable else (
+            f"the modal damping ratios {requested} cannot be built with {family.label} of {self.name!r} "
+            f"(full-state ratios within rtol={rtol:g}): " + "; ".join(problems))
+        if message:
+            warnings.warn(message, SuspensionWarning, stacklevel=stacklevel)
+        return DampingCheck(requested, tuple(lows), tuple(tops), tuple(dampers), tuple(achieved), rtol,
+                            buildable, family.label, message)

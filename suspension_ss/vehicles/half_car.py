@@ -7,22 +7,34 @@ front axle is a distance ``a`` ahead of the centre of mass and the rear axle
 ``z - b theta`` over the rear.  Two road inputs, ``road_front`` and
 ``road_rear``; the wheelbase delay between them (``(a + b) / speed``) belongs
 to the road signal, not to the model.
+
+The tire-force outputs ``tire_force_<axle>`` are the dynamic contact forces,
+compression positive; under gravity ``g = 9.80665 m/s^2`` each tire also carries
+its static load (the axle's share of the body weight, ``m g b / L`` at the front
+and ``m g a / L`` at the rear with ``L = a + b``, plus the axle's unsprung
+weight), given in ``system().static_outputs``.
 """
 
 from __future__ import annotations
 
+import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 
 import numpy as np
 
 from .._checks import positive
-from ..errors import InvalidParameterError
+from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem, Output, RoadInput
-from .base import CarModel
+from .base import GRAVITY, CarModel, DampingCheck, DamperFamily
 
 __all__ = ["HalfCar"]
 
 _AXLES = ("front", "rear")
+
+#: The damper choices of :meth:`HalfCar.with_damping_ratio`.
+DAMPER_AXLES = ("front", "rear", "both")
 
 
 @dataclass(frozen=True)
@@ -174,10 +186,166 @@ class HalfCar(CarModel):
             kk += k[axle] * np.outer(deflect, deflect)
             cc += c[axle] * np.outer(deflect, deflect)
         masses = [self.body_mass, self.pitch_inertia]
+        static = {}
         if tires:
             masses += [self.front_unsprung_mass, self.rear_unsprung_mass]
+            loads = self.static_tire_loads
+            kt = {"front": self.front_tire_stiffness, "rear": self.rear_tire_stiffness}
+            for axle in _AXLES:
+                static[f"tire_force_{axle}"] = loads[axle]
+                static[f"tire_deflection_{axle}"] = loads[axle] / kt[axle]
         return MechanicalSystem(np.diag(masses), kk, cc, dof_names=dofs, road_inputs=roads, outputs=outputs,
-                                name=self.name, dof_units=["m", "rad"] + ["m"] * (n - 2))
+                                name=self.name, dof_units=["m", "rad"] + ["m"] * (n - 2), static_outputs=static)
+
+    # -------------------------------------------------------- static loads
+    @property
+    def static_axle_loads(self) -> Mapping[str, float]:
+        """The body weight on each axle's suspension (N): ``m g b / L`` front, ``m g a / L`` rear.
+
+        From the balance of forces and of moments about the centre of mass,
+        ``F_f + F_r = m g`` and ``F_f a = F_r b``.
+        """
+        weight, length = self.body_mass * GRAVITY, self.wheelbase
+        return MappingProxyType({"front": weight * self.rear_distance / length,
+                                 "rear": weight * self.front_distance / length})
+
+    @property
+    def static_tire_loads(self) -> Mapping[str, float]:
+        """Static compression force of each tire (N): the axle load plus the axle's unsprung weight.
+
+        Empty for the model without tires.
+        """
+        if not self.with_tires:
+            return MappingProxyType({})
+        axle = self.static_axle_loads
+        return MappingProxyType({"front": axle["front"] + self.front_unsprung_mass * GRAVITY,
+                                 "rear": axle["rear"] + self.rear_unsprung_mass * GRAVITY})
+
+    def static_sag(self) -> Mapping[str, float]:
+        """Static deflection of each spring under gravity (m, compression positive).
+
+        ``"suspension_front"``/``"suspension_rear"``: the axle load over the wheel
+        rate; with tires also ``"tire_front"``/``"tire_rear"``: the tire load over
+        the tire rate.  With ``g = 9.80665 m/s^2``.
+
+        Returns
+        -------
+        Mapping of str to float
+            Read-only.
+
+        Examples
+        --------
+        >>> sag = HalfCar(200, 150, 1.2, 1.0, 10e3, 12e3).static_sag()
+        >>> print(f"{sag['suspension_front']:.5f} {sag['suspension_rear']:.5f}")
+        0.08915 0.08915
+        """
+        axle = self.static_axle_loads
+        out = {"suspension_front": axle["front"] / self.front_stiffness,
+               "suspension_rear": axle["rear"] / self.rear_stiffness}
+        if self.with_tires:
+            tire = self.static_tire_loads
+            out["tire_front"] = tire["front"] / self.front_tire_stiffness
+            out["tire_rear"] = tire["rear"] / self.rear_tire_stiffness
+        return MappingProxyType(out)
+
+    # --------------------------------------------- dampers from damping ratios
+    def _damper_family(self, axle) -> DamperFamily:
+        if not isinstance(axle, str):
+            raise ParameterTypeError(f"axle={describe(axle)}: expected one of {list(DAMPER_AXLES)}")
+        if axle not in DAMPER_AXLES:
+            raise InvalidParameterError(f"axle={axle!r}: expected one of {list(DAMPER_AXLES)}")
+        base = dataclasses.replace(self, zeta=None)
+        share = {"front": self.rear_distance / self.wheelbase, "rear": self.front_distance / self.wheelbase}
+        if axle == "both":
+            omega = np.sqrt((self.front_stiffness + self.rear_stiffness) / self.body_mass)
+            return DamperFamily(
+                lambda beta: dataclasses.replace(base, front_damping=beta * self.front_stiffness,
+                                                 rear_damping=beta * self.rear_stiffness),
+                2.0 / omega, "beta (front_damping = beta front_stiffness, rear_damping = beta rear_stiffness)", "s")
+        k = getattr(self, f"{axle}_stiffness")
+        return DamperFamily(lambda c: dataclasses.replace(base, **{f"{axle}_damping": c}),
+                            2.0 * np.sqrt(k * self.body_mass * share[axle]), f"{axle}_damping")
+
+    def with_damping_ratio(self, zeta, mode: int = 0, axle: str = "both") -> HalfCar:
+        """The car whose suspension dampers give the full-state model's mode *mode* the ratio *zeta*.
+
+        Solves ``complex_modes().damping_ratios[mode] = zeta`` with
+        :func:`scipy.optimize.brentq` for the smallest damper that gives it.
+        ``axle="front"`` or ``"rear"`` changes that axle's damper only;
+        ``"both"`` sets both in proportion to the wheel rates,
+        ``c_f = beta k_f`` and ``c_r = beta k_r`` (damping the axles alike; for the
+        body on its springs alone that is the proportional ``C = beta K``, with
+        ``zeta_i = beta w_i / 2``).  The modal ratios ``zeta`` are cleared, so
+        ``modal()`` of the returned car projects the new dampers; every other field is kept.
+
+        Parameters
+        ----------
+        zeta : float
+            Damping ratio wanted, non-negative.
+        mode : int
+            Mode index, ascending in frequency.
+        axle : {"both", "front", "rear"}
+            Which damper(s) to change.
+
+        Returns
+        -------
+        HalfCar
+
+        Raises
+        ------
+        InvalidParameterError
+            When no damper value gives that ratio (the message gives the
+            attainable range), for a negative ratio, a mode out of range or an
+            unknown axle.
+        ParameterTypeError
+            For a ratio, mode or axle of the wrong type.
+
+        Examples
+        --------
+        >>> car = HalfCar(200, 150, 1.2, 1.0, 10e3, 12e3).with_damping_ratio(0.3)
+        >>> round(float(car.system().complex_modes().damping_ratios[0]), 10)
+        0.3
+        """
+        return self._with_ratio(self._damper_family(axle), zeta, mode)
+
+    def damping_ratio_range(self, mode: int = 0, axle: str = "both") -> tuple[float, float]:
+        """The smallest and largest full-state damping ratio the damper(s) can give a mode.
+
+        Parameters
+        ----------
+        mode : int
+            Mode index, ascending in frequency.
+        axle : {"both", "front", "rear"}
+            Which damper(s) vary, as for :meth:`with_damping_ratio`.
+
+        Returns
+        -------
+        (float, float)
+        """
+        return self._ratio_range(self._damper_family(axle), mode)
+
+    def check_modal_zeta(self, zeta=None, *, axle: str = "both", rtol: float = 0.05) -> DampingCheck:
+        """Whether the suspension damper(s) can build a set of modal damping ratios; warn if not.
+
+        Parameters
+        ----------
+        zeta : float or sequence of float, optional
+            Modal damping ratios, one per mode (default: the car's ``zeta``).
+        axle : {"both", "front", "rear"}
+            Which damper(s) vary, as for :meth:`with_damping_ratio`.
+        rtol : float
+            Relative tolerance for "gives the requested ratio".
+
+        Returns
+        -------
+        DampingCheck
+
+        Warns
+        -----
+        SuspensionWarning
+            When no single damper value gives every mode its ratio within *rtol*.
+        """
+        return self._check_zeta(self._damper_family(axle), zeta, rtol)
 
     def oscillation_centres(self, zeta=None) -> np.ndarray:
         """Position of each mode's node along the body, ahead of the centre of mass (m).

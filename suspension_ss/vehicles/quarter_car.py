@@ -5,11 +5,19 @@ displacements upward from static equilibrium; one road input ``road``::
 
     m_s x_b'' + c_s (x_b' - x_w') + k_s (x_b - x_w) = 0
     m_u x_w'' + c_s (x_w' - x_b') + k_s (x_w - x_b) + c_t x_w' + k_t x_w = k_t y + c_t y'
+
+The ``tire_force`` output is the dynamic contact force, **compression positive**
+(``k_t (y - x_w) + c_t (y' - x_w')``: the road pushing the wheel up); under
+gravity ``g = 9.80665 m/s^2`` the tire carries the static load
+``(m_s + m_u) g`` on top of it, given in ``system().static_outputs``.
 """
 
 from __future__ import annotations
 
+import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 
 import numpy as np
 
@@ -17,7 +25,7 @@ from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError
 from ..models import MechanicalSystem, Output, RoadInput
 from ..units import to_si
-from .base import CarModel
+from .base import GRAVITY, CarModel, DampingCheck, DamperFamily
 
 __all__ = ["QuarterCar", "Linkage", "wheel_rate_factor", "CONVENTIONS"]
 
@@ -282,4 +290,136 @@ class QuarterCar(CarModel):
             road_inputs={"road": RoadInput({"wheel": kt}, {"wheel": ct})},
             outputs=outputs,
             name=self.name,
+            static_outputs={"tire_force": self.static_tire_load,
+                            "tire_deflection": self.static_tire_load / kt},
         )
+
+    # -------------------------------------------------------- static loads
+    @property
+    def static_tire_load(self) -> float:
+        """``(m_s + m_u) g`` (N): the tire's compression force at static equilibrium."""
+        return (self.sprung_mass + self.unsprung_mass) * GRAVITY
+
+    def static_sag(self) -> Mapping[str, float]:
+        """Static deflection of each spring under gravity (m, compression positive).
+
+        ``"suspension"``: ``m_s g / k_s`` at the wheel (vertical, the wheel rate's
+        deflection); ``"tire"``: ``(m_s + m_u) g / k_t``.  With ``g = 9.80665 m/s^2``.
+
+        Returns
+        -------
+        Mapping of str to float
+            Read-only.
+
+        Examples
+        --------
+        >>> sag = QuarterCar.mini_baja().static_sag()
+        >>> print(f"{sag['suspension'] / 0.0254:.3f} in, {sag['tire'] / 0.0254:.3f} in")
+        2.719 in, 2.445 in
+        """
+        return MappingProxyType({
+            "suspension": self.sprung_mass * GRAVITY / self.suspension_stiffness,
+            "tire": self.static_tire_load / self.tire_stiffness,
+        })
+
+    # --------------------------------------------- dampers from damping ratios
+    @property
+    def shock_damping(self) -> float:
+        """The damper rate along the shock's axis (N s/m): the linkage's, or ``suspension_damping`` without one."""
+        return self.suspension_damping if self.linkage is None else self.linkage.shock_damping
+
+    def _damper_family(self) -> DamperFamily:
+        base = dataclasses.replace(self, zeta=None)
+
+        def build(c: float) -> QuarterCar:
+            if self.linkage is None:
+                return dataclasses.replace(base, suspension_damping=c)
+            factor = self.linkage.rate_factor
+            link = dataclasses.replace(self.linkage, shock_damping=c / factor)
+            return dataclasses.replace(base, suspension_damping=factor * link.shock_damping, linkage=link)
+
+        reference = 2.0 * np.sqrt(self.suspension_stiffness * self.sprung_mass)
+        return DamperFamily(build, reference, "suspension_damping")
+
+    def with_damping_ratio(self, zeta, mode: int = 0) -> QuarterCar:
+        """The car whose suspension damper gives the full-state model's mode *mode* the ratio *zeta*.
+
+        Solves ``complex_modes().damping_ratios[mode] = zeta`` for
+        ``suspension_damping`` with :func:`scipy.optimize.brentq`: the smallest
+        damper that gives it (a ratio below a mode's maximum is usually reached
+        twice, once more past the maximum).  With a :attr:`linkage`, the shock's
+        own rate is set through the linkage's rate factor and reported as
+        ``linkage.shock_damping`` (and :attr:`shock_damping`).  The modal ratios
+        ``zeta`` are cleared, so ``modal()`` of the returned car projects the new
+        damper; every other field, the tire damper included, is kept.
+
+        Parameters
+        ----------
+        zeta : float
+            Damping ratio wanted, non-negative.
+        mode : int
+            Mode index, ascending in frequency (0: the body mode, 1: wheel hop).
+
+        Returns
+        -------
+        QuarterCar
+
+        Raises
+        ------
+        InvalidParameterError
+            When no damper value gives that ratio (the message gives the attainable
+            range, e.g. a maximum of about 0.25 for the Mini-Baja's body mode), or
+            for a negative ratio or a mode index out of range.
+        ParameterTypeError
+            For a ratio or mode that is not a number.
+
+        Examples
+        --------
+        >>> car = QuarterCar.mini_baja().with_damping_ratio(0.2)
+        >>> round(float(car.system().complex_modes().damping_ratios[0]), 10)
+        0.2
+        """
+        return self._with_ratio(self._damper_family(), zeta, mode)
+
+    def damping_ratio_range(self, mode: int = 0) -> tuple[float, float]:
+        """The smallest and largest full-state damping ratio the suspension damper can give a mode.
+
+        Over ``suspension_damping`` from 0 to ``1e4`` times ``2 sqrt(k_s m_s)``.
+
+        Parameters
+        ----------
+        mode : int
+            Mode index, ascending in frequency.
+
+        Returns
+        -------
+        (float, float)
+        """
+        return self._ratio_range(self._damper_family(), mode)
+
+    def check_modal_zeta(self, zeta=None, *, rtol: float = 0.05) -> DampingCheck:
+        """Whether the suspension damper can build a set of modal damping ratios; warn if not.
+
+        A modal model with assumed ratios (the paper's ``(0.5, 0.15)`` for the
+        Mini-Baja) is a different car from the one with physical dampers.  For each
+        mode this finds the damper that gives the full-state model that mode's ratio,
+        and checks the ratios it gives the other modes.
+
+        Parameters
+        ----------
+        zeta : float or sequence of float, optional
+            Modal damping ratios, one per mode (default: the car's ``zeta``).
+        rtol : float
+            Relative tolerance for "gives the requested ratio".
+
+        Returns
+        -------
+        DampingCheck
+
+        Warns
+        -----
+        SuspensionWarning
+            When no single damper value gives every mode its ratio within *rtol*
+            (a ratio out of reach, or one damper cannot serve both modes).
+        """
+        return self._check_zeta(self._damper_family(), zeta, rtol)
