@@ -20,6 +20,11 @@ def real_array(value, name: str, ndim: int | None = None) -> np.ndarray:
             f"{name} is a pint quantity ({value.units}): matrix and array parameters take SI floats; "
             f"convert it first, e.g. {name}.m_as('kg') or .m_as('N/m')"
         )
+    if np.iscomplexobj(value):
+        raise ParameterTypeError(
+            f"{name}={describe(value)} is complex: expected a real numeric array (its imaginary part "
+            "would be dropped); pass the real part explicitly if that is what you mean"
+        )
     try:
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError):

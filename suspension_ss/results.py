@@ -59,6 +59,11 @@ class SimulationResponse(ct.TimeResponseData):
     input_signals = None
     final_state = None
 
+    @property
+    def states(self):
+        """The state trajectories, or ``None`` when simulated with ``return_states=False``."""
+        return None if self.x is None else super().states
+
     def output(self, name: str) -> np.ndarray:
         """The output *name* over :attr:`time`.
 

@@ -8,7 +8,8 @@ here), and its rate, needed only by outputs with a direct road-velocity term
 two neighbouring intervals (the central difference ``(y[n+1] - y[n-1]) / 2 dt``;
 one-sided at the ends): the slope of the piecewise-linear road at a sample, as
 a Fourier series of it would converge to.  It is O(dt^2) accurate for a smooth
-road.
+road at every sample but the first and the last, where the one-sided slope is
+O(dt).
 """
 
 from __future__ import annotations

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._checks import positive, real_array
+from .._quantity import magnitude
 from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.protocol import resolve_model
@@ -68,7 +69,8 @@ def _chunk_samples(chunk, index: int, names, dt: float, expected_t0):
     """``(times or None, samples (R, n))`` of one chunk, validated."""
     times = None
     if isinstance(chunk, tuple) and len(chunk) == 2:
-        times = np.asarray(real_array(chunk[0], f"chunks[{index}] times"), float).ravel()
+        label = f"chunks[{index}] times"
+        times = np.asarray(real_array(magnitude(chunk[0], "s", label, "time"), label), float).ravel()
         chunk = chunk[1]
     if isinstance(chunk, Mapping):
         unknown = set(chunk) - set(names)
@@ -76,7 +78,8 @@ def _chunk_samples(chunk, index: int, names, dt: float, expected_t0):
             raise InvalidParameterError(
                 f"chunks[{index}] names the inputs {sorted(unknown)}; the road inputs are {list(names)}"
             )
-        arrays = {n: np.asarray(real_array(chunk[n], f"chunks[{index}][{n!r}]"), float) for n in chunk}
+        arrays = {n: np.asarray(real_array(magnitude(chunk[n], "m", f"chunks[{index}][{n!r}]", "length"),
+                                           f"chunks[{index}][{n!r}]"), float) for n in chunk}
         n = {a.shape for a in arrays.values()}
         if len(n) != 1 or len(next(iter(n))) != 1:
             raise InvalidParameterError(
@@ -88,7 +91,7 @@ def _chunk_samples(chunk, index: int, names, dt: float, expected_t0):
             if name in arrays:
                 y[i] = arrays[name]
     else:
-        arr = np.asarray(real_array(chunk, f"chunks[{index}]"), float)
+        arr = np.asarray(real_array(magnitude(chunk, "m", f"chunks[{index}]", "length"), f"chunks[{index}]"), float)
         if arr.ndim == 1 and len(names) == 1:
             arr = arr[None]
         if arr.ndim != 2 or arr.shape[0] != len(names):
