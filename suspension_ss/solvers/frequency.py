@@ -17,23 +17,47 @@ return all outputs:
   + D_y + j w D_yd`` directly with numpy: an independent check of python-control;
 * :func:`transmissibility` gives one complex output/input ratio against
   frequency in Hz.
+
+**One road, several axles.**  A system with ``road_offsets`` (the half car:
+``{"road_front": 0, "road_rear": L}``) also has the frequency-domain input
+``"road"``: one profile met by input ``k`` a distance ``d_k`` later, i.e. a
+time ``d_k / v`` later at speed ``v``, so
+
+.. math::
+
+    H_{road}(j\omega) = \sum_k H_k(j\omega)\, e^{-j \omega d_k / v},
+
+exactly (the delay is no approximation in the frequency domain).  Its zeros are
+the wheelbase filtering: for a car whose heave and pitch decouple the heave
+response vanishes where ``1 + e^{-j w L/v} = 0``, at ``f = v (2k + 1) / (2L)``,
+and the pitch response where ``1 - e^{-j w L/v} = 0``, at ``f = v k / L``.
+:func:`pade_road_model` gives a rational model of the same thing (a Padé
+approximant of each delay) as a :class:`control.StateSpace`, with its phase
+error over a band.
 """
 
 from __future__ import annotations
 
+import math
+import numbers
 import warnings
+from collections.abc import Mapping
+from dataclasses import dataclass
 
 import control as ct
 import numpy as np
 import pint
 
 from ..core.form import select_outputs
+from ..core.frf import modal_frf_sum
 from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
+from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
 from ..models.stack import ModelStack
-from ..units import unit_registry
+from ..units import to_si, unit_registry
 
-__all__ = ["frequency_array", "frequency_response", "modal_frf", "transmissibility"]
+__all__ = ["frequency_array", "frequency_response", "modal_frf", "transmissibility", "road_delays",
+           "pade_road_model", "PadeRoadModel", "SINGLE_ROAD", "default_signals", "single_road_speed"]
 
 
 def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> np.ndarray:
@@ -158,11 +182,17 @@ SINGULAR_COND = 1e15
 def _check_singular(model, omega: np.ndarray) -> None:
     """Raise before python-control meets a pole on the imaginary axis (it fails on non-square systems)."""
     form = model.form
-    dyn = (form.stiffness[..., None, :, :] - (omega**2)[:, None, None] * np.eye(form.size)
-           + 1j * omega[:, None, None] * form.damping[..., None, :, :])
-    with np.errstate(all="ignore"):
-        cond = np.linalg.cond(dyn)  # (..., n_w)
-    bad = ~(cond < SINGULAR_COND)
+    if form.modal:  # diagonal: each mode's w_k^2 - w^2 + j w c_k against the size of its terms
+        wk2 = np.diagonal(form.stiffness, axis1=-2, axis2=-1)[..., :, None]
+        ck = np.diagonal(form.damping, axis1=-2, axis2=-1)[..., :, None]
+        den = np.abs(wk2 - omega**2 + 1j * omega * ck)
+        bad = np.any(den <= (wk2 + omega**2 + omega * ck) / SINGULAR_COND, axis=-2)  # (..., n_w)
+    else:
+        dyn = (form.stiffness[..., None, :, :] - (omega**2)[:, None, None] * np.eye(form.size)
+               + 1j * omega[:, None, None] * form.damping[..., None, :, :])
+        with np.errstate(all="ignore"):
+            cond = np.linalg.cond(dyn)  # (..., n_w)
+        bad = ~(cond < SINGULAR_COND)
     if np.any(bad):
         _check_finite(np.where(bad, np.inf, 0.0).reshape(-1, omega.size), omega, model)
 
@@ -182,7 +212,7 @@ def _evaluate(model, omega: np.ndarray) -> np.ndarray:
     return h
 
 
-def frequency_response(model, omega):
+def frequency_response(model, omega, *, speed=None):
     """Frequency response of every output to every input of a model.
 
     Wraps :func:`control.frequency_response` on
@@ -200,12 +230,17 @@ def frequency_response(model, omega):
         Angular frequencies (rad/s), non-negative.  Always treated as an array
         of points (python-control reads a 2-element *list* as limits; this
         function does not).
+    speed : float, quantity or str, optional
+        For a system with ``road_offsets`` (a half car): the vehicle speed, which
+        adds the single-road input ``"road"`` after the others,
+        ``sum_k H_k exp(-j w d_k / v)``.  Ignored for a system without offsets.
 
     Returns
     -------
     control.FrequencyResponseData or numpy.ndarray
         Outputs named as ``model.output_names`` and inputs as the system's
-        ``input_names``; frequencies sorted ascending (as python-control does).
+        ``input_names`` (and ``"road"`` last with *speed*); frequencies sorted
+        ascending (as python-control does).
         For a :class:`~suspension_ss.ModelStack`, a complex array of shape
         ``(n_designs, n_outputs, n_inputs, n_omega)`` evaluated in one vectorised
         pass (the modal sum, or a batched solve for full-state designs).
@@ -232,9 +267,12 @@ def frequency_response(model, omega):
     w = np.sort(frequency_array(omega, "omega", "rad/s"))
     system = model.system
     _check_singular(model, w)
+    single = speed is not None and bool(system.road_offsets) and SINGLE_ROAD not in system.input_names
     if isinstance(model, ModelStack):
         h = form_frf(model.form, model.output_matrices, w)
         _check_finite(h, w, model)
+        if single:
+            h = np.concatenate([h, _single_road(model, h, w, speed)[..., None, :]], axis=-2)
         return h
     sys_aug = model.state_space(road_rate_inputs=True)
     with warnings.catch_warnings():
@@ -243,8 +281,12 @@ def frequency_response(model, omega):
     h_aug = np.asarray(resp.frdata).reshape(sys_aug.noutputs, sys_aug.ninputs, w.size)
     h = _combine_rates(system, h_aug, np.asarray(resp.omega))
     _check_finite(h, w, model)
+    inputs = list(system.input_names)
+    if single:
+        h = np.concatenate([h, _single_road(model, h, w, speed)[:, None, :]], axis=1)
+        inputs.append(SINGLE_ROAD)
     return ct.FrequencyResponseData(
-        h, np.asarray(resp.omega), inputs=list(system.input_names), outputs=list(sys_aug.output_labels),
+        h, np.asarray(resp.omega), inputs=inputs, outputs=list(sys_aug.output_labels),
         name=sys_aug.name, plot_type="bode",
     )
 
@@ -286,6 +328,30 @@ def modal_frf(model, omega) -> np.ndarray:
     return form_frf(model.form, model.output_matrices, w)
 
 
+def _modal_form_frf(form, out, omega: np.ndarray) -> np.ndarray:
+    """The compiled modal sum of a decoupled form (designs flattened onto one axis and back)."""
+    lead = form.stiffness.shape[:-2]
+    n_o = out.position.shape[-2]
+    n_r, n_f = form.road_gain.shape[-1], form.force_gain.shape[-1]
+
+    def flat(a, shape):
+        return np.reshape(np.broadcast_to(a, lead + shape), (-1,) + shape)
+
+    n = form.size
+    gain = np.concatenate([form.road_gain, form.force_gain], axis=-1)
+    rate_gain = np.concatenate([form.road_rate_gain, np.zeros(form.force_gain.shape)], axis=-1)
+    direct = np.concatenate([np.broadcast_to(out.road, lead + (n_o, n_r)),
+                             np.broadcast_to(out.force, lead + (n_o, n_f))], axis=-1)
+    rate_direct = np.concatenate([np.broadcast_to(out.road_rate, lead + (n_o, n_r)), np.zeros(lead + (n_o, n_f))],
+                                 axis=-1)
+    h = modal_frf_sum(flat(np.diagonal(form.stiffness, axis1=-2, axis2=-1), (n,)),
+                      flat(np.diagonal(form.damping, axis1=-2, axis2=-1), (n,)),
+                      flat(out.position, (n_o, n)), flat(out.velocity, (n_o, n)),
+                      flat(gain, (n, n_r + n_f)), flat(rate_gain, (n, n_r + n_f)),
+                      flat(direct, (n_o, n_r + n_f)), flat(rate_direct, (n_o, n_r + n_f)), omega)
+    return h.reshape(lead + h.shape[1:])
+
+
 def form_frf(form, out, omega: np.ndarray) -> np.ndarray:
     """Frequency response of a (batched) second-order form, evaluated with numpy.
 
@@ -306,28 +372,24 @@ def form_frf(form, out, omega: np.ndarray) -> np.ndarray:
     numpy.ndarray
         Complex, shape ``(..., n_outputs, n_inputs, n_omega)``, road inputs then forces.
     """
+    if form.modal:
+        return _modal_form_frf(form, out, omega)
     jw = 1j * omega
     obs = out.position[..., None] + jw * out.velocity[..., None]  # (..., O, n, W)
     gain_road = form.road_gain[..., None] + jw * form.road_rate_gain[..., None]  # (..., n, R, W)
     gain = np.concatenate([gain_road, np.broadcast_to(form.force_gain[..., None], form.force_gain.shape + jw.shape)],
                           axis=-2)
-    if form.modal:
-        wk2 = np.diagonal(form.stiffness, axis1=-2, axis2=-1)[..., None]
-        ck = np.diagonal(form.damping, axis1=-2, axis2=-1)[..., None]
-        den = wk2 - omega**2 + jw * ck  # (..., n, W)
-        z = gain / den[..., :, None, :]
-    else:
-        n = form.size
-        dyn = (form.stiffness[..., None, :, :] - (omega**2)[:, None, None] * np.eye(n)
-               + jw[:, None, None] * form.damping[..., None, :, :])  # (..., W, n, n)
-        z = np.moveaxis(np.linalg.solve(dyn, np.moveaxis(gain, -1, -3)), -3, -1)  # (..., n, J, W)
+    n = form.size
+    dyn = (form.stiffness[..., None, :, :] - (omega**2)[:, None, None] * np.eye(n)
+           + jw[:, None, None] * form.damping[..., None, :, :])  # (..., W, n, n)
+    z = np.moveaxis(np.linalg.solve(dyn, np.moveaxis(gain, -1, -3)), -3, -1)  # (..., n, J, W)
     h = np.einsum("...onw,...njw->...ojw", obs, z)
     direct_road = out.road[..., None] + jw * out.road_rate[..., None]
     direct = np.concatenate([direct_road, np.broadcast_to(out.force[..., None], out.force.shape + jw.shape)], axis=-2)
     return h + direct
 
 
-def transmissibility(model, f, output: str = "body", input: str = "road"):
+def transmissibility(model, f, output: str | None = None, input: str | None = None, *, speed=None):
     """Complex ratio of one output to one input against frequency in Hz.
 
     Parameters
@@ -336,11 +398,19 @@ def transmissibility(model, f, output: str = "body", input: str = "road"):
         The model, or a stack of designs.
     f : float, array_like or pint.Quantity
         Frequencies (Hz), non-negative.
-    output : str
+    output : str, optional
         One of ``model.output_names``: e.g. ``"body"``, ``"wheel"``, ``"stroke"``,
-        ``"tire_deflection"``, ``"body_accel"``, ``"tire_force"``.
-    input : str
-        A road or force input name (default ``"road"``).
+        ``"tire_deflection"``, ``"body_accel"``, ``"tire_force"``; for the half car
+        ``"heave"``, ``"pitch"``, ``"body_accel_seat"``, ``"tire_force_front"``...
+        Default the system's ``default_output`` (``"body"`` for the quarter car,
+        ``"heave"`` for the half car), else its first degree of freedom.
+    input : str, optional
+        A road or force input name, or ``"road"`` on a system with
+        ``road_offsets``: the single road, ``sum_k H_k exp(-j w d_k / v)``.
+        Default the system's ``default_input``, else its first input.
+    speed : float, quantity or str, optional
+        Vehicle speed (m/s, or e.g. ``"10 mph"``) for the single road; default
+        the system's ``reference_speed``.  Not used for the other inputs.
 
     Returns
     -------
@@ -352,7 +422,8 @@ def transmissibility(model, f, output: str = "body", input: str = "road"):
     Raises
     ------
     InvalidParameterError
-        For an unknown output or input name or bad frequencies.
+        For an unknown output or input name, bad frequencies, or the single road
+        without a positive speed (the delay ``d / v`` needs one).
 
     Examples
     --------
@@ -361,37 +432,412 @@ def transmissibility(model, f, output: str = "body", input: str = "road"):
     >>> from suspension_ss import QuarterCar
     >>> abs(transmissibility(QuarterCar.mini_baja().modal(), 5.0)) < 0.3
     True
+
+    The heave of a half car on one road at 10 m/s, by the delayed sum:
+
+    >>> from suspension_ss import HalfCar
+    >>> car = HalfCar(200, 150, 1.2, 1.0, 10e3, 12e3).modal(0.2)
+    >>> front = transmissibility(car, 2.0, "heave", "road_front")
+    >>> rear = transmissibility(car, 2.0, "heave", "road_rear")
+    >>> both = transmissibility(car, 2.0, "heave", "road", speed=10.0)
+    >>> bool(abs(both - (front + rear * np.exp(-2j * np.pi * 2.0 * 2.2 / 10.0))) < 1e-12)
+    True
     """
     model = resolve_model(model)
     system = model.system
     names = list(model.output_names)
+    output, input = default_signals(system, output, input)
     if output not in names:
         raise InvalidParameterError(
             f"output={output!r} is not an output of {system.name}; choose one of {names}"
         )
     inputs = list(system.input_names)
-    if input not in inputs:
+    single = input == SINGLE_ROAD and input not in inputs and bool(system.road_offsets)
+    if input not in inputs and not single:
         raise InvalidParameterError(
             f"input={input!r} is not an input of {system.name}; choose one of {inputs}"
         )
     scalar = np.ndim(getattr(f, "magnitude", f)) == 0
     hz = frequency_array(f, "f", "Hz")
     w = 2 * np.pi * hz
+    if single:
+        speed = single_road_speed(system, speed)
     if isinstance(model, ModelStack):  # one output, one input, every design in one pass
-        _check_singular(model, w)
+        if not model.form.modal:
+            _check_singular(model, w)  # (a decoupled form's vanishing denominators come out as inf)
         form = model.form
-        col = inputs.index(input)
-        h = form_frf(form, select_outputs(model.output_matrices, [names.index(output)]), w)[:, 0, col]
+        h = form_frf(form, select_outputs(model.output_matrices, [names.index(output)]), w)
         _check_finite(h, w, model)
+        h = _single_road(model, h, w, speed)[:, 0] if single else h[:, 0, inputs.index(input)]
         return h[:, 0] if scalar else h
-    h = _evaluate(model, w)[names.index(output), inputs.index(input)]
+    h = _evaluate(model, w)[[names.index(output)]]
+    h = _single_road(model, h, w, speed)[0] if single else h[0, inputs.index(input)]
     return complex(h[0]) if scalar else h
+
+
+def default_signals(system, output=None, input=None) -> tuple[str, str]:
+    """The output and input to use when none is named: the system's declared defaults.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Its ``default_output``/``default_input`` (set by the vehicles), else its
+        first degree of freedom and first input.
+    output, input : str, optional
+        Names given by the caller (returned as they are).
+
+    Returns
+    -------
+    (str, str)
+    """
+    if output is None:
+        output = getattr(system, "default_output", None) or system.dof_names[0]
+    if input is None:
+        input = getattr(system, "default_input", None) or (system.input_names[0] if system.input_names else None)
+        if input is None:
+            raise InvalidParameterError(f"{system.name!r} has no inputs: there is no transfer function to show")
+    return output, input
+
+
+def single_road_speed(system, speed) -> float:
+    """The speed (m/s) for the single road: *speed*, or the system's ``reference_speed``.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        The system with ``road_offsets``.
+    speed : float, quantity, str or None
+        A constant speed.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    InvalidParameterError
+        For no speed at all, or a speed that is zero or negative (the delay ``d / v``
+        is then undefined).
+    ParameterTypeError
+        For a speed profile ``v(t)`` (the frequency response needs a constant speed).
+    """
+    if speed is None:
+        speed = getattr(system, "reference_speed", None)
+        if speed is None:
+            raise InvalidParameterError(
+                f"input={SINGLE_ROAD!r} on {system.name!r} meets its road inputs {list(system.road_names)} "
+                f"at the distances {dict(system.road_offsets)} m: give speed= (m/s, or e.g. '10 mph') for the delays"
+            )
+    if callable(speed) and not isinstance(speed, str):
+        raise ParameterTypeError(
+            f"speed={describe(speed)}: the frequency response needs a constant speed (m/s), not a profile v(t)"
+        )
+    v = to_si(speed, "speed", "speed")
+    if not v > 0:
+        raise InvalidParameterError(
+            f"speed={v:g} m/s: the delay d / v between the road inputs of {system.name!r} is "
+            "undefined at zero or negative speed; give a positive speed"
+        )
+    return v
+
+
+def road_delays(system, speed) -> Mapping[str, float]:
+    """The time each road input meets the road after the first: ``d_k / v`` (s).
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        With ``road_offsets`` (m).
+    speed : float, quantity or str
+        Constant vehicle speed, positive.
+
+    Returns
+    -------
+    Mapping of str to float
+
+    Raises
+    ------
+    InvalidParameterError
+        For a system without ``road_offsets`` or a speed that is not positive.
+
+    Examples
+    --------
+    >>> from suspension_ss import HalfCar
+    >>> dict(road_delays(HalfCar(200, 150, 1.2, 1.0, 10e3, 12e3).system(), "10 m/s"))
+    {'road_front': 0.0, 'road_rear': 0.22}
+    """
+    system = resolve_model(system).system
+    if not system.road_offsets:
+        raise InvalidParameterError(
+            f"{system.name!r} has no road_offsets: its road inputs {list(system.road_names)} are independent"
+        )
+    v = single_road_speed(system, speed)
+    return {n: system.road_offsets[n] / v for n in system.road_names}
+
+
+def _single_road(model, h: np.ndarray, omega: np.ndarray, speed) -> np.ndarray:
+    """``sum_k h[..., k, :] exp(-j w d_k / v)`` over the road columns of *h* (..., O, J, W) -> (..., O, W)."""
+    designs = model.models if isinstance(model, ModelStack) else (model,)
+    system = designs[0].system
+    v = single_road_speed(system, speed)
+    d = np.array([[m.system.road_offsets[n] for n in system.road_names] for m in designs])  # (D, R)
+    phase = np.exp(-1j * omega * (d[..., None] / v))  # (D, R, W)
+    n_road = d.shape[1]
+    if not isinstance(model, ModelStack):
+        phase = phase[0]
+        return np.einsum("orw,rw->ow", h[:, :n_road, :], phase)
+    return np.einsum("dorw,drw->dow", h[:, :, :n_road, :], phase)
 
 
 def ratio_unit(system, output: str, input: str) -> str:
     """Unit of ``output / input`` for axis labels (``"m/m"`` is written ``"-"``)."""
     out_unit = system.output_unit(output)
-    in_unit = "m" if input in system.road_names else "N"
+    in_unit = "m" if input in system.road_names or input == SINGLE_ROAD else "N"
+    if input in system.force_names:
+        acts = np.flatnonzero(system.force_inputs[input])
+        if acts.size and all(system.dof_units[i] == "rad" for i in acts):
+            in_unit = "N m"  # a moment
     if out_unit == in_unit:
         return "-"
     return f"({out_unit})/{in_unit}" if "/" in out_unit else f"{out_unit}/{in_unit}"
+
+
+#: The default band of :func:`pade_road_model` reaches this multiple of the highest natural frequency.
+PADE_BAND_FACTOR = 2.0
+
+#: At most this many Padé sections per delay.
+PADE_MAX_SECTIONS = 400
+
+
+@dataclass(frozen=True, eq=False)
+class PadeRoadModel:
+    """A rational model of a car on one road: each wheelbase delay by a Padé approximant.
+
+    Built by :func:`pade_road_model`.  Each delay ``T_k = d_k / v`` is a cascade of
+    *sections* ``[order/order]`` Padé approximants of ``T_k / sections``: all-pass
+    (``|P(j w)| = 1`` exactly), so the only error is in phase, and for every
+    output ``|H_pade - H_exact| <= sum_k |H_k| |P_k - e^{-j w T_k}| = sum_k |H_k| 2 sin(e_k / 2)``
+    with ``e_k`` the phase error of delay ``k``.
+
+    Attributes
+    ----------
+    state_space : control.StateSpace
+        Inputs ``"road"`` (and ``"road_rate"`` with ``road_rate_inputs=True``)
+        then the force inputs; outputs as ``model.state_space()``; states the car's
+        then ``delay_<road>_<i>``.
+    speed : float
+        Vehicle speed (m/s).
+    delays : Mapping of str to float
+        ``d_k / v`` per road input (s).
+    order, sections : int
+        Padé order per section and number of sections per delay.
+    band : (float, float)
+        The frequencies (Hz) over which the phase error is reported.
+    phase_error : float
+        The largest ``|arg P_k(j w) + w T_k|`` over the band and the delays (rad).
+    delay_error : float
+        The largest ``|P_k(j w) - e^{-j w T_k}| = 2 sin(phase_error / 2)``: the
+        relative error of each delayed road input, and so of its share of every response.
+    """
+
+    state_space: object
+    speed: float
+    delays: Mapping
+    order: int
+    sections: int
+    band: tuple
+    phase_error: float
+    delay_error: float
+
+
+def _pade_section(tau: float, order: int):
+    num, den = ct.pade(tau, order)
+    return np.asarray(num, float), np.asarray(den, float)
+
+
+def _pade_phase_error(tau_total: float, order: int, sections: int, omega: np.ndarray) -> float:
+    """``max |sections arg P(j w) + w T|`` for the cascade, with the phase unwrapped from w = 0."""
+    if tau_total == 0:
+        return 0.0
+    num, den = _pade_section(tau_total / sections, order)
+    jw = 1j * omega
+    phase = np.unwrap(np.angle(np.polyval(num, jw) / np.polyval(den, jw)))
+    return float(np.max(np.abs(sections * phase + omega * tau_total)))
+
+
+def _integer(value, name: str, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ParameterTypeError(f"{name}={describe(value)}: expected an int")
+    if value < minimum:
+        raise InvalidParameterError(f"{name}={value}: expected an integer of at least {minimum}")
+    return int(value)
+
+
+def _cascade(tau: float, order: int, sections: int):
+    """``(A, B, C, D)`` of *sections* Padé sections of ``tau / sections`` in series (SISO)."""
+    num, den = _pade_section(tau / sections, order)
+    one = ct.tf2ss(num, den)
+    a1, b1, c1, d1 = (np.asarray(one.A), np.asarray(one.B), np.asarray(one.C), np.asarray(one.D))
+    n1 = a1.shape[0]
+    n = n1 * sections
+    a, b = np.zeros((n, n)), np.zeros((n, 1))
+    c, d = np.zeros((1, n)), np.eye(1)
+    for i in range(sections):  # u -> section 0 -> section 1 -> ...
+        sl = slice(i * n1, (i + 1) * n1)
+        a[sl, sl] = a1
+        # the input of section i is the output of section i - 1: c x + d u
+        a[sl, :] += b1 @ c
+        b[sl] = b1 @ d
+        c, d = d1 @ c, d1 @ d
+        c[:, sl] += c1
+    return a, b, c, d
+
+
+def pade_road_model(model, speed=None, *, band=None, order: int = 4, sections: int | None = None,
+                    tol: float = 1e-3, road_rate_inputs: bool = False) -> PadeRoadModel:
+    """A rational :class:`control.StateSpace` of a car on one road, the delays by Padé approximants.
+
+    The exact single-road response ``sum_k H_k exp(-j w d_k / v)`` is not
+    rational (:func:`transmissibility` evaluates it exactly); for time-domain
+    design tools that need a finite state space, each delay is replaced by a
+    cascade of ``[order/order]`` Padé approximants, and the phase error over
+    *band* is reported.
+
+    Parameters
+    ----------
+    model : ModalModel or MechanicalSystem
+        A model whose system has ``road_offsets`` (non-negative: a delay, not an
+        advance), e.g. ``HalfCar(...).modal()``.
+    speed : float, quantity or str, optional
+        Vehicle speed; default the system's ``reference_speed``.
+    band : (float, float), optional
+        Frequencies (Hz) over which the error is measured (and, with
+        ``sections=None``, kept below *tol*); default 0 to twice the highest
+        natural frequency.
+    order : int
+        Padé order of each section (default 4; high orders are ill-conditioned,
+        more sections are not).
+    sections : int, optional
+        Sections per delay; default the fewest that keep the phase error below *tol*.
+    tol : float
+        Phase error aimed at (rad) when *sections* is ``None``.
+    road_rate_inputs : bool
+        Add the input ``"road_rate"`` (the road's velocity, entering the outputs
+        only) so that outputs with a direct road-rate term are kept, as
+        :meth:`MechanicalSystem.state_space`.
+
+    Returns
+    -------
+    PadeRoadModel
+        ``.state_space``, ``.phase_error`` (rad) and ``.delay_error`` over ``.band``.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a system without road offsets, negative offsets, a speed that is not
+        positive, a bad band or order, or a phase error that *tol* cannot reach
+        within :data:`PADE_MAX_SECTIONS` sections.
+    ParameterTypeError
+        For a model stack or parameters of the wrong type.
+
+    Examples
+    --------
+    >>> from suspension_ss import HalfCar
+    >>> pade = pade_road_model(HalfCar.mini_baja().modal(), "10 mph")
+    >>> pade.state_space.input_labels, bool(pade.phase_error <= 1e-3)
+    (['road'], True)
+    """
+    model = resolve_model(model)
+    if isinstance(model, ModelStack):
+        raise ParameterTypeError("model=ModelStack: build one PadeRoadModel per design (for design in stack)")
+    system = model.system
+    if not system.road_offsets:
+        raise InvalidParameterError(
+            f"{system.name!r} has no road_offsets: there is no delay between its road inputs to approximate"
+        )
+    v = single_road_speed(system, speed)
+    delays = {n: system.road_offsets[n] / v for n in system.road_names}
+    if any(tau < 0 for tau in delays.values()):
+        raise InvalidParameterError(
+            f"road_offsets {dict(system.road_offsets)}: a negative offset is an advance, which no causal "
+            "rational model has; measure the offsets from the foremost axle"
+        )
+    order = _integer(order, "order", 1)
+    tol = float(to_si(tol, "angle", "tol"))
+    if not tol > 0:
+        raise InvalidParameterError(f"tol={tol:g}: expected a positive phase error (rad)")
+    if band is None:
+        f_hi = PADE_BAND_FACTOR * float(np.max(_modal(model).natural_frequencies_hz))
+        band = (0.0, f_hi)
+    if isinstance(band, (str, bytes)) or not hasattr(band, "__len__") or len(band) != 2:
+        raise ParameterTypeError(f"band={describe(band)}: expected (f_low, f_high) in Hz")
+    lo, hi = (float(x) for x in frequency_array(list(band), "band", "Hz"))
+    if not hi > lo:
+        raise InvalidParameterError(f"band=({lo:g}, {hi:g}): expected f_low < f_high (Hz)")
+    longest = max(delays.values())
+    # the phase of one section changes by at most about pi over the grid's step: 64 points per section radian
+    n_grid = int(min(2_000_000, max(2001, 64 * 2 * np.pi * hi * longest)))
+    omega = 2 * np.pi * np.linspace(lo, hi, n_grid)
+    if sections is None:
+        count = 1
+        while _pade_phase_error(longest, order, count, omega) > tol:
+            count = math.ceil(count * 1.25) if count >= 4 else count + 1
+            if count > PADE_MAX_SECTIONS:
+                raise InvalidParameterError(
+                    f"tol={tol:g} rad over {lo:g}..{hi:g} Hz needs more than {PADE_MAX_SECTIONS} Padé sections of "
+                    f"order {order} for the {longest:.4g} s delay: raise order or tol, or narrow band"
+                )
+        sections = count
+    sections = _integer(sections, "sections", 1)
+    error = max(_pade_phase_error(tau, order, sections, omega) for tau in delays.values())
+    car = model.state_space(road_rate_inputs=road_rate_inputs)
+    state_space = _series_with_delays(car, system, delays, order, sections, road_rate_inputs)
+    return PadeRoadModel(state_space, v, delays, order, sections, (lo, hi), error,
+                         float(2 * np.sin(min(error, np.pi) / 2)))
+
+
+def _modal(model):
+    return model if model.form.modal else model.modal()
+
+
+def _series_with_delays(car, system, delays, order, sections, rates):
+    """The car fed by one road through a delay per road input: ``car o splitter``."""
+    roads, forces = list(system.road_names), list(system.force_names)
+    outer = [SINGLE_ROAD] + (["road_rate"] if rates else []) + forces
+    car_in = list(car.input_labels)
+    blocks = [_cascade(delays[r], order, sections) if delays[r] > 0 else None for r in roads]
+    n_s = sum(b[0].shape[0] for b in blocks if b is not None)
+    a_s = np.zeros((n_s, n_s))
+    b_s = np.zeros((n_s, len(outer)))
+    c_s = np.zeros((len(car_in), n_s))
+    d_s = np.zeros((len(car_in), len(outer)))
+    states, at = [], 0
+    for r, blk in zip(roads, blocks):
+        row, rate_row = car_in.index(r), (car_in.index(f"{r}_rate") if rates else None)
+        if blk is None:
+            d_s[row, 0] = 1.0
+            if rates:
+                d_s[rate_row, 1] = 1.0
+            continue
+        a, b, c, d = blk
+        sl = slice(at, at + a.shape[0])
+        a_s[sl, sl] = a
+        b_s[sl, 0] = b[:, 0]
+        c_s[row, sl] = c[0]
+        d_s[row, 0] = d[0, 0]
+        if rates:  # the derivative of the delayed road: c (a x + b u) + d u'
+            c_s[rate_row, sl] = (c @ a)[0]
+            d_s[rate_row, 0] = (c @ b)[0, 0]
+            d_s[rate_row, 1] = d[0, 0]
+        states += [f"delay_{r}_{i}" for i in range(a.shape[0])]
+        at += a.shape[0]
+    for j, name in enumerate(forces):
+        d_s[car_in.index(name), outer.index(name)] = 1.0
+    a_c, b_c, c_c, d_c = (np.asarray(m) for m in (car.A, car.B, car.C, car.D))
+    n_c = a_c.shape[0]
+    a = np.block([[a_c, b_c @ c_s], [np.zeros((n_s, n_c)), a_s]])
+    b = np.vstack([b_c @ d_s, b_s])
+    c = np.hstack([c_c, d_c @ c_s])
+    d = d_c @ d_s
+    return ct.ss(a, b, c, d, inputs=outer, outputs=list(car.output_labels),
+                 states=list(car.state_labels) + states, name=f"{car.name}_pade")

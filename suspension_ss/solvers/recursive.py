@@ -87,10 +87,21 @@ class Stepper:
             if u_before is not None:  # the first sample is the previous chunk's last
                 out = out[..., 1:]
                 states = None if states is None else states[..., 1:]
-        out += self._feedthrough @ u
-        if self._rate_feedthrough.shape[-1] and np.any(self._rate_feedthrough):
-            out += self._rate_feedthrough @ road_rate
+        _add_direct(out, self._feedthrough, u)
+        _add_direct(out, self._rate_feedthrough, road_rate)
         return out, states, final
+
+
+def _add_direct(out: np.ndarray, d: np.ndarray, u: np.ndarray) -> None:
+    """``out += d @ u`` in place, term by non-zero term (most direct terms are zero)."""
+    if not d.shape[-1]:
+        return
+    if d.shape[0] == 1 or np.all(d == d[:1]):  # one design, or the same direct terms in every design
+        for o, j in zip(*np.nonzero(d[0])):
+            out[:, o] += d[0, o, j] * u[j]
+        return
+    for o, j in zip(*np.nonzero(np.any(d != 0, axis=0))):
+        out[:, o] += d[:, o, j, None] * u[j]
 
 
 def stepper(form, out, dt: float) -> Stepper:

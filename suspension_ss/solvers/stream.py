@@ -199,8 +199,7 @@ def _generate(model, chunks, step, rate_d, out_names, stacked, n_force, names, d
             vals, _, state = step.run(u, zero_rate, state, u_before=u_last)
         u_last = u[:, -1]
         # the road at the held sample and this chunk's samples, with their neighbours
-        seq = [p for p in (prev2, prev1) if p is not None] + [y[:, j] for j in range(n)]
-        seq = np.column_stack(seq)
+        seq = np.concatenate([p[:, None] for p in (prev2, prev1) if p is not None] + [y], axis=1)
         offset = seq.shape[1] - n  # position of y[:, 0] in seq
         rate = np.zeros_like(seq)
         rate[:, 1:-1] = (seq[:, 2:] - seq[:, :-2]) / (2 * dt)
