@@ -149,7 +149,16 @@ class ModelStack:
         -------
         numpy.ndarray, shape (n_designs, n_states)
         """
-        return np.stack([m.initial_state(x0, v0, road0) for m in self.models])
+        first = self.models[0]
+        first.initial_state(x0, v0, road0)  # validates the shapes, with the messages of one model
+        n = first.system.n_dof
+        x = np.zeros(n) if x0 is None else np.asarray(x0, float).reshape(n)
+        v = np.zeros(n) if v0 is None else np.asarray(v0, float).reshape(n)
+        y = np.zeros(len(first.system.road_names)) if road0 is None else np.asarray(road0, float).reshape(-1)
+        state = self.form.state_from_physical(x, v, y, self._mass)  # (n_designs, 2n): [z, w]
+        if self.is_modal:  # the modal state order interleaves [r1, w1, r2, w2, ...]
+            state = state.reshape(-1, 2, n).transpose(0, 2, 1).reshape(-1, 2 * n)
+        return np.ascontiguousarray(state)
 
     def modal(self, zeta=None, *, rayleigh=None) -> ModelStack:
         """Modal analysis of every design of a stack of MechanicalSystems, batched.
