@@ -21,10 +21,10 @@ from .errors import (
 from .analysis import iso2631
 from .analysis.fourier import FourierSeries, fourier_series
 from .analysis.modal_error import ModalError, modal_error
-from .analysis.periodic import periodic_response
+from .analysis.periodic import bump_passing_frequency, periodic_response
 from .analysis.ride import RoadHolding, WorkingSpace, road_holding, working_space
 from .analysis.spectral import SpectralResponse, spectral_response
-from .analysis.worksheet import Worksheet, modal_worksheet
+from .analysis.worksheet import Worksheet, half_car_worksheet, modal_worksheet
 from .models.complex_modes import ComplexModes
 from .models import MechanicalSystem, ModalInput, ModalModel, Output, Rayleigh, RoadInput
 from .models.stack import ModelStack, stack
@@ -32,11 +32,31 @@ from .paper.figure9 import Exceedance, exceedance
 from .results import SimulationResponse
 from .roads import ISO8608Road, RoadProfile, paper_road
 from .solvers import OutputChunk, frequency_response, modal_frf, simulate, stream, transmissibility
+from .solvers.frequency import PadeRoadModel, pade_road_model, road_delays
+from .sweeps import (
+    MetricError,
+    MonteCarloResult,
+    OptimizationResult,
+    SweepError,
+    monte_carlo,
+    optimize,
+    pareto_front,
+    sweep,
+)
 from .units import to_si, unit_registry
 from .vehicles import HalfCar, Linkage, QuarterCar, wheel_rate_factor
+from .vehicles.half_car import OlleyReport
 
 __all__ = [
     "iso2631",
+    "sweep",
+    "pareto_front",
+    "optimize",
+    "monte_carlo",
+    "SweepError",
+    "MetricError",
+    "OptimizationResult",
+    "MonteCarloResult",
     "modal_error",
     "ModalError",
     "ComplexModes",
@@ -47,6 +67,7 @@ __all__ = [
     "working_space",
     "WorkingSpace",
     "periodic_response",
+    "bump_passing_frequency",
     "simulate",
     "stream",
     "OutputChunk",
@@ -64,6 +85,9 @@ __all__ = [
     "frequency_response",
     "modal_frf",
     "transmissibility",
+    "road_delays",
+    "pade_road_model",
+    "PadeRoadModel",
     "MechanicalSystem",
     "RoadInput",
     "Output",
@@ -72,10 +96,12 @@ __all__ = [
     "Rayleigh",
     "QuarterCar",
     "HalfCar",
+    "OlleyReport",
     "Linkage",
     "wheel_rate_factor",
     "Worksheet",
     "modal_worksheet",
+    "half_car_worksheet",
     "SuspensionError",
     "InvalidParameterError",
     "ParameterTypeError",

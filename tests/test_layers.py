@@ -31,6 +31,8 @@ def _imports(path: Path):
     """(target module, line, at module level) for every import of suspension_ss in *path*."""
     tree = ast.parse(path.read_text())
     top_level = {id(node) for node in tree.body}
+    top_level |= {id(n) for node in tree.body if isinstance(node, ast.Try)  # optional extras: try: import x
+                  for n in node.body + [s for h in node.handlers for s in h.body]}
     me = _module_name(path).split(".")
     is_package = path.name == "__init__.py"
     for node in ast.walk(tree):
@@ -47,6 +49,10 @@ def _imports(path: Path):
         elif isinstance(node, ast.Import):
             for alias in node.names:
                 yield alias.name, node.lineno, id(node) in top_level
+
+
+#: The only function-local imports allowed, each saving real start-up time (see the function's docstring).
+LOCAL_IMPORTS = {("suspension_ss.sweeps.executors", "distributed")}
 
 
 def _layer(module: str) -> int:
@@ -69,7 +75,7 @@ def test_imports_flow_down_and_sit_at_the_top(path):
     me = _module_name(path)
     mine = _layer(me)
     for target, line, top in _imports(path):
-        assert top, f"{me}:{line} imports {target} inside a function"
+        assert top or (me, target) in LOCAL_IMPORTS, f"{me}:{line} imports {target} inside a function"
         if not target.startswith("suspension_ss"):
             continue
         theirs = _layer(target)

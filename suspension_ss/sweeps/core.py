@@ -1,0 +1,550 @@
+"""Design sweeps: every design of a parameter grid, evaluated in stacks.
+
+:func:`sweep` builds each design of the outer product of the grid's axes with
+``builder(**params)``, cuts the designs into batches of ``batch_size``,
+evaluates each batch as one :class:`~suspension_ss.ModelStack` (one
+vectorised simulation, or one spectral response, per batch -- never a design at
+a time) and gathers the metrics into an :class:`xarray.Dataset` with one
+dimension per swept parameter.
+
+The road profile is evaluated once per sweep on the time grid and reused by
+every batch (:class:`PrecomputedRoad`), giving exactly the signals
+:func:`~suspension_ss.simulate` would compute, so each cell equals the design
+simulated alone.  Before the batches run, the first design is built and
+evaluated alone in the calling process, so bad inputs (a time grid too short
+for the ISO 2631 metrics, a road without a PSD for ``method="spectral"``, an
+output the model lacks) raise their own typed errors at once.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+from ..errors import InvalidParameterError, ParameterTypeError, SuspensionError, describe
+from ..roads import RoadProfile, as_profile
+from ..solvers import time_grid
+from ..units import to_si
+from .errors import MetricError, SweepError
+from .executors import Batch, Job, as_model, make_batches, reissue_warnings, run, run_batch
+from .grid import builder_name, check_names, decode_params, grid_designs, parse_grid
+from .metrics import check_outputs, needed_outputs, resolve_metrics
+
+__all__ = [
+    "METHODS",
+    "DEFAULT_BATCH_SIZE",
+    "PrecomputedRoad",
+    "sweep",
+    "prepare_road",
+    "make_job",
+    "probe",
+    "collect",
+    "failure_error",
+    "format_params",
+    "check_method",
+    "check_batch_size",
+    "run_attrs",
+]
+
+#: Evaluation methods of a sweep.
+METHODS = ("time", "spectral")
+
+#: Designs per stack by default.
+DEFAULT_BATCH_SIZE = 256
+
+
+@dataclass(frozen=True, eq=False)
+class PrecomputedRoad(RoadProfile):
+    """A road profile whose time signal on one time grid at one speed is already computed.
+
+    :meth:`time_signal` returns the stored signals for that grid and speed (the
+    very arrays :meth:`RoadProfile.time_signal` gave) and delegates to the
+    profile otherwise; elevation and slope are the profile's.
+
+    Attributes
+    ----------
+    profile : RoadProfile
+        The road.
+    t : numpy.ndarray
+        The time grid (s).
+    speed : object
+        The speed the signals were computed at, as given.
+    y, rate : numpy.ndarray
+        ``profile.time_signal(t, speed)``, read-only.
+    """
+
+    profile: RoadProfile
+    t: np.ndarray
+    speed: object
+    y: np.ndarray
+    rate: np.ndarray
+
+    def __repr__(self) -> str:
+        """The wrapped profile's repr."""
+        return repr(self.profile)
+
+    def _elevation(self, s):
+        """The wrapped profile's elevation at *s* (m)."""
+        return self.profile.elevation(s)
+
+    def _slope(self, s):
+        """The wrapped profile's slope at *s*."""
+        return self.profile.slope(s)
+
+    def _same(self, t, speed) -> bool:
+        """True when *t* and *speed* are those the stored signals were computed for."""
+        if speed is not self.speed:
+            if callable(speed) or callable(self.speed):
+                return False
+            try:
+                if not bool(speed == self.speed):
+                    return False
+            except Exception:  # noqa: BLE001 - incomparable speeds are different speeds
+                return False
+        t = np.asarray(t)
+        return t.shape == self.t.shape and t.dtype == self.t.dtype and bool(np.array_equal(t, self.t))
+
+    def time_signal(self, t, speed) -> tuple[np.ndarray, np.ndarray]:
+        """Elevation and rate driven at *speed*: the stored ones for the stored grid and speed.
+
+        Parameters
+        ----------
+        t : array_like
+            Times (s).
+        speed : float, quantity or callable
+            As for :meth:`RoadProfile.time_signal`.
+
+        Returns
+        -------
+        y, ydot : numpy.ndarray
+        """
+        if self._same(t, speed):
+            return self.y, self.rate
+        return self.profile.time_signal(t, speed)
+
+
+def _prepare_one(value, speed, t):
+    """One road input's value with its profile's time signal computed once (samples and None unchanged)."""
+    if value is None or isinstance(value, (str, bytes)) or not (isinstance(value, RoadProfile) or callable(value)):
+        return value  # road samples (or nothing): simulate checks them
+    profile = value.profile if isinstance(value, PrecomputedRoad) else as_profile(value)
+    y, rate = profile.time_signal(t, speed)
+    y, rate = np.array(y, dtype=float), np.array(rate, dtype=float)
+    y.setflags(write=False)
+    rate.setflags(write=False)
+    return PrecomputedRoad(profile, t, speed, y, rate)
+
+
+def prepare_road(road, speed, t):
+    """*road* with every profile's time signal computed once on *t* at *speed*.
+
+    Parameters
+    ----------
+    road : RoadProfile, callable, array_like, mapping or None
+        As for :func:`~suspension_ss.simulate`.
+    speed : float, quantity, str or callable
+        The speed.
+    t : numpy.ndarray
+        The validated time grid.
+
+    Returns
+    -------
+    object
+        The road with each profile wrapped in a :class:`PrecomputedRoad` (samples unchanged).
+    """
+    if isinstance(road, Mapping):
+        return {k: _prepare_one(v, speed, t) for k, v in road.items()}
+    return _prepare_one(road, speed, t)
+
+
+def check_method(method) -> str:
+    """Validate the evaluation method.
+
+    Parameters
+    ----------
+    method : str
+        ``"time"`` or ``"spectral"``.
+
+    Returns
+    -------
+    str
+    """
+    if not isinstance(method, str) or method not in METHODS:
+        raise InvalidParameterError(
+            f"method={describe(method)}: expected 'time' (simulated response over the road) or 'spectral' "
+            "(stationary response to the road's PSD)"
+        )
+    return method
+
+
+def check_batch_size(batch_size) -> int:
+    """Validate the batch size.
+
+    Parameters
+    ----------
+    batch_size : int
+        Designs per stack.
+
+    Returns
+    -------
+    int
+    """
+    if isinstance(batch_size, bool) or not isinstance(batch_size, (int, np.integer)):
+        raise ParameterTypeError(f"batch_size={describe(batch_size)}: expected a positive int, e.g. 256")
+    if batch_size < 1:
+        raise InvalidParameterError(f"batch_size={batch_size}: expected a positive number of designs per stack")
+    return int(batch_size)
+
+
+def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
+    """The shared inputs of a run: time grid validated, road profiles evaluated once.
+
+    Parameters
+    ----------
+    builder : callable
+        The design builder.
+    roads : sequence
+        One road per group of batches.
+    speed : float, quantity, str or callable
+        The speed.
+    t : array_like or None
+        The time grid (required for ``method="time"``, unused for ``"spectral"``).
+    method : {"time", "spectral"}
+        The evaluation method.
+    metrics : tuple of Metric
+        The metrics.
+
+    Returns
+    -------
+    Job
+    """
+    if method == "time":
+        if t is None:
+            raise InvalidParameterError(
+                "t=None: method='time' simulates the designs and needs a time grid, e.g. "
+                "t=numpy.linspace(0, 20, 20001); or use method='spectral' for a random road"
+            )
+        t = time_grid(t)
+        roads = tuple(prepare_road(r, speed, t) for r in roads)
+    else:
+        t = None
+        roads = tuple(roads)
+    return Job(builder, roads, speed, t, method, tuple(metrics), needed_outputs(metrics))
+
+
+def format_params(params) -> str:
+    """``name=value, ...`` of a design's parameters, for messages.
+
+    Parameters
+    ----------
+    params : mapping or None
+        Encoded parameters.
+
+    Returns
+    -------
+    str
+    """
+    if params is None:
+        return ""
+    parts = []
+    for k, v in decode_params(params).items():
+        text = format(v, "~") if hasattr(v, "dimensionality") else repr(v)
+        parts.append(f"{k}={text}")
+    return ", ".join(parts)
+
+
+def probe(job: Job, params: dict) -> None:
+    """Build and evaluate the first design alone, raising input errors with their own types.
+
+    A builder that rejects a parameter name raises InvalidParameterError; a
+    result that is not a model, ParameterTypeError; an output the metrics need
+    but the model lacks, InvalidParameterError; a package error raised by the
+    simulation or a metric (a time grid too short, a road without a PSD) is
+    re-raised as it is.  Any other failure is left for the run, which reports it
+    as a :class:`SweepError` with the partial results.
+
+    Parameters
+    ----------
+    job : Job
+        The run's inputs.
+    params : dict
+        The first design's encoded parameters.
+    """
+    label = builder_name(job.builder)
+    try:
+        obj = job.builder(**decode_params(params))
+    except TypeError as err:
+        if "unexpected keyword" in str(err) or "got an unexpected" in str(err):
+            raise InvalidParameterError(
+                f"the builder {label}() rejects a swept parameter ({err}): name only parameters it takes"
+            ) from err
+        return
+    except Exception:  # noqa: BLE001 - reported by the run with the partial results
+        return
+    try:
+        model = as_model(obj)
+    except ParameterTypeError as err:
+        raise ParameterTypeError(f"{label}({format_params(params)}): {err}") from None
+    check_outputs(job.metrics, model.system)
+    result = run_batch(job, Batch(-1, 0, (0,), (params,)))
+    failure = result.failure
+    if failure is not None and failure.kind in ("evaluate", "metric"):
+        err = failure.error
+        if isinstance(err, SuspensionError) and not isinstance(err, SweepError):
+            raise err
+
+
+def collect(results, n: int, metrics):
+    """Gather batch results into flat arrays.
+
+    Parameters
+    ----------
+    results : sequence of BatchResult
+        The batches that ran.
+    n : int
+        Number of designs of the run.
+    metrics : sequence of Metric
+        The metrics.
+
+    Returns
+    -------
+    values : dict
+        Metric name to an array of shape (n,), NaN where not computed.
+    completed : numpy.ndarray of bool
+        Designs with every metric computed and finite.
+    failure : Failure or None
+        The failure of the earliest failing batch.
+    """
+    values = {m.name: np.full(n, np.nan) for m in metrics}
+    completed = np.zeros(n, dtype=bool)
+    failure = None
+    for result in sorted(results, key=lambda r: r.batch.number):
+        index = np.asarray(result.batch.designs, dtype=np.intp)
+        if result.values is not None:
+            ok = np.ones(index.size, dtype=bool)
+            for name, arr in result.values.items():
+                values[name][index] = arr
+                ok &= np.isfinite(arr)
+            completed[index] = ok
+        if result.failure is not None and failure is None:
+            failure = result.failure
+    return values, completed, failure
+
+
+def failure_error(failure, *, partial, builder, n: int, completed: int, what: str = "sweep") -> SweepError:
+    """The typed error for a failed run, holding its partial results.
+
+    Parameters
+    ----------
+    failure : Failure
+        What went wrong.
+    partial : xarray.Dataset
+        The completed cells (NaN elsewhere) and the ``completed`` mask.
+    builder : callable
+        The builder (named in the message).
+    n : int
+        Number of designs of the run.
+    completed : int
+        Number completed.
+    what : str
+        ``"sweep"``, ``"Monte Carlo run"``, ...
+
+    Returns
+    -------
+    SweepError or MetricError
+    """
+    label = builder_name(builder)
+    where = f"design {failure.design} ({format_params(failure.params)})" if failure.design is not None else (
+        f"batch {failure.batch}")
+    keep = f"the {what}'s .partial holds the {completed} of {n} designs completed (NaN elsewhere)"
+    kwargs = {"partial": partial, "design": failure.design,
+              "parameters": None if failure.params is None else decode_params(failure.params)}
+    if failure.kind == "builder":
+        return SweepError(
+            f"the builder {label}() raised {failure.message} for {where}: fix the builder or leave that design "
+            f"out; {keep}", **kwargs)
+    if failure.kind == "model":
+        return SweepError(f"{label}() for {where}: {failure.message}; {keep}", **kwargs)
+    if failure.kind == "metric":
+        fix = ("every metric must be finite for every design: check the metric, or leave the design out"
+               if failure.design is not None else "a metric must return one finite value per design")
+        return MetricError(f"metric {failure.metric!r} {failure.message} for {where}: {fix}; {keep}",
+                           metric=failure.metric, **kwargs)
+    return SweepError(f"evaluating {where} failed: {failure.message}; {keep}", **kwargs)
+
+
+def run_attrs(road, speed, method: str, job: Job, builder, batch_size: int) -> dict:
+    """The dataset attributes of a run.
+
+    Parameters
+    ----------
+    road : object
+        The road as given.
+    speed : object
+        The speed as given.
+    method : str
+        The method.
+    job : Job
+        The job (its time grid).
+    builder : callable
+        The builder.
+    batch_size : int
+        Designs per stack.
+
+    Returns
+    -------
+    dict
+        ``road`` (its repr), ``speed`` (m/s, or the repr of a speed profile), ``speed_units``,
+        ``method``, ``t`` (the time grid, s; ``method="time"`` only), ``builder`` and ``batch_size``.
+    """
+    if callable(speed) and not isinstance(speed, str):
+        speed_attr = repr(speed)
+    else:
+        speed_attr = to_si(speed, "speed", "speed")
+    attrs = {"road": repr(road), "speed": speed_attr, "speed_units": "m/s", "method": method,
+             "builder": builder_name(builder), "batch_size": batch_size}
+    if job.t is not None:
+        attrs["t"] = job.t
+        attrs["t_units"] = "s"
+    return attrs
+
+
+def _dataset(axes, metrics, values, attrs, completed=None) -> xr.Dataset:
+    """The gridded dataset of a run: one dimension per axis, one variable per metric (and ``completed``)."""
+    shape = tuple(len(a) for a in axes)
+    dims = tuple(a.name for a in axes)
+    coords = {}
+    for a in axes:
+        coords.update(a.coordinates())
+    data = {m.name: (dims, values[m.name].reshape(shape),
+                     {"units": m.units, "long_name": m.description or m.name}) for m in metrics}
+    if completed is not None:
+        data["completed"] = (dims, completed.reshape(shape), {"long_name": "design evaluated"})
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def _check_names(axes, metrics) -> None:
+    """Refuse a metric named like a grid axis, a tuple axis's ``_value`` coordinate or ``completed``."""
+    taken = {a.name for a in axes} | {f"{a.name}_value" for a in axes if a.kind == "tuple"} | {"completed"}
+    for m in metrics:
+        if m.name in taken:
+            raise InvalidParameterError(
+                f"metric {m.name!r} has the name of a grid axis or coordinate ({sorted(taken)}): rename it, "
+                "e.g. metrics={'my_name': ...}"
+            )
+
+
+def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, executor=None,
+          progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE) -> xr.Dataset:
+    """Evaluate every design of a parameter grid, in stacks, and collect the metrics.
+
+    Parameters
+    ----------
+    builder : callable
+        ``builder(**params)`` returning the design for one cell of the grid: a
+        car (a :class:`~suspension_ss.QuarterCar` or
+        :class:`~suspension_ss.HalfCar`: ``car.modal()`` is used when its ``zeta``
+        is set, ``car.system()`` -- the physical dampers -- when ``zeta`` is
+        ``None``), a :class:`~suspension_ss.MechanicalSystem` or a
+        :class:`~suspension_ss.ModalModel`.  Every design must have the same
+        signals (and be of one kind: modal or full-state).
+    grid : mapping
+        Parameter name to values: a sequence or array (numbers in SI, or
+        strings, ...), a pint array quantity (``np.linspace(200, 2000, 20) *
+        ureg("N s/m")``: the builder receives quantities), or a sequence of tuples
+        (``{"zeta": [(0.3, 0.1), (0.5, 0.15)]}``).  Separate axes combine as an
+        outer product (the last varying fastest).
+    road : RoadProfile, callable, array_like or mapping
+        As for :func:`~suspension_ss.simulate` with ``method="time"``; an
+        :class:`~suspension_ss.ISO8608Road` (or anything with a PSD) for
+        ``method="spectral"``.
+    speed : float, quantity or str
+        Vehicle speed (m/s, or e.g. ``"10 m/s"``); a callable ``v(t)`` for ``method="time"`` only.
+    metrics : str, callable, Metric, or a sequence or mapping of them
+        Named metrics (see :mod:`suspension_ss.sweeps.metrics`: ``"a_w"``,
+        ``"vdv"``, ``"mtvv"``, ``"crest_factor"``, ``"tire_load_rms"``,
+        ``"tire_load_min"``, ``"lift_off_time"``, ``"travel_peak"``,
+        ``"travel_rms"``) or callables ``f(response) -> array over designs``.
+    method : {"time", "spectral"}
+        ``"time"`` (default): simulate each batch over *road* on *t*;
+        ``"spectral"``: the stationary response to the road's PSD
+        (:func:`~suspension_ss.analysis.spectral.spectral_response`), r.m.s.
+        metrics only, far faster.
+    t : array_like, optional
+        Uniform time grid (s) for ``method="time"``; unused by ``"spectral"``.
+    executor : None, "processes", "dask", concurrent.futures.Executor or dask.distributed.Client
+        ``None`` (default) runs the batches one after the other in this process;
+        ``"processes"`` over a process pool of 2 workers; ``"dask"`` on a
+        LocalCluster started for the sweep; an Executor or a Client given is
+        used and left open.  The results are identical whichever runs them.
+    progress : bool
+        Show a tqdm progress bar over the batches (default True; never when
+        stderr is not a terminal).
+    batch_size : int
+        Designs per stack (default 256).
+
+    Returns
+    -------
+    xarray.Dataset
+        One dimension per grid axis (its values as the coordinate, with a
+        ``units`` attribute for a quantity axis; a tuple axis has an integer
+        dimension and a ``<name>_value`` coordinate holding the tuples), one
+        variable per metric with ``units`` and ``long_name`` attributes, and
+        the attributes ``road``, ``speed`` (m/s), ``method``, ``t`` (the time
+        grid, ``method="time"`` only), ``builder`` and ``batch_size``.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an empty grid or axis, a parameter the builder does not take, an
+        unknown metric, a metric needing an output the model lacks or a time
+        history with ``method="spectral"``, a bad time grid, speed or road.
+    ParameterTypeError
+        For a builder that is not callable or returns no model, a grid or metric
+        of the wrong type, or (with ``executor="processes"``) a builder that cannot be pickled.
+    SweepError
+        When the builder raises for a design, or a batch cannot be stacked or
+        evaluated: the message names the design's parameters and
+        ``err.partial`` holds every completed cell (NaN elsewhere) with a boolean
+        ``completed`` variable.
+    MetricError
+        A :class:`SweepError` for a metric that raises or returns NaN, naming the metric and the design.
+
+    Warns
+    -----
+    Warning
+        Whatever the evaluation warns (a :class:`~suspension_ss.TimeStepWarning`
+        for a coarse time grid, ...), recorded in the batches -- also in worker
+        processes -- and issued once per category, with the number of batches that gave it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import suspension_ss as ss
+    >>> car = ss.QuarterCar.mini_baja().replace(linkage=None, zeta=None)
+    >>> ds = sweep(car.replace, {"suspension_damping": [300.0, 600.0, 900.0]}, road=ss.ISO8608Road("C", seed=1),
+    ...            speed=10.0, metrics=["a_w", "tire_load_rms"], method="spectral", progress=False)
+    >>> ds["a_w"].dims, ds.attrs["method"]
+    (('suspension_damping',), 'spectral')
+    """
+    method = check_method(method)
+    batch_size = check_batch_size(batch_size)
+    axes = parse_grid(grid)
+    check_names(builder, [a.name for a in axes], "grid")
+    resolved = resolve_metrics(metrics, method)
+    _check_names(axes, resolved)
+    designs = grid_designs(axes)
+    job = make_job(builder, [road], speed, t, method, resolved)
+    probe(job, designs[0])
+    attrs = run_attrs(road, speed, method, job, builder, batch_size)
+    results = run(job, make_batches(designs, batch_size), executor, progress=progress, desc="sweep")
+    reissue_warnings(results)
+    values, completed, failure = collect(results, len(designs), resolved)
+    if failure is not None:
+        partial = _dataset(axes, resolved, values, attrs, completed)
+        raise failure_error(failure, partial=partial, builder=builder, n=len(designs),
+                            completed=int(completed.sum())) from failure.error
+    return _dataset(axes, resolved, values, attrs)

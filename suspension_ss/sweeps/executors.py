@@ -1,0 +1,533 @@
+"""Running batches of designs: in-process, over worker processes, or on a Dask cluster.
+
+A sweep is cut into batches of at most ``batch_size`` designs, the same cut
+whichever executor runs them, and every batch goes through the same function,
+:func:`run_batch`: build the designs, stack them (:func:`~suspension_ss.stack`),
+simulate the stack once (or compute its spectral response once) and evaluate
+every metric on it.  So the results are identical, to the last bit, with
+``executor=None`` (in-process, one batch after the other), ``"processes"``
+(a :class:`concurrent.futures.ProcessPoolExecutor` of :data:`DEFAULT_WORKERS`
+workers, or any :class:`concurrent.futures.Executor` given), ``"dask"`` (a
+:class:`dask.distributed.LocalCluster` started for the run and closed after it)
+or a :class:`dask.distributed.Client` (each batch one task).
+
+A batch never raises: it returns a :class:`BatchResult` whose ``failure``
+names what went wrong (the builder, the stack, the simulation or a metric) and
+for which design, so that the caller can keep every completed batch.
+
+Worker processes receive the builder, the road and the metrics by pickling:
+with ``"processes"`` they must be picklable (module-level functions, not
+lambdas); Dask pickles with cloudpickle, which also takes lambdas.  On Linux the
+pool forks, so functions defined in ``__main__`` or a test module work as well.
+
+Dask is an optional extra (``pip install "dask[distributed]"``): without it,
+``executor="dask"`` raises :class:`~suspension_ss.errors.InvalidParameterError`
+saying so.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import multiprocessing
+import pickle
+import sys
+import traceback
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from ..analysis.spectral import spectral_response
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..models import MechanicalSystem, ModalModel
+from ..models.stack import ModelStack
+from ..solvers import simulate
+from .grid import decode_params
+
+
+
+def _distributed():
+    """``dask.distributed``, imported on first use, or None when the optional extra is not installed.
+
+    The import is function-local on purpose: ``distributed`` is an optional extra
+    whose import costs about 0.3 s and sets up dask's logging, which
+    ``import suspension_ss`` must not do for users who never ask for a Dask executor.
+    """
+    try:
+        import distributed  # optional extra, imported only for a Dask executor (see the docstring)
+    except ImportError:
+        return None
+    return distributed
+
+__all__ = [
+    "DEFAULT_WORKERS",
+    "EXECUTORS",
+    "Job",
+    "Batch",
+    "Failure",
+    "BatchResult",
+    "as_model",
+    "make_batches",
+    "run_batch",
+    "reissue_warnings",
+    "run",
+    "check_executor",
+    "show_progress",
+]
+
+#: Worker processes of ``executor="processes"`` and of the LocalCluster of ``executor="dask"``.
+DEFAULT_WORKERS = 2
+
+#: Executor names accepted besides an Executor or a dask Client.
+EXECUTORS = (None, "processes", "dask")
+
+
+@dataclass(frozen=True, eq=False)
+class Job:
+    """What every batch of a run shares.
+
+    Attributes
+    ----------
+    builder : callable
+        ``builder(**params)`` returning a car, a MechanicalSystem or a ModalModel.
+    roads : tuple
+        The road of each group of batches (one for a sweep, one per seed for Monte Carlo).
+    speed : object
+        As for :func:`~suspension_ss.simulate`.
+    t : numpy.ndarray or None
+        The time grid (``method="time"``).
+    method : {"time", "spectral"}
+        How the designs are evaluated.
+    metrics : tuple of Metric
+        The metrics.
+    outputs : list of str or None
+        The outputs to compute (``None``: all).
+    """
+
+    builder: object
+    roads: tuple
+    speed: object
+    t: np.ndarray | None
+    method: str
+    metrics: tuple
+    outputs: list | None
+
+
+@dataclass(frozen=True, eq=False)
+class Batch:
+    """Designs evaluated together as one stack.
+
+    Attributes
+    ----------
+    number : int
+        Position of the batch in the run (``-1`` for the probe of the first design).
+    group : int
+        Index into :attr:`Job.roads`.
+    designs : tuple of int
+        Flat indices of the designs in the run.
+    params : tuple of dict
+        Their encoded parameters.
+    """
+
+    number: int
+    group: int
+    designs: tuple
+    params: tuple
+
+
+@dataclass(frozen=True, eq=False)
+class Failure:
+    """What went wrong in a batch.
+
+    Attributes
+    ----------
+    kind : {"builder", "model", "evaluate", "metric"}
+        The builder raised or returned something else than a model; the designs
+        could not be stacked or the stack simulated; a metric raised, returned
+        the wrong shape, or NaN / an infinite value.
+    batch : int
+        The batch's number.
+    design : int or None
+        The failing design's flat index (``None`` when the whole batch failed).
+    params : dict or None
+        Its encoded parameters.
+    metric : str or None
+        The metric's name (kind ``"metric"``).
+    message : str
+        The cause, one line.
+    error : BaseException or None
+        The exception raised, when it could be pickled.
+    trace : str
+        Its formatted traceback (``""`` for a NaN value).
+    """
+
+    kind: str
+    batch: int
+    design: int | None
+    params: dict | None
+    metric: str | None
+    message: str
+    error: BaseException | None = None
+    trace: str = ""
+
+
+@dataclass(frozen=True, eq=False)
+class BatchResult:
+    """The metrics of a batch, or what stopped it.
+
+    Attributes
+    ----------
+    batch : Batch
+        The batch.
+    values : dict or None
+        Metric name to an array over the batch's designs (``None`` when no metric was computed).
+    failure : Failure or None
+        ``None`` for a batch that completed.
+    warnings : tuple of (type, str)
+        The warnings the batch issued (category and message), for the caller to re-issue.
+    """
+
+    batch: Batch
+    values: dict | None
+    failure: Failure | None = None
+    warnings: tuple = ()
+
+
+def as_model(obj):
+    """The model a builder's result stands for.
+
+    A car (an object with ``modal()``, ``system()`` and a ``zeta`` field, e.g. a
+    QuarterCar) gives ``car.modal()`` when its ``zeta`` is set, else
+    ``car.system()`` (the full-state model with the physical dampers); a
+    MechanicalSystem or a ModalModel is used as it is.
+
+    Parameters
+    ----------
+    obj : object
+        What the builder returned.
+
+    Returns
+    -------
+    ModalModel or MechanicalSystem
+
+    Raises
+    ------
+    ParameterTypeError
+        For anything else.
+    """
+    if isinstance(obj, (ModalModel, MechanicalSystem)):
+        return obj
+    if callable(getattr(obj, "modal", None)) and callable(getattr(obj, "system", None)) and hasattr(obj, "zeta"):
+        return obj.modal() if obj.zeta is not None else obj.system()
+    raise ParameterTypeError(
+        f"the builder returned {describe(obj)} ({type(obj).__name__}): expected a car (QuarterCar, HalfCar), "
+        "a MechanicalSystem or a ModalModel"
+    )
+
+
+def make_batches(designs, batch_size: int, group: int = 0, first: int = 0, start: int = 0) -> list[Batch]:
+    """Cut *designs* into batches of at most *batch_size*, in order.
+
+    Parameters
+    ----------
+    designs : sequence of dict
+        Encoded parameters of each design.
+    batch_size : int
+        Largest batch.
+    group : int
+        The road group of these designs.
+    first : int
+        Number of the first batch.
+    start : int
+        Flat index of ``designs[0]`` in the run.
+
+    Returns
+    -------
+    list of Batch
+    """
+    out = []
+    for i, lo in enumerate(range(0, len(designs), batch_size)):
+        chunk = designs[lo:lo + batch_size]
+        out.append(Batch(first + i, group, tuple(range(start + lo, start + lo + len(chunk))), tuple(chunk)))
+    return out
+
+
+def _picklable(err: BaseException):
+    """*err* if it can be pickled (sent back from a worker), else None."""
+    try:
+        pickle.dumps(err)
+    except Exception:  # noqa: BLE001 - anything unpicklable is simply not sent back
+        return None
+    return err
+
+
+def _fail(kind, batch, err, *, design=None, params=None, metric=None, message=None) -> BatchResult:
+    """A BatchResult holding the failure *kind* of *batch*, with *err*'s message and traceback."""
+    text = message or f"{type(err).__name__}: {err}"
+    trace = "" if err is None else "".join(traceback.format_exception(type(err), err, err.__traceback__))
+    return BatchResult(batch, None, Failure(kind, batch.number, design, params, metric, text,
+                                            None if err is None else _picklable(err), trace))
+
+
+def run_batch(job: Job, batch: Batch) -> BatchResult:
+    """Build, stack and evaluate the designs of one batch.
+
+    Warnings are recorded, not shown (a worker process's would be lost): the
+    caller re-issues them (:func:`reissue_warnings`).
+
+    Parameters
+    ----------
+    job : Job
+        The run's shared inputs.
+    batch : Batch
+        The designs.
+
+    Returns
+    -------
+    BatchResult
+        Never raises: a failure is returned in :attr:`BatchResult.failure`.
+    """
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = _run_batch(job, batch)
+    if not caught:
+        return result
+    seen = tuple(dict.fromkeys((w.category, str(w.message)) for w in caught))
+    return BatchResult(result.batch, result.values, result.failure, seen)
+
+
+def reissue_warnings(results, stacklevel: int = 3) -> None:
+    """Issue once each category of warning the batches recorded, with the number of batches that gave it.
+
+    Parameters
+    ----------
+    results : sequence of BatchResult
+        The batches that ran.
+    stacklevel : int
+        Passed to :func:`warnings.warn` (3: the caller of the function calling this one).
+    """
+    first, count = {}, {}
+    for result in sorted(results, key=lambda r: r.batch.number):
+        for category in dict.fromkeys(c for c, _ in result.warnings):
+            count[category] = count.get(category, 0) + 1
+        for category, message in result.warnings:
+            first.setdefault(category, message)
+    for category, message in first.items():
+        note = f" (and in {count[category] - 1} more of the {len(results)} batches)" if count[category] > 1 else ""
+        warnings.warn(message + note, category, stacklevel=stacklevel)
+
+
+def _run_batch(job: Job, batch: Batch) -> BatchResult:
+    """Build, stack and evaluate the designs of *batch* (the body of :func:`run_batch`)."""
+    models = []
+    for k, params in zip(batch.designs, batch.params):
+        try:
+            obj = job.builder(**decode_params(params))
+        except Exception as err:  # noqa: BLE001 - reported with the design's parameters
+            return _fail("builder", batch, err, design=k, params=params)
+        try:
+            models.append(as_model(obj))
+        except Exception as err:  # noqa: BLE001
+            return _fail("model", batch, err, design=k, params=params)
+    try:
+        stack = ModelStack(tuple(models))
+        road = job.roads[batch.group]
+        if job.method == "time":
+            response = simulate(stack, road, speed=job.speed, t=job.t, outputs=job.outputs, return_states=False)
+        else:
+            response = spectral_response(stack, road, speed=job.speed, outputs=job.outputs)
+    except Exception as err:  # noqa: BLE001
+        return _fail("evaluate", batch, err)
+    n = len(models)
+    values, failure, cache = {}, None, {}
+    for metric in job.metrics:
+        try:
+            raw = metric.compute(response, stack, cache, job.method)
+            arr = np.array(raw, dtype=float)
+        except Exception as err:  # noqa: BLE001
+            return _fail("metric", batch, err, metric=metric.name)
+        if arr.shape == () and n == 1:
+            arr = arr.reshape(1)
+        if arr.shape != (n,):
+            return _fail("metric", batch, None, metric=metric.name,
+                         message=f"returned shape {arr.shape} for a stack of {n} designs; a metric must return "
+                                 f"one value per design, shape ({n},)")
+        bad = np.flatnonzero(~np.isfinite(arr))
+        if bad.size and failure is None:
+            i = int(bad[0])
+            failure = Failure("metric", batch.number, batch.designs[i], batch.params[i], metric.name,
+                              f"returned {float(arr[i])!r}")
+        values[metric.name] = arr
+    return BatchResult(batch, values, failure)
+
+
+def check_executor(executor, job: Job):
+    """Validate *executor* for *job*.
+
+    Parameters
+    ----------
+    executor : None, "processes", "dask", concurrent.futures.Executor or dask.distributed.Client
+        The executor asked for.
+    job : Job
+        What will be sent to the workers.
+
+    Returns
+    -------
+    str
+        ``"serial"``, ``"processes"``, ``"pool"`` (an Executor given), ``"dask"`` or ``"client"``.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown executor name, or ``"dask"`` without dask installed.
+    ParameterTypeError
+        For an object that is no executor, or a job that cannot be pickled for worker processes.
+    """
+    if executor is None:
+        return "serial"
+    if isinstance(executor, str):
+        if executor == "processes":
+            kind = "processes"
+        elif executor == "dask":
+            if _distributed() is None:
+                raise InvalidParameterError(
+                    "executor='dask' needs dask.distributed, which is not installed: "
+                    "pip install \"dask[distributed]\", or use executor='processes'"
+                )
+            kind = "dask"
+        else:
+            raise InvalidParameterError(
+                f"executor={executor!r}: expected None (in-process), 'processes', 'dask', "
+                "a concurrent.futures.Executor or a dask.distributed.Client"
+            )
+    elif isinstance(executor, concurrent.futures.Executor):
+        kind = "pool"
+    elif type(executor).__module__.split(".")[0] == "distributed" and isinstance(executor, _distributed().Client):
+        kind = "client"
+    else:
+        raise ParameterTypeError(
+            f"executor={describe(executor)}: expected None, 'processes', 'dask', "
+            "a concurrent.futures.Executor or a dask.distributed.Client"
+        )
+    if kind in ("processes", "pool") and not isinstance(executor, concurrent.futures.ThreadPoolExecutor):
+        try:
+            pickle.dumps(job)
+        except Exception as err:  # noqa: BLE001 - PicklingError, AttributeError, TypeError
+            raise ParameterTypeError(
+                f"executor={describe(executor)} sends the builder, the road and the metrics to worker "
+                f"processes, but they cannot be pickled ({type(err).__name__}: {err}): define the builder and "
+                "any callable metric at module level (not a lambda or a local function), or use "
+                "executor=None or a dask Client (which pickles lambdas too)"
+            ) from None
+    return kind
+
+
+def show_progress(progress: bool) -> bool:
+    """Whether to draw a progress bar: asked for and stderr is a terminal.
+
+    Parameters
+    ----------
+    progress : bool
+
+    Returns
+    -------
+    bool
+    """
+    isatty = getattr(sys.stderr, "isatty", None)
+    return bool(progress) and callable(isatty) and bool(isatty())
+
+
+def _serial(job, batches, bar):
+    """Run the batches one after the other in this process, stopping at the first failure."""
+    results = []
+    for batch in batches:
+        result = run_batch(job, batch)
+        results.append(result)
+        bar.update(1)
+        if result.failure is not None:
+            break
+    return results
+
+
+def _pool(pool, job, batches, bar):
+    """Run the batches on a concurrent.futures executor, cancelling those not started after a failure."""
+    futures = [pool.submit(run_batch, job, b) for b in batches]
+    results = []
+    stop = False
+    for future in concurrent.futures.as_completed(futures):
+        if future.cancelled():
+            continue
+        result = future.result()
+        results.append(result)
+        bar.update(1)
+        if result.failure is not None and not stop:
+            stop = True
+            for other in futures:
+                other.cancel()
+    return results
+
+
+def _client(client, job, batches, bar):
+    """Run the batches as tasks of a dask Client (the job scattered once), cancelling after a failure."""
+    shared = client.scatter(job, broadcast=True)
+    futures = [client.submit(run_batch, shared, b, pure=False) for b in batches]
+    results = []
+    stop = False
+    for future in _distributed().as_completed(futures):
+        if future.cancelled():
+            continue
+        result = future.result()
+        results.append(result)
+        bar.update(1)
+        if result.failure is not None and not stop:
+            stop = True
+            client.cancel([f for f in futures if not f.done()])
+    return results
+
+
+def _fork_context():
+    """The fork multiprocessing context on Linux (workers inherit imported modules), else the default."""
+    return multiprocessing.get_context("fork") if sys.platform.startswith("linux") else None
+
+
+def run(job: Job, batches, executor, *, progress: bool = True, desc: str = "sweep") -> list[BatchResult]:
+    """Run every batch on *executor*, stopping (and cancelling what has not started) at the first failure.
+
+    Parameters
+    ----------
+    job : Job
+        The shared inputs.
+    batches : sequence of Batch
+        The batches.
+    executor : None, "processes", "dask", concurrent.futures.Executor or dask.distributed.Client
+        See the module notes; an Executor or a Client given is used and left open.
+    progress : bool
+        Draw a tqdm bar over the batches (only when stderr is a terminal).
+    desc : str
+        The bar's label.
+
+    Returns
+    -------
+    list of BatchResult
+        The batches that ran, in completion order; the last failure, if any, is among them.
+    """
+    kind = check_executor(executor, job)
+    with tqdm(total=len(batches), desc=desc, unit="batch", disable=not show_progress(progress)) as bar:
+        if kind == "serial":
+            return _serial(job, batches, bar)
+        if kind == "pool":
+            return _pool(executor, job, batches, bar)
+        if kind == "client":
+            return _client(executor, job, batches, bar)
+        if kind == "processes":
+            workers = max(1, min(DEFAULT_WORKERS, len(batches)))
+            with concurrent.futures.ProcessPoolExecutor(workers, mp_context=_fork_context()) as pool:
+                return _pool(pool, job, batches, bar)
+        cluster = _distributed().LocalCluster(n_workers=DEFAULT_WORKERS, threads_per_worker=1, processes=True,
+                                           dashboard_address=None)
+        try:
+            with _distributed().Client(cluster) as client:
+                return _client(client, job, batches, bar)
+        finally:
+            cluster.close()

@@ -1,0 +1,379 @@
+"""Monte Carlo over random-road realisations and manufacturing scatter of the parameters.
+
+:func:`monte_carlo` evaluates ``n`` parameter draws on each of several road
+realisations (one per seed), a crossed design: draw ``j`` has the same
+parameters on every road.  Each road's draws are evaluated as stacks, so the
+number of simulations is the number of roads times ``ceil(n / batch_size)``.
+
+A tolerance is the standard deviation of a normal scatter about the nominal
+value: an absolute value (a number in the nominal's unit, or a quantity) or a
+relative one (``"5%"``).  Draws are made with :func:`numpy.random.default_rng`
+from *seed*, in the order of *nominal*; a draw that makes the builder fail (a
+negative mass, say, for a wide tolerance) stops the run with a
+:class:`~suspension_ss.sweeps.SweepError`.
+
+The summary gives, per metric over all ``N = n_roads * n`` samples: the mean,
+the sample standard deviation (``ddof=1``), the Student-t confidence interval
+of the mean, ``mean -+ t_{(1+c)/2, N-1} std / sqrt(N)``, and the central
+``c`` interval of the samples (their ``(1-c)/2`` and ``(1+c)/2`` quantiles).
+The confidence interval treats the samples as independent; in the crossed
+design samples sharing a road or a draw are correlated, so read it as
+approximate when the road-to-road and draw-to-draw variations are both large.
+"""
+
+from __future__ import annotations
+
+import numbers
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.stats
+import xarray as xr
+
+from .._quantity import is_quantity
+from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
+from ..roads import ISO8608Road
+from ..units import unit_registry
+from .core import (
+    DEFAULT_BATCH_SIZE,
+    check_batch_size,
+    check_method,
+    collect,
+    failure_error,
+    make_job,
+    probe,
+    run_attrs,
+)
+from .executors import make_batches, reissue_warnings, run
+from .grid import EncodedQuantity, check_names, encode_value
+from .metrics import resolve_metrics
+
+__all__ = ["STATISTICS", "MonteCarloResult", "monte_carlo", "default_road"]
+
+#: The statistics of :attr:`MonteCarloResult.summary`, in order.
+STATISTICS = ("mean", "std", "ci_low", "ci_high", "q_low", "q_high")
+
+_PERCENT = re.compile(r"^\s*([0-9.eE+-]+)\s*%\s*$")
+
+
+def default_road(seed) -> ISO8608Road:
+    """The default road of a realisation: an ISO 8608 class C road (200 m period) from *seed*.
+
+    Parameters
+    ----------
+    seed : int
+        The realisation's seed.
+
+    Returns
+    -------
+    ISO8608Road
+    """
+    return ISO8608Road("C", seed=seed)
+
+
+@dataclass(frozen=True, eq=False)
+class MonteCarloResult:
+    """The samples of a Monte Carlo run and their statistics.
+
+    Attributes
+    ----------
+    samples : xarray.Dataset
+        Dimensions ``seed`` (the road seeds) and ``draw`` (the parameter draws);
+        each scattered parameter a coordinate along ``draw``; one variable per metric.
+    summary : xarray.Dataset
+        One variable per metric along ``statistic`` (:data:`STATISTICS`: mean,
+        std, the confidence interval of the mean ``ci_low``/``ci_high`` and the
+        quantiles ``q_low``/``q_high`` of the samples), with the metric's ``units``.
+    confidence : float
+        The confidence level of the intervals (default 0.95).
+    n_samples : int
+        Number of samples, ``n_roads * n``.
+    """
+
+    samples: xr.Dataset = field(repr=False)
+    summary: xr.Dataset = field(repr=False)
+    confidence: float
+    n_samples: int
+
+    def mean(self, metric: str) -> float:
+        """The mean of *metric* over the samples.
+
+        Parameters
+        ----------
+        metric : str
+
+        Returns
+        -------
+        float
+        """
+        return float(self._stat(metric, "mean"))
+
+    def std(self, metric: str) -> float:
+        """The sample standard deviation of *metric*.
+
+        Parameters
+        ----------
+        metric : str
+
+        Returns
+        -------
+        float
+        """
+        return float(self._stat(metric, "std"))
+
+    def interval(self, metric: str) -> tuple[float, float]:
+        """The confidence interval of the mean of *metric*.
+
+        Parameters
+        ----------
+        metric : str
+
+        Returns
+        -------
+        (float, float)
+        """
+        return float(self._stat(metric, "ci_low")), float(self._stat(metric, "ci_high"))
+
+    def _stat(self, metric, stat):
+        """Statistic *stat* of *metric* from the summary."""
+        if metric not in self.summary.data_vars:
+            raise InvalidParameterError(
+                f"metric={metric!r} was not computed; the metrics are {list(self.summary.data_vars)}"
+            )
+        return self.summary[metric].sel(statistic=stat).values
+
+
+def _std(name: str, tolerance, nominal):
+    """The absolute standard deviation of parameter *name*, in the nominal's unit."""
+    label = f"tolerances[{name!r}]"
+    nominal_q = nominal.decode() if isinstance(nominal, EncodedQuantity) else nominal
+    if isinstance(tolerance, str):
+        match = _PERCENT.match(tolerance)
+        if match:
+            value = float(match.group(1)) / 100.0
+            mag = float(nominal_q.magnitude) if is_quantity(nominal_q) else nominal_q
+            return value * abs(float(mag))
+        try:
+            tolerance = unit_registry()(tolerance)
+        except Exception as err:  # pint's assorted errors
+            raise UnitError(f"{label}={tolerance!r} could not be parsed ({err}): write '5%' or e.g. '20 N s/m'") from None
+    if is_quantity(tolerance):
+        if not is_quantity(nominal_q):
+            raise InvalidParameterError(
+                f"{label}={tolerance}: nominal[{name!r}] has no units, so give the tolerance as a plain number or '5%'"
+            )
+        try:
+            return float(np.asarray(tolerance.m_as(nominal_q.units)))
+        except Exception as err:  # DimensionalityError
+            raise UnitError(f"{label}={tolerance} does not convert to {nominal_q.units} ({err})") from None
+    if isinstance(tolerance, numbers.Real) and not isinstance(tolerance, bool):
+        return float(tolerance)
+    raise ParameterTypeError(f"{label}={describe(tolerance)}: expected a standard deviation or a percentage '5%'")
+
+
+def _nominal(nominal) -> dict:
+    """The nominal parameters, encoded (strings with units parsed to quantities)."""
+    if not isinstance(nominal, Mapping):
+        raise ParameterTypeError(
+            f"nominal={describe(nominal)}: expected a mapping {{parameter: nominal value}}, "
+            "e.g. {'sprung_mass': '5.4 slug', 'suspension_damping': 700.0}"
+        )
+    out = {}
+    for name, value in nominal.items():
+        if not isinstance(name, str):
+            raise ParameterTypeError(f"nominal key {describe(name)}: expected a parameter name")
+        if isinstance(value, str):
+            try:
+                value = unit_registry()(value)
+            except Exception:  # noqa: BLE001 - a plain string parameter, passed through
+                pass
+        out[name] = encode_value(value)
+    return out
+
+
+def _draws(nominal: dict, tolerances, n: int, seed):
+    """The encoded parameters of each draw and the scattered values (name -> array)."""
+    tolerances = dict(tolerances or {})
+    unknown = set(tolerances) - set(nominal)
+    if unknown:
+        raise InvalidParameterError(
+            f"tolerances names {sorted(unknown)}, which are not in nominal {list(nominal)}: "
+            "give every scattered parameter a nominal value"
+        )
+    rng = np.random.default_rng(seed)
+    scattered = {}
+    for name, nom in nominal.items():
+        if name not in tolerances:
+            continue
+        mag = nom.magnitude if isinstance(nom, EncodedQuantity) else nom
+        if not isinstance(mag, numbers.Real) or isinstance(mag, bool):
+            raise ParameterTypeError(f"nominal[{name!r}]={describe(nom)}: only numbers can be scattered")
+        std = _std(name, tolerances[name], nom)
+        if not np.isfinite(std) or std < 0:
+            raise InvalidParameterError(f"tolerances[{name!r}]={std}: expected a standard deviation >= 0")
+        scattered[name] = float(mag) + std * rng.standard_normal(n)
+    designs = []
+    for j in range(n):
+        params = {}
+        for name, nom in nominal.items():
+            if name in scattered:
+                x = float(scattered[name][j])
+                params[name] = EncodedQuantity(x, nom.units) if isinstance(nom, EncodedQuantity) else x
+            else:
+                params[name] = nom
+        designs.append(params)
+    return designs, scattered
+
+
+def _seeds(seeds) -> list:
+    """The road seeds as a list (an int ``k``: ``range(k)``; None: ``range(8)``)."""
+    if seeds is None:
+        return list(range(8))
+    if isinstance(seeds, numbers.Integral) and not isinstance(seeds, bool):
+        if seeds < 1:
+            raise InvalidParameterError(f"seeds={seeds}: expected a positive number of road realisations")
+        return list(range(int(seeds)))
+    try:
+        out = list(seeds)
+    except TypeError:
+        raise ParameterTypeError(f"seeds={describe(seeds)}: expected a sequence of road seeds or a count") from None
+    if not out:
+        raise InvalidParameterError("seeds is empty: give at least one road seed")
+    return out
+
+
+def _summary(samples: xr.Dataset, metrics, confidence: float) -> xr.Dataset:
+    """Mean, std, confidence interval of the mean and quantiles of every metric over the samples."""
+    data = {}
+    for m in metrics:
+        v = np.asarray(samples[m.name].values, float).ravel()
+        n = v.size
+        mean = float(np.mean(v))
+        std = float(np.std(v, ddof=1)) if n > 1 else np.nan
+        half = float(scipy.stats.t.ppf(0.5 + confidence / 2, n - 1) * std / np.sqrt(n)) if n > 1 else np.nan
+        q = np.quantile(v, [0.5 - confidence / 2, 0.5 + confidence / 2])
+        data[m.name] = ("statistic", np.array([mean, std, mean - half, mean + half, q[0], q[1]]),
+                        {"units": m.units, "long_name": m.description or m.name})
+    return xr.Dataset(data, coords={"statistic": list(STATISTICS)},
+                      attrs=dict(samples.attrs, confidence=confidence, n_samples=int(samples.sizes["seed"]
+                                                                                      * samples.sizes["draw"])))
+
+
+def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=None, speed, metrics,
+                method: str = "time", t=None, n=None, seed=0, confidence: float = 0.95, executor=None,
+                progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE) -> MonteCarloResult:
+    """Metrics over random-road realisations and normal scatter of the parameters.
+
+    Parameters
+    ----------
+    builder : callable
+        ``builder(**params)`` returning a car, a MechanicalSystem or a ModalModel, as for :func:`~suspension_ss.sweep`.
+    nominal : mapping
+        Every parameter the builder gets: name to nominal value (numbers in SI,
+        quantities, strings with units, or any other value passed as it is).
+    tolerances : mapping, optional
+        Parameter to the standard deviation of its normal scatter: a number (in
+        the nominal's unit), a quantity, or a percentage of the nominal
+        (``"5%"``).  ``None``: no scatter (road variability only).
+    seeds : sequence of int or int, optional
+        Seeds of the road realisations (an int ``k``: ``range(k)``); default ``range(8)``.
+    road_factory : callable, optional
+        ``road_factory(seed)`` returning the road of one realisation; default
+        :func:`default_road` (ISO 8608 class C).  With ``method="spectral"`` only
+        the road's PSD matters: every seed gives the same values.
+    speed : float, quantity or str
+        Vehicle speed.
+    metrics : str, callable, Metric, or a sequence or mapping of them
+        As for :func:`~suspension_ss.sweep`.
+    method : {"time", "spectral"}
+        As for :func:`~suspension_ss.sweep`.
+    t : array_like, optional
+        Time grid for ``method="time"``.
+    n : int, optional
+        Parameter draws per road (default 32 with tolerances, 1 without).
+    seed : int or None
+        Seed of the parameter draws.
+    confidence : float
+        Level of the confidence intervals, in (0, 1) (default 0.95).
+    executor : None, "processes", "dask", concurrent.futures.Executor or dask.distributed.Client
+        As for :func:`~suspension_ss.sweep`.
+    progress : bool
+        Progress bar over the batches.
+    batch_size : int
+        Designs per stack.
+
+    Returns
+    -------
+    MonteCarloResult
+        ``samples`` (``seed`` x ``draw``) and ``summary`` (mean, std and
+        confidence interval per metric).
+
+    Raises
+    ------
+    InvalidParameterError
+        For a tolerance on a parameter without a nominal, a negative tolerance,
+        no seeds, a bad ``n`` or confidence, or any input :func:`~suspension_ss.sweep` rejects.
+    ParameterTypeError, UnitError
+        For nominal values or tolerances of the wrong type or unit.
+    SweepError
+        When the builder or a metric fails for a sample; ``err.partial`` holds
+        the completed samples.
+
+    Examples
+    --------
+    >>> import suspension_ss as ss
+    >>> base = ss.QuarterCar.mini_baja().replace(linkage=None, zeta=None)
+    >>> res = monte_carlo(base.replace, {"suspension_damping": 700.0}, tolerances={"suspension_damping": "10%"},
+    ...                   seeds=[0], speed=10.0, metrics=["a_w"], method="spectral", n=16, progress=False)
+    >>> lo, hi = res.interval("a_w")
+    >>> res.n_samples, bool(lo < res.mean("a_w") < hi)
+    (16, True)
+    """
+    method = check_method(method)
+    batch_size = check_batch_size(batch_size)
+    params = _nominal(nominal)
+    check_names(builder, list(params), "nominal")
+    if n is None:
+        n = 32 if tolerances else 1
+    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
+        raise InvalidParameterError(f"n={describe(n)}: expected a positive number of parameter draws per road")
+    if not (isinstance(confidence, numbers.Real) and 0 < confidence < 1):
+        raise InvalidParameterError(f"confidence={describe(confidence)}: expected a level in (0, 1), e.g. 0.95")
+    seed_list = _seeds(seeds)
+    factory = default_road if road_factory is None else road_factory
+    if not callable(factory):
+        raise ParameterTypeError(f"road_factory={describe(factory)}: expected a callable seed -> road")
+    roads = [factory(s) for s in seed_list]
+    resolved = resolve_metrics(metrics, method)
+    designs, scattered = _draws(params, tolerances, int(n), seed)
+    job = make_job(builder, roads, speed, t, method, resolved)
+    probe(job, designs[0])
+    batches = []
+    for g in range(len(roads)):
+        batches += make_batches(designs, batch_size, group=g, first=len(batches), start=g * len(designs))
+    results = run(job, batches, executor, progress=progress, desc="monte carlo")
+    reissue_warnings(results)
+    total = len(roads) * len(designs)
+    values, completed, failure = collect(results, total, resolved)
+
+    attrs = run_attrs(roads[0], speed, method, job, builder, batch_size)
+    attrs["road"] = repr(factory)
+    attrs["seed"] = "none" if seed is None else int(seed)
+    attrs["nominal"] = repr({k: v for k, v in params.items() if k not in scattered})
+    coords = {"seed": ("seed", np.asarray(seed_list)), "draw": ("draw", np.arange(len(designs)))}
+    for name, x in scattered.items():
+        nom = params[name]
+        unit = {"units": f"{unit_registry().Unit(nom.units):~}"} if isinstance(nom, EncodedQuantity) else {}
+        coords[name] = ("draw", x, unit)
+    shape = (len(roads), len(designs))
+    data = {m.name: (("seed", "draw"), values[m.name].reshape(shape),
+                     {"units": m.units, "long_name": m.description or m.name}) for m in resolved}
+    if failure is not None:
+        data["completed"] = (("seed", "draw"), completed.reshape(shape), {"long_name": "sample evaluated"})
+        partial = xr.Dataset(data, coords=coords, attrs=attrs)
+        raise failure_error(failure, partial=partial, builder=builder, n=total, completed=int(completed.sum()),
+                            what="Monte Carlo run") from failure.error
+    samples = xr.Dataset(data, coords=coords, attrs=attrs)
+    return MonteCarloResult(samples, _summary(samples, resolved, float(confidence)), float(confidence), total)
