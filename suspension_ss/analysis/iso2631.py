@@ -22,8 +22,10 @@ samples, starting from rest at ``t[0]``.  The discrete system is not applied as
 one polynomial ``lfilter(b, a)``: the weightings' poles cluster near ``z = 1``
 (for ``Wf`` at ``dt = 10 ms`` the degree-8 denominator's computed roots lie
 outside the unit circle), so the first-order-hold state-space model is reduced
-to complex Schur (triangular) form and run as a cascade of first-order
-``scipy.signal.lfilter`` sections along the time axis.
+to complex Schur (triangular) form; where its eigenvectors are well
+conditioned (every weighting but ``Wm``) it is then diagonalised and run as
+independent first-order modes in one compiled loop, otherwise as a cascade of
+first-order ``scipy.signal.lfilter`` sections along the time axis.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ import functools
 import math
 
 import control
+import numba
 import numpy as np
 import scipy.linalg
 import scipy.signal
@@ -375,8 +378,53 @@ def _discrete(name: str, dt: float):
     return tri, (zh @ bd)[:, 0], (C @ z)[0], float(dd[0, 0]), (zh @ gamma2)[:, 0]
 
 
+#: Eigenvector condition number up to which a weighting is filtered mode by mode (diagonal form).
+DIAGONAL_COND = 1e3
+
+
+@functools.lru_cache(maxsize=64)
+def _diagonal(name: str, dt: float):
+    """The Schur form of :func:`_discrete` diagonalised, ``(lam, b, c, d, g)``, or None if ill-conditioned.
+
+    With distinct, well-separated poles (every weighting but ``Wm``, whose
+    transition has a double pole) the recursion splits into independent
+    first-order modes ``zeta_i[k+1] = lam_i zeta_i[k] + b_i u[k]``: O(n) work per
+    sample instead of the triangle's O(n^2).
+    """
+    tri, b, c, d, g = _discrete(name, dt)
+    lam, vec = np.linalg.eig(tri)
+    if np.linalg.cond(vec) > DIAGONAL_COND:
+        return None
+    inv = np.linalg.inv(vec)
+    return lam, inv @ b, c @ vec, d, inv @ g
+
+
+@numba.njit(cache=True)
+def _modal_filter(lam, b, c, d, g, a, out):  # pragma: no cover - compiled
+    """``y[k] = Re(c . zeta[k]) + d u[k]``, ``zeta[k+1] = lam zeta[k] + b u[k]``, ``zeta[0] = -g u[0]``, per row."""
+    n = lam.shape[0]
+    zeta = np.empty(n, dtype=np.complex128)
+    for row in range(a.shape[0]):
+        for i in range(n):
+            zeta[i] = -g[i] * a[row, 0]
+        for k in range(a.shape[1]):
+            u = a[row, k]
+            y = d * u
+            for i in range(n):
+                y += (c[i] * zeta[i]).real
+                zeta[i] = lam[i] * zeta[i] + b[i] * u
+            out[row, k] = y
+
+
 def _filter(name: str, dt: float, a: np.ndarray) -> np.ndarray:
     """Weight *a* (``(..., n_t)``, uniform step *dt*) through weighting *name*, from rest."""
+    diagonal = _diagonal(name, dt)
+    if diagonal is not None:
+        lam, b, c, d, g = diagonal
+        flat = np.ascontiguousarray(a, dtype=float).reshape(-1, a.shape[-1])
+        out = np.empty_like(flat)
+        _modal_filter(lam, b, c, float(d), g, flat, out)
+        return out.reshape(a.shape)
     tri, b, c, d, g = _discrete(name, dt)
     n = tri.shape[0]
     xi = [None] * n
