@@ -44,18 +44,23 @@ every regime:
   and scaling-and-squaring of the raw matrix returns ``e^{hA}`` with an error of
   order ``eps`` *in the largest entry's units*: for a stiff, well-damped step
   (``omega = 2 pi 100 rad/s``, ``zeta = 0.3``, ``h = 0.1 s``) the error was
-  ``3e-8`` of ``|e^{hA}|``, and ``1e16`` times the tiny ``|e^{hA}|`` of a
+  ``3e-8`` of ``|e^{hA}|``, ``8e-4`` for ``omega = 1.5e4 rad/s``,
+  ``zeta = 0.02``, ``h = 0.1 s``, and ``1e16`` times the tiny ``|e^{hA}|`` of a
   critically damped ``omega = 6e4 rad/s`` mode with ``omega h = 76``.  The
   exponential is therefore taken in the balanced coordinates ``[sigma r, w]``
   with ``sigma = 2^round(log2 omega)`` (``sigma = 1`` for ``k = 0``), where
   ``hA = [[0, sigma h], [-k h / sigma, -c h]]`` has entries of one size; the
-  power-of-two scaling is undone exactly.  The error then stays at a few
-  ``eps`` times ``omega h`` (the conditioning of a rotation by ``omega h``
-  radians, e.g. ``2e-12`` at ``omega h = 2450``).
+  power-of-two scaling is undone exactly.  Against an 80-digit reference, over
+  ``omega = 1e-3 .. 1e5 rad/s``, ``zeta = 0 .. 10`` and ``h = 1e-5 .. 0.1 s``,
+  the error of each of ``e^{hA}``, ``Gamma_0``, ``Gamma_1`` is then at most
+  ``3e-11`` of its largest balanced entry (for an ``e^{hA}`` of size
+  ``1e-164``), and at most ``1.4e-12`` of the identity (undamped steps of
+  tens of radians or more).
 * **Increment form.**  For short steps ``e^{hA} = I + O(omega h)`` and storing
   ``Phi`` rounds away most digits of ``Phi - I``, which carries the dynamics:
   undamped modes of ``0.1`` to ``10 rad/s`` at ``h = 1e-5 s`` then drift by
-  ``4e-12`` to ``3e-11`` of their amplitude over ``1e6`` steps.  The recursion is therefore written
+  ``4e-12`` to ``3e-11`` of their amplitude over ``1e6`` steps.  The
+  recursion is therefore written
   ``s_{n+1} = s_n + ((Phi - I) s_n + G_0 u_n + G_1 u_{n+1})`` with
   ``Phi - I = hA phi1(hA)`` (an exact identity, free of cancellation for
   ``h (omega + c) <= 1``; for longer steps ``Phi - I`` is formed by
@@ -103,7 +108,7 @@ class FOHCoefficients:
 
     One step reads ``s[n+1] = phi s[n] + gamma0 B u[n] + gamma1 B u[n+1]``.
 
-    Parameters
+    Attributes
     ----------
     phi : numpy.ndarray, shape (..., 2, 2)
         Transition matrices ``e^{A h}``.
@@ -145,7 +150,7 @@ class FOHCoefficients:
 class FOHResult:
     """Result of :func:`foh_recursion`.
 
-    Parameters
+    Attributes
     ----------
     outputs : numpy.ndarray or None, shape (D, O, T)
         ``sum_i C[d, o, i, :] . s_{d, i}[n]`` (no feedthrough), C-contiguous
@@ -421,7 +426,7 @@ def foh_recursion(coeffs, input_matrix, u, state0=None, *, u_prev=None, output_m
     if want_outputs:
         c_out = _finite_array(output_matrix, "output_matrix")
         _check_shape("output_matrix", c_out, (n_designs, None, n_modes, 2), "D,O,N,2")
-        outputs = np.empty((n_designs, c_out.shape[1], n_samples))
+        outputs = np.zeros((n_designs, c_out.shape[1], n_samples))  # stays 0 if N = 0
     else:
         c_out = np.zeros((n_designs, 0, n_modes, 2))
         outputs = np.empty((0, 0, 0))
