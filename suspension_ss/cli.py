@@ -1,4 +1,4 @@
-"""Command-line interface: ``suspension-ss demo`` and ``suspension-ss modes``.
+"""Command-line interface: ``suspension-ss demo``, ``suspension-ss modes`` and ``suspension-ss half``.
 
 A thin layer over the library: each command builds a model with the public API,
 prints the worksheet and writes figures into an output folder it names.
@@ -15,13 +15,16 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .analysis.worksheet import modal_worksheet
+from .analysis.worksheet import half_car_worksheet, modal_worksheet
 from .errors import LinearityWarning, SuspensionError
 from .paper.figure9 import paper_figure9
-from .plots.frequency import plot_ride_transmissibility
+from .plots.frequency import plot_ride_transmissibility, plot_transmissibility
 from .plots.modes import plot_mode_shapes
-from .plots.time import plot_figure9
+from .plots.time import plot_excitation, plot_figure9, plot_response
+from .roads import CosineBump
 from .solvers.frequency import transmissibility
+from .solvers.simulate import simulate
+from .vehicles.half_car import HalfCar
 from .vehicles.quarter_car import QuarterCar
 
 __all__ = ["main"]
@@ -137,6 +140,40 @@ def run_modes(args, out=None) -> list[Path]:
     return written
 
 
+def run_half(args, out=None) -> list[Path]:
+    """The Mini-Baja half car: worksheet with Olley's report, and its figures on one road.
+
+    Writes the mode shapes, the heave and pitch transmissibility from the single
+    road at the speed given (the wheelbase-filtering zeros), and the response to
+    a 0.1 m (1 - cos) bump 1 m long, with the road excitation against time and distance.
+    """
+    matplotlib.use("Agg")
+    out = out or sys.stdout
+    folder = Path(args.output_dir)
+    car = HalfCar.mini_baja(tires=not args.no_tires).replace(reference_speed=args.speed)
+    print(half_car_worksheet(car), file=out)
+    folder.mkdir(parents=True, exist_ok=True)
+    model = car.modal()
+    written = _modes_figure(model, folder)
+    v = car.reference_speed
+    f = np.logspace(-1, 1.5, 1500)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for a, name in zip(axes, ("heave", "pitch")):
+        plot_transmissibility(model, f, name, ax=a)
+        mag = np.abs(transmissibility(model, f, name, speed=v))
+        print(f"  |{name} / road| peaks at {mag.max():.4g} near {f[np.argmax(mag)]:.3g} Hz ({v:.3g} m/s)", file=out)
+    fig.tight_layout()
+    written.append(_save(fig, folder, "half_car_transmissibility.png"))
+    t = np.linspace(0.0, 4.0, 4001)
+    resp = simulate(model, CosineBump(0.1, 1.0, start=1.0), speed=v, t=t)
+    written.append(_save(plot_response(resp).figure, folder, "half_car_bump.png"))
+    written.append(_save(plot_excitation(resp), folder, "half_car_excitation.png"))
+    print(f"\nOver a 0.1 m bump at {v:.3g} m/s: peak heave {np.max(np.abs(resp.output('heave'))):.4g} m, "
+          f"peak pitch {np.max(np.abs(resp.output('pitch'))):.4g} rad, rear delayed {car.wheelbase / v:.4g} s",
+          file=out)
+    return written
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="suspension-ss", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -161,6 +198,10 @@ def _parser() -> argparse.ArgumentParser:
     modes.add_argument("--convention", default="virtual_work", choices=["virtual_work", "paper"])
     modes.add_argument("--zeta", type=float, nargs="+", help="modal damping ratio(s), one or one per mode")
     modes.add_argument("--output-dir", default=DEFAULT_OUTPUT)
+    half = sub.add_parser("half", help="the Mini-Baja half car (heave and pitch) on one road, with Olley's report")
+    half.add_argument("--speed", default="10 mph", help="vehicle speed, e.g. '10 mph' (default) or '15 km/h'")
+    half.add_argument("--no-tires", action="store_true", help="rigid tires: the body alone on its wheel rates")
+    half.add_argument("--output-dir", default=DEFAULT_OUTPUT)
     return parser
 
 
@@ -171,6 +212,8 @@ def main(argv=None) -> int:
     try:
         if args.command == "demo":
             written = run_demo(args.output_dir)
+        elif args.command == "half":
+            written = run_half(args)
         else:
             if args.shock_stiffness is None and args.suspension_stiffness is None:
                 parser.error("give --suspension-stiffness, or --shock-stiffness with --mount-distance and --arm-length")

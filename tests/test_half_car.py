@@ -46,7 +46,7 @@ def test_without_tires_road_drives_body_through_springs():
     assert sysm.road_names == ("road_front", "road_rear")
     np.testing.assert_allclose(sysm.road_stiffness, [[10e3, 12e3], [1.2 * 10e3, -1.0 * 12e3]])
     np.testing.assert_allclose(sysm.road_damping, [[500, 600], [1.2 * 500, -1.0 * 600]])
-    assert {"travel_front", "body_rear", "heave_accel", "pitch_accel"} <= set(sysm.output_names)
+    assert {"suspension_travel_front", "body_rear", "heave_accel", "pitch_accel"} <= set(sysm.output_names)
 
 
 def test_bad_half_car_inputs():

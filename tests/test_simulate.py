@@ -370,10 +370,11 @@ def test_bad_input_found_in_review():
         simulate(modal, lambda s: np.full(s.shape, "a"), speed=5.0, t=t)
     with pytest.raises(InvalidParameterError, match=r"speed\(t\) returned shape \(3,\).*vectorised"):
         simulate(modal, paper_road(), speed=lambda tt: [5.0, 5.0, 5.0], t=t)
-    # the half car's message shows its own input names, not keys that would be refused
+    # the half car's message shows its own input names, not keys that would be refused (one profile
+    # drives both axles through road_offsets; samples of one road cannot be shifted)
     half = HalfCar(250, 180, 1.1, 1.3, 18e3, 20e3, 900, 1000, 20, 22, 150e3, 160e3).modal()
     with pytest.raises(InvalidParameterError, match=r"e.g. \{'road_front': p, 'road_rear': p.shifted"):
-        simulate(half, CosineBump(0.05, 0.5), speed=10.0, t=t)
+        simulate(half, np.zeros(t.size), t=t)
 
 
 def test_exceedance_of_a_full_state_response():

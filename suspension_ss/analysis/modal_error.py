@@ -40,7 +40,7 @@ from ..models import MechanicalSystem
 from ..roads import paper_road
 from ..solvers.frequency import frequency_array, frequency_response, modal_frf
 from ..solvers.simulate import simulate
-from ..vehicles import CarModel, HalfCar
+from ..vehicles import CarModel
 
 __all__ = ["ModalError", "modal_error", "DEFAULT_BAND", "DEFAULT_POINTS", "DEFAULT_SPEED", "DEFAULT_TIME"]
 
@@ -224,9 +224,9 @@ def _default_road(source, system, speed):
         return None, "no road input (the system has none): zero response"
     if len(names) == 1:
         return profile, label
-    if isinstance(source, HalfCar):
-        return ({"road_front": profile, "road_rear": profile.shifted(source.wheelbase)},
-                label + ", rear a wheelbase behind")
+    if system.road_offsets:  # one road, each input at its offset (a half car's rear a wheelbase behind)
+        where = ", ".join(f"{n} {d:g} m" for n, d in system.road_offsets.items())
+        return profile, label + f", rear a wheelbase behind (road_offsets: {where})"
     return {n: profile for n in names}, label + ", the same at every road input"
 
 
@@ -272,8 +272,9 @@ def modal_error(system, *, f=None, band=None, road=None, speed=None, t=None) -> 
     road : RoadProfile, callable, array_like or mapping, optional
         The road of the time responses, as for :func:`~suspension_ss.simulate`.
         Default: the paper's road (:func:`~suspension_ss.roads.paper_road`) at
-        *speed*; for several road inputs, a half car's rear a wheelbase behind its
-        front, otherwise the same road at every input.
+        *speed*; for several road inputs, each at the system's ``road_offsets``
+        (a half car's rear a wheelbase behind its front), otherwise the same road
+        at every input.
     speed : float, quantity or str, optional
         Vehicle speed for a road profile (default ``"10 mph"``).
     t : array_like, optional

@@ -27,12 +27,74 @@ import numpy as np
 from .._checks import positive, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
-from ..solvers.frequency import _evaluate
+from ..roads import ShiftedProfile
+from ..solvers.frequency import _evaluate, _single_road, single_road_speed
 from . import fourier as _fourier
 from .fourier import FourierSeries, fourier_series
 
-__all__ = ["periodic_response"]
+__all__ = ["periodic_response", "bump_passing_frequency", "delayed"]
+
+
+def delayed(series: FourierSeries, delay: float) -> FourierSeries:
+    """The series of ``G(t - delay)``: each phasor ``c_n`` turned by ``exp(-j n w0 delay)``.
+
+    Parameters
+    ----------
+    series : FourierSeries
+        ``G(t)``.
+    delay : float
+        Time (s); negative for an advance.
+
+    Returns
+    -------
+    FourierSeries
+
+    Examples
+    --------
+    >>> g = FourierSeries(a=[0.0, 0.0], b=[0.0, 1.0], period=2 * np.pi)  # sin t
+    >>> bool(np.isclose(delayed(g, np.pi / 2)(0.0), -1.0))  # sin(-pi/2)
+    True
+    """
+    if delay == 0:
+        return series
+    c = (series.a - 1j * series.b) * np.exp(-1j * series.harmonics * delay)
+    b = -c.imag
+    b[0] = 0.0
+    return FourierSeries(c.real, b, series.period)
+
+
+def bump_passing_frequency(wavelength, speed) -> float:
+    """The frequency (Hz) at which a car at *speed* meets the bumps of a periodic road: ``v / lambda``.
+
+    Parameters
+    ----------
+    wavelength : float, quantity or str
+        The road's spatial period ``lambda`` (m), e.g. ``"10 ft"`` between bumps.
+    speed : float, quantity or str
+        Vehicle speed (m/s, or e.g. ``"10 mph"``).
+
+    Returns
+    -------
+    float
+        ``v / lambda`` (Hz): the fundamental of the excitation in time.
+
+    Examples
+    --------
+    >>> print(f"{bump_passing_frequency('10 ft', '10 mph'):.4g} Hz")
+    1.467 Hz
+    """
+    return positive(speed, "speed", "speed") / positive(wavelength, "length", "wavelength")
+
+
+def _unshift(signal):
+    """``(base, offset)`` with ``signal(s) = base(s - offset)`` for (nested) shifted profiles."""
+    offset = 0.0
+    while isinstance(signal, ShiftedProfile):
+        offset += signal.offset
+        signal = signal.profile
+    return signal, offset
 
 
 def _series(signal, period, n_max, speed, n_samples, check_periodic, label):
@@ -61,6 +123,11 @@ def _series(signal, period, n_max, speed, n_samples, check_periodic, label):
                 f"{label}={describe(signal)}: with speed= the signal must be a road profile, "
                 "a callable of distance (m) returning elevation (m)"
             )
+        base, offset = _unshift(signal)
+        if offset:
+            # p.shifted(d) is p met d / v later: the series of p, delayed (p.shifted(d) itself need not
+            # look periodic on [0, lambda), e.g. a bump train that starts at s = 0 and is zero before it)
+            return delayed(_series(base, period, n_max, speed, n_samples, check_periodic, label), offset / v)
         n_max = _fourier._integer(n_max, "n_max", minimum=0)
         count = max(4096, 16 * (n_max + 1)) if n_samples is None else _fourier._integer(n_samples, "n_samples", minimum=1)
         x = wavelength * np.arange(count) / count
@@ -85,7 +152,10 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
         in N), a :class:`~suspension_ss.analysis.fourier.FourierSeries`, or, with
         *speed*, a road profile as a function of distance (m -> m).  A mapping
         ``{input_name: signal}`` drives several inputs at once (all with the
-        same *period*); inputs not named stay at zero.
+        same *period*); inputs not named stay at zero.  A shifted profile
+        ``p.shifted(d)`` is taken as the series of ``p`` delayed by ``d / v``
+        (its steady state), so a bump train that starts at ``s = 0`` is not
+        refused for the rear axle.
     period : float or quantity
         The period in time (s), or with *speed* the spatial period of the
         profile (m).  ``None`` for a FourierSeries (its own period).
@@ -95,7 +165,10 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
         Highest harmonic kept (default 20, the paper's); a FourierSeries with
         fewer harmonics is used as it is.
     input : str, optional
-        The input *signal* drives; default the model's only input.
+        The input *signal* drives; default the model's only input, or the
+        system's ``default_input``.  ``"road"`` on a system with ``road_offsets``
+        (the half car) is the single road: a profile of distance, with *speed*,
+        met by each road input ``d_k / v`` later (its series delayed exactly).
     speed : float or quantity, optional
         Vehicle speed (m/s) for a road profile of distance: ``t -> profile(speed t)``,
         period ``period / speed``.
@@ -110,14 +183,16 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     control.TimeResponseData
         ``outputs`` named as ``model.output_names`` (shape (n_outputs, len(t))),
         and ``inputs`` the truncated series ``G(t)`` of each input that was
-        applied (the excitation whose exact steady state this is).
+        applied (the excitation whose exact steady state this is; for the single
+        road, each road input's delayed copy).
 
     Raises
     ------
     InvalidParameterError
         For a non-positive period or speed, ``n_max < 0``, a signal that is not
-        periodic with the period given, an unknown or ambiguous input, bad
-        times, or a model with an undamped or rigid-body mode hit by a harmonic.
+        periodic with the period given, an unknown or ambiguous input, the single
+        road without a speed, bad times, or a model with an undamped or
+        rigid-body mode hit by a harmonic.
     ParameterTypeError
         For a non-integer ``n_max`` or a signal that is not callable.
     UnitError
@@ -139,20 +214,33 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     model = resolve_model(model)
     system = model.system
     inputs = list(system.input_names)
+    single_ok = bool(system.road_offsets) and SINGLE_ROAD not in inputs
     if isinstance(signal, Mapping):
         drives = dict(signal)
         if input is not None:
             raise InvalidParameterError("input= names the single input of a signal; a mapping names its own inputs")
     else:
         if input is None:
-            if len(inputs) != 1:
+            if len(inputs) == 1:
+                input = inputs[0]
+            elif system.default_input is not None and (speed is not None or system.default_input != SINGLE_ROAD):
+                input = system.default_input
+            else:
                 raise InvalidParameterError(
                     f"{system.name!r} has inputs {inputs}: say which one the signal drives with input=, "
                     "or pass a mapping {input_name: signal}"
+                    + (f"; a road profile with speed= drives them all as input={SINGLE_ROAD!r}" if single_ok else "")
                 )
-            input = inputs[0]
         drives = {input: signal}
     for name in drives:
+        if name == SINGLE_ROAD and single_ok:
+            if speed is None:
+                raise InvalidParameterError(
+                    f"input={SINGLE_ROAD!r} on {system.name!r}: the single road is a profile of distance met by "
+                    f"{list(system.road_names)} at {dict(system.road_offsets)} m; give speed= and period= (m)"
+                )
+            single_road_speed(system, speed)
+            continue
         if name not in inputs:
             raise InvalidParameterError(f"input={name!r} is not an input of {system.name!r}; choose one of {inputs}")
     if not drives:
@@ -169,10 +257,16 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     for name, sig in drives.items():
         series = _series(sig, period, n_max, speed, n_samples, check_periodic, f"signal[{name!r}]" if len(drives) > 1 else "signal")
         periods.append(series.period)
-        h = _evaluate(model, series.harmonics)[:, inputs.index(name), :]  # (n_out, n_harm)
         phase = np.exp(1j * np.multiply.outer(time, series.harmonics))  # (n_t, n_harm)
+        if name == SINGLE_ROAD and name not in inputs:  # one road, each input a delay d_k / v later
+            h = _single_road(model, _evaluate(model, series.harmonics), series.harmonics, speed)
+            v = single_road_speed(system, speed)
+            for road in system.road_names:
+                applied[inputs.index(road)] += delayed(series, system.road_offsets[road] / v)(time)
+        else:
+            h = _evaluate(model, series.harmonics)[:, inputs.index(name), :]  # (n_out, n_harm)
+            applied[inputs.index(name)] += series(time)
         outputs += np.real((h * series.phasors) @ phase.T)
-        applied[inputs.index(name)] = series(time)
     return ct.TimeResponseData(
         time, outputs, inputs=applied, output_labels=list(model.output_names), input_labels=inputs,
         title=f"Periodic steady state of {system.name} (period {periods[0]:.4g} s)",

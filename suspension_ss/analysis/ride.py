@@ -308,7 +308,8 @@ def working_space(response, output: str = "stroke", *, limits=None) -> WorkingSp
     output : str
         A travel output, an extension (positive in rebound, negative in bump):
         ``"stroke"`` (default; the shock's extension), ``"suspension_travel"``
-        (body minus wheel), ``"travel_front"`` / ``"travel_rear"`` for the half car.
+        (body minus wheel); for the half car ``"stroke_front"``/``"stroke_rear"`` and
+        ``"suspension_travel_front"``/``"suspension_travel_rear"``.
     limits : (bump, rebound), optional
         Positive distances from static equilibrium (m, or quantities / strings
         such as ``"2 in"``): the travel may reach ``-bump`` and ``+rebound``.

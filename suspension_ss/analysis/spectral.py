@@ -308,6 +308,10 @@ def spectral_response(model, road, *, speed, f=None, n_points: int = DEFAULT_POI
     hz = _frequencies(f, n_points, v * n_lo, v * n_hi)
     stacked = isinstance(model, ModelStack)
     n_designs = model.n_designs if stacked else None
+    if stacked and delays is None and wheelbase is None and len(system.road_names) > 1 \
+            and getattr(system, "road_offsets", None):
+        # each design meets the road at its own offsets (half cars of different wheelbases)
+        delays = {n: np.array([m.system.road_offsets[n] for m in model.models]) for n in system.road_names}
     offsets = _offsets(system, delays, wheelbase, n_designs)
     names = list(model.output_names)
     index = _output_index(outputs, names, system.name)
@@ -484,7 +488,7 @@ def _offsets(system, delays, wheelbase, n_designs) -> dict:
         if len(names) == 1:
             return {names[0]: 0.0}
         delays = getattr(system, "road_offsets", None)
-        if delays is None:
+        if not delays:
             raise InvalidParameterError(
                 f"{system.name!r} has road inputs {names} and no road_offsets of its own: give the distance of "
                 f"each behind the first, delays={{{names[0]!r}: 0.0, {names[1]!r}: L}} or wheelbase=L (m), "

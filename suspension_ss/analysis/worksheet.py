@@ -4,6 +4,9 @@
 eigenvalues, natural frequencies, ``P``, the mode shapes, the modal force
 vector and the damping of a :class:`~suspension_ss.ModalModel` into a
 :class:`Worksheet`, whose ``str`` is the printed report.
+:func:`half_car_worksheet` does the same for a :class:`~suspension_ss.HalfCar`
+with its parameters, static loads and sag, the wheelbase delay and Olley's
+flat-ride figures.
 """
 
 from __future__ import annotations
@@ -12,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Worksheet", "WorksheetStep", "modal_worksheet"]
+__all__ = ["Worksheet", "WorksheetStep", "modal_worksheet", "half_car_worksheet"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -160,3 +163,86 @@ def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet
         steps.append(WorksheetStep(
             "Largest coupling ratio", "max |c_ij| / sqrt(c_ii c_jj)", f"{model.coupling_ratio:.4g}"))
     return Worksheet(title or f"Modal analysis of the {sysm.name}", tuple(parameters), tuple(steps))
+
+
+def _half_car_parameters(car) -> list[tuple[str, str]]:
+    rows = [
+        ("body mass m", f"{car.body_mass:.6g} kg"),
+        ("pitch inertia J", f"{car.pitch_inertia:.6g} kg m^2 (radius of gyration "
+                            f"{np.sqrt(car.pitch_inertia / car.body_mass):.4g} m)"),
+        ("CG to front axle a, to rear b", f"{car.front_distance:.6g} m, {car.rear_distance:.6g} m"),
+        ("wheelbase L = a + b", f"{car.wheelbase:.6g} m"),
+        ("wheel rates k_f, k_r", f"{car.front_stiffness:.6g} N/m, {car.rear_stiffness:.6g} N/m"),
+        ("wheel damping c_f, c_r", f"{car.front_damping:.6g} N s/m, {car.rear_damping:.6g} N s/m"),
+    ]
+    if car.with_tires:
+        rows += [
+            ("unsprung masses front, rear", f"{car.front_unsprung_mass:.6g} kg, {car.rear_unsprung_mass:.6g} kg"),
+            ("tire rates front, rear", f"{car.front_tire_stiffness:.6g} N/m, {car.rear_tire_stiffness:.6g} N/m"),
+            ("tire damping front, rear", f"{car.front_tire_damping:.6g} N s/m, {car.rear_tire_damping:.6g} N s/m"),
+        ]
+    else:
+        rows.append(("tires", "rigid (the body on its wheel rates)"))
+    rows += [
+        ("motion ratios front, rear", f"{car.front_motion_ratio:.6g}, {car.rear_motion_ratio:.6g}"),
+        ("seat position", f"{car.seat_position:.6g} m ahead of the centre of mass"),
+        ("reference speed v", f"{car.reference_speed:.6g} m/s"),
+        ("modal damping ratios", "projected from the dampers" if car.zeta is None else f"{car.zeta}"),
+    ]
+    return rows
+
+
+def half_car_worksheet(car, zeta=None, title: str | None = None) -> Worksheet:
+    """The modal worksheet of a half car, with its geometry, static state and Olley's figures.
+
+    The steps of :func:`modal_worksheet` for ``car.modal(zeta)``, preceded by the
+    car's parameters and followed by the static axle and tire loads, the static
+    sag of each spring, the wheelbase delay ``L / v`` at the car's reference
+    speed with the wheelbase-filtering frequencies ``v (2k + 1) / (2L)`` (where a
+    decoupled car's heave does not respond to one road) and ``v k / L`` (its
+    pitch), the oscillation centres of every mode, and Olley's flat-ride report.
+
+    Parameters
+    ----------
+    car : HalfCar
+        The car.
+    zeta : optional
+        Passed to ``car.modal``.
+    title : str, optional
+        Heading; default from the car's name.
+
+    Returns
+    -------
+    Worksheet
+
+    Examples
+    --------
+    >>> from suspension_ss import HalfCar
+    >>> sheet = half_car_worksheet(HalfCar.mini_baja())
+    >>> print(f"{sheet.step('L / v').value[0]:.4f} s")
+    0.3409 s
+    """
+    model = car.modal(zeta)
+    base = modal_worksheet(model, title or f"Modal analysis of the {car.name}", _half_car_parameters(car))
+    loads = car.static_axle_loads
+    v, length = car.reference_speed, car.wheelbase
+    k = np.arange(3)
+    extra = [
+        WorksheetStep("Static axle loads (front, rear)", "m g b / L, m g a / L", [loads["front"], loads["rear"]], "N"),
+    ]
+    if car.with_tires:
+        tires = car.static_tire_loads
+        extra.append(WorksheetStep("Static tire loads (front, rear)", "axle load + m_u g",
+                                   [tires["front"], tires["rear"]], "N"))
+    sag = car.static_sag()
+    extra += [
+        WorksheetStep("Static sag (" + ", ".join(sag) + ")", "load / rate", list(sag.values()), "m"),
+        WorksheetStep(f"Wheelbase delay at v = {v:.4g} m/s", "L / v", [length / v], "s"),
+        WorksheetStep("Wheelbase filtering of heave (decoupled car)", "f = v (2k + 1) / (2L)",
+                      v * (2 * k + 1) / (2 * length), "Hz"),
+        WorksheetStep("Wheelbase filtering of pitch (decoupled car)", "f = v k / L", v * (k + 1) / length, "Hz"),
+        WorksheetStep("Oscillation centres (node of each mode, inf: no pitch)", "x = -z / theta",
+                      car.oscillation_centres(zeta), "m ahead of the centre of mass"),
+        WorksheetStep("Olley's flat ride", "Olley", str(car.olley()).rstrip().replace("\n", "\n    ")),
+    ]
+    return Worksheet(base.title, base.parameters, base.steps + tuple(extra))

@@ -20,11 +20,15 @@ import numpy as np
 from .. import _checks
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..units import to_si
 from .complex_modes import ComplexModes, complex_modes
 from .modal import ModalModel, modal_analysis, rayleigh_damping
 from .realisation import build_state_space, physical_initial_state
 
-__all__ = ["MechanicalSystem", "RoadInput", "Output"]
+__all__ = ["MechanicalSystem", "RoadInput", "Output", "SINGLE_ROAD"]
+
+#: The name of the single road that drives every road input of a system with ``road_offsets``.
+SINGLE_ROAD = "road"
 
 
 @dataclass(frozen=True, eq=False)
@@ -166,6 +170,24 @@ class MechanicalSystem:
         the unloaded state (e.g. ``{"tire_force": 815.8}``, N), in the output's unit;
         the dynamic outputs are deviations from it.  Names must be outputs and
         values finite.  Default empty.
+    road_offsets : mapping of str to float, optional
+        Where each road input meets the road: its distance behind the first axle
+        (m, or a length quantity), e.g. ``{"road_front": 0.0, "road_rear": 1.524}``
+        for a half car.  With it a **single** road profile drives every road input,
+        input ``k`` seeing ``profile.shifted(offset_k)`` (:func:`~suspension_ss.simulate`),
+        and the frequency-domain input ``"road"`` is the delayed sum
+        ``sum_k H_k exp(-j w d_k / v)`` (:func:`~suspension_ss.transmissibility`).
+        Empty (default), or one finite distance for every road input.
+    default_output, default_input : str, optional
+        The output and input that plots and :func:`~suspension_ss.transmissibility`
+        use when none is named (a vehicle declares them: ``"body"``/``"road"`` for the
+        quarter car, ``"heave"``/``"road"`` for the half car).  ``default_input`` may
+        be ``"road"`` on a system with *road_offsets* (the single road).  Default
+        ``None``: the first degree of freedom and the first input.
+    reference_speed : float or quantity, optional
+        A speed (m/s) for the single-road frequency response of a system with
+        *road_offsets* when no ``speed=`` is given (plots with their defaults).
+        Default ``None``: a speed must then be given.
 
     Raises
     ------
@@ -196,6 +218,10 @@ class MechanicalSystem:
     name: str = "system"
     dof_units: tuple[str, ...] = ()
     static_outputs: Mapping[str, float] = field(default_factory=dict)
+    road_offsets: Mapping[str, float] = field(default_factory=dict)
+    default_output: str | None = None
+    default_input: str | None = None
+    reference_speed: float | None = None
     _road_k: np.ndarray = field(repr=False, default=None)
     _road_c: np.ndarray = field(repr=False, default=None)
     _force: np.ndarray = field(repr=False, default=None)
@@ -213,6 +239,10 @@ class MechanicalSystem:
         name: str = "system",
         dof_units: Sequence[str] | None = None,
         static_outputs: Mapping[str, float] | None = None,
+        road_offsets: Mapping[str, Any] | None = None,
+        default_output: str | None = None,
+        default_input: str | None = None,
+        reference_speed=None,
     ) -> None:
         set_ = functools.partial(object.__setattr__, self)
         m = _checks.square_matrix(mass, "mass")
@@ -288,6 +318,52 @@ class MechanicalSystem:
         set_("outputs", MappingProxyType(dict(outputs or {})))
         set_("_spec", self._build_spec())
         set_("static_outputs", MappingProxyType(self._check_static(static_outputs)))
+        set_("road_offsets", MappingProxyType(self._check_offsets(road_offsets)))
+        set_("default_output", self._check_default(default_output, "default_output", self._spec.names, "outputs"))
+        choices = self.input_names + ((SINGLE_ROAD,) if self.road_offsets and SINGLE_ROAD not in self.input_names
+                                      else ())
+        set_("default_input", self._check_default(default_input, "default_input", choices, "inputs"))
+        set_("reference_speed", None if reference_speed is None
+             else _checks.positive(reference_speed, "speed", "reference_speed"))
+
+    def _check_offsets(self, road_offsets) -> dict:
+        if road_offsets is None:
+            return {}
+        if not isinstance(road_offsets, Mapping):
+            raise ParameterTypeError(
+                f"road_offsets={describe(road_offsets)}: expected a mapping {{road_input: distance behind "
+                "the first axle (m)}}"
+            )
+        if not road_offsets:
+            return {}
+        names = list(self.road_names)
+        unknown = sorted(set(road_offsets) - set(names))
+        missing = [n for n in names if n not in road_offsets]
+        if unknown or missing:
+            raise InvalidParameterError(
+                f"road_offsets names {sorted(road_offsets)} but the road inputs of {self.name} are {names}"
+                + (f" (unknown: {unknown})" if unknown else "") + (f" (missing: {missing})" if missing else "")
+                + "; give one distance per road input, or none"
+            )
+        out = {}
+        for rname in names:
+            value = road_offsets[rname]
+            if isinstance(value, np.generic):
+                value = value.item()
+            out[rname] = to_si(value, "length", f"road_offsets[{rname!r}]")
+            if not np.isfinite(out[rname]):
+                raise InvalidParameterError(f"road_offsets[{rname!r}]={out[rname]}: a distance must be finite")
+        return out
+
+    @staticmethod
+    def _check_default(value, label: str, choices, kind: str):
+        if value is None:
+            return None
+        if not isinstance(value, str):
+            raise ParameterTypeError(f"{label}={describe(value)}: expected the name of one of the {kind}")
+        if value not in choices:
+            raise InvalidParameterError(f"{label}={value!r} is not one of the {kind} {list(choices)}")
+        return value
 
     def _check_static(self, static_outputs) -> dict:
         if static_outputs is None:
@@ -313,6 +389,8 @@ class MechanicalSystem:
             "road_inputs": {k: RoadInput(v.stiffness, v.damping) for k, v in self.road_inputs.items()},
             "force_inputs": dict(self.force_inputs), "outputs": dict(self.outputs), "name": self.name,
             "dof_units": self.dof_units, "static_outputs": dict(self.static_outputs),
+            "road_offsets": dict(self.road_offsets), "default_output": self.default_output,
+            "default_input": self.default_input, "reference_speed": self.reference_speed,
         }
 
     def __reduce__(self):

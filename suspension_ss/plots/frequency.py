@@ -21,9 +21,12 @@ from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.modal import ModalModel
 from ..models.protocol import resolve_model
 from ..solvers.frequency import (
+    SINGLE_ROAD,
+    default_signals,
     frequency_array,
     frequency_response,
     ratio_unit,
+    single_road_speed,
     transmissibility,
 )
 
@@ -39,6 +42,9 @@ __all__ = [
 #: The three ride outputs of a quarter car: comfort, rattle space, road holding.
 RIDE_OUTPUTS = ("body_accel", "suspension_travel", "tire_deflection")
 
+#: Where a car has no output of a ride name, its variants in this order (the half car's per corner).
+RIDE_VARIANTS = ("_seat", "_front", "_rear")
+
 _TITLES = {
     "body_accel": "Body acceleration (comfort)",
     "suspension_travel": "Suspension travel (rattle space)",
@@ -47,7 +53,34 @@ _TITLES = {
     "wheel": "Wheel displacement",
     "stroke": "Shock stroke",
     "tire_force": "Dynamic tire force",
+    "heave": "Heave",
+    "pitch": "Pitch",
 }
+
+
+def _single(system, input) -> bool:
+    return input == SINGLE_ROAD and input not in system.input_names and bool(system.road_offsets)
+
+
+def _ride_panels(system, outputs):
+    """One list of output names per panel: each ride name, or its seat/front/rear variants."""
+    if outputs is not None:
+        names = [outputs] if isinstance(outputs, str) else list(outputs)
+        return [[n] for n in names]
+    have = set(system.output_names)
+    panels = []
+    for base in RIDE_OUTPUTS:
+        if base in have:
+            panels.append([base])
+            continue
+        variants = [base + v for v in RIDE_VARIANTS if base + v in have]
+        if base + "_seat" in have:
+            variants = [base + "_seat"]  # comfort is felt at the seat
+        if variants:
+            panels.append(variants)
+    if not panels:
+        panels = [[default_signals(system)[0]]]
+    return panels
 
 
 def _natural_hz(model) -> np.ndarray:
@@ -87,7 +120,7 @@ def _ylabel(system, output, input):
     return f"|{output} / {input}| [{unit}]"
 
 
-def bode_plot(model, omega=None, output="body", input: str = "road", ax=None, *, hz: bool = True):
+def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None, *, hz: bool = True, speed=None):
     """Bode diagram (magnitude and phase) of outputs to one input, by :func:`control.bode_plot`.
 
     Parameters
@@ -97,15 +130,19 @@ def bode_plot(model, omega=None, output="body", input: str = "road", ax=None, *,
     omega : array_like, optional
         Angular frequencies (rad/s), positive; default a decade below the first
         to a decade above the last natural frequency.
-    output : str or sequence of str
+    output : str or sequence of str, optional
         Output name(s); several give one magnitude/phase pair of rows each.
-    input : str
-        The input (default ``"road"``).
+        Default the system's ``default_output``.
+    input : str, optional
+        The input; default the system's ``default_input`` (``"road"``: for the
+        half car the single road, both axles with the wheelbase delay).
     ax : array of matplotlib.axes.Axes, optional
         Axes as :func:`control.bode_plot` expects (2 rows per output, 1 column);
         default a new figure (never the current one, which python-control would reuse).
     hz : bool
         Frequency axis in Hz (default) or rad/s.
+    speed : float, quantity or str, optional
+        Speed for the single road (default the system's ``reference_speed``).
 
     Returns
     -------
@@ -118,16 +155,18 @@ def bode_plot(model, omega=None, output="body", input: str = "road", ax=None, *,
     """
     model = resolve_model(model)
     system = model.system
+    output, input = default_signals(system, output, input)
     outputs = [output] if isinstance(output, str) else list(output)
     for name in outputs:
         if name not in model.output_names:
             raise InvalidParameterError(
                 f"output={name!r} is not an output of {system.name}; choose from {list(model.output_names)}"
             )
-    if input not in system.input_names:
+    single = _single(system, input)
+    if input not in system.input_names and not single:
         raise InvalidParameterError(f"input={input!r} is not an input of {system.name}; choose from {list(system.input_names)}")
     w = (2 * np.pi * _default_f(model, None)) if omega is None else frequency_array(omega, "omega", "rad/s", positive=True)
-    resp = frequency_response(model, w)[outputs, [input]]
+    resp = frequency_response(model, w, speed=single_road_speed(system, speed) if single else None)[outputs, [input]]
     if ax is None:
         fig = plt.figure(figsize=(6.4, 2.6 + 2.4 * len(outputs)))
         ax = np.array(fig.subplots(2 * len(outputs), 1, sharex=True)).reshape(-1, 1)
@@ -155,12 +194,16 @@ def bode_plot(model, omega=None, output="body", input: str = "road", ax=None, *,
     for a in axes[:-1, 0]:
         a.set_xlabel("")
     axes[-1, 0].set_xlabel("frequency [Hz]" if hz else "frequency [rad/s]")
-    fig.suptitle(f"Bode diagram: {system.name} (from {input})")
+    fig.suptitle(f"Bode diagram: {system.name} (from {input}{_at(system, input, speed)})")
     return fig
 
 
-def plot_transmissibility(model, f=None, output: str = "body", input: str = "road", ax=None, *,
-                          label: str | None = None, mark_modes: bool = True, ratio: bool = False):
+def _at(system, input, speed) -> str:
+    return f" at {single_road_speed(system, speed):.3g} m/s" if _single(system, input) else ""
+
+
+def plot_transmissibility(model, f=None, output: str | None = None, input: str | None = None, ax=None, *,
+                          label: str | None = None, mark_modes: bool = True, ratio: bool = False, speed=None):
     """Transmissibility magnitude on log-log axes against frequency in Hz.
 
     Parameters
@@ -169,8 +212,10 @@ def plot_transmissibility(model, f=None, output: str = "body", input: str = "roa
         The model.
     f : array_like, optional
         Frequencies (Hz), positive; default a decade either side of the modes.
-    output, input : str
-        Output and input names (default ``"body"`` over ``"road"``).
+    output, input : str, optional
+        Output and input names; default the system's ``default_output`` over its
+        ``default_input`` (``"body"``/``"road"`` for the quarter car, ``"heave"``
+        over the single road for the half car).
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; default a new figure.
     label : str, optional
@@ -179,6 +224,8 @@ def plot_transmissibility(model, f=None, output: str = "body", input: str = "roa
         Mark the undamped natural frequencies (default).
     ratio : bool
         Plot against the frequency ratio ``r = f / f_1`` instead of Hz.
+    speed : float, quantity or str, optional
+        Speed for the single road (default the system's ``reference_speed``).
 
     Returns
     -------
@@ -191,8 +238,9 @@ def plot_transmissibility(model, f=None, output: str = "body", input: str = "roa
     """
     model = resolve_model(model)
     system = model.system
+    output, input = default_signals(system, output, input)
     freq = _default_f(model, f)
-    h = transmissibility(model, freq, output=output, input=input)
+    h = transmissibility(model, freq, output=output, input=input, speed=speed)
     ax = _axes(ax)
     fn = _natural_hz(model)
     scale = 1.0 / fn[0] if ratio else 1.0
@@ -203,6 +251,8 @@ def plot_transmissibility(model, f=None, output: str = "body", input: str = "roa
     ax.set_xlabel(r"frequency ratio $r = f / f_1$ [-]" if ratio else "frequency [Hz]")
     ax.set_ylabel(_ylabel(system, output, input))
     ax.grid(True, which="both", alpha=0.3)
+    if _single(system, input) and not ax.get_title():
+        ax.set_title(f"{system.name}: one road{_at(system, input, speed)}", fontsize=10)
     if label is not None:
         ax.legend(fontsize=8)
     return ax
@@ -214,8 +264,8 @@ def _label_zeta(zeta) -> str:
     return r"$\zeta$ = (" + ", ".join(f"{float(z):g}" for z in zeta) + ")"
 
 
-def plot_damping_family(model, zetas, f=None, output: str = "body", input: str = "road", ax=None, *,
-                        ratio: bool = False):
+def plot_damping_family(model, zetas, f=None, output: str | None = None, input: str | None = None, ax=None, *,
+                        ratio: bool = False, speed=None):
     """Design transmissibility curves: one curve per damping ratio on one axes.
 
     Parameters
@@ -229,12 +279,14 @@ def plot_damping_family(model, zetas, f=None, output: str = "body", input: str =
         Damping ratios: each a float (every mode) or one per mode.
     f : array_like, optional
         Frequencies (Hz), positive.
-    output, input : str
-        Output and input names.
+    output, input : str, optional
+        Output and input names; default the system's ``default_output`` and ``default_input``.
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; default a new figure.
     ratio : bool
         Plot against ``r = f / f_1`` (the textbook's SDOF design chart).
+    speed : float, quantity or str, optional
+        Speed for the single road (default the system's ``reference_speed``).
 
     Returns
     -------
@@ -261,17 +313,18 @@ def plot_damping_family(model, zetas, f=None, output: str = "body", input: str =
     if isinstance(zetas, (str, bytes)) or not isinstance(zetas, Sequence | np.ndarray) or len(zetas) == 0:
         raise InvalidParameterError(f"zetas={describe(zetas)}: give a non-empty list of damping ratios")
     models = [build(z) for z in zetas]
+    output, input = default_signals(models[0].system, output, input)
     freq = _default_f(models[0], f)
     ax = _axes(ax)
     for z, m in zip(zetas, models):
-        plot_transmissibility(m, freq, output, input, ax=ax, label=_label_zeta(z), ratio=ratio)
+        plot_transmissibility(m, freq, output, input, ax=ax, label=_label_zeta(z), ratio=ratio, speed=speed)
     name = models[0].system.name
     ax.set_title(f"Design transmissibility: {output} / {input}, {name}", fontsize=10)
     return ax
 
 
-def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=RIDE_OUTPUTS, input: str = "road",
-                               label: str | None = None):
+def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=None, input: str | None = None,
+                               label: str | None = None, speed=None):
     """Body acceleration, suspension travel and tire deflection transmissibility side by side.
 
     Parameters
@@ -281,13 +334,18 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=RIDE_OUTPUTS
     f : array_like, optional
         Frequencies (Hz), positive.
     axes : sequence of matplotlib.axes.Axes, optional
-        One axes per output; pass the same axes again to overlay another model.
-    outputs : sequence of str
-        The outputs (default :data:`RIDE_OUTPUTS`).
-    input : str
-        The input (default ``"road"``).
+        One axes per panel; pass the same axes again to overlay another model.
+    outputs : sequence of str, optional
+        One output per panel.  Default :data:`RIDE_OUTPUTS`, each name or, where
+        the car has none of that name, its ``_seat`` variant or its ``_front`` and
+        ``_rear`` variants together in one panel (the half car: seat acceleration,
+        front and rear suspension travel, front and rear tire deflection).
+    input : str, optional
+        The input; default the system's ``default_input``.
     label : str, optional
         Legend entry for this model's curves.
+    speed : float, quantity or str, optional
+        Speed for the single road (default the system's ``reference_speed``).
 
     Returns
     -------
@@ -299,20 +357,31 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=RIDE_OUTPUTS
         For a wrong number of axes, unknown names or bad frequencies.
     """
     model = resolve_model(model)
-    outputs = list(outputs)
+    system = model.system
+    input = default_signals(system, None, input)[1]
+    panels = _ride_panels(system, outputs)
     if axes is None:
-        fig, axes = plt.subplots(1, len(outputs), figsize=(4.2 * len(outputs), 3.8), squeeze=False)
+        fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.8), squeeze=False)
         axes = axes[0]
     else:
         axes = np.ravel(np.asarray(axes, dtype=object))
-        if axes.size != len(outputs):
-            raise InvalidParameterError(f"axes has {axes.size} axes for {len(outputs)} outputs: give one per output")
+        if axes.size != len(panels):
+            raise InvalidParameterError(f"axes has {axes.size} axes for {len(panels)} outputs: give one per output")
         fig = axes[0].figure
     freq = _default_f(model, f)
-    for a, name in zip(axes, outputs):
-        plot_transmissibility(model, freq, name, input, ax=a, label=label)
-        a.set_title(_TITLES.get(name, name), fontsize=10)
-    fig.suptitle(f"Ride transmissibility: {model.system.name}")
+    for a, names in zip(axes, panels):
+        for name in names:
+            tag = name if len(names) > 1 else None
+            text = label if tag is None else (tag if label is None else f"{label}, {tag}")
+            plot_transmissibility(model, freq, name, input, ax=a, label=text, speed=speed)
+        base = names[0]
+        for v in RIDE_VARIANTS:
+            base = base.removesuffix(v)
+        a.set_ylabel(_ylabel(system, names[0], input) if len(names) == 1
+                     else f"|{base}_* / {input}| [{ratio_unit(system, names[0], input)}]")
+        a.set_title(_TITLES.get(base, base) + ("" if len(names) > 1 or base == names[0]
+                                               else f" ({names[0][len(base) + 1:]})"), fontsize=10)
+    fig.suptitle(f"Ride transmissibility: {system.name}{_at(system, input, speed)}")
     fig.tight_layout()
     return fig
 

@@ -16,6 +16,8 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True):
     The degrees of freedom are stacked top to bottom in the system's order (a
     quarter car's body above its wheel); each is drawn at its modal amplitude
     beside the dashed rest position, joined by a line as in a textbook figure.
+    A rotation (the half car's pitch) is labelled ``[rad]``: its amplitude is
+    per unit of modal coordinate like the others, in radians rather than metres.
 
     Parameters
     ----------
@@ -55,7 +57,8 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True):
         lim = 1.15 * max(np.max(np.abs(shapes[:, i])), 1e-12)
         a.set_xlim(-lim, lim)
         a.grid(True, alpha=0.3)
-    axes[0].set_yticks(level, names)
+    units = model.system.dof_units
+    axes[0].set_yticks(level, [f"{n} [rad]" if u == "rad" else n for n, u in zip(names, units)])
     axes[0].set_ylim(-0.5, len(names) - 0.5)
     fig.suptitle(f"Mode shapes: {model.system.name}")
     fig.tight_layout()

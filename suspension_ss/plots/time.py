@@ -9,22 +9,33 @@ from ..errors import InvalidParameterError
 from ..paper.figure9 import paper_figure9
 from ..units import to_si
 
-__all__ = ["plot_figure9", "plot_response"]
+__all__ = ["plot_excitation", "plot_figure9", "plot_response"]
 
 
 def _scale(unit: str) -> float:
     return to_si(f"1 {unit}", "length", "unit")
 
 
-def plot_response(response, outputs=("body", "wheel", "road_elevation"), ax=None, *, unit: str = "m"):
-    """Plot length outputs of a :class:`~suspension_ss.solvers.simulate.SimulationResponse` against time.
+def _default_outputs(system) -> list[str]:
+    """The displacements of the degrees of freedom and the road under each tire."""
+    return list(system.dof_names) + [f"{r}_elevation" for r in system.road_names]
+
+
+def plot_response(response, outputs=None, ax=None, *, unit: str = "m"):
+    """Plot displacement outputs of a :class:`~suspension_ss.solvers.simulate.SimulationResponse` against time.
+
+    Lengths share the axes, in *unit*; angles (outputs in rad, such as the half
+    car's ``pitch``) go on their own axis on the right.
 
     Parameters
     ----------
     response : SimulationResponse
         From :func:`suspension_ss.simulate`.
-    outputs : sequence of str
-        Output names; all must be lengths (unit m) for one axis.
+    outputs : sequence of str, optional
+        Output names, lengths (m) or angles (rad).  Default every degree of
+        freedom's displacement and the road under each tire (the quarter car's
+        ``body``, ``wheel``, ``road_elevation``; the half car's ``heave``,
+        ``pitch``, wheels and both roads).
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; default a new figure.
     unit : str
@@ -33,34 +44,110 @@ def plot_response(response, outputs=("body", "wheel", "road_elevation"), ax=None
     Returns
     -------
     matplotlib.axes.Axes
+        The lengths' axes (the angles' axes, if any, is its twin, ``ax.right_axis``).
 
     Raises
     ------
     InvalidParameterError
-        For an unknown output or one that is not a length.
+        For an unknown output or one that is neither a length nor an angle.
     """
     scale = _scale(unit)
-    outputs = [outputs] if isinstance(outputs, str) else list(outputs)
     model = response.model
     system = model.system
+    if outputs is None:
+        outputs = [n for n in _default_outputs(system) if n in response.output_labels]
+    outputs = [outputs] if isinstance(outputs, str) else list(outputs)
+    units = {}
     for name in outputs:
         response.output(name)  # an unknown name fails here, naming the outputs
-        out_unit = "m" if name.endswith("_elevation") else system.output_unit(name)
-        if out_unit != "m":
+        units[name] = "m" if name.endswith("_elevation") else system.output_unit(name)
+        if units[name] not in ("m", "rad"):
             raise InvalidParameterError(
-                f"outputs includes {name!r}, which is in {out_unit}, not a length: plot_response draws "
-                f"lengths on one axis in {unit}; plot {name!r} on its own axes from response.output({name!r})"
+                f"outputs includes {name!r}, which is in {units[name]}, not a length or an angle: plot_response "
+                f"draws lengths in {unit} (angles in rad on a second axis); plot {name!r} on its own axes "
+                f"from response.output({name!r})"
             )
     if ax is None:
         _, ax = plt.subplots(figsize=(7, 4))
-    for name in outputs:
-        ax.plot(response.time, response.output(name) / scale, label=name.replace("_", " "))
+    lines = []
+    for name in (n for n in outputs if units[n] == "m"):
+        lines += ax.plot(response.time, response.output(name) / scale, label=name.replace("_", " "))
+    angles = [n for n in outputs if units[n] == "rad"]
+    right = None
+    if angles:
+        right = ax.twinx()
+        styles = iter(["--", "-.", ":"] * len(angles))
+        for i, name in enumerate(angles):
+            lines += right.plot(response.time, response.output(name), ls=next(styles),
+                                color=f"C{(len(lines) + i) % 10}", label=f"{name.replace('_', ' ')} (right)")
+        right.set_ylabel("angle [rad]")
+    ax.right_axis = right
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"displacement [{unit}]")
     ax.set_title(getattr(response, "title", None) or "time response")
     ax.grid(True, alpha=0.3)
-    ax.legend(loc="best")
+    ax.legend(lines, [ln.get_label() for ln in lines], loc="best")
     return ax
+
+
+def plot_excitation(response, axes=None, *, unit: str = "m"):
+    """The road under each tire against time and against distance along the road.
+
+    Against time, a tire behind another meets the same road later (the
+    wheelbase delay, ``L / v`` at a constant speed); against the distance of each
+    tire along the road (``s - d_k``, with ``d_k`` from ``system.road_offsets``)
+    the curves fall on one another: the same road, met at the same places.
+
+    Parameters
+    ----------
+    response : SimulationResponse
+        From :func:`suspension_ss.simulate` with a speed (its ``distance``).
+    axes : sequence of two matplotlib.axes.Axes, optional
+        Axes for time and distance; default a new figure.
+    unit : str
+        Length unit of the elevation and distance axes.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    InvalidParameterError
+        For a response without a speed (road samples: no distance) or a wrong
+        number of axes.
+    """
+    scale = _scale(unit)
+    system = response.model.system
+    if getattr(response, "distance", None) is None:
+        raise InvalidParameterError(
+            "the response has no distance: it was driven by road samples without a speed; simulate a road "
+            "profile at speed= to plot the excitation against distance"
+        )
+    if axes is None:
+        fig, axes = plt.subplots(2, 1, figsize=(7, 5.6))
+    else:
+        axes = list(np.ravel(np.asarray(axes, dtype=object)))
+        if len(axes) != 2:
+            raise InvalidParameterError(f"axes has {len(axes)} axes: give two (time, distance)")
+        fig = axes[0].figure
+    offsets = system.road_offsets or {}
+    s = np.asarray(response.distance)
+    for i, road in enumerate(system.road_names):
+        y = response.output(f"{road}_elevation") / scale
+        label = road.replace("_", " ")
+        axes[0].plot(response.time, y, color=f"C{i}", ls=("-", "--", ":")[i % 3], label=label)
+        axes[1].plot((s - offsets.get(road, 0.0)) / scale, y, color=f"C{i}", ls=("-", "--", ":")[i % 3],
+                     label=f"{label} at s - {offsets.get(road, 0.0):.4g} m")
+    axes[0].set_xlabel("time [s]")
+    axes[1].set_xlabel(f"distance of the tire along the road [{unit}]")
+    for a in axes:
+        a.set_ylabel(f"elevation [{unit}]")
+        a.grid(True, alpha=0.3)
+        a.legend(loc="best", fontsize=8)
+    axes[0].set_title(f"Road excitation of {system.name}: against time, then against distance", fontsize=10)
+    fig.tight_layout()
+    return fig
 
 
 def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0)):

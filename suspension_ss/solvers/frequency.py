@@ -25,7 +25,7 @@ time ``d_k / v`` later at speed ``v``, so
 
 .. math::
 
-    H_{road}(j\omega) = \sum_k H_k(j\omega)\, e^{-j \omega d_k / v},
+    H_{road}(j\\omega) = \\sum_k H_k(j\\omega)\\, e^{-j \\omega d_k / v},
 
 exactly (the delay is no approximation in the frequency domain).  Its zeros are
 the wheelbase filtering: for a car whose heave and pitch decouple the heave
@@ -49,7 +49,7 @@ import numpy as np
 import pint
 
 from ..core.form import select_outputs
-from ..core.frf import modal_frf_sum
+from ..core.frf import dense_frf_sum, modal_frf_sum
 from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
@@ -266,14 +266,14 @@ def frequency_response(model, omega, *, speed=None):
     model = resolve_model(model)
     w = np.sort(frequency_array(omega, "omega", "rad/s"))
     system = model.system
-    _check_singular(model, w)
     single = speed is not None and bool(system.road_offsets) and SINGLE_ROAD not in system.input_names
-    if isinstance(model, ModelStack):
+    if isinstance(model, ModelStack):  # singular frequencies come out of the compiled sum as inf
         h = form_frf(model.form, model.output_matrices, w)
         _check_finite(h, w, model)
         if single:
             h = np.concatenate([h, _single_road(model, h, w, speed)[..., None, :]], axis=-2)
         return h
+    _check_singular(model, w)
     sys_aug = model.state_space(road_rate_inputs=True)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # poles on the axis: reported below
@@ -328,35 +328,13 @@ def modal_frf(model, omega) -> np.ndarray:
     return form_frf(model.form, model.output_matrices, w)
 
 
-def _modal_form_frf(form, out, omega: np.ndarray) -> np.ndarray:
-    """The compiled modal sum of a decoupled form (designs flattened onto one axis and back)."""
-    lead = form.stiffness.shape[:-2]
-    n_o = out.position.shape[-2]
-    n_r, n_f = form.road_gain.shape[-1], form.force_gain.shape[-1]
-
-    def flat(a, shape):
-        return np.reshape(np.broadcast_to(a, lead + shape), (-1,) + shape)
-
-    n = form.size
-    gain = np.concatenate([form.road_gain, form.force_gain], axis=-1)
-    rate_gain = np.concatenate([form.road_rate_gain, np.zeros(form.force_gain.shape)], axis=-1)
-    direct = np.concatenate([np.broadcast_to(out.road, lead + (n_o, n_r)),
-                             np.broadcast_to(out.force, lead + (n_o, n_f))], axis=-1)
-    rate_direct = np.concatenate([np.broadcast_to(out.road_rate, lead + (n_o, n_r)), np.zeros(lead + (n_o, n_f))],
-                                 axis=-1)
-    h = modal_frf_sum(flat(np.diagonal(form.stiffness, axis1=-2, axis2=-1), (n,)),
-                      flat(np.diagonal(form.damping, axis1=-2, axis2=-1), (n,)),
-                      flat(out.position, (n_o, n)), flat(out.velocity, (n_o, n)),
-                      flat(gain, (n, n_r + n_f)), flat(rate_gain, (n, n_r + n_f)),
-                      flat(direct, (n_o, n_r + n_f)), flat(rate_direct, (n_o, n_r + n_f)), omega)
-    return h.reshape(lead + h.shape[1:])
-
-
 def form_frf(form, out, omega: np.ndarray) -> np.ndarray:
-    """Frequency response of a (batched) second-order form, evaluated with numpy.
+    """Frequency response of a (batched) second-order form, in one compiled pass.
 
-    A decoupled form is summed mode by mode (the modal sum above); a coupled one
-    solves ``(K_z - w^2 I + j w C_z) Z = G_k + j w G_c`` (and ``G_f``) at each frequency.
+    A decoupled form is summed mode by mode (the modal sum above,
+    :func:`~suspension_ss.core.frf.modal_frf_sum`); a coupled one solves
+    ``(K_z - w^2 I + j w C_z) Z = G_k + j w G_c`` (and ``G_f``) at each frequency
+    (:func:`~suspension_ss.core.frf.dense_frf_sum`).  A singular frequency gives ``inf``.
 
     Parameters
     ----------
@@ -372,21 +350,30 @@ def form_frf(form, out, omega: np.ndarray) -> np.ndarray:
     numpy.ndarray
         Complex, shape ``(..., n_outputs, n_inputs, n_omega)``, road inputs then forces.
     """
+    lead = form.stiffness.shape[:-2]
+    n, n_o = form.size, out.position.shape[-2]
+    n_r, n_f = form.road_gain.shape[-1], form.force_gain.shape[-1]
+
+    def flat(a, shape):  # designs on one axis
+        return np.reshape(np.broadcast_to(a, lead + shape), (-1,) + shape)
+
+    gain = np.concatenate([form.road_gain, form.force_gain], axis=-1)
+    rate_gain = np.concatenate([form.road_rate_gain, np.zeros(form.force_gain.shape)], axis=-1)
+    direct = np.concatenate([np.broadcast_to(out.road, lead + (n_o, n_r)),
+                             np.broadcast_to(out.force, lead + (n_o, n_f))], axis=-1)
+    rate_direct = np.concatenate([np.broadcast_to(out.road_rate, lead + (n_o, n_r)), np.zeros(lead + (n_o, n_f))],
+                                 axis=-1)
     if form.modal:
-        return _modal_form_frf(form, out, omega)
-    jw = 1j * omega
-    obs = out.position[..., None] + jw * out.velocity[..., None]  # (..., O, n, W)
-    gain_road = form.road_gain[..., None] + jw * form.road_rate_gain[..., None]  # (..., n, R, W)
-    gain = np.concatenate([gain_road, np.broadcast_to(form.force_gain[..., None], form.force_gain.shape + jw.shape)],
-                          axis=-2)
-    n = form.size
-    dyn = (form.stiffness[..., None, :, :] - (omega**2)[:, None, None] * np.eye(n)
-           + jw[:, None, None] * form.damping[..., None, :, :])  # (..., W, n, n)
-    z = np.moveaxis(np.linalg.solve(dyn, np.moveaxis(gain, -1, -3)), -3, -1)  # (..., n, J, W)
-    h = np.einsum("...onw,...njw->...ojw", obs, z)
-    direct_road = out.road[..., None] + jw * out.road_rate[..., None]
-    direct = np.concatenate([direct_road, np.broadcast_to(out.force[..., None], out.force.shape + jw.shape)], axis=-2)
-    return h + direct
+        kernel = modal_frf_sum
+        k = flat(np.diagonal(form.stiffness, axis1=-2, axis2=-1), (n,))
+        c = flat(np.diagonal(form.damping, axis1=-2, axis2=-1), (n,))
+    else:
+        kernel = dense_frf_sum
+        k, c = flat(form.stiffness, (n, n)), flat(form.damping, (n, n))
+    h = kernel(k, c, flat(out.position, (n_o, n)), flat(out.velocity, (n_o, n)),
+               flat(gain, (n, n_r + n_f)), flat(rate_gain, (n, n_r + n_f)),
+               flat(direct, (n_o, n_r + n_f)), flat(rate_direct, (n_o, n_r + n_f)), omega)
+    return h.reshape(lead + h.shape[1:])
 
 
 def transmissibility(model, f, output: str | None = None, input: str | None = None, *, speed=None):
@@ -463,9 +450,7 @@ def transmissibility(model, f, output: str | None = None, input: str | None = No
     if single:
         speed = single_road_speed(system, speed)
     if isinstance(model, ModelStack):  # one output, one input, every design in one pass
-        if not model.form.modal:
-            _check_singular(model, w)  # (a decoupled form's vanishing denominators come out as inf)
-        form = model.form
+        form = model.form  # a singular frequency comes out of the compiled sum as inf: _check_finite says so
         h = form_frf(form, select_outputs(model.output_matrices, [names.index(output)]), w)
         _check_finite(h, w, model)
         h = _single_road(model, h, w, speed)[:, 0] if single else h[:, 0, inputs.index(input)]
@@ -563,7 +548,7 @@ def road_delays(system, speed) -> Mapping[str, float]:
     Examples
     --------
     >>> from suspension_ss import HalfCar
-    >>> dict(road_delays(HalfCar(200, 150, 1.2, 1.0, 10e3, 12e3).system(), "10 m/s"))
+    >>> {k: round(v, 12) for k, v in road_delays(HalfCar(200, 150, 1.2, 1.0, 10e3, 12e3).system(), "10 m/s").items()}
     {'road_front': 0.0, 'road_rear': 0.22}
     """
     system = resolve_model(system).system
@@ -744,8 +729,8 @@ def pade_road_model(model, speed=None, *, band=None, order: int = 4, sections: i
     --------
     >>> from suspension_ss import HalfCar
     >>> pade = pade_road_model(HalfCar.mini_baja().modal(), "10 mph")
-    >>> pade.state_space.input_labels, bool(pade.phase_error <= 1e-3)
-    (['road'], True)
+    >>> pade.state_space.input_labels, pade.sections, bool(pade.phase_error <= 1e-3)
+    (['road', 'heave_force', 'pitch_moment'], 30, True)
     """
     model = resolve_model(model)
     if isinstance(model, ModelStack):

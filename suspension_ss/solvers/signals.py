@@ -153,7 +153,10 @@ def road_signals(system, road, speed, t: np.ndarray) -> InputSignals:
     road : RoadProfile, callable, array_like, mapping or None
         A profile (function of distance), road samples on *t* (m; a 1-D array for a
         system with one road input), a mapping ``{road_input: profile or samples}``,
-        or ``None`` (flat).
+        or ``None`` (flat).  A single profile on a system with several road inputs
+        and ``road_offsets`` drives input ``k`` with ``profile.shifted(offset_k)``:
+        the tire ``offset_k`` behind the first meets, at time ``t``, the road the
+        first met when it was at ``s(t) - offset_k``.
     speed : float, quantity, str, callable or None
         Needed for profiles, not for samples.
     t : numpy.ndarray
@@ -165,6 +168,7 @@ def road_signals(system, road, speed, t: np.ndarray) -> InputSignals:
         With an empty force block (see :func:`force_signals`).
     """
     names = system.road_names
+    offsets = getattr(system, "road_offsets", None) or {}
     n_t = t.size
     y = np.zeros((len(names), n_t))
     yd = np.zeros_like(y)
@@ -183,12 +187,19 @@ def road_signals(system, road, speed, t: np.ndarray) -> InputSignals:
         given = {n: road[n] for n in names if n in road}
     elif len(names) == 1:
         given = {names[0]: road}
+    elif offsets and not _is_samples(road):
+        # one profile for every road input: input k meets it offset_k further back, at s - offset_k
+        # (exact for a speed profile v(t) too, the shift being in distance, not in time)
+        profile = as_profile(road, "road")
+        given = {n: profile if offsets[n] == 0 else profile.shifted(offsets[n]) for n in names}
     else:
         first, second = names[0], names[1]
+        single = (" or a road profile (not samples), which meets each input at its road_offsets "
+                  f"{dict(offsets)}") if offsets else ""
         raise InvalidParameterError(
             f"{system.name} has road inputs {list(names)}: pass road as a mapping "
             f"{{input_name: profile}}, e.g. {{{first!r}: p, {second!r}: p.shifted(wheelbase)}} "
-            "(a tire behind another meets the road a wheelbase later)"
+            f"(a tire behind another meets the road a wheelbase later){single}"
         )
     dt = (t[-1] - t[0]) / (n_t - 1)
     profiles: dict = {n: None for n in names}
@@ -196,7 +207,7 @@ def road_signals(system, road, speed, t: np.ndarray) -> InputSignals:
     for i, n in enumerate(names):
         if n not in given:
             continue
-        label = "road" if len(given) == 1 and not isinstance(road, Mapping) else f"road[{n!r}]"
+        label = "road" if not isinstance(road, Mapping) else f"road[{n!r}]"
         value = given[n]
         if _is_samples(value):
             y[i] = _samples(value, label, n_t)

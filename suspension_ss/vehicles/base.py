@@ -212,7 +212,19 @@ def _solve(family: DamperFamily, zeta: float, mode: int, scan=None) -> float:
 
 class CarModel:
     """Base of the frozen car dataclasses: each builds a ``_system`` in ``__post_init__``
-    and has a ``zeta`` field of default modal damping ratios."""
+    and has a ``zeta`` field of default modal damping ratios.
+
+    Each car declares, as class attributes, the output and input that plots and
+    :func:`~suspension_ss.transmissibility` use when none is named
+    (``default_output``, ``default_input``), and passes them to its system: one
+    vocabulary across vehicles, ``body``/``road`` for the quarter car and
+    ``heave``/``road`` (the single road, both axles) for the half car.
+    """
+
+    #: The output plots and transmissibility use when none is named (``None``: the first degree of freedom).
+    default_output = None
+    #: The input plots and transmissibility use when none is named (``None``: the first input).
+    default_input = None
 
 
     def system(self):

@@ -4,15 +4,33 @@ Coordinates: ``heave`` z (m, up, at the centre of mass), ``pitch`` theta (rad,
 nose up), and, with tires, ``wheel_front`` and ``wheel_rear`` (m, up).  The
 front axle is a distance ``a`` ahead of the centre of mass and the rear axle
 ``b`` behind, so the body moves ``z + a theta`` over the front axle and
-``z - b theta`` over the rear.  Two road inputs, ``road_front`` and
-``road_rear``; the wheelbase delay between them (``(a + b) / speed``) belongs
-to the road signal, not to the model.
+``z - b theta`` over the rear.
 
-The tire-force outputs ``tire_force_<axle>`` are the dynamic contact forces,
-compression positive; under gravity ``g = 9.80665 m/s^2`` each tire also carries
-its static load (the axle's share of the body weight, ``m g b / L`` at the front
-and ``m g a / L`` at the rear with ``L = a + b``, plus the axle's unsprung
-weight), given in ``system().static_outputs``.
+**One road, both axles.**  The system has two road inputs, ``road_front`` and
+``road_rear``, and ``road_offsets = {"road_front": 0, "road_rear": L}``
+(``L = a + b``): a single profile given to :func:`~suspension_ss.simulate` (or
+:func:`~suspension_ss.periodic_response`, :func:`~suspension_ss.spectral_response`)
+drives the front tire at distance ``s`` and the rear at ``s - L``, exactly, for
+a speed profile ``v(t)`` too; in the frequency domain the input ``"road"`` is
+``H_front + H_rear exp(-j w L / v)`` (:func:`~suspension_ss.transmissibility`
+with ``speed=``).  The two inputs stay available by name.
+
+**Names** (the quarter car's, per corner): ``body_front``/``body_rear`` (body
+displacement over the axle), ``stroke_<axle>`` (``body - r wheel`` with the
+axle's motion ratio ``r``), ``suspension_travel_<axle>`` (body minus wheel),
+``tire_deflection_<axle>`` and ``tire_force_<axle>`` (with tires),
+``body_accel_<axle>``, and ``body_seat``/``body_accel_seat`` at ``seat_position``
+ahead of the centre of mass.  ``heave`` and ``pitch`` (rad) are the degrees of
+freedom; the car's default output is ``heave`` and its default input ``road``.
+
+**Forces**: ``heave_force`` (N, up, at the centre of mass), ``pitch_moment``
+(N m, nose up) and, with ``force_position``, ``point_force`` (N, up, at that
+point: ``[1, x]`` on heave and pitch).
+
+The tire-force outputs are the dynamic contact forces, compression positive;
+under gravity ``g = 9.80665 m/s^2`` each tire also carries its static load (the
+axle's share of the body weight, ``m g b / L`` at the front and ``m g a / L`` at
+the rear, plus the axle's unsprung weight), given in ``system().static_outputs``.
 """
 
 from __future__ import annotations
@@ -21,20 +39,103 @@ import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
+from typing import ClassVar
 
 import numpy as np
 
 from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem, Output, RoadInput
+from ..units import to_si
 from .base import GRAVITY, CarModel, DampingCheck, DamperFamily
 
-__all__ = ["HalfCar"]
+__all__ = ["HalfCar", "OlleyReport", "FLAT_RIDE_MAX_HZ", "BOUNCE_PITCH_MAX_RATIO"]
 
 _AXLES = ("front", "rear")
 
 #: The damper choices of :meth:`HalfCar.with_damping_ratio`.
 DAMPER_AXLES = ("front", "rear", "both")
+
+#: Olley's flat-ride guideline: body frequencies below about this (Hz).
+FLAT_RIDE_MAX_HZ = 1.3
+
+#: Olley's flat-ride guideline: bounce frequency below this multiple of the pitch frequency.
+BOUNCE_PITCH_MAX_RATIO = 1.2
+
+#: A mode whose pitch entry, times the wheelbase, is below this fraction of its largest entry has no pitch.
+NO_PITCH_RTOL = 1e-10
+
+#: Relative tolerance for ``wheelbase == front_distance + rear_distance``.
+WHEELBASE_RTOL = 1e-9
+
+
+@dataclass(frozen=True)
+class OlleyReport:
+    """Olley's flat-ride figures of a half car, from the body on its ride rates.
+
+    The body (mass ``m``, pitch inertia ``J``) rides on the front and rear **ride
+    rates** (the suspension and tire springs in series, ``k_s k_t / (k_s + k_t)``;
+    the wheel rates for a car without tires).  Built by :meth:`HalfCar.olley`.
+
+    Attributes
+    ----------
+    dynamic_index : float
+        ``r^2 / (a b)`` with ``r^2 = J / m``; at 1 the front and rear ride apart.
+    ride_rates : Mapping of str to float
+        ``"front"`` and ``"rear"`` ride rates (N/m).
+    ride_frequencies : Mapping of str to float
+        Uncoupled ride frequencies (Hz): ``sqrt(k_ride / m_axle) / 2 pi`` with the
+        sprung mass over each axle, ``m b / L`` front and ``m a / L`` rear.
+    bounce_frequency, pitch_frequency : float
+        The two body modes (Hz): bounce is the one whose node lies farther out
+        (relative to the half of the wheelbase on its side), pitch the other.
+    bounce_centre, pitch_centre : float
+        The modes' nodes, metres ahead of the centre of mass (``inf`` for a mode
+        without pitch).
+    checks : tuple of (str, bool, str)
+        Olley's flat-ride guidelines: what is checked, whether it holds, and the numbers.
+    """
+
+    dynamic_index: float
+    ride_rates: Mapping
+    ride_frequencies: Mapping
+    bounce_frequency: float
+    pitch_frequency: float
+    bounce_centre: float
+    pitch_centre: float
+    checks: tuple
+
+    @property
+    def flat_ride(self) -> bool:
+        """True when every check holds."""
+        return all(ok for _, ok, _ in self.checks)
+
+    def __str__(self) -> str:
+        def centre(x):
+            return "at infinity (no pitch)" if not np.isfinite(x) else f"{x:+.4g} m ahead of the centre of mass"
+
+        lines = [
+            "Olley's flat-ride figures (the body on its ride rates)",
+            f"  dynamic index r^2/(a b)       {self.dynamic_index:.4g}",
+            f"  ride rates front, rear        {self.ride_rates['front']:.6g}, {self.ride_rates['rear']:.6g} N/m",
+            f"  ride frequencies front, rear  {self.ride_frequencies['front']:.4g}, "
+            f"{self.ride_frequencies['rear']:.4g} Hz (uncoupled)",
+            f"  bounce mode                   {self.bounce_frequency:.4g} Hz, centre {centre(self.bounce_centre)}",
+            f"  pitch mode                    {self.pitch_frequency:.4g} Hz, centre {centre(self.pitch_centre)}",
+            "Flat-ride checks",
+        ]
+        lines += [f"  [{'pass' if ok else 'FAIL'}] {what}: {value}" for what, ok, value in self.checks]
+        return "\n".join(lines) + "\n"
+
+
+def _on_body(value, name: str, a: float, b: float) -> float:
+    x = to_si(value, "length", name)
+    if not -b <= x <= a:
+        raise InvalidParameterError(
+            f"{name}={x:g} m is outside the body: a point on it lies from the rear axle "
+            f"({-b:g} m) to the front axle ({a:g} m), measured ahead of the centre of mass"
+        )
+    return x
 
 
 @dataclass(frozen=True)
@@ -45,7 +146,9 @@ class HalfCar(CarModel):
     units; it is stored as an SI float.  Give all four of ``front_unsprung_mass``,
     ``rear_unsprung_mass``, ``front_tire_stiffness`` and ``rear_tire_stiffness``
     for the four-degree-of-freedom model with tires, or none of them for the
-    two-degree-of-freedom body on its suspension springs.
+    two-degree-of-freedom body on its suspension springs.  The masses and rates
+    are whatever the model carries: the whole car on both sides of each axle
+    (rates of both sides together), or one side of it (:meth:`mini_baja`).
 
     Parameters
     ----------
@@ -56,7 +159,7 @@ class HalfCar(CarModel):
     front_distance, rear_distance : float or quantity
         ``a`` and ``b``: centre of mass to the front and rear axle (m).
     front_stiffness, rear_stiffness : float or quantity
-        Vertical wheel rates of the front and rear suspension (N/m, both axle sides together).
+        Vertical wheel rates of the front and rear suspension (N/m).
     front_damping, rear_damping : float or quantity, optional
         Vertical wheel damping rates (N s/m); default 0.
     front_unsprung_mass, rear_unsprung_mass : float or quantity, optional
@@ -69,6 +172,32 @@ class HalfCar(CarModel):
         Modal damping ratios for :meth:`modal`; ``None`` projects the dampers.
     name : str
         Label for reports and plots.
+    wheelbase : float or quantity, optional
+        ``L``; default ``a + b``.  When given it must equal ``a + b`` (a check on
+        data copied from a specification sheet).
+    seat_position : float or quantity
+        Where ``body_seat`` and ``body_accel_seat`` are taken: metres ahead of the
+        centre of mass, on the body (between the axles); default 0.
+    force_position : float or quantity, optional
+        Adds the force input ``point_force`` acting up at this point (m ahead of
+        the centre of mass, on the body).
+    front_motion_ratio, rear_motion_ratio : float
+        Shock travel per unit of wheel travel, defining ``stroke_<axle> = body - r
+        wheel`` as the quarter car's ``stroke``; default 1 (``stroke`` is then the
+        suspension travel).
+    reference_speed : float or quantity
+        The speed (m/s) used for the single-road frequency response when no
+        ``speed=`` is given (plots called with their defaults); default the
+        paper's 10 mph.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a non-positive mass, inertia, distance or rate, tires on one axle only
+        (or part of the tire data), a wheelbase that disagrees with ``a + b``, a
+        seat or force point outside the body, or tire damping without tires.
+    UnitError
+        For a quantity of the wrong dimension.
 
     Examples
     --------
@@ -78,6 +207,11 @@ class HalfCar(CarModel):
     >>> bool(np.isclose(car.modal().natural_frequencies[0], np.sqrt(22e3 / 200)))
     True
     """
+
+    #: The output plots and transmissibility use when none is named.
+    default_output: ClassVar[str] = "heave"
+    #: The input plots and transmissibility use when none is named: the single road.
+    default_input: ClassVar[str] = "road"
 
     body_mass: float
     pitch_inertia: float
@@ -95,6 +229,12 @@ class HalfCar(CarModel):
     rear_tire_damping: float = 0.0
     zeta: tuple[float, ...] | float | None = None
     name: str = "half car"
+    wheelbase: float | None = None
+    seat_position: float = 0.0
+    force_position: float | None = None
+    front_motion_ratio: float = 1.0
+    rear_motion_ratio: float = 1.0
+    reference_speed: float = "10 mph"
     _system: MechanicalSystem = field(init=False, repr=False, compare=False, default=None)
 
     def __post_init__(self) -> None:
@@ -110,8 +250,10 @@ class HalfCar(CarModel):
         given = [k for k in optional if getattr(self, k) is not None]
         if given and len(given) != len(optional):
             missing = sorted(set(optional) - set(given))
+            axles = {k.split("_")[0] for k in given}
+            where = f"on the {axles.pop()} axle only" if len(axles) == 1 else "in part"
             raise InvalidParameterError(
-                f"the tire model needs all of {sorted(optional)}; missing {missing} "
+                f"tires given {where}: the tire model needs all of {sorted(optional)}; missing {missing} "
                 "(give none of them for the body on its springs alone)"
             )
         for key in given:
@@ -121,21 +263,126 @@ class HalfCar(CarModel):
                 "front_tire_damping/rear_tire_damping given without tires: add the unsprung masses "
                 "and tire stiffnesses, or drop the tire damping"
             )
+        a, b = self.front_distance, self.rear_distance
+        if self.wheelbase is None:
+            set_(self, "wheelbase", a + b)
+        else:
+            length = positive(self.wheelbase, "length", "wheelbase")
+            if abs(length - (a + b)) > WHEELBASE_RTOL * (a + b):
+                raise InvalidParameterError(
+                    f"wheelbase={length:g} m disagrees with front_distance + rear_distance = {a:g} + {b:g} "
+                    f"= {a + b:g} m: correct one of them, or leave wheelbase out"
+                )
+            set_(self, "wheelbase", a + b)
+        set_(self, "seat_position", _on_body(self.seat_position, "seat_position", a, b))
+        if self.force_position is not None:
+            set_(self, "force_position", _on_body(self.force_position, "force_position", a, b))
+        for key in ("front_motion_ratio", "rear_motion_ratio"):
+            set_(self, key, positive(getattr(self, key), "dimensionless", key))
+        set_(self, "reference_speed", positive(self.reference_speed, "speed", "reference_speed"))
         if isinstance(self.zeta, (list, np.ndarray)):
             set_(self, "zeta", tuple(float(z) for z in self.zeta))
         set_(self, "_system", self._build_system())
         if self.zeta is not None:
             self._system.modal(self.zeta)  # validate now
 
+    # ------------------------------------------------------------ builders
+    @classmethod
+    def mini_baja(cls, tires: bool = True) -> HalfCar:
+        """The paper's SAE Mini-Baja seen from the side: one front and one rear corner.
+
+        The model is one side of the car (half its sprung mass and pitch inertia),
+        so that its front corner is :meth:`QuarterCar.mini_baja` exactly: front
+        sprung share ``m b / L = 5.4 slug``, the sheet's wheel rate (shock
+        200 lbf/in, l1/l2 = 8/14, 56 deg, its single-ratio convention: 63.9 lbf/in),
+        tire 75 lbf/in, unsprung 0.30 slug, dampers 700 kg/s at the shock (223.7 N s/m
+        at the wheel) and 110 kg/s at the tire, motion ratio 8/14 for ``stroke_front``.
+        Doubling every mass, inertia and rate gives the whole car with the same
+        frequencies and mode shapes.
+
+        The rest are **assumptions** of ours, typical of SAE Baja cars (not from the paper):
+
+        * wheelbase 60 in (1.524 m; Baja cars run about 54-64 in);
+        * weight split 40/60 front/rear (engine and CVT behind the driver), so
+          ``b = 0.4 L = 24 in`` and ``a = 36 in``, and the side's sprung mass is
+          ``5.4 / 0.4 = 13.5 slug`` (197.0 kg);
+        * pitch radius of gyration ``r = 0.4 L = 24 in``, ``J = m r^2 = 73.2 kg m^2``
+          (dynamic index ``r^2/(a b) = 0.667``);
+        * rear tire 112.5 lbf/in (1.5 times the front's: the same static deflection
+          under the 1.5 times larger load), rear unsprung mass 0.40 slug, rear
+          tire damping 110 kg/s as at the front;
+        * rear wheel rate 140 lbf/in, which puts the rear ride frequency (1.53 Hz)
+          about 10 % above the front's (1.39 Hz), as Olley recommends; rear
+          wheel damping scaled to the same ratio as the front's,
+          ``c_r = c_f sqrt(k_r m_r / (k_f m_f))`` (405.5 N s/m);
+        * the driver's seat 8 in ahead of the centre of mass;
+        * modal damping ratios 0.5 for the body modes and 0.15 for the wheel hops
+          (the paper's assumed pair, per kind of mode).
+
+        Parameters
+        ----------
+        tires : bool
+            ``True`` (default): the four-degree-of-freedom car with unsprung masses
+            and tires.  ``False``: the tires taken rigid, the body alone on the
+            wheel rates and dampers (two degrees of freedom).
+
+        Returns
+        -------
+        HalfCar
+
+        Examples
+        --------
+        >>> car = HalfCar.mini_baja()
+        >>> print(f"{car.wheelbase:.4f} m, {car.body_mass:.2f} kg, dynamic index {car.dynamic_index:.3f}")
+        1.5240 m, 197.02 kg, dynamic index 0.667
+        """
+        if not isinstance(tires, bool):
+            raise ParameterTypeError(f"tires={describe(tires)}: expected True or False")
+        slug, inch = to_si("1 slug", "mass", "slug"), to_si("1 in", "length", "in")
+        lbf_in = to_si("1 lbf/in", "stiffness", "lbf/in")
+        # the paper's front corner, with the sheet's single-ratio wheel rate (QuarterCar.mini_baja)
+        ratio = (8.0 / 14.0) * np.cos(np.radians(56.0))
+        k_front, c_front = ratio * 200.0 * lbf_in, ratio * to_si("700 kg/s", "damping", "c")
+        length, share = 60.0 * inch, 0.4
+        m_front = 5.4 * slug
+        mass = m_front / share
+        k_rear, m_rear = 140.0 * lbf_in, (1 - share) * mass
+        c_rear = c_front * np.sqrt(k_rear * m_rear / (k_front * m_front))
+        common = dict(body_mass=mass, pitch_inertia=mass * (0.4 * length) ** 2,
+                      front_distance=(1 - share) * length, rear_distance=share * length,
+                      front_stiffness=k_front, rear_stiffness=k_rear, front_damping=c_front, rear_damping=c_rear,
+                      seat_position=8.0 * inch, front_motion_ratio=8.0 / 14.0, wheelbase=length)
+        if not tires:
+            return cls(**common, zeta=(0.5, 0.5), name="Mini-Baja half car (rigid tires)")
+        return cls(**common, front_unsprung_mass=0.30 * slug, rear_unsprung_mass=0.40 * slug,
+                   front_tire_stiffness=75.0 * lbf_in, rear_tire_stiffness=112.5 * lbf_in,
+                   front_tire_damping=110.0, rear_tire_damping=110.0, zeta=(0.5, 0.5, 0.15, 0.15),
+                   name="Mini-Baja half car")
+
+    def replace(self, **changes) -> HalfCar:
+        """Return a copy with fields changed, e.g. ``car.replace(pitch_inertia=80)``.
+
+        A change of ``front_distance`` or ``rear_distance`` without a ``wheelbase``
+        recomputes the wheelbase as ``a + b``.
+
+        Parameters
+        ----------
+        **changes
+            Fields to change; values take units as in the constructor.
+
+        Returns
+        -------
+        HalfCar
+        """
+        if ({"front_distance", "rear_distance"} & set(changes)) and "wheelbase" not in changes:
+            changes["wheelbase"] = None
+        return dataclasses.replace(self, **changes)
+
+    # ------------------------------------------------------------ geometry
     @property
     def with_tires(self) -> bool:
         """True for the four-degree-of-freedom model with unsprung masses and tires."""
         return self.front_tire_stiffness is not None
-
-    @property
-    def wheelbase(self) -> float:
-        """``a + b`` (m)."""
-        return self.front_distance + self.rear_distance
 
     @property
     def dynamic_index(self) -> float:
@@ -146,43 +393,64 @@ class HalfCar(CarModel):
         """
         return self.pitch_inertia / (self.body_mass * self.front_distance * self.rear_distance)
 
+    @property
+    def road_offsets(self) -> Mapping[str, float]:
+        """Distance of each road input behind the front axle (m): ``{"road_front": 0, "road_rear": L}``."""
+        return self._system.road_offsets
+
     def _build_system(self) -> MechanicalSystem:
         a, b = self.front_distance, self.rear_distance
         k = {"front": self.front_stiffness, "rear": self.rear_stiffness}
         c = {"front": self.front_damping, "rear": self.rear_damping}
+        ratio = {"front": self.front_motion_ratio, "rear": self.rear_motion_ratio}
         lever = {"front": a, "rear": -b}
         tires = self.with_tires
         dofs = ["heave", "pitch"] + (["wheel_front", "wheel_rear"] if tires else [])
         n = len(dofs)
         kk, cc = np.zeros((n, n)), np.zeros((n, n))
         roads, outputs = {}, {}
+        x_seat = self.seat_position
+        outputs["body_seat"] = Output(displacement={"heave": 1.0, "pitch": x_seat},
+                                      description=f"body displacement at the seat, {x_seat:g} m ahead of the centre of mass")
+        outputs["body_accel_seat"] = Output(acceleration={"heave": 1.0, "pitch": x_seat}, unit="m/s^2",
+                                            description="body acceleration at the seat (comfort)")
         for i, axle in enumerate(_AXLES):
             body_point = np.zeros(n)
             body_point[:2] = [1.0, lever[axle]]
+            road = f"road_{axle}"
             outputs[f"body_{axle}"] = Output(displacement=body_point,
                                              description=f"body displacement over the {axle} axle")
-            road = f"road_{axle}"
+            outputs[f"body_accel_{axle}"] = Output(acceleration=body_point, unit="m/s^2",
+                                                   description=f"body acceleration over the {axle} axle")
             if tires:
                 wheel = f"wheel_{axle}"
                 deflect = body_point.copy()
                 deflect[2 + i] = -1.0
+                stroke = body_point.copy()
+                stroke[2 + i] = -ratio[axle]
                 kt = self.front_tire_stiffness if axle == "front" else self.rear_tire_stiffness
                 ct = self.front_tire_damping if axle == "front" else self.rear_tire_damping
                 kk[2 + i, 2 + i] += kt
                 cc[2 + i, 2 + i] += ct
                 roads[road] = RoadInput({wheel: kt}, {wheel: ct})
-                outputs[f"travel_{axle}"] = Output(displacement=deflect,
-                                                   description=f"{axle} suspension travel, body minus wheel")
+                outputs[f"stroke_{axle}"] = Output(
+                    displacement=stroke, description=f"{axle} shock extension, body - {ratio[axle]:.4g} wheel")
+                outputs[f"suspension_travel_{axle}"] = Output(
+                    displacement=deflect, description=f"{axle} suspension travel, body minus wheel")
                 outputs[f"tire_deflection_{axle}"] = Output(displacement={wheel: -1.0}, road={road: 1.0},
-                                                            description=f"{axle} tire compression")
+                                                            description=f"{axle} tire compression, road - wheel")
                 outputs[f"tire_force_{axle}"] = Output(
                     displacement={wheel: -kt}, velocity={wheel: -ct}, road={road: kt}, road_rate={road: ct},
                     unit="N", description=f"dynamic {axle} tire force, compression positive")
             else:
                 deflect = body_point
                 roads[road] = RoadInput(k[axle] * body_point, c[axle] * body_point)
-                outputs[f"travel_{axle}"] = Output(displacement=body_point, road={road: -1.0},
-                                                   description=f"{axle} suspension travel, body minus road")
+                outputs[f"stroke_{axle}"] = Output(
+                    displacement=body_point, road={road: -ratio[axle]},
+                    description=f"{axle} shock extension, body - {ratio[axle]:.4g} road (rigid tire)")
+                outputs[f"suspension_travel_{axle}"] = Output(
+                    displacement=body_point, road={road: -1.0},
+                    description=f"{axle} suspension travel, body minus road (rigid tire)")
             kk += k[axle] * np.outer(deflect, deflect)
             cc += c[axle] * np.outer(deflect, deflect)
         masses = [self.body_mass, self.pitch_inertia]
@@ -194,8 +462,14 @@ class HalfCar(CarModel):
             for axle in _AXLES:
                 static[f"tire_force_{axle}"] = loads[axle]
                 static[f"tire_deflection_{axle}"] = loads[axle] / kt[axle]
-        return MechanicalSystem(np.diag(masses), kk, cc, dof_names=dofs, road_inputs=roads, outputs=outputs,
-                                name=self.name, dof_units=["m", "rad"] + ["m"] * (n - 2), static_outputs=static)
+        forces = {"heave_force": {"heave": 1.0}, "pitch_moment": {"pitch": 1.0}}
+        if self.force_position is not None:
+            forces["point_force"] = {"heave": 1.0, "pitch": self.force_position}
+        return MechanicalSystem(np.diag(masses), kk, cc, dof_names=dofs, road_inputs=roads, force_inputs=forces,
+                                outputs=outputs, name=self.name, dof_units=["m", "rad"] + ["m"] * (n - 2),
+                                static_outputs=static, road_offsets={"road_front": 0.0, "road_rear": self.wheelbase},
+                                default_output=self.default_output, default_input=self.default_input,
+                                reference_speed=self.reference_speed)
 
     # -------------------------------------------------------- static loads
     @property
@@ -347,13 +621,16 @@ class HalfCar(CarModel):
         """
         return self._check_zeta(self._damper_family(axle), zeta, rtol)
 
+    # ------------------------------------------------------------- Olley
     def oscillation_centres(self, zeta=None) -> np.ndarray:
         """Position of each mode's node along the body, ahead of the centre of mass (m).
 
         The node of a mode with heave ``z`` and pitch ``theta`` is where
         ``z + x theta = 0``, i.e. ``x = -z / theta``: Olley's bounce and pitch
         centres for the two body modes.  A mode without pitch has its node at
-        infinity (``inf``).
+        infinity (``inf``): one whose pitch entry, times the wheelbase, is below
+        ``1e-10`` of its largest entry (round-off, e.g. the symmetric car's heave
+        and wheel-hop modes), not a huge finite number.
 
         Parameters
         ----------
@@ -364,9 +641,94 @@ class HalfCar(CarModel):
         -------
         numpy.ndarray
             One position per mode, ascending in frequency.
+
+        Examples
+        --------
+        >>> car = HalfCar(200, 150, 1.0, 1.0, 10e3, 10e3, 0, 0, 20, 20, 150e3, 150e3)  # symmetric
+        >>> np.isinf(car.oscillation_centres()).tolist()
+        [True, False, True, False]
         """
-        s = self.modal(zeta).mode_shapes
-        with np.errstate(divide="ignore"):
-            x = -s[0] / s[1]
-        x[s[1] == 0] = np.inf
-        return x
+        return _centres(self.modal(zeta).mode_shapes, self.wheelbase)
+
+    @property
+    def ride_rates(self) -> Mapping[str, float]:
+        """Front and rear ride rates (N/m): suspension and tire in series, ``k_s k_t / (k_s + k_t)``.
+
+        The wheel rates for the car without tires.
+        """
+        out = {}
+        for axle in _AXLES:
+            ks = getattr(self, f"{axle}_stiffness")
+            kt = getattr(self, f"{axle}_tire_stiffness")
+            out[axle] = ks if kt is None else ks * kt / (ks + kt)
+        return MappingProxyType(out)
+
+    @property
+    def ride_frequencies(self) -> Mapping[str, float]:
+        """Olley's uncoupled front and rear ride frequencies (Hz).
+
+        ``sqrt(k_ride / m_axle) / 2 pi`` with the sprung mass over each axle,
+        ``m b / L`` at the front and ``m a / L`` at the rear (each end riding on
+        its own, as at a dynamic index of 1).
+        """
+        rates, length = self.ride_rates, self.wheelbase
+        share = {"front": self.rear_distance / length, "rear": self.front_distance / length}
+        return MappingProxyType({axle: float(np.sqrt(rates[axle] / (self.body_mass * share[axle])) / (2 * np.pi))
+                                 for axle in _AXLES})
+
+    def olley(self) -> OlleyReport:
+        """Olley's flat-ride figures and checks, from the body on its ride rates.
+
+        The bounce and pitch modes, their centres, the dynamic index and the
+        uncoupled ride frequencies, and Olley's guidelines for a flat ride: the
+        front ride frequency below the rear's (the rear, excited a wheelbase
+        later, catches up with the front and the car stops pitching); the bounce
+        frequency below ``1.2`` times the pitch frequency; both body frequencies
+        below about ``1.3`` Hz.
+
+        Returns
+        -------
+        OlleyReport
+            ``str(report)`` prints it.
+
+        Examples
+        --------
+        >>> report = HalfCar.mini_baja().olley()
+        >>> print(f"{report.ride_frequencies['front']:.3f} Hz front, {report.ride_frequencies['rear']:.3f} Hz rear")
+        1.394 Hz front, 1.530 Hz rear
+        """
+        a, b = self.front_distance, self.rear_distance
+        rates = self.ride_rates
+        kf, kr = rates["front"], rates["rear"]
+        body = MechanicalSystem(np.diag([self.body_mass, self.pitch_inertia]),
+                                [[kf + kr, kf * a - kr * b], [kf * a - kr * b, kf * a * a + kr * b * b]],
+                                dof_names=("heave", "pitch"), dof_units=("m", "rad")).modal()
+        hz = body.natural_frequencies_hz
+        centres = _centres(body.mode_shapes, self.wheelbase)
+        reach = [abs(x) / (a if x > 0 else b) if np.isfinite(x) else np.inf for x in centres]
+        bounce = 1 if reach[1] > reach[0] else 0
+        pitch = 1 - bounce
+        ride = self.ride_frequencies
+        ratio = hz[bounce] / hz[pitch]
+        top = max(hz)
+        checks = (
+            ("front ride frequency below the rear", bool(ride["front"] < ride["rear"]),
+             f"{ride['front']:.4g} Hz front, {ride['rear']:.4g} Hz rear"),
+            (f"bounce frequency below {BOUNCE_PITCH_MAX_RATIO:g} x the pitch frequency",
+             bool(ratio < BOUNCE_PITCH_MAX_RATIO), f"bounce/pitch = {ratio:.4g}"),
+            (f"body frequencies below about {FLAT_RIDE_MAX_HZ:g} Hz", bool(top < FLAT_RIDE_MAX_HZ),
+             f"bounce {hz[bounce]:.4g} Hz, pitch {hz[pitch]:.4g} Hz"),
+        )
+        return OlleyReport(self.dynamic_index, rates, ride, float(hz[bounce]), float(hz[pitch]),
+                           float(centres[bounce]), float(centres[pitch]), checks)
+
+
+def _centres(shapes: np.ndarray, length: float) -> np.ndarray:
+    """``-z / theta`` per mode (columns of *shapes*, heave then pitch first), ``inf`` for no pitch."""
+    z, theta = shapes[0], shapes[1]
+    scale = np.max(np.abs(np.vstack([shapes, theta * length])), axis=0)
+    no_pitch = np.abs(theta) * length <= NO_PITCH_RTOL * scale
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = -z / theta
+    x[no_pitch] = np.inf
+    return x

@@ -18,6 +18,7 @@ import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
+from typing import ClassVar
 
 import numpy as np
 
@@ -162,6 +163,11 @@ class QuarterCar(CarModel):
     8.705 and 74.98 rad/s
     """
 
+    #: The output plots and transmissibility use when none is named.
+    default_output: ClassVar[str] = "body"
+    #: The input plots and transmissibility use when none is named.
+    default_input: ClassVar[str] = "road"
+
     sprung_mass: float
     unsprung_mass: float
     suspension_stiffness: float
@@ -292,6 +298,8 @@ class QuarterCar(CarModel):
             name=self.name,
             static_outputs={"tire_force": self.static_tire_load,
                             "tire_deflection": self.static_tire_load / kt},
+            default_output=self.default_output,
+            default_input=self.default_input,
         )
 
     # -------------------------------------------------------- static loads

@@ -130,10 +130,11 @@ def test_half_car_default_road_has_the_wheelbase_delay():
         warnings.simplefilter("ignore", LinearityWarning)  # the paper's bumps lift this light car's tires
         err = modal_error(car, band=(0.5, 30.0))
         bare = modal_error(car.system(), band=(0.5, 30.0))
-    assert "rear a wheelbase behind" in err.road
-    assert "the same at every road input" in bare.road
-    assert err.inputs == ("road_front", "road_rear")
-    assert err.frf_error_db.shape == (len(err.outputs), 2, 400)
+    # the system carries the offsets (road_rear 2.2 m behind), so the car and its bare system agree
+    assert "rear a wheelbase behind" in err.road and "road_rear 2.2 m" in err.road
+    assert bare.road == err.road
+    assert err.inputs == ("road_front", "road_rear", "heave_force", "pitch_moment")
+    assert err.frf_error_db.shape == (len(err.outputs), 4, 400)
     i = err.outputs.index("heave")
     assert err.frf_max_db["heave"] == pytest.approx(np.max(np.abs(err.frf_error_db[i])), rel=1e-14)
 

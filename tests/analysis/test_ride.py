@@ -282,10 +282,10 @@ def test_half_car_axle_outputs():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", LinearityWarning)
         resp = ss.simulate(car.system(), {"road_front": BUMP}, speed=SPEED, t=T,
-                           outputs=["tire_force_front", "travel_rear"])
+                           outputs=["tire_force_front", "suspension_travel_rear"])
     f = resp.output("tire_force_front")
     rh = road_holding(resp, "tire_force_front", static_load=front)
     assert rh.rms == pytest.approx(np.sqrt(np.mean(f**2))) and rh.minimum_ratio == pytest.approx(f.min() / front)
     assert rh.lifts_off == bool((f < -front).any())
-    ws = working_space(resp, "travel_rear")
-    assert ws.range == pytest.approx((resp.output("travel_rear").min(), resp.output("travel_rear").max()))
+    ws = working_space(resp, "suspension_travel_rear")
+    assert ws.range == pytest.approx((resp.output("suspension_travel_rear").min(), resp.output("suspension_travel_rear").max()))

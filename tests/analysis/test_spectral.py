@@ -288,7 +288,7 @@ def test_half_car_delay_matches_explicit_sum():
     road = ss.ISO8608Road("C")
     res = spectral_response(model, road, speed=V, wheelbase=L)
     f = res.frequency
-    outputs = ["heave", "pitch", "travel_front", "tire_force_rear"]
+    outputs = ["heave", "pitch", "suspension_travel_front", "tire_force_rear"]
     coherent, incoherent = _by_hand(model, f, outputs, L / V)
     g_y = iso8608_time_psd(f, V, "C")
     for j, o in enumerate(outputs):
@@ -368,7 +368,7 @@ def test_result_interface():
     obj = types.SimpleNamespace(psd=lambda n: iso8608_psd(n, "C"), n_min=0.011, n_max=2.83)
     np.testing.assert_allclose(spectral_response(model, obj, speed=V, outputs=["body", "body_accel"]).density,
                                res.density, rtol=1e-14)
-    # the system may carry its own road offsets (none does yet): read by name
+    # the system may carry its own road offsets (the HalfCar does): read by name
     system = types.SimpleNamespace(road_names=("road_front", "road_rear"), name="x",
                                    road_offsets={"road_front": 0.0, "road_rear": 2.0})
     assert spectral._offsets(system, None, None, None) == {"road_front": 0.0, "road_rear": 2.0}
@@ -412,8 +412,10 @@ def test_bad_inputs_raise_typed_errors(kwargs, error, match):
 def test_bad_models_and_delays():
     car = _half_car()
     road = ss.ISO8608Road("C")
+    # a system with two road inputs and no road_offsets of its own needs delays (the HalfCar has offsets)
+    bare = car.system().replace(road_offsets={}, default_input=None)
     with pytest.raises(InvalidParameterError, match=r"road inputs \['road_front', 'road_rear'\] .* wheelbase=L"):
-        spectral_response(car.modal(), road, speed=V)
+        spectral_response(bare.modal(), road, speed=V)
     with pytest.raises(InvalidParameterError, match=r"missing: \['road_rear'\]"):
         spectral_response(car.modal(), road, speed=V, delays={"road_front": 0.0})
     with pytest.raises(InvalidParameterError, match="were both given"):
