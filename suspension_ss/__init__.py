@@ -32,7 +32,8 @@ from .paper.figure9 import Exceedance, exceedance
 from .results import SimulationResponse
 from .roads import ISO8608Road, RoadProfile, paper_road
 from .solvers import OutputChunk, frequency_response, modal_frf, simulate, stream, transmissibility
-from .solvers.frequency import PadeRoadModel, pade_road_model, road_delays
+from .solvers.frequency import road_delays
+from .solvers.pade import PadeRoadModel, pade_road_model
 from .sweeps import (
     MetricError,
     MonteCarloResult,
