@@ -7,6 +7,7 @@ import pytest
 
 from suspension_ss import (
     InvalidParameterError,
+    LinearityWarning,
     MechanicalSystem,
     ParameterTypeError,
     RoadInput,
@@ -289,7 +290,7 @@ def test_speed_profile():
 
 
 def test_exceedance_limits_take_the_outputs_unit():
-    from suspension_ss.errors import UnitError
+    from suspension_ss.errors import LinearityWarning, UnitError
 
     car = QuarterCar.mini_baja()
     resp = simulate(car.modal(), paper_road(), speed="10 mph", t=np.linspace(0, 2, 2001))
@@ -341,16 +342,20 @@ def test_half_car_two_roads_with_wheelbase_delay():
     bump = CosineBump(0.05, 0.5, start=2.0)
     t = np.linspace(0, 2, 2001)
     roads = {front: bump, rear: bump.shifted(2.7)}
-    a = simulate(modal, roads, speed=10.0, t=t)
-    b = simulate(modal, roads, speed=10.0, t=t, method="convolution")
+    # a 5 cm bump at 10 m/s lifts both tires of this car off the road: said, with when
+    with pytest.warns(LinearityWarning, match="tire_force_front.*first at t = 0.24"):
+        a = simulate(modal, roads, speed=10.0, t=t)
+    with pytest.warns(LinearityWarning):
+        b = simulate(modal, roads, speed=10.0, t=t, method="convolution")
     # the rear tire meets the bump 2.7 m / 10 m/s = 0.27 s after the front (270 samples)
     np.testing.assert_allclose(a.output(f"{rear}_elevation")[270:], a.output(f"{front}_elevation")[:-270], atol=1e-12)
     for name in ("heave", "pitch", "tire_force_front", "tire_force_rear"):
         ya, yb = a.output(name), b.output(name)
-        # wheel hop at ~70 rad/s, dt = 1 ms: (w dt)^2 / 12 = 4e-4; allow 2.5x
-        assert np.max(np.abs(ya - yb)) < 1e-3 * np.max(np.abs(ya)), name
+        # recursion and exact FOH convolution make the same single assumption: equal to round-off
+        assert np.max(np.abs(ya - yb)) < 1e-9 * np.max(np.abs(ya)), name
     # a road left out of the mapping is flat
-    only_front = simulate(modal, {front: bump}, speed=10.0, t=t)
+    with pytest.warns(LinearityWarning):
+        only_front = simulate(modal, {front: bump}, speed=10.0, t=t)
     assert np.all(only_front.output(f"{rear}_elevation") == 0)
 
 
