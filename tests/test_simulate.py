@@ -343,8 +343,11 @@ def test_half_car_two_roads_with_wheelbase_delay():
     t = np.linspace(0, 2, 2001)
     roads = {front: bump, rear: bump.shifted(2.7)}
     # a 5 cm bump at 10 m/s lifts both tires of this car off the road: said, with when
-    with pytest.warns(LinearityWarning, match="tire_force_front.*first at t = 0.24"):
+    with pytest.warns(LinearityWarning) as record:
         a = simulate(modal, roads, speed=10.0, t=t)
+    messages = sorted(str(w.message) for w in record)
+    assert "'tire_force_front'" in messages[0] and "first at t = 0.2428 s" in messages[0]
+    assert "'tire_force_rear'" in messages[1]
     with pytest.warns(LinearityWarning):
         b = simulate(modal, roads, speed=10.0, t=t, method="convolution")
     # the rear tire meets the bump 2.7 m / 10 m/s = 0.27 s after the front (270 samples)
