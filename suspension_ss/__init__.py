@@ -18,6 +18,7 @@ from .errors import (
     TimeStepWarning,
     UnitError,
 )
+from . import plots
 from .analysis import iso2631
 from .analysis.fourier import FourierSeries, fourier_series
 from .analysis.modal_error import ModalError, modal_error
@@ -31,6 +32,7 @@ from .models.stack import ModelStack, stack
 from .paper.figure9 import Exceedance, exceedance
 from .results import SimulationResponse
 from .roads import ISO8608Road, RoadProfile, paper_road
+from .scenarios import Scenario, ScenarioError, ScenarioResult
 from .solvers import OutputChunk, frequency_response, modal_frf, simulate, stream, transmissibility
 from .solvers.frequency import road_delays
 from .solvers.pade import PadeRoadModel, pade_road_model
@@ -50,6 +52,10 @@ from .vehicles.half_car import OlleyReport
 
 __all__ = [
     "iso2631",
+    "Scenario",
+    "ScenarioResult",
+    "ScenarioError",
+    "plots",
     "sweep",
     "pareto_front",
     "optimize",
