@@ -1,13 +1,20 @@
 """The command line: a thin layer over the library."""
 
 import io
+import json
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
+import pytest
 
 import suspension_ss as ss
-from suspension_ss.cli import main, run_demo
+from suspension_ss.cli import EXIT_FILESYSTEM, EXIT_INPUT, main, run_demo
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "scenarios"
+SCENARIOS = sorted(EXAMPLES.glob("*.toml"))
 
 
 def test_demo_prints_worksheet_and_writes_mode_shapes(tmp_path):
@@ -24,33 +31,39 @@ def test_demo_prints_worksheet_and_writes_mode_shapes(tmp_path):
 def test_modes_command_with_units(tmp_path, capsys):
     rc = main(["modes", "--sprung-mass", "300 kg", "--unsprung-mass", "40 kg",
                "--suspension-stiffness", "20 kN/m", "--tire-stiffness", "200 kN/m",
-               "--zeta", "0.3", "--output-dir", str(tmp_path)])
+               "--zeta", "0.3", "--output-dir", str(tmp_path / "out"), "--figures"])
     assert rc == 0
     text = capsys.readouterr().out
     expected = ss.QuarterCar(300, 40, 2e4, 2e5).modal().natural_frequencies
     assert f"{expected[0]:.5g}" in text
-    assert (tmp_path / "mode_shapes.png").exists()
+    assert (tmp_path / "out" / "mode_shapes.png").exists()  # figures only when asked
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["scalars"]["mode_1_natural_frequency"] == {
+        "value": expected[0], "unit": "rad/s", "description": "undamped, mode 1"}
 
 
 def test_modes_command_linkage_matches_library(tmp_path, capsys):
     rc = main(["modes", "--sprung-mass", "5.4 slug", "--unsprung-mass", "0.3 slug", "--tire-stiffness",
                "75 lbf/in", "--shock-stiffness", "200 lbf/in", "--mount-distance", "8 in", "--arm-length",
                "14 in", "--shock-angle", "56 deg", "--convention", "paper", "--zeta", "0.5", "0.15",
-               "--output-dir", str(tmp_path)])
+               ])
     assert rc == 0
-    assert "8.7049" in capsys.readouterr().out  # 8.705 rad/s, the paper's first mode
+    assert "8.7049" in capsys.readouterr().out
+    assert not list(tmp_path.iterdir())  # nothing written without -o  # 8.705 rad/s, the paper's first mode
 
 
 def test_modes_command_bad_unit_is_clear(tmp_path, capsys):
     rc = main(["modes", "--sprung-mass", "300 kg", "--unsprung-mass", "40 kg",
                "--suspension-stiffness", "20 kg", "--tire-stiffness", "200 kN/m", "--output-dir", str(tmp_path)])
-    assert rc == 2
-    assert "suspension_stiffness=20 kilogram has dimension [mass]" in capsys.readouterr().err
+    assert rc == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert "suspension_stiffness: 20 kilogram has dimension [mass]" in err and err.count("\n") == 1
 
 
 def test_console_script_entry_point_runs():
     proc = subprocess.run([sys.executable, "-m", "suspension_ss.cli", "--help"], capture_output=True, text=True)
     assert proc.returncode == 0 and "demo" in proc.stdout
+    assert "exit status" in proc.stdout and "3  filesystem problem" in proc.stdout
 
 
 def test_worksheet_steps_carry_values_and_units():
@@ -66,3 +79,87 @@ def test_worksheet_of_a_half_car_names_rotational_units():
     car = ss.HalfCar(200, 150, 1.2, 1.0, 10e3, 12e3)
     text = str(ss.modal_worksheet(car.modal(0.3)))
     assert "pitch [rad]" in text and "kg m^2 for rotations" in text
+
+
+def test_version(capsys):
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out.strip() == f"suspension-ss {ss.__version__}"
+
+
+def _values(summary):
+    return {k: v["value"] for k, v in summary["scalars"].items()}
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
+def test_each_shipped_scenario_runs_through_the_cli_and_equals_the_library(path, tmp_path, capsys):
+    out = tmp_path / "results"
+    assert main(["run", str(path), "-o", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    expected = ss.Scenario.from_toml(path).run()
+    values = _values(summary)
+    assert values.keys() == expected.scalars.keys()
+    for key, scalar in expected.scalars.items():
+        np.testing.assert_allclose(values[key], scalar.value, rtol=1e-12, atol=0, err_msg=key)
+        assert summary["scalars"][key]["unit"] == scalar.unit
+    assert summary["suspension_ss_version"] == ss.__version__
+    import hashlib
+    assert summary["scenario"]["sha256"] == hashlib.sha256(path.read_bytes()).hexdigest()
+    for name, table in expected.tables.items():
+        data = np.loadtxt(out / f"{name}.csv", delimiter=",", skiprows=1, ndmin=2)
+        np.testing.assert_array_equal(data, table.data)
+    assert not list(out.glob("*.png"))  # figures only with --figures
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temporary folder left
+
+
+def test_second_run_refuses_then_force_replaces(tmp_path, capsys):
+    path = EXAMPLES / "damping_sweep.toml"
+    out = tmp_path / "results"
+    assert main(["run", str(path), "-o", str(out)]) == 0
+    (out / "extra.txt").write_text("mine")
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    capsys.readouterr()
+    assert main(["run", str(path), "-o", str(out)]) == EXIT_FILESYSTEM
+    err = capsys.readouterr().err
+    assert "--force" in err and err.count("\n") == 1
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert main(["run", str(path), "-o", str(out), "--force", "--figures"]) == 0
+    names = {p.name for p in out.iterdir()}
+    assert "extra.txt" not in names and {"summary.json", "sweep.csv", "sweep.png"} <= names
+    assert [p.name for p in tmp_path.iterdir()] == ["results"]
+
+
+def test_refuses_symlinks_and_files_in_the_way(tmp_path, capsys):
+    path = str(EXAMPLES / "damping_sweep.toml")
+    real = tmp_path / "real"
+    real.mkdir()
+    link = tmp_path / "link"
+    os.symlink(real, link)
+    assert main(["run", path, "-o", str(link), "--force"]) == EXIT_FILESYSTEM
+    assert "symbolic link" in capsys.readouterr().err and not list(real.iterdir())
+    (tmp_path / "file").write_text("x")
+    assert main(["run", path, "-o", str(tmp_path / "file")]) == EXIT_FILESYSTEM
+    assert main(["run", path, "-o", "/proc/no/such/dir"]) == EXIT_FILESYSTEM
+    errors = capsys.readouterr().err.splitlines()
+    assert len(errors) == 2 and all(e.startswith("suspension-ss: error:") for e in errors)
+
+
+def test_one_off_commands(tmp_path, capsys):
+    paper = str(EXAMPLES / "mini_baja_paper.toml")
+    assert main(["modes", paper, "--json"]) == 0
+    modes = json.loads(capsys.readouterr().out)
+    assert round(modes["scalars"]["mode_1_natural_frequency"]["value"], 3) == 8.705  # the paper's 8.705 rad/s
+    assert main(["simulate", paper, "-o", str(tmp_path / "sim")]) == 0
+    assert sorted(p.name for p in (tmp_path / "sim").iterdir()) == ["summary.json", "time.csv"]
+    assert main(["transmissibility", paper, "-o", str(tmp_path / "tr")]) == 0
+    assert (tmp_path / "tr" / "transmissibility.csv").exists()
+    assert main(["sweep", paper]) == EXIT_INPUT  # no [sweep] table
+    assert "[sweep]" in capsys.readouterr().err
+
+
+def test_bad_scenario_is_one_line_with_status_2(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[vehicle]\nmodel = "quarter_car"\nsprung_mass = "__import__(\'os\')"\n')
+    assert main(["run", str(bad), "-o", str(tmp_path / "out")]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "bad.toml:3:" in err and "sprung_mass" in err
+    assert not (tmp_path / "out").exists()

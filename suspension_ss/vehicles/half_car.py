@@ -378,6 +378,90 @@ class HalfCar(CarModel):
             changes["wheelbase"] = None
         return dataclasses.replace(self, **changes)
 
+    # ------------------------------------------------------- save and load
+    def to_dict(self) -> dict:
+        """Every parameter as a plain mapping, quantities as strings with SI units.
+
+        The mapping is what a scenario file's ``[vehicle]`` table holds (and what
+        :meth:`from_dict` reads): ``"model": "half_car"``, ``"name"``, every
+        mass, inertia, distance, rate and damper as ``"<float> <unit>"`` in SI
+        units (``repr`` of the stored float: the round trip is exact), the motion
+        ratios as numbers, ``"zeta"`` when set, and the tire data and
+        ``force_position`` when given.  The wheelbase is ``a + b`` and left out.
+
+        Returns
+        -------
+        dict
+            JSON- and TOML-serialisable.
+
+        Examples
+        --------
+        >>> car = HalfCar.mini_baja()
+        >>> HalfCar.from_dict(car.to_dict()) == car
+        True
+        """
+        def q(value, unit):
+            return f"{float(value)!r} {unit}"
+
+        units = {"body_mass": "kg", "pitch_inertia": "kg*m**2", "front_distance": "m", "rear_distance": "m",
+                 "front_stiffness": "N/m", "rear_stiffness": "N/m", "front_damping": "N*s/m",
+                 "rear_damping": "N*s/m", "front_unsprung_mass": "kg", "rear_unsprung_mass": "kg",
+                 "front_tire_stiffness": "N/m", "rear_tire_stiffness": "N/m", "front_tire_damping": "N*s/m",
+                 "rear_tire_damping": "N*s/m", "seat_position": "m", "force_position": "m",
+                 "reference_speed": "m/s"}
+        out = {"model": "half_car", "name": self.name}
+        for key, unit in units.items():
+            value = getattr(self, key)
+            if value is not None:
+                out[key] = q(value, unit)
+        out["front_motion_ratio"] = float(self.front_motion_ratio)
+        out["rear_motion_ratio"] = float(self.rear_motion_ratio)
+        if self.zeta is not None:
+            out["zeta"] = [float(z) for z in np.atleast_1d(self.zeta)] if np.ndim(self.zeta) else float(self.zeta)
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping) -> HalfCar:
+        """The half car a mapping describes, as written by :meth:`to_dict`.
+
+        Parameters
+        ----------
+        data : Mapping
+            Parameter names to values (SI floats, quantities or strings with
+            units); ``"model"``, if given, must be ``"half_car"``.
+
+        Returns
+        -------
+        HalfCar
+
+        Raises
+        ------
+        InvalidParameterError
+            For an unknown or missing key, or another model.
+        ParameterTypeError
+            For a *data* that is not a mapping.
+        """
+        if not isinstance(data, Mapping):
+            raise ParameterTypeError(f"data={describe(data)}: expected a mapping of parameter names to values")
+        data = dict(data)
+        model = data.pop("model", "half_car")
+        if model != "half_car":
+            raise InvalidParameterError(f"model={model!r}: HalfCar.from_dict reads model='half_car'")
+        if isinstance(data.get("zeta"), list):
+            data["zeta"] = tuple(data["zeta"])
+        fields = [f for f in dataclasses.fields(cls) if f.init]
+        names = {f.name for f in fields}
+        unknown = sorted(set(data) - names)
+        if unknown:
+            raise InvalidParameterError(
+                f"{unknown[0]}={describe(data[unknown[0]])}: not a HalfCar parameter; expected one of {sorted(names)}"
+            )
+        missing = [f.name for f in fields if f.default is dataclasses.MISSING and f.name not in data]
+        if missing:
+            raise InvalidParameterError(f"{missing[0]} is missing: HalfCar.from_dict needs "
+                                        f"{[f.name for f in fields if f.default is dataclasses.MISSING]}")
+        return cls(**data)
+
     # ------------------------------------------------------------ geometry
     @property
     def with_tires(self) -> bool:

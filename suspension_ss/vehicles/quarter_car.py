@@ -264,6 +264,116 @@ class QuarterCar(CarModel):
             zeta=(0.5, 0.15), wheel_radius="0.5 ft", name="Mini-Baja front quarter car",
         )
 
+    # ------------------------------------------------------- save and load
+    def to_dict(self) -> dict:
+        """Every parameter as a plain mapping, quantities as strings with SI units.
+
+        The mapping is what a scenario file's ``[vehicle]`` table holds (and what
+        :meth:`from_dict` reads): ``"model": "quarter_car"``, ``"name"``, the
+        masses, rates and dampers as ``"<float> <unit>"`` strings in SI units
+        (``repr`` of the stored float, so the round trip is exact), ``"zeta"``
+        when set, ``"wheel_radius"`` when set, and, for a car built
+        :meth:`from_linkage`, the shock's rates, ``mount_distance``,
+        ``arm_length``, ``shock_angle`` and ``convention`` in place of the wheel
+        rates they give.
+
+        Returns
+        -------
+        dict
+            JSON- and TOML-serialisable.
+
+        Examples
+        --------
+        >>> data = QuarterCar(300, 40, 2e4, 2e5).to_dict()
+        >>> data["sprung_mass"], data["suspension_stiffness"]
+        ('300.0 kg', '20000.0 N/m')
+        >>> QuarterCar.from_dict(data) == QuarterCar(300, 40, 2e4, 2e5)
+        True
+        """
+        def q(value, unit):
+            return f"{float(value)!r} {unit}"
+
+        out = {"model": "quarter_car", "name": self.name,
+               "sprung_mass": q(self.sprung_mass, "kg"), "unsprung_mass": q(self.unsprung_mass, "kg"),
+               "tire_stiffness": q(self.tire_stiffness, "N/m"), "tire_damping": q(self.tire_damping, "N*s/m")}
+        link = self.linkage
+        if link is None:
+            out["suspension_stiffness"] = q(self.suspension_stiffness, "N/m")
+            out["suspension_damping"] = q(self.suspension_damping, "N*s/m")
+        else:
+            out.update(shock_stiffness=q(link.shock_stiffness, "N/m"), shock_damping=q(link.shock_damping, "N*s/m"),
+                       mount_distance=q(link.mount_distance, "m"), arm_length=q(link.arm_length, "m"),
+                       shock_angle=q(link.shock_angle, "rad"), convention=link.convention)
+        if self.zeta is not None:
+            out["zeta"] = [float(z) for z in np.atleast_1d(self.zeta)] if np.ndim(self.zeta) else float(self.zeta)
+        if self.wheel_radius is not None:
+            out["wheel_radius"] = q(self.wheel_radius, "m")
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping) -> QuarterCar:
+        """The quarter car a mapping describes, as written by :meth:`to_dict`.
+
+        Parameters
+        ----------
+        data : Mapping
+            Parameter names to values (SI floats, quantities or strings with
+            units); ``"model"``, if given, must be ``"quarter_car"``.  With any of
+            the linkage keys (``shock_stiffness``, ``mount_distance``, ...) the car
+            is built :meth:`from_linkage` and the wheel rates must be left out.
+
+        Returns
+        -------
+        QuarterCar
+
+        Raises
+        ------
+        InvalidParameterError
+            For an unknown key, another model, or wheel rates given with a linkage.
+        ParameterTypeError
+            For a *data* that is not a mapping.
+        """
+        if not isinstance(data, Mapping):
+            raise ParameterTypeError(f"data={data!r}: expected a mapping of parameter names to values")
+        data = dict(data)
+        model = data.pop("model", "quarter_car")
+        if model != "quarter_car":
+            raise InvalidParameterError(f"model={model!r}: QuarterCar.from_dict reads model='quarter_car'")
+        if isinstance(data.get("zeta"), list):
+            data["zeta"] = tuple(data["zeta"])
+        common = {"sprung_mass", "unsprung_mass", "tire_stiffness", "tire_damping", "zeta", "wheel_radius", "name"}
+        linkage = {"shock_stiffness", "shock_damping", "mount_distance", "arm_length", "shock_angle", "convention"}
+        direct = {"suspension_stiffness", "suspension_damping"}
+        unknown = sorted(set(data) - common - linkage - direct)
+        if unknown:
+            raise InvalidParameterError(
+                f"{unknown[0]}={data[unknown[0]]!r}: not a QuarterCar parameter; expected one of "
+                f"{sorted(common | linkage | direct)}"
+            )
+        if set(data) & linkage:
+            both = sorted(set(data) & direct)
+            if both:
+                raise InvalidParameterError(
+                    f"{both[0]}={data[both[0]]!r} given with a linkage: the linkage sets the wheel rates; "
+                    "give the shock's rates or the wheel rates, not both"
+                )
+            for key in ("sprung_mass", "unsprung_mass", "shock_stiffness", "tire_stiffness"):
+                if key not in data:
+                    raise InvalidParameterError(f"{key} is missing: a linkage car needs sprung_mass, "
+                                                "unsprung_mass, shock_stiffness and tire_stiffness")
+            args = [data.pop(k) for k in ("sprung_mass", "unsprung_mass", "shock_stiffness", "tire_stiffness")]
+            for key in ("mount_distance", "arm_length", "shock_angle"):
+                if key not in data:
+                    raise InvalidParameterError(f"{key} is missing: a linkage car needs mount_distance, "
+                                                "arm_length and shock_angle")
+            return cls.from_linkage(*args, **data)
+        missing = [k for k in ("sprung_mass", "unsprung_mass", "suspension_stiffness", "tire_stiffness")
+                   if k not in data]
+        if missing:
+            raise InvalidParameterError(f"{missing[0]} is missing: QuarterCar.from_dict needs sprung_mass, "
+                                        "unsprung_mass, suspension_stiffness (or a linkage) and tire_stiffness")
+        return cls(**data)
+
     # ------------------------------------------------------------- models
     @property
     def motion_ratio(self) -> float:

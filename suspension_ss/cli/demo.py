@@ -1,12 +1,11 @@
-"""Command-line interface: ``suspension-ss demo``, ``suspension-ss modes`` and ``suspension-ss half``.
+"""The worked examples of the command line: ``suspension-ss demo``, ``half`` and the worksheet of ``modes``.
 
-A thin layer over the library: each command builds a model with the public API,
-prints the worksheet and writes figures into an output folder it names.
+Each builds a model with the public API, prints the worksheet and (for ``demo``
+and ``half``, as they always have) writes figures into an output folder it names.
 """
 
 from __future__ import annotations
 
-import argparse
 import sys
 import warnings
 from pathlib import Path
@@ -15,19 +14,19 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .analysis.worksheet import half_car_worksheet, modal_worksheet
-from .errors import LinearityWarning, SuspensionError
-from .paper.figure9 import paper_figure9
-from .plots.frequency import plot_ride_transmissibility, plot_transmissibility
-from .plots.modes import plot_mode_shapes
-from .plots.time import plot_excitation, plot_figure9, plot_response
-from .roads import CosineBump
-from .solvers.frequency import transmissibility
-from .solvers.simulate import simulate
-from .vehicles.half_car import HalfCar
-from .vehicles.quarter_car import QuarterCar
+from ..analysis.worksheet import half_car_worksheet, modal_worksheet
+from ..errors import LinearityWarning
+from ..paper.figure9 import paper_figure9
+from ..plots.frequency import plot_ride_transmissibility, plot_transmissibility
+from ..plots.modes import plot_mode_shapes
+from ..plots.time import plot_excitation, plot_figure9, plot_response
+from ..roads import CosineBump
+from ..solvers.frequency import transmissibility
+from ..solvers.simulate import simulate
+from ..vehicles.half_car import HalfCar
+from ..vehicles.quarter_car import QuarterCar
 
-__all__ = ["main"]
+__all__ = ["run_demo", "run_half", "print_worksheet", "DEFAULT_OUTPUT"]
 
 DEFAULT_OUTPUT = "suspension_ss_output"
 
@@ -121,27 +120,37 @@ def _figure9(car, folder: Path, out) -> list[Path]:
     return [_save(plot_figure9(data).figure, folder, "figure9_time_response.png")]
 
 
-def run_modes(args, out=None) -> list[Path]:
-    """Worksheet and mode-shape figure for a quarter car given on the command line."""
-    matplotlib.use("Agg")
+def print_worksheet(car, out=None) -> None:
+    """Print the modal worksheet of a car, with its parameters.
+
+    Parameters
+    ----------
+    car : QuarterCar or HalfCar
+        The car.
+    out : file-like, optional
+        Where to print; default standard output.
+    """
     out = out or sys.stdout
-    common = dict(zeta=args.zeta if args.zeta is None or len(args.zeta) != 1 else args.zeta[0])
-    if args.shock_stiffness is not None:
-        car = QuarterCar.from_linkage(
-            args.sprung_mass, args.unsprung_mass, args.shock_stiffness, args.tire_stiffness,
-            mount_distance=args.mount_distance, arm_length=args.arm_length, shock_angle=args.shock_angle,
-            shock_damping=args.shock_damping, tire_damping=args.tire_damping,
-            convention=args.convention, **common,
-        )
+    if isinstance(car, HalfCar):
+        print(half_car_worksheet(car), file=out)
     else:
-        car = QuarterCar(args.sprung_mass, args.unsprung_mass, args.suspension_stiffness, args.tire_stiffness,
-                         args.suspension_damping, args.tire_damping, **common)
-    _, written = _report(car, Path(args.output_dir), out)
-    return written
+        print(modal_worksheet(car.modal(), parameters=_car_parameters(car)), file=out)
 
 
 def run_half(args, out=None) -> list[Path]:
     """The Mini-Baja half car: worksheet with Olley's report, and its figures on one road.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``speed``, ``no_tires`` and ``output_dir``.
+    out : file-like, optional
+        Where to print; default standard output.
+
+    Returns
+    -------
+    list of Path
+        The files written.
 
     Writes the mode shapes, the heave and pitch transmissibility from the single
     road at the speed given (the wheelbase-filtering zeros), and the response to
@@ -172,61 +181,3 @@ def run_half(args, out=None) -> list[Path]:
           f"peak pitch {np.max(np.abs(resp.output('pitch'))):.4g} rad, rear delayed {car.wheelbase / v:.4g} s",
           file=out)
     return written
-
-
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="suspension-ss", description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest="command", required=True)
-    demo = sub.add_parser("demo", help="the paper's Mini-Baja quarter car, end to end")
-    demo.add_argument("--output-dir", default=DEFAULT_OUTPUT, help=f"folder for figures (default {DEFAULT_OUTPUT})")
-    modes = sub.add_parser(
-        "modes", help="modal worksheet of a quarter car given with units",
-        description="Values take units, e.g. --sprung-mass '5.4 slug' --tire-stiffness '75 lbf/in'; "
-                    "bare numbers are SI. Give --suspension-stiffness, or --shock-stiffness with the linkage.",
-    )
-    modes.add_argument("--sprung-mass", required=True)
-    modes.add_argument("--unsprung-mass", required=True)
-    modes.add_argument("--tire-stiffness", required=True)
-    modes.add_argument("--tire-damping", default="0 N*s/m")
-    modes.add_argument("--suspension-stiffness", help="vertical wheel rate")
-    modes.add_argument("--suspension-damping", default="0 N*s/m")
-    modes.add_argument("--shock-stiffness", help="shock rate on the lower A-arm (needs the linkage options)")
-    modes.add_argument("--shock-damping", default="0 N*s/m")
-    modes.add_argument("--mount-distance", help="l1, pivot to shock mount")
-    modes.add_argument("--arm-length", help="l2, pivot to wheel")
-    modes.add_argument("--shock-angle", default="0 deg", help="from vertical, e.g. '56 deg'")
-    modes.add_argument("--convention", default="virtual_work", choices=["virtual_work", "paper"])
-    modes.add_argument("--zeta", type=float, nargs="+", help="modal damping ratio(s), one or one per mode")
-    modes.add_argument("--output-dir", default=DEFAULT_OUTPUT)
-    half = sub.add_parser("half", help="the Mini-Baja half car (heave and pitch) on one road, with Olley's report")
-    half.add_argument("--speed", default="10 mph", help="vehicle speed, e.g. '10 mph' (default) or '15 km/h'")
-    half.add_argument("--no-tires", action="store_true", help="rigid tires: the body alone on its wheel rates")
-    half.add_argument("--output-dir", default=DEFAULT_OUTPUT)
-    return parser
-
-
-def main(argv=None) -> int:
-    """Entry point of the ``suspension-ss`` console script."""
-    parser = _parser()
-    args = parser.parse_args(argv)
-    try:
-        if args.command == "demo":
-            written = run_demo(args.output_dir)
-        elif args.command == "half":
-            written = run_half(args)
-        else:
-            if args.shock_stiffness is None and args.suspension_stiffness is None:
-                parser.error("give --suspension-stiffness, or --shock-stiffness with --mount-distance and --arm-length")
-            if args.shock_stiffness is not None and (args.mount_distance is None or args.arm_length is None):
-                parser.error("--shock-stiffness needs --mount-distance and --arm-length")
-            written = run_modes(args)
-    except SuspensionError as err:
-        print(f"suspension-ss: error: {err}", file=sys.stderr)
-        return 2
-    for path in written:
-        print(f"wrote {path}")
-    return 0
-
-
-if __name__ == "__main__":  # pragma: no cover
-    raise SystemExit(main())

@@ -1,0 +1,61 @@
+"""Scenario files: a study described in TOML, checked against a schema, run by the library.
+
+A scenario file has these tables (every quantity a number in SI units or a
+string with units, e.g. ``"5.4 slug"``; nothing is ever evaluated)::
+
+    name = "Mini-Baja over the paper's road"
+
+    [vehicle]                    # model = "quarter_car" or "half_car"
+    model = "quarter_car"
+    preset = "mini_baja"         # optional: start from the paper's car...
+    sprung_mass = "5.4 slug"     # ...and change any parameter (QuarterCar.to_dict() keys)
+
+    [damping]                    # zeta = [0.5, 0.15], or physical = true
+    zeta = [0.5, 0.15]
+
+    [road]                       # type = paper | bump | iso8608 | csv | sine | step | pothole | flat
+    type = "paper"
+
+    [run]
+    speed = "10 mph"
+    duration = "4 s"
+    dt = "1 ms"
+    analyses = ["modes", "simulate", "comfort", "road_holding", "working_space", "transmissibility", "sweep"]
+
+    [outputs]                    # optional: what to tabulate and evaluate
+    time = ["body", "body_accel"]
+    transmissibility = ["body", "body_accel"]
+
+    [sweep]                      # optional: one vehicle parameter over values
+    parameter = "suspension_damping"
+    values = ["300 N*s/m", "600 N*s/m"]
+    metrics = ["a_w", "tire_load_rms"]
+
+:meth:`Scenario.from_toml` reads and checks a file, :meth:`Scenario.run`
+returns a :class:`ScenarioResult`; every problem in a file raises a
+:class:`ScenarioError` subclass whose one-line message names the file, the
+line and the key.
+"""
+
+from .scenario import ResultTable, Scalar, Scenario, ScenarioResult
+from .schema import (
+    ScenarioError,
+    ScenarioKeyError,
+    ScenarioSyntaxError,
+    ScenarioTypeError,
+    ScenarioUnitError,
+    ScenarioValueError,
+)
+
+__all__ = [
+    "Scenario",
+    "ScenarioResult",
+    "ResultTable",
+    "Scalar",
+    "ScenarioError",
+    "ScenarioSyntaxError",
+    "ScenarioKeyError",
+    "ScenarioTypeError",
+    "ScenarioUnitError",
+    "ScenarioValueError",
+]

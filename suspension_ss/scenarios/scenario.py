@@ -1,0 +1,664 @@
+"""A study described by a file: :class:`Scenario` builds it, :meth:`Scenario.run` computes it.
+
+The file is TOML; its tables are checked by :mod:`suspension_ss.scenarios.schema`
+against :mod:`suspension_ss.scenarios.spec`, the car built with
+:meth:`QuarterCar.from_dict` / :meth:`HalfCar.from_dict`, the road from its
+``type``, and :meth:`Scenario.run` calls the library's own functions
+(:func:`~suspension_ss.simulate`, :func:`~suspension_ss.transmissibility`,
+:func:`~suspension_ss.iso2631.evaluate`, :func:`~suspension_ss.road_holding`,
+:func:`~suspension_ss.working_space`, :func:`~suspension_ss.sweep`), so its
+numbers are the library's.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import hashlib
+import importlib.metadata
+import io
+import json
+import re
+import tomllib
+import warnings
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+
+from ..analysis import iso2631
+from ..analysis.ride import road_holding, working_space
+from ..errors import ParameterTypeError, SuspensionError
+from ..roads import CosineBump, Flat, HalfSineBump, ISO8608Road, Pothole, SampledProfile, SineWave, Step, paper_road
+from ..solvers.frequency import ratio_unit, transmissibility
+from ..solvers.simulate import simulate
+from ..sweeps import sweep
+from ..units import DIMENSIONS
+from ..vehicles.half_car import HalfCar
+from ..vehicles.quarter_car import QuarterCar
+from . import spec
+from .schema import (
+    _QUANTITY,
+    Location,
+    ScenarioError,
+    ScenarioKeyError,
+    ScenarioSyntaxError,
+    ScenarioTypeError,
+    ScenarioValueError,
+    check_table,
+    check_value,
+)
+
+__all__ = ["Scenario", "ScenarioResult", "ResultTable", "Scalar"]
+
+_CARS = {"quarter_car": QuarterCar, "half_car": HalfCar}
+
+#: Outputs tabulated against time and frequency when ``[outputs]`` names none.
+DEFAULT_OUTPUTS = {
+    "quarter_car": {"time": ["body", "wheel", "body_accel", "stroke", "tire_force"],
+                    "transmissibility": ["body", "body_accel", "suspension_travel", "tire_deflection"],
+                    "comfort": "body_accel", "tire_force": "tire_force", "travel": "stroke"},
+    "half_car": {"time": ["heave", "pitch", "body_accel_seat", "stroke_front", "stroke_rear"],
+                 "transmissibility": ["heave", "pitch", "body_accel_seat"],
+                 "comfort": "body_accel_seat", "tire_force": "tire_force_front", "travel": "stroke_front"},
+}
+
+
+def _version() -> str:
+    try:
+        return importlib.metadata.version("suspension_ss")
+    except importlib.metadata.PackageNotFoundError:  # pragma: no cover - not installed
+        return "unknown"
+
+
+@dataclass(frozen=True)
+class Scalar:
+    """One scalar result and its unit.
+
+    Attributes
+    ----------
+    value : float
+        The value, in SI units.
+    unit : str
+        Its unit (``""`` for a pure number).
+    description : str
+        What it is.
+    """
+
+    value: float
+    unit: str
+    description: str = ""
+
+
+@dataclass(frozen=True, eq=False)
+class ResultTable:
+    """A result against time, frequency or a swept parameter: named columns with units.
+
+    Attributes
+    ----------
+    name : str
+        ``"time"``, ``"transmissibility"`` or ``"sweep"`` (the CSV file's stem).
+    kind : str
+        ``"time"``, ``"frequency"`` or ``"sweep"``.
+    columns : tuple of str
+        Column names; the first is the abscissa.
+    units : tuple of str
+        One unit per column.
+    data : numpy.ndarray
+        Shape ``(n_rows, n_columns)``, read-only.
+    """
+
+    name: str
+    kind: str
+    columns: tuple
+    units: tuple
+    data: np.ndarray
+
+    def column(self, name: str) -> np.ndarray:
+        """The column *name*.
+
+        Parameters
+        ----------
+        name : str
+            One of :attr:`columns`.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        return self.data[:, self.columns.index(name)]
+
+    def to_csv(self) -> str:
+        """The table as CSV text: a header ``name [unit]`` and every value as ``repr`` of its float.
+
+        Returns
+        -------
+        str
+        """
+        out = io.StringIO()
+        out.write(",".join(f"{c} [{u}]" if u else c for c, u in zip(self.columns, self.units)) + "\n")
+        for row in self.data:
+            out.write(",".join(repr(float(v)) for v in row) + "\n")
+        return out.getvalue()
+
+
+@dataclass(frozen=True, eq=False)
+class ScenarioResult:
+    """What :meth:`Scenario.run` computed.
+
+    Attributes
+    ----------
+    scenario : Scenario
+        The scenario run.
+    scalars : Mapping of str to Scalar
+        Every scalar result with its unit, e.g. ``"mode_1_frequency_hz"``, ``"a_w"``.
+    labels : Mapping of str to str
+        Results in words (the ISO 2631 comfort label).
+    tables : Mapping of str to ResultTable
+        Results against time (``"time"``), frequency (``"transmissibility"``) or
+        the swept parameter (``"sweep"``).
+    response : SimulationResponse or None
+        The time response, when one was simulated.
+    model : ModalModel or MechanicalSystem
+        The model the analyses ran on.
+    version : str
+        The package version that computed it.
+    """
+
+    scenario: Any
+    scalars: Mapping
+    labels: Mapping
+    tables: Mapping
+    response: Any
+    model: Any
+    version: str
+
+    def summary(self) -> dict:
+        """Every scalar with its unit, the labels, the version and the scenario's hash, for JSON.
+
+        Returns
+        -------
+        dict
+        """
+        return {
+            "suspension_ss_version": self.version,
+            "scenario": {"name": self.scenario.name, "path": self.scenario.path,
+                         "sha256": self.scenario.sha256, "analyses": list(self.scenario.analyses)},
+            "scalars": {k: {"value": s.value, "unit": s.unit, "description": s.description}
+                        for k, s in self.scalars.items()},
+            "labels": dict(self.labels),
+            "tables": {k: {"kind": t.kind, "columns": list(t.columns), "units": list(t.units),
+                           "file": f"{k}.csv"} for k, t in self.tables.items()},
+        }
+
+    def to_json(self) -> str:
+        """:meth:`summary` as JSON text (floats exactly, by ``repr``).
+
+        Returns
+        -------
+        str
+        """
+        return json.dumps(self.summary(), indent=2, allow_nan=True) + "\n"
+
+
+def _build_car(cls, base: dict, params: Mapping):
+    """The car of *base* with *params* changed (a module-level function, so sweeps can pickle it)."""
+    data = dict(base)
+    if {"suspension_stiffness", "suspension_damping"} & set(params):
+        for key in ("shock_stiffness", "shock_damping", "mount_distance", "arm_length", "shock_angle", "convention"):
+            data.pop(key, None)
+    data.update(params)
+    return cls.from_dict(data)
+
+
+def _sweep_builder(cls, base: dict, zeta, **params):
+    car = _build_car(cls, base, params)
+    return car if zeta == "keep" else dataclasses.replace(car, zeta=zeta)
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A study: a car, its damping, a road, a speed and time grid, and the analyses to run.
+
+    Build with :meth:`from_toml` or :meth:`from_dict`; every value is checked
+    there, so :meth:`run` only computes.
+
+    Attributes
+    ----------
+    name : str
+        The study's name.
+    description : str
+        What it is.
+    car : QuarterCar or HalfCar
+        The car.
+    model_kind : str
+        ``"modal"`` (the modal model with :attr:`zeta`) or ``"physical"`` (the
+        full-state model with the dampers).
+    zeta : tuple of float or None
+        Modal damping ratios; ``None`` projects the dampers (or uses the car's).
+    road : RoadProfile
+        The road.
+    speed : float
+        Vehicle speed (m/s).
+    t : numpy.ndarray
+        Time grid (s).
+    method : str
+        Time solver.
+    analyses : tuple of str
+        What :meth:`run` computes, in order.
+    outputs : Mapping
+        The ``[outputs]`` settings, defaults filled in.
+    sweep : Mapping or None
+        The ``[sweep]`` settings.
+    path : str
+        The file read (``"<dict>"`` for a mapping).
+    sha256 : str
+        Hash of the file's bytes (of the canonical JSON of a mapping).
+    data : Mapping
+        The raw tables, as read.
+    """
+
+    name: str
+    description: str
+    car: Any
+    model_kind: str
+    zeta: tuple | None
+    road: Any
+    speed: float
+    t: np.ndarray
+    method: str
+    analyses: tuple
+    outputs: Mapping
+    sweep: Mapping | None
+    path: str = "<dict>"
+    sha256: str = ""
+    data: Mapping = field(default_factory=dict, repr=False)
+
+    # ---------------------------------------------------------- readers
+    @classmethod
+    def from_toml(cls, path) -> Scenario:
+        """Read and check a scenario file.
+
+        Parameters
+        ----------
+        path : str or path-like
+            The TOML file.
+
+        Returns
+        -------
+        Scenario
+
+        Raises
+        ------
+        ScenarioError
+            A subclass naming the file, the line and the key, for any problem:
+            unreadable file or malformed TOML (:class:`ScenarioSyntaxError`),
+            unknown or missing keys (:class:`ScenarioKeyError`), wrong types
+            (:class:`ScenarioTypeError`), bad units (:class:`ScenarioUnitError`),
+            unusable values (:class:`ScenarioValueError`).
+        """
+        shown = str(path)
+        try:
+            raw = Path(path).read_bytes()
+        except (OSError, ValueError) as err:
+            raise ScenarioSyntaxError(f"cannot read the scenario file ({err.__class__.__name__}: "
+                                      f"{getattr(err, 'strerror', None) or err})", shown) from None
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as err:
+            raise ScenarioSyntaxError(f"the file is not UTF-8 text (byte {err.start})", shown) from None
+        try:
+            data = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as err:
+            message = str(err)
+            match = re.search(r"\(at line (\d+), column \d+\)", message)
+            line = int(match.group(1)) if match else None
+            message = re.sub(r"\s*\(at (line \d+, column \d+|end of document)\)", "", message)
+            raise ScenarioSyntaxError(f"malformed TOML: {message}", shown, line) from None
+        except RecursionError:
+            raise ScenarioSyntaxError("malformed TOML: nested too deeply", shown) from None
+        return cls._from_tables(data, Location(shown, text), hashlib.sha256(raw).hexdigest(),
+                                Path(path).resolve().parent)
+
+    @classmethod
+    def from_dict(cls, data: Mapping, *, base_dir=".", source: str = "<dict>") -> Scenario:
+        """Check and build a scenario from a mapping with the file's tables.
+
+        Parameters
+        ----------
+        data : Mapping
+            ``{"vehicle": {...}, "road": {...}, "run": {...}, ...}`` as
+            :func:`tomllib.loads` returns for a scenario file.
+        base_dir : str or path-like
+            Folder that relative paths (a CSV road's) are relative to.
+        source : str
+            What to call the scenario in messages (default ``"<dict>"``).
+
+        Returns
+        -------
+        Scenario
+
+        Raises
+        ------
+        ScenarioError
+            As for :meth:`from_toml` (the file named ``<dict>``, without lines).
+        """
+        if not isinstance(data, Mapping):
+            raise ScenarioTypeError(f"{data!r:.40}: expected a mapping of tables", source)
+        try:
+            canonical = json.dumps(data, sort_keys=True, default=str).encode()
+        except (TypeError, ValueError):
+            canonical = repr(data).encode()
+        return cls._from_tables(data, Location(source), hashlib.sha256(canonical).hexdigest(), Path(base_dir))
+
+    @classmethod
+    def _from_tables(cls, data: Mapping, where: Location, digest: str, base_dir: Path) -> Scenario:
+        for key, value in data.items():
+            line = where.line("", str(key)) or where.line(str(key))
+            if key not in spec.TOP_LEVEL:
+                raise ScenarioKeyError(f"unknown table or key {str(key)[:40]!r}; a scenario has "
+                                       f"{list(spec.TOP_LEVEL)}", where.path, line, str(key)[:40])
+            if key in ("name", "description") and not isinstance(value, str):
+                raise ScenarioTypeError(f"{value!r:.40}: expected a string", where.path, line, key)
+        if "vehicle" not in data:
+            raise where.error(ScenarioKeyError, "missing table [vehicle]", "vehicle")
+        car = _vehicle(data["vehicle"], where)
+        if "road" not in data:
+            raise where.error(ScenarioKeyError, "missing table [road]", "road")
+        damping = check_table(spec.DAMPING, data.get("damping"), where)
+        if "zeta" in damping and damping.get("physical"):
+            raise where.error(ScenarioValueError, "give zeta or physical = true, not both", "damping", "physical")
+        run = check_table(spec.RUN, data.get("run"), where)
+        speed = run.get("speed", 4.4704)  # 10 mph
+        duration, dt = run.get("duration", 2.0), run.get("dt", 1e-3)
+        n_t = round(duration / dt) + 1
+        if n_t > spec.MAX_SAMPLES or n_t < 2:
+            raise where.error(ScenarioValueError, f"duration / dt gives {n_t} samples: expected 2 to "
+                              f"{spec.MAX_SAMPLES}", "run", "dt")
+        t = np.arange(n_t) * dt
+        t.setflags(write=False)
+        road = _road(data["road"], where, speed, base_dir)
+        model = data["vehicle"].get("model")
+        outputs = {**DEFAULT_OUTPUTS[model], "input": "road", "f_min": 0.1, "f_max": 100.0, "n_f": 500,
+                   "weighting": "Wk"}
+        outputs.update(check_table(spec.OUTPUTS, data.get("outputs"), where))
+        if not outputs["f_min"] < outputs["f_max"]:
+            raise where.error(ScenarioValueError, "f_max must exceed f_min", "outputs", "f_max")
+        names = set(car.modal().output_names)
+        for key in ("time", "transmissibility", "comfort", "tire_force", "travel"):
+            given = outputs[key] if isinstance(outputs[key], list) else [outputs[key]]
+            bad = [n for n in given if n not in names]
+            if bad and (key in (data.get("outputs") or {}) or key in ("time", "transmissibility")):
+                raise where.error(ScenarioValueError, f"{bad[0]!r} is not an output of {car.name}; "
+                                  f"outputs are {sorted(names)}", "outputs", key)
+        analyses = tuple(run.get("analyses", ["modes", "simulate", "transmissibility"]))
+        sweep_table = None
+        if "sweep" in data:
+            sweep_table = _sweep_table(data["sweep"], where, model)
+        if "sweep" in analyses and sweep_table is None:
+            raise where.error(ScenarioKeyError, "'sweep' is among the analyses but there is no [sweep] table",
+                              "run", "analyses")
+        ordered = tuple(a for a in spec.ANALYSES if a in analyses)
+        physical = bool(damping.get("physical", False))
+        zeta = damping.get("zeta")
+        zeta = tuple(zeta) if isinstance(zeta, list) else zeta
+        if zeta is not None:
+            try:
+                car.modal(zeta)
+            except SuspensionError as err:
+                raise where.error(ScenarioValueError, str(err).removeprefix("zeta="), "damping", "zeta") from None
+        return cls(name=data.get("name", where.path), description=data.get("description", ""), car=car,
+                   model_kind="physical" if physical else "modal", zeta=zeta, road=road, speed=float(speed), t=t,
+                   method=run.get("method", "recursive"), analyses=ordered, outputs=MappingProxyType(outputs),
+                   sweep=sweep_table, path=where.path, sha256=digest, data=data)
+
+    # ------------------------------------------------------------ models
+    def model(self):
+        """The model the analyses run on: ``car.system()`` or ``car.modal(zeta)``.
+
+        Returns
+        -------
+        ModalModel or MechanicalSystem
+        """
+        return self.car.system() if self.model_kind == "physical" else self.car.modal(self.zeta)
+
+    def only(self, *analyses: str) -> Scenario:
+        """The same scenario running only *analyses* (for the one-off commands).
+
+        Parameters
+        ----------
+        *analyses : str
+            Names among :data:`~suspension_ss.scenarios.spec.ANALYSES`.
+
+        Returns
+        -------
+        Scenario
+        """
+        bad = [a for a in analyses if a not in spec.ANALYSES]
+        if bad:
+            raise ScenarioValueError(f"{bad[0]!r}: expected one of {list(spec.ANALYSES)}", self.path, None,
+                                     "analyses")
+        if "sweep" in analyses and self.sweep is None:
+            raise ScenarioKeyError("the sweep needs a [sweep] table", self.path, None, "[sweep]")
+        return dataclasses.replace(self, analyses=tuple(a for a in spec.ANALYSES if a in analyses))
+
+    # --------------------------------------------------------------- run
+    def run(self) -> ScenarioResult:
+        """Run the analyses and collect their results.
+
+        Returns
+        -------
+        ScenarioResult
+
+        Raises
+        ------
+        ScenarioError
+            When an analysis fails on the scenario's values (the message names
+            the analysis and says why).
+        """
+        model = self.model()
+        scalars, labels, tables = {}, {}, {}
+        response = None
+        for analysis in self.analyses:
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    if analysis in ("simulate", "comfort", "road_holding", "working_space") and response is None:
+                        response = simulate(model, self.road, speed=self.speed, t=self.t, method=self.method)
+                    getattr(self, f"_{analysis}")(model, response, scalars, labels, tables)
+            except ScenarioError:
+                raise
+            except SuspensionError as err:
+                raise ScenarioValueError(f"the {analysis} analysis failed: {err}", self.path, None,
+                                         "[run] analyses") from None
+        return ScenarioResult(self, MappingProxyType(scalars), MappingProxyType(labels), MappingProxyType(tables),
+                              response, model, _version())
+
+    def _modes(self, model, response, scalars, labels, tables):
+        modal = self.car.modal(self.zeta)
+        if self.model_kind == "physical":
+            cm = self.car.system().complex_modes()
+            hz, ratios, what = cm.natural_frequencies_hz, cm.damping_ratios, "full-state"
+        else:
+            hz, ratios, what = modal.natural_frequencies_hz, modal.damping_ratios, "modal"
+        for i, w in enumerate(modal.natural_frequencies):
+            scalars[f"mode_{i + 1}_natural_frequency"] = Scalar(float(w), "rad/s", f"undamped, mode {i + 1}")
+            scalars[f"mode_{i + 1}_frequency_hz"] = Scalar(float(hz[i]), "Hz", f"{what} natural frequency")
+            scalars[f"mode_{i + 1}_damping_ratio"] = Scalar(float(ratios[i]), "", f"{what} damping ratio")
+
+    def _simulate(self, model, response, scalars, labels, tables):
+        system = model.system
+        names = list(self.outputs["time"])
+        road = "road_elevation" if "road_elevation" in response.output_labels else "road_front_elevation"
+        cols = [response.time] + [response.output(n) for n in names] + [response.output(road)]
+        units = ["s"] + [system.output_unit(n) for n in names] + ["m"]
+        tables["time"] = _table("time", "time", ["t"] + names + [road], units, cols)
+        for n in names:
+            value, when = response.peak(n)
+            scalars[f"peak_{n}"] = Scalar(value, system.output_unit(n), f"signed peak of {n}")
+            scalars[f"peak_{n}_time"] = Scalar(when, "s", f"time of the peak of {n}")
+
+    def _comfort(self, model, response, scalars, labels, tables):
+        result = iso2631.evaluate(response, output=self.outputs["comfort"], weighting=self.outputs["weighting"],
+                                  settle=self.outputs.get("settle"))
+        for key, unit in (("a_w", "m/s^2"), ("vdv", "m/s^1.75"), ("mtvv", "m/s^2"), ("crest_factor", "")):
+            scalars[key] = Scalar(float(getattr(result, key)), unit, f"ISO 2631-1 {key} ({result.weighting})")
+        labels["comfort"] = result.comfort
+
+    def _road_holding(self, model, response, scalars, labels, tables):
+        result = road_holding(response, self.outputs["tire_force"])
+        for key, unit in (("rms", "N"), ("rms_ratio", ""), ("minimum", "N"), ("minimum_ratio", ""),
+                          ("lift_off_time", "s")):
+            scalars[f"tire_load_{key}"] = Scalar(float(getattr(result, key)), unit, f"{key} of {result.output}")
+
+    def _working_space(self, model, response, scalars, labels, tables):
+        result = working_space(response, self.outputs["travel"])
+        for key in ("rms", "peak", "minimum", "maximum"):
+            scalars[f"travel_{key}"] = Scalar(float(getattr(result, key)), "m", f"{key} of {result.output}")
+
+    def _transmissibility(self, model, response, scalars, labels, tables):
+        o = self.outputs
+        f = np.logspace(np.log10(o["f_min"]), np.log10(o["f_max"]), o["n_f"])
+        names = list(o["transmissibility"])
+        mags, units = [], ["Hz"]
+        for n in names:
+            mag = np.abs(transmissibility(model, f, output=n, input=o["input"], speed=self.speed))
+            unit = ratio_unit(model.system, n, o["input"])
+            mags.append(mag)
+            units.append(unit)
+            k = int(np.argmax(mag))
+            scalars[f"peak_{n}_transmissibility"] = Scalar(float(mag[k]), unit, f"largest |{n} / {o['input']}|")
+            scalars[f"peak_{n}_transmissibility_frequency"] = Scalar(float(f[k]), "Hz", "where it peaks")
+        tables["transmissibility"] = _table("transmissibility", "frequency", ["f"] + [f"{n}_magnitude" for n in names],
+                                            units, [f] + mags)
+
+    def _sweep(self, model, response, scalars, labels, tables):
+        s = self.sweep
+        cls = type(self.car)
+        zeta = None if self.model_kind == "physical" else (self.zeta if self.zeta is not None else "keep")
+        builder = functools.partial(_sweep_builder, cls, self.car.to_dict(), zeta)
+        method = s.get("method", "spectral" if isinstance(self.road, ISO8608Road) else "time")
+        ds = sweep(builder, {s["parameter"]: list(s["values"])}, road=self.road, speed=self.speed,
+                   metrics=list(s["metrics"]), method=method, t=self.t if method == "time" else None,
+                   progress=False)
+        x = np.asarray(s["values"], float)
+        cols, units = [x], [s["unit"]]
+        for m in s["metrics"]:
+            y = np.asarray(ds[m].values, float)
+            unit = ds[m].attrs.get("units", "")
+            cols.append(y)
+            units.append(unit)
+            k = int(np.nanargmin(y))
+            scalars[f"sweep_{m}_min"] = Scalar(float(y[k]), unit, f"smallest {m} over {s['parameter']}")
+            scalars[f"sweep_{m}_argmin"] = Scalar(float(x[k]), s["unit"], f"{s['parameter']} at the smallest {m}")
+        tables["sweep"] = _table("sweep", "sweep", [s["parameter"]] + list(s["metrics"]), units, cols)
+
+
+def _table(name, kind, columns, units, cols) -> ResultTable:
+    data = np.column_stack([np.asarray(c, float) for c in cols])
+    data.setflags(write=False)
+    return ResultTable(name, kind, tuple(columns), tuple(units), data)
+
+
+def _located(err: SuspensionError, where: Location, table: str, keys) -> ScenarioError:
+    """A library error raised while building from ``[table]``, located at the key it names."""
+    message = str(err)
+    match = re.match(r"^(\w+)(?:=|\s)", message)
+    key = match.group(1) if match and match.group(1) in keys else None
+    if key is not None and message.startswith(key + "="):
+        message = message[len(key) + 1:]
+    return where.error(ScenarioValueError, message, table, key)
+
+
+def _vehicle(data, where: Location):
+    if not isinstance(data, Mapping):
+        raise where.error(ScenarioKeyError, "[vehicle] must be a table", "vehicle")
+    model = data.get("model")
+    if model is None:
+        raise where.error(ScenarioKeyError, "missing required key 'model' (quarter_car or half_car)", "vehicle")
+    check_value(spec.VEHICLES["quarter_car"].keys["model"], model, where, "vehicle", "model")
+    values = check_table(spec.VEHICLES[model], data, where)
+    values.pop("model")
+    preset = values.pop("preset", None)
+    tires = values.pop("tires", None)
+    if tires is not None and (model != "half_car" or preset is None):
+        raise where.error(ScenarioKeyError, "tires applies to the half car's preset only", "vehicle", "tires")
+    cls = _CARS[model]
+    try:
+        if preset is None:
+            return cls.from_dict(values)
+        car = cls.mini_baja() if model == "quarter_car" else cls.mini_baja(tires=True if tires is None else tires)
+        return _build_car(cls, car.to_dict(), values)
+    except SuspensionError as err:
+        raise _located(err, where, "vehicle", data) from None
+
+
+def _unit_name(value, where, key) -> str:
+    if not _QUANTITY.fullmatch(f"1 {value}"):
+        raise where.error(ScenarioValueError, f"{value!r:.40} is not a unit name", "road", key)
+    return value
+
+
+def _road(data, where: Location, speed: float, base_dir: Path):
+    if not isinstance(data, Mapping):
+        raise where.error(ScenarioKeyError, "[road] must be a table", "road")
+    kind = data.get("type")
+    if kind is None:
+        raise where.error(ScenarioKeyError, "missing required key 'type'", "road")
+    check_value(spec.ROAD_TYPES["flat"].keys["type"], kind, where, "road", "type")
+    v = check_table(spec.ROAD_TYPES[kind], data, where)
+    v.pop("type")
+    try:
+        if kind == "paper":
+            return paper_road(v.get("speed", speed), v.get("duration", 4.0))
+        if kind == "bump":
+            shape = CosineBump if v.pop("shape", "half_sine") == "cosine" else HalfSineBump
+            return shape(v["height"], v["length"], v.get("start", 0.0))
+        if kind == "iso8608":
+            if v.get("length", 200.0) * v.get("n_max", 2.83) > spec.MAX_HARMONICS:
+                raise where.error(ScenarioValueError, f"length * n_max gives more than {spec.MAX_HARMONICS} "
+                                  "harmonics: shorten the road or lower n_max", "road", "length")
+            return ISO8608Road(v["class"], length=v.get("length", 200.0), seed=v.get("seed", 0),
+                               **{k: v[k] for k in ("n_min", "n_max", "waviness") if k in v})
+        if kind == "csv":
+            path = Path(v.pop("path"))
+            path = path if path.is_absolute() else base_dir / path
+            for key in ("distance_unit", "elevation_unit"):
+                if key in v:
+                    _unit_name(v[key], where, key)
+            try:
+                return SampledProfile.from_csv(path, **v)
+            except OSError as err:
+                raise where.error(ScenarioValueError, f"cannot read {str(path)!r} "
+                                  f"({err.strerror or err.__class__.__name__})", "road", "path") from None
+            except UnicodeDecodeError:
+                raise where.error(ScenarioValueError, f"{str(path)!r} is not text", "road", "path") from None
+        if kind == "sine":
+            return SineWave(v["amplitude"], v["wavelength"], v.get("phase", 0.0))
+        if kind == "step":
+            return Step(v["height"], v.get("at", 0.0))
+        if kind == "pothole":
+            return Pothole(v["depth"], v["length"], v.get("start", 0.0), v.get("rounded", False))
+        return Flat()
+    except ScenarioError:
+        raise
+    except (SuspensionError, ParameterTypeError) as err:
+        raise _located(err, where, "road", data) from None
+
+
+def _sweep_table(data, where: Location, model: str) -> dict:
+    v = check_table(spec.SWEEP, data, where)
+    keys = spec.VEHICLES[model].keys
+    parameter = v["parameter"]
+    item = keys.get(parameter)
+    if item is None or item.kind != "quantity" and item.kind != "number":
+        numeric = sorted(k for k, s in keys.items() if s.kind in ("quantity", "number"))
+        raise where.error(ScenarioValueError, f"{parameter!r} is not a numeric vehicle parameter; "
+                          f"expected one of {numeric}", "sweep", "parameter")
+    values = [check_value(item, x, where, "sweep", "values") for x in v["values"]]
+    v["values"] = values
+    v["unit"] = DIMENSIONS.get(item.dimension, "") if item.kind == "quantity" else ""
+    return v

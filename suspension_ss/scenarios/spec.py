@@ -1,0 +1,132 @@
+"""The tables of a scenario file and their keys (the schema itself).
+
+See :mod:`suspension_ss.scenarios` for the file format.  Every quantity takes
+a number in SI units or a string with units (``"5.4 slug"``, ``"200 lbf/in"``).
+"""
+
+from __future__ import annotations
+
+from ..analysis.iso2631 import WEIGHTINGS
+from ..roads.iso8608 import CLASSES
+from ..sweeps.metrics import METRICS
+from .schema import Key, Table
+
+__all__ = ["TOP_LEVEL", "VEHICLES", "DAMPING", "ROADS", "ROAD_TYPES", "RUN", "OUTPUTS", "SWEEP", "ANALYSES"]
+
+#: The analyses a scenario may run, in the order they run.
+ANALYSES = ("modes", "simulate", "comfort", "road_holding", "working_space", "transmissibility", "sweep")
+
+#: The most time samples a scenario may ask for (``duration / dt``).
+MAX_SAMPLES = 2_000_000
+
+#: Top-level keys: the tables, and two strings.
+TOP_LEVEL = ("name", "description", "vehicle", "damping", "road", "run", "outputs", "sweep")
+
+
+def _q(dimension, help="", **kw):
+    return Key("quantity", dimension, help=help, **kw)
+
+
+#: Bounds on a vehicle's quantities (SI): non-negative, and nothing a car could not have.
+_POS = dict(minimum=0.0, maximum=1e9)
+
+#: The most harmonics a synthesised ISO 8608 road may have (``length * n_max``).
+MAX_HARMONICS = 200_000
+_ZETA = Key("numbers", minimum=0.0, max_items=64, help="modal damping ratios, one per mode")
+_PRESET = Key("str", choices=("mini_baja",), help="start from the paper's car and change what is given")
+
+_QUARTER = {
+    "model": Key("str", choices=("quarter_car", "half_car"), required=True, help="quarter_car or half_car"),
+    "preset": _PRESET,
+    "name": Key("str", help="label for reports"),
+    "sprung_mass": _q("mass", **_POS), "unsprung_mass": _q("mass", **_POS),
+    "suspension_stiffness": _q("stiffness", **_POS), "tire_stiffness": _q("stiffness", **_POS),
+    "suspension_damping": _q("damping", **_POS), "tire_damping": _q("damping", **_POS),
+    "shock_stiffness": _q("stiffness", **_POS), "shock_damping": _q("damping", **_POS),
+    "mount_distance": _q("length", **_POS), "arm_length": _q("length", **_POS),
+    "shock_angle": _q("angle"), "convention": Key("str", choices=("virtual_work", "paper")),
+    "wheel_radius": _q("length", **_POS), "zeta": _ZETA,
+}
+
+_HALF = {
+    "model": _QUARTER["model"], "preset": _PRESET,
+    "tires": Key("bool", help="with preset: the car with tires (true, default) or rigid tires"),
+    "name": Key("str"),
+    "body_mass": _q("mass", **_POS), "pitch_inertia": _q("inertia", **_POS),
+    "front_distance": _q("length", **_POS), "rear_distance": _q("length", **_POS),
+    "front_stiffness": _q("stiffness", **_POS), "rear_stiffness": _q("stiffness", **_POS),
+    "front_damping": _q("damping", **_POS), "rear_damping": _q("damping", **_POS),
+    "front_unsprung_mass": _q("mass", **_POS), "rear_unsprung_mass": _q("mass", **_POS),
+    "front_tire_stiffness": _q("stiffness", **_POS), "rear_tire_stiffness": _q("stiffness", **_POS),
+    "front_tire_damping": _q("damping", **_POS), "rear_tire_damping": _q("damping", **_POS),
+    "seat_position": _q("length"), "force_position": _q("length"),
+    "front_motion_ratio": Key("number", minimum=0.0), "rear_motion_ratio": Key("number", minimum=0.0),
+    "reference_speed": _q("speed", **_POS), "zeta": _ZETA,
+}
+
+#: The ``[vehicle]`` table, by model.
+VEHICLES = {"quarter_car": Table("vehicle", _QUARTER, "the car"), "half_car": Table("vehicle", _HALF, "the car")}
+
+#: The ``[damping]`` table.
+DAMPING = Table("damping", {
+    "zeta": _ZETA,
+    "physical": Key("bool", help="true: the full-state model with the physical dampers"),
+}, "modal damping ratios, or the physical dampers")
+
+_TYPE = Key("str", required=True, help="the kind of road",
+            choices=("paper", "bump", "iso8608", "csv", "sine", "step", "pothole", "flat"))
+_LONG = 1e5  # m: the longest synthesised road
+
+#: The ``[road]`` table, by type.
+ROADS = {
+    "paper": {"speed": _q("speed", minimum=1e-9), "duration": _q("time", minimum=1e-9)},
+    "bump": {"shape": Key("str", choices=("half_sine", "cosine")), "height": _q("length", required=True),
+             "length": _q("length", required=True, minimum=1e-9), "start": _q("length")},
+    "iso8608": {"class": Key("str", choices=tuple(CLASSES), required=True),
+                "length": _q("length", minimum=1.0, maximum=_LONG), "seed": Key("int", minimum=0, maximum=2**63),
+                "n_min": _q("spatial frequency", minimum=1e-6), "n_max": _q("spatial frequency", maximum=100.0),
+                "waviness": Key("number", minimum=0.0, maximum=10.0)},
+    "csv": {"path": Key("str", required=True, help="relative to the scenario file"),
+            "distance_unit": Key("str"), "elevation_unit": Key("str"),
+            "distance_column": Key("int", minimum=0, maximum=1000), "elevation_column": Key("int", minimum=0,
+                                                                                           maximum=1000),
+            "kind": Key("str", choices=("linear", "cubic", "pchip")),
+            "outside": Key("str", choices=("error", "hold", "zero")), "delimiter": Key("str", choices=(",", ";", "\t", " "))},
+    "sine": {"amplitude": _q("length", required=True), "wavelength": _q("length", required=True, minimum=1e-9),
+             "phase": _q("angle")},
+    "step": {"height": _q("length", required=True), "at": _q("length")},
+    "pothole": {"depth": _q("length", required=True), "length": _q("length", required=True, minimum=1e-9),
+                "start": _q("length"), "rounded": Key("bool")},
+    "flat": {},
+}
+ROAD_TYPES = {kind: Table("road", {"type": _TYPE, **keys}, f"a {kind} road") for kind, keys in ROADS.items()}
+
+#: The ``[run]`` table.
+RUN = Table("run", {
+    "speed": _q("speed", minimum=1e-9, maximum=1e4, help="vehicle speed"),
+    "duration": _q("time", minimum=1e-9, maximum=1e5, help="simulated time"),
+    "dt": _q("time", minimum=1e-9, maximum=1.0, help="time step"),
+    "method": Key("str", choices=("recursive", "lsim", "convolution")),
+    "analyses": Key("strs", choices=ANALYSES, max_items=len(ANALYSES), help="what to compute"),
+}, "speed, time grid and analyses")
+
+#: The ``[outputs]`` table.
+OUTPUTS = Table("outputs", {
+    "time": Key("strs", max_items=100, help="outputs tabulated against time"),
+    "transmissibility": Key("strs", max_items=100, help="outputs tabulated against frequency"),
+    "input": Key("str", help="input of the transmissibility (default the single road)"),
+    "f_min": _q("frequency", minimum=1e-6), "f_max": _q("frequency", maximum=1e6),
+    "n_f": Key("int", minimum=2, maximum=100_000),
+    "comfort": Key("str", help="acceleration output for ISO 2631"),
+    "weighting": Key("str", choices=tuple(WEIGHTINGS)),
+    "settle": _q("time", minimum=0.0, help="seconds of weighted record discarded (default the filter's)"),
+    "tire_force": Key("str"), "travel": Key("str"),
+}, "which outputs to tabulate and evaluate")
+
+#: The ``[sweep]`` table.
+SWEEP = Table("sweep", {
+    "parameter": Key("str", required=True, help="a vehicle parameter"),
+    "values": Key("any_list", required=True, max_items=10_000, help="its values, numbers (SI) or with units"),
+    "metrics": Key("strs", choices=tuple(METRICS), max_items=len(METRICS), required=True),
+    "method": Key("str", choices=("time", "spectral")),
+}, "a one-parameter design sweep")

@@ -1,0 +1,147 @@
+"""Scenario files: the shipped studies give the library's numbers; cars round-trip through dicts and TOML."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import suspension_ss as ss
+from suspension_ss import iso2631
+from suspension_ss.roads import ISO8608Road, paper_road
+from suspension_ss.scenarios import (
+    Scenario,
+    ScenarioKeyError,
+    ScenarioSyntaxError,
+    ScenarioTypeError,
+    ScenarioUnitError,
+    ScenarioValueError,
+)
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "scenarios"
+
+
+def _write(tmp_path, text, name="s.toml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+BASE = """
+[vehicle]
+model = "quarter_car"
+preset = "mini_baja"
+
+[road]
+type = "paper"
+
+[run]
+analyses = ["modes"]
+"""
+
+
+def test_paper_scenario_equals_the_library():
+    result = Scenario.from_toml(EXAMPLES / "mini_baja_paper.toml").run()
+    car = ss.QuarterCar.mini_baja()
+    model = car.modal((0.5, 0.15))
+    s = {k: v.value for k, v in result.scalars.items()}
+    assert s["mode_1_natural_frequency"] == model.natural_frequencies[0]  # 8.705 rad/s, the paper's
+    assert round(s["mode_1_natural_frequency"], 3) == 8.705
+    t = np.arange(4001) * 1e-3
+    resp = ss.simulate(model, paper_road("10 mph", "4 s"), speed="10 mph", t=t)
+    assert s["peak_body"] == resp.peak("body")[0]
+    comfort = iso2631.evaluate(resp, output="body_accel", weighting="Wk", settle=0.0)
+    assert s["a_w"] == comfort.a_w and result.labels["comfort"] == comfort.comfort
+    assert s["tire_load_rms"] == ss.road_holding(resp).rms
+    assert s["travel_peak"] == ss.working_space(resp).peak
+    f = np.logspace(-1, 2, 400)
+    mag = np.abs(ss.transmissibility(model, f, output="body_accel", input="road", speed=4.4704))
+    assert s["peak_body_accel_transmissibility"] == mag.max()
+    np.testing.assert_array_equal(result.tables["time"].column("body"), resp.output("body"))
+    assert result.scalars["a_w"].unit == "m/s^2"
+
+
+def test_damping_sweep_scenario_equals_sweep():
+    result = Scenario.from_toml(EXAMPLES / "damping_sweep.toml").run()
+    car = ss.QuarterCar(300, 40, 2e4, 2e5, 1500.0)
+    values = [500.0, 1000.0, 1500.0, 2000.0, 3000.0, 4000.0]
+    ds = ss.sweep(car.replace, {"suspension_damping": values}, road=ISO8608Road("C", seed=2), speed=20.0,
+                  metrics=["a_w", "tire_load_rms", "travel_rms"], method="spectral", progress=False)
+    np.testing.assert_array_equal(result.tables["sweep"].column("a_w"), ds["a_w"].values)
+    assert result.scalars["sweep_a_w_min"].value == ds["a_w"].values.min()
+
+
+@pytest.mark.parametrize("car", [ss.QuarterCar.mini_baja(), ss.QuarterCar(300, 40, 2e4, 2e5, 900.0, 50.0, zeta=0.3),
+                                 ss.HalfCar.mini_baja(), ss.HalfCar.mini_baja(tires=False),
+                                 ss.HalfCar(200, 150, 1.2, 1.0, 10e3, 12e3, force_position=0.5)],
+                         ids=["mini_baja", "plain", "half", "half_rigid", "half_force"])
+def test_cars_round_trip_through_dicts_json_and_a_scenario(car, tmp_path):
+    data = car.to_dict()
+    assert type(car).from_dict(data) == car
+    assert type(car).from_dict(json.loads(json.dumps(data))) == car
+    body = "\n".join(f"{k} = {json.dumps(v)}" for k, v in data.items())
+    path = _write(tmp_path, f"[vehicle]\n{body}\n[road]\ntype = 'flat'\n[run]\nanalyses = ['modes']\n")
+    assert Scenario.from_toml(path).car == car
+
+
+def test_to_dict_carries_units():
+    data = ss.QuarterCar.mini_baja().to_dict()
+    assert data["shock_stiffness"].endswith(" N/m") and data["convention"] == "paper"
+    assert ss.to_si(data["sprung_mass"], "mass", "m") == ss.to_si("5.4 slug", "mass", "m")
+
+
+def test_from_dict_rejects_unknown_and_conflicting_keys():
+    with pytest.raises(ss.InvalidParameterError, match="wheel_base"):
+        ss.QuarterCar.from_dict({"wheel_base": 1.0})
+    data = ss.QuarterCar.mini_baja().to_dict() | {"suspension_stiffness": "1 N/m"}
+    with pytest.raises(ss.InvalidParameterError, match="suspension_stiffness"):
+        ss.QuarterCar.from_dict(data)
+    with pytest.raises(ss.InvalidParameterError, match="body_mass is missing"):
+        ss.HalfCar.from_dict({"pitch_inertia": 1.0})
+
+
+def test_preset_overrides_and_unit_strings(tmp_path):
+    path = _write(tmp_path, BASE.replace('preset = "mini_baja"', 'preset = "mini_baja"\nsprung_mass = "6 slug"'))
+    car = Scenario.from_toml(path).car
+    assert car.sprung_mass == ss.to_si("6 slug", "mass", "m") and car.linkage is not None
+
+
+@pytest.mark.parametrize("text, error, words", [
+    (BASE.replace('preset = "mini_baja"', 'sprung_mass = "5 N/m"'), ScenarioUnitError, ("s.toml:4:", "sprung_mass")),
+    (BASE.replace('preset = "mini_baja"', "sprung_mass = true"), ScenarioTypeError, ("s.toml:4:", "sprung_mass")),
+    (BASE.replace('preset = "mini_baja"', "wheelbase = 3"), ScenarioKeyError, ("s.toml:4:", "wheelbase")),
+    (BASE.replace('type = "paper"', 'type = "expression"'), ScenarioValueError, ("s.toml:7:", "type")),
+    (BASE + "[sweep]\nparameter = 'sprung_mass'\n", ScenarioKeyError, ("[sweep]", "values")),
+    (BASE.replace("[run]", "[run]\ndt = '1 us'\nduration = '100 s'"), ScenarioValueError, ("[run] dt",)),
+    (BASE.replace('preset = "mini_baja"', "sprung_mass = -3"), ScenarioValueError, ("sprung_mass",)),
+    ("[vehicle\nmodel = 1", ScenarioSyntaxError, ("s.toml:1:", "malformed TOML")),
+    (BASE.replace('preset = "mini_baja"', 'sprung_mass = "9**9**9 kg"'), ScenarioUnitError, ("sprung_mass",)),
+])
+def test_errors_name_file_line_and_key(tmp_path, text, error, words):
+    path = _write(tmp_path, text)
+    with pytest.raises(error) as info:
+        Scenario.from_toml(path)
+    message = str(info.value)
+    assert "\n" not in message and isinstance(info.value, ss.SuspensionError)
+    for word in words:
+        assert word in message, message
+
+
+def test_csv_road_relative_to_the_file(tmp_path):
+    (tmp_path / "road.csv").write_text("s,y\n0,0\n10,0.01\n20,0\n30,0\n")
+    text = BASE.replace('type = "paper"', 'type = "csv"\npath = "road.csv"').replace(
+        'analyses = ["modes"]', 'analyses = ["simulate"]\nspeed = "10 m/s"\nduration = "2 s"')
+    result = Scenario.from_toml(_write(tmp_path, text)).run()
+    assert result.tables["time"].columns[-1] == "road_elevation"
+    assert np.max(result.tables["time"].column("road_elevation")) == pytest.approx(0.01)
+    missing = _write(tmp_path, text.replace("road.csv", "nothere.csv"), "m.toml")
+    with pytest.raises(ScenarioValueError, match=r"\[road\] path"):
+        Scenario.from_toml(missing)
+
+
+def test_result_is_frozen_and_has_units():
+    result = Scenario.from_toml(EXAMPLES / "half_car_class_c.toml").only("modes").run()
+    with pytest.raises(TypeError):
+        result.scalars["x"] = 1
+    assert all(isinstance(s.unit, str) for s in result.scalars.values())
+    assert result.summary()["scenario"]["sha256"] == Scenario.from_toml(EXAMPLES / "half_car_class_c.toml").sha256
