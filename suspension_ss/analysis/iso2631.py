@@ -444,12 +444,15 @@ def _filter(name: str, dt: float, a: np.ndarray) -> np.ndarray:
 
 def _real_array(value, name: str) -> np.ndarray:
     """*value* as a float array, or a ParameterTypeError naming *name*."""
-    if isinstance(value, (str, bytes)) or np.iscomplexobj(value):
+    if isinstance(value, (str, bytes)):
         raise ParameterTypeError(f"{name} must be real numbers, got {describe(value)}")
     try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
+        arr = np.asarray(value)
+        if not np.iscomplexobj(arr):
+            return np.asarray(arr, dtype=float)
+    except (TypeError, ValueError):  # a ragged sequence, or items that are not numbers
         raise ParameterTypeError(f"{name} must be an array of real numbers, got {describe(value)}") from None
+    raise ParameterTypeError(f"{name} must be real numbers, got {describe(value)}")
 
 
 def _time_grid(t) -> tuple[np.ndarray, float]:

@@ -168,7 +168,10 @@ class FOHResult:
 
 def _time_step(dt) -> float:
     """Validate the time step: a finite positive scalar."""
-    value = np.asarray(dt, dtype=float)
+    try:
+        value = np.asarray(dt, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0") from None
     if value.ndim or not np.isfinite(value) or value <= 0:
         raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0")
     return float(value)

@@ -226,8 +226,10 @@ def force_si(value, name: str) -> float:
     ------
     UnitError
         For a unit that is unknown or not a force.
-    ParameterTypeError, InvalidParameterError
-        As for :func:`~suspension_ss.units.to_si` (not a number, not finite).
+    ParameterTypeError
+        For a value that is not a number, a quantity or a string.
+    InvalidParameterError
+        For a value that is not finite.
     """
     if isinstance(value, str) or (hasattr(value, "magnitude") and hasattr(value, "dimensionality")):
         try:
@@ -236,7 +238,15 @@ def force_si(value, name: str) -> float:
         except (pint.errors.DimensionalityError, pint.errors.UndefinedUnitError, AttributeError,
                 ValueError, TypeError):
             raise UnitError(f"{name}={value!s}: expected a force (N, or e.g. '180 lbf')") from None
-    return to_si(value, "dimensionless", name)
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value.item()
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise ParameterTypeError(
+            f"{name}={describe(value)}: expected a number in N (a force), a pint quantity or a string such as '180 lbf'"
+        )
+    if not np.isfinite(value):
+        raise InvalidParameterError(f"{name}={value!r}: expected a finite force (N)")
+    return float(value)
 
 
 def travel_limits(value, name: str = "limits") -> tuple[float | None, float | None]:

@@ -25,6 +25,7 @@ from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.protocol import resolve_model
 from ..models.stack import ModelStack
+from ..units import to_si
 from .recursive import stepper
 from .signals import UNIFORM_RTOL
 from .simulate import _check_step, batched, output_rows
@@ -134,8 +135,9 @@ def stream(model, chunks: Iterable, *, dt, outputs=None, x0=None, v0=None, t0: f
         The outputs to stream (default: all).
     x0, v0 : array_like, optional
         Initial physical displacements and velocities.
-    t0 : float
-        Time of the first sample (s).
+    t0 : float, quantity or str
+        Time of the first sample (s), finite; a first chunk given as
+        ``(times, samples)`` sets it to its first time instead.
 
     Yields
     ------
@@ -146,7 +148,7 @@ def stream(model, chunks: Iterable, *, dt, outputs=None, x0=None, v0=None, t0: f
     ------
     InvalidParameterError
         For bad chunks (wrong shape, NaN, empty, times off the grid), unknown
-        outputs or a model without road inputs.
+        outputs, a non-finite *t0* or a model without road inputs.
 
     Examples
     --------
@@ -159,6 +161,7 @@ def stream(model, chunks: Iterable, *, dt, outputs=None, x0=None, v0=None, t0: f
     """
     model = resolve_model(model)
     dt = positive(dt, "time", "dt")
+    t0 = to_si(t0, "time", "t0")
     system = model.system
     names = system.road_names
     if not names:

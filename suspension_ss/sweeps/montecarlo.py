@@ -57,6 +57,10 @@ STATISTICS = ("mean", "std", "ci_low", "ci_high", "q_low", "q_high")
 
 _PERCENT = re.compile(r"^\s*([0-9.eE+-]+)\s*%\s*$")
 
+#: A nominal string is parsed as a quantity only when it starts with a number ("5.4 slug"); others
+#: ("C", "m", "front") are plain parameters, which pint would otherwise read as 1 coulomb, 1 metre, ...
+_NUMBER_FIRST = re.compile(r"^\s*[-+]?(\d|\.\d)")
+
 
 def default_road(seed) -> ISO8608Road:
     """The default road of a realisation: an ISO 8608 class C road (200 m period) from *seed*.
@@ -174,7 +178,7 @@ def _std(name: str, tolerance, nominal):
 
 
 def _nominal(nominal) -> dict:
-    """The nominal parameters, encoded (strings with units parsed to quantities)."""
+    """The nominal parameters, encoded (strings of a number and a unit parsed to quantities)."""
     if not isinstance(nominal, Mapping):
         raise ParameterTypeError(
             f"nominal={describe(nominal)}: expected a mapping {{parameter: nominal value}}, "
@@ -184,7 +188,7 @@ def _nominal(nominal) -> dict:
     for name, value in nominal.items():
         if not isinstance(name, str):
             raise ParameterTypeError(f"nominal key {describe(name)}: expected a parameter name")
-        if isinstance(value, str):
+        if isinstance(value, str) and _NUMBER_FIRST.match(value):
             try:
                 value = unit_registry()(value)
             except Exception:  # noqa: BLE001 - a plain string parameter, passed through
@@ -272,7 +276,8 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
         ``builder(**params)`` returning a car, a MechanicalSystem or a ModalModel, as for :func:`~suspension_ss.sweep`.
     nominal : mapping
         Every parameter the builder gets: name to nominal value (numbers in SI,
-        quantities, strings with units, or any other value passed as it is).
+        quantities, strings of a number with units such as ``"5.4 slug"``, or any
+        other value -- e.g. a string not starting with a number -- passed as it is).
     tolerances : mapping, optional
         Parameter to the standard deviation of its normal scatter: a number (in
         the nominal's unit), a quantity, or a percentage of the nominal

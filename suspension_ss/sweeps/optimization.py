@@ -277,7 +277,10 @@ class _Evaluator:
                 self.cache[p.tobytes()] = row
                 self.records.append((p, row, kind))
             if failure is not None:
-                raise failure_error(failure, partial=self.history(), builder=self.job.builder,
+                partial = self.history()
+                done = np.all([np.isfinite(partial[n].values) for n in self.names], axis=0)
+                partial["completed"] = ("evaluation", np.asarray(done, dtype=bool), {"long_name": "design evaluated"})
+                raise failure_error(failure, partial=partial, builder=self.job.builder,
                                     n=len(designs), completed=int(completed.sum()),
                                     what="optimisation") from failure.error
         return np.array([self.cache[k] for k in keys])

@@ -283,3 +283,11 @@ def test_record_shorter_than_settle_plus_one_second_is_refused():
         evaluate((T_OK, A_OK), settle=-1.0)
     with pytest.raises(ParameterTypeError, match="settle must be a number"):
         evaluate((T_OK, A_OK), settle="2")
+
+
+@pytest.mark.parametrize("a", [[[1.0, 2.0], [3.0]], ["x"] * 6000])
+def test_ragged_or_non_numeric_record_is_a_typed_error(a):
+    # fixed: a ragged record raised numpy's raw ValueError from np.iscomplexobj
+    t = np.arange(6000) * 1e-3
+    with pytest.raises(ParameterTypeError, match="a must be an array of real numbers"):
+        evaluate((t, a))

@@ -289,3 +289,13 @@ def test_half_car_axle_outputs():
     assert rh.lifts_off == bool((f < -front).any())
     ws = working_space(resp, "suspension_travel_rear")
     assert ws.range == pytest.approx((resp.output("suspension_travel_rear").min(), resp.output("suspension_travel_rear").max()))
+
+
+def test_static_load_messages_speak_of_a_force(bump_resp, static):
+    # fixed: a NaN load said "expected a finite dimensionless"; a 0-d array is still one load
+    with pytest.raises(InvalidParameterError, match=r"static_load=nan: expected a finite force \(N\)"):
+        road_holding(bump_resp, static_load=np.nan)
+    with pytest.raises(ParameterTypeError,
+                       match=r"static_loads\['tire_force'\]=None: expected a number in N \(a force\)"):
+        check_linearity(bump_resp, static_loads={"tire_force": None})
+    assert road_holding(bump_resp, static_load=np.array(static)).static_load == static

@@ -342,3 +342,10 @@ def test_bad_coefficients_raise(small):
         foh_coefficients(1.0, 1.0, 0.0)
     with pytest.raises(InvalidParameterError, match=r"gamma1: shape \(2, 2\), expected \(1, 2, 2\)"):
         FOHCoefficients(np.ones((1, 2, 2)), np.ones((1, 2, 2)), np.ones((2, 2)), 1e-3)
+
+
+@pytest.mark.parametrize("dt", ["a", [0.1, "b"], None])
+def test_non_numeric_step_is_a_typed_error(dt):
+    # fixed: a step that numpy cannot convert raised its raw ValueError/TypeError
+    with pytest.raises(InvalidParameterError, match="dt="):
+        foh_coefficients(1.0, 0.1, dt)

@@ -327,3 +327,10 @@ def test_weights_and_impulse_response_validate():
         foh_weights(1.0, 0.0, 0.1)
     with pytest.raises(InvalidParameterError, match=r"damping=.*expected finite values >= 0"):
         impulse_response(1.0, np.nan, [0.0])
+
+
+@pytest.mark.parametrize("dt", ["a", [0.1, "b"], None])
+def test_non_numeric_step_is_a_typed_error(dt):
+    # fixed: a step that numpy cannot convert raised its raw ValueError/TypeError
+    with pytest.raises(InvalidParameterError, match="dt="):
+        foh_weights([1.0], [0.1], dt)

@@ -852,3 +852,14 @@ def test_states_property_without_states():
     model = ss.QuarterCar.mini_baja().modal()
     resp = ss.simulate(model, np.zeros(11), t=grid(1e-3, 0.01), return_states=False)
     assert resp.states is None
+
+
+def test_stream_start_time_is_validated_and_converted():
+    # fixed: t0=nan streamed chunks whose times were all NaN, and a string t0 raised a raw numpy UFuncTypeError
+    model = ss.QuarterCar.mini_baja().modal()
+    with pytest.raises(InvalidParameterError, match="t0=nan"):
+        list(ss.stream(model, [np.zeros(10)], dt=1e-3, t0=np.nan))
+    with pytest.raises(ss.UnitError, match="t0"):
+        list(ss.stream(model, [np.zeros(10)], dt=1e-3, t0="2 kg"))
+    parts = list(ss.stream(model, [np.zeros(5), np.zeros(5)], dt=1e-3, t0="2 ms"))
+    np.testing.assert_allclose(np.concatenate([p.time for p in parts]), 2e-3 + 1e-3 * np.arange(10), rtol=0, atol=1e-15)

@@ -77,3 +77,17 @@ def test_failing_draw_keeps_the_completed_samples(flaky):
     assert done[:15].all() and not done[15:].any()  # draw 15 is the first above 1500 N s/m (seed 4)
     assert info.value.design == 15
     assert np.isfinite(partial["a_w"].values.ravel()[done]).all()
+
+
+def test_plain_string_nominals_reach_the_builder_as_strings(base):
+    # fixed: every nominal string went through pint, so a categorical "C" reached the builder as
+    # 1 coulomb (and "m" as 1 metre); only a number with a unit ("5.4 slug") is a quantity
+    seen = []
+
+    def build(suspension_damping, label):
+        seen.append(label)
+        return base.replace(suspension_damping=suspension_damping)
+
+    monte_carlo(build, {"suspension_damping": "700 N s/m", "label": "C"}, seeds=[0], speed=10.0,
+                metrics=["a_w"], method="spectral", progress=False)
+    assert seen and all(label == "C" and isinstance(label, str) for label in seen)

@@ -116,3 +116,16 @@ def test_builder_failing_at_an_evaluated_point(flaky, road):
         optimize(flaky, {"suspension_damping": (200.0, 3000.0)}, objective="travel_rms", road=road, speed=10.0,
                  method="spectral", x0={"suspension_damping": 1000.0})
     assert info.value.partial.sizes["evaluation"] >= 1
+
+
+def test_failed_optimisation_partial_has_the_completed_mask(flaky, road):
+    # fixed: SweepError.completed reads partial["completed"], which the optimisation history lacked (a raw KeyError)
+    with pytest.raises(SweepError) as info:
+        optimize(flaky, {"suspension_damping": (200.0, 3000.0)}, objective="travel_rms", road=road, speed=10.0,
+                 method="spectral", x0={"suspension_damping": 1000.0})
+    err = info.value
+    done = err.completed.values
+    assert done.dtype == bool and done.shape == (err.partial.sizes["evaluation"],)
+    damping = err.partial["suspension_damping"].values
+    np.testing.assert_array_equal(done, damping <= 1500.0)  # the flaky builder fails above 1500 N s/m
+    assert np.all(np.isfinite(err.partial["travel_rms"].values[done]))
