@@ -285,10 +285,12 @@ def test_results_do_not_depend_on_thread_count():
     k, c, b, cm, x0 = random_designs(rng, n_designs=8)
     u = rng.standard_normal((2, 2000))
     co = foh_coefficients(k, c, 1e-3)
+    if numba.config.NUMBA_NUM_THREADS < 2:  # one thread only: there is nothing to compare
+        pytest.skip("numba has a single thread here; the comparison needs two")
     before = numba.get_num_threads()
     try:
         runs = []
-        for threads in sorted({1, numba.config.NUMBA_NUM_THREADS}):
+        for threads in (1, 2):
             numba.set_num_threads(threads)
             runs.append(foh_recursion(co, b, u, x0, output_matrix=cm, return_states=True))
     finally:
