@@ -1,10 +1,11 @@
 """The paper's Figure 4 (a truncated Fourier series), then a periodic steady state by superposition.
+=================================================================================================
 
 1. Decompose the paper's forcing F(t) = 100 (sin^3(w t) cos(w t))^4, T = pi,
    for n_max = 8, 12, 15 and 20, print the coefficients and draw F, G and the
    error: F is a degree-16 trigonometric polynomial, so G is exact from n_max = 16.
 2. Drive the Mini-Baja quarter car over a periodic version of the paper's road,
-   bumps 0.3 ft high every 10 ft, |sin(pi x / 10 ft)|^11, at 10 mph: the steady
+   bumps 0.3 ft high every 10 ft, ``|sin(pi x / 10 ft)|^11``, at 10 mph: the steady
    state is the sum of the harmonic responses H(n w0) of the Fourier terms
    (the solution the paper leaves "to the reader").  It is checked against a
    long simulation started from rest, once the transient has died away.
@@ -94,14 +95,13 @@ def periodic_road(output_dir: Path) -> Path:
 
 def main(output_dir: Path) -> list[Path]:
     written = [figure4(output_dir), periodic_road(output_dir)]
-    plt.close("all")
     for path in written:
         print(f"wrote {path}")
     return written
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.partition("\n")[0])
     parser.add_argument("--output-dir", type=Path, default=None,
                         help="folder for the figures (default: a new temporary folder)")
     args = parser.parse_args()

@@ -1,4 +1,5 @@
 """The Mini-Baja half car in heave and pitch: one road, both axles, the wheelbase delay exactly.
+=============================================================================================
 
 1. A single (1 - cos) bump at 10 mph: the rear tire meets it L / v = 0.341 s after
    the front, the body heaves and pitches; the road under each tire is drawn
@@ -6,7 +7,7 @@
 2. The paper's Figure 4 forcing F(t) = 100 (sin^3(w t) cos(w t))^4 applied to the
    half car as a heave force at the centre of mass: its periodic steady state by
    Fourier superposition.
-3. A periodic road (the paper's bumps, 0.3 ft every 10 ft, |sin(pi x / 10 ft)|^11)
+3. A periodic road (the paper's bumps, 0.3 ft every 10 ft, ``|sin(pi x / 10 ft)|^11``)
    at 10 mph: the steady state by Fourier superposition, each axle's series
    delayed by its offset, against a long simulation from rest once the transient
    has died away.  The bumps pass at v / lambda = 1.47 Hz.
@@ -176,14 +177,13 @@ def main(output_dir: Path) -> list[Path]:
     written = single_bump(car, output_dir)
     figure4_heave_force(car)
     written += [periodic_road(car, output_dir), filtering(car, output_dir)]
-    plt.close("all")
     for path in written:
         print(f"wrote {path}")
     return written
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.partition("\n")[0])
     parser.add_argument("--output-dir", type=Path, default=None,
                         help="folder for the figures (default: a new temporary folder)")
     args = parser.parse_args()

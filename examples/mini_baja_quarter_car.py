@@ -1,4 +1,5 @@
 """The paper's Mini-Baja quarter-car worksheet (Figures 5-9), end to end.
+======================================================================
 
 Modes of the front quarter car, the sin^11 bump road at 10 mph, the response by
 the paper's impulse convolution per mode and by python-control's lsim, and the
@@ -81,13 +82,12 @@ def main(output_dir: str | None = None) -> list[Path]:
     ax = plot_figure9(data)
     written.append(folder / "figure9.png")
     ax.figure.savefig(written[-1], dpi=110)
-    plt.close("all")
     for path in written:
         print("wrote", path)
     return written
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.partition("\n")[0])
     parser.add_argument("--output-dir", help="folder for the figures (default: a new temporary folder)")
     main(parser.parse_args().output_dir)

@@ -1,4 +1,5 @@
 """Ride comfort and road holding of the Mini-Baja on ISO 8608 random roads.
+========================================================================
 
 For road classes C and D at several speeds this script answers the three
 questions a suspension engineer asks of a design, each in one call:
@@ -76,12 +77,11 @@ def main(output_dir: Path) -> list[Path]:
     output_dir.mkdir(parents=True, exist_ok=True)
     path = output_dir / "ride_comfort_psd.png"
     fig.savefig(path, dpi=120)
-    plt.close(fig)
     print(f"\nwrote {path}")
     return [path]
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.partition("\n")[0])
     parser.add_argument("--output-dir", type=Path, default=Path(tempfile.gettempdir()) / "suspension_ss_examples")
     main(parser.parse_args().output_dir)

@@ -1,4 +1,5 @@
 """Design transmissibility curves for the paper's Mini-Baja front quarter car.
+===========================================================================
 
 The modal damping ratios are the design variable: this script draws the body
 displacement transmissibility for a family of ratios (every mode at the same
@@ -62,14 +63,13 @@ def main(output_dir: Path) -> list[Path]:
     fig = bode_plot(model, 2 * np.pi * f, output=["body", "tire_force"])
     written.append(output_dir / "bode_body_tire_force.png")
     fig.savefig(written[-1], dpi=120)
-    plt.close("all")
     for path in written:
         print(f"wrote {path}")
     return written
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.partition("\n")[0])
     parser.add_argument("--output-dir", type=Path, default=None,
                         help="folder for the figures (default: a new temporary folder)")
     args = parser.parse_args()

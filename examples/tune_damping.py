@@ -1,4 +1,5 @@
 """Tune the Mini-Baja's front shock: spring rate x damping on an ISO 8608 class C road at 10 m/s.
+==============================================================================================
 
 What a Baja team can change on the front corner is the shock: the coil spring
 (a catalogue of rates) and the damper's adjuster.  This script sweeps a
@@ -116,7 +117,6 @@ def main(output_dir: Path) -> list[Path]:
     ax.axhline(TIRE_LOAD_LIMIT, color="k", linestyle=":", linewidth=0.8)
     written.append(output_dir / "pareto.png")
     fig.savefig(written[-1], dpi=110)
-    plt.close("all")
 
     written.append(output_dir / "pareto_front.csv")
     front.to_dataframe().to_csv(written[-1])
@@ -126,7 +126,7 @@ def main(output_dir: Path) -> list[Path]:
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.partition("\n")[0])
     parser.add_argument("--output-dir", type=Path, default=None,
                         help="folder for the figures and the table (default: a new temporary folder)")
     args = parser.parse_args()

@@ -4,19 +4,17 @@ import doctest
 import importlib
 import inspect
 import pkgutil
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 
 import suspension_ss
 
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def _modules():
     for info in pkgutil.walk_packages(suspension_ss.__path__, "suspension_ss."):
+        if info.name.endswith(".__main__"):  # running it is the command line, not a module to test
+            continue
         yield importlib.import_module(info.name)
 
 
@@ -70,9 +68,7 @@ def test_every_parameter_is_documented(name, obj):
     assert not missing, f"{name}: parameters {missing} are not documented"
 
 
-def test_sphinx_builds_without_warnings(tmp_path):
-    pytest.importorskip("sphinx")
-    cmd = [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html",
-           str(ROOT / "docs"), str(tmp_path / "html")]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+def test_sphinx_builds_without_warnings(built_docs):
+    returncode, log, html = built_docs
+    assert returncode == 0, log
+    assert (html / "index.html").is_file()

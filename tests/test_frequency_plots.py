@@ -15,7 +15,6 @@ from suspension_ss import InvalidParameterError, MechanicalSystem, ParameterType
 from suspension_ss.analysis.fourier import figure4_forcing, fourier_series
 from suspension_ss.solvers.frequency import frequency_response, transmissibility
 from suspension_ss.plots.frequency import (
-    RIDE_OUTPUTS,
     bode_plot,
     plot_damping_family,
     plot_fourier_reconstruction,
@@ -61,7 +60,7 @@ def test_transmissibility_plot_draws_the_numbers(car):
     np.testing.assert_allclose(line.get_ydata(), np.abs(transmissibility(model, f, "body_accel")), rtol=1e-15)
     assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
     assert ax.get_xlabel() == "frequency [Hz]"
-    assert ax.get_ylabel() == "|body_accel / road| [(m/s^2)/m]"
+    assert ax.get_ylabel() == "body acceleration / road displacement [1/s^2]"
     # the paper's natural frequencies, 1.385 and 11.93 Hz (reference README), are marked
     np.testing.assert_allclose(vline_positions(ax), [1.385, 11.93], rtol=2e-3)
     assert ax.get_legend() is not None
@@ -109,7 +108,8 @@ def test_damping_family_of_the_mini_baja(car):
 def test_ride_transmissibility_side_by_side(car):
     fig = plot_ride_transmissibility(car.modal(), label="modal (0.5, 0.15)")
     assert len(fig.axes) == 3
-    assert [a.get_ylabel().split(" /")[0] for a in fig.axes] == [f"|{o}" for o in RIDE_OUTPUTS]
+    assert [a.get_ylabel().split(" /")[0] for a in fig.axes] == ["body acceleration", "suspension travel",
+                                                                  "tire deflection"]
     again = plot_ride_transmissibility(car.system(), axes=fig.axes, label="physical dampers")
     assert again is fig and all(len(curves(a)) == 2 for a in fig.axes)
     with pytest.raises(InvalidParameterError, match="one per output"):

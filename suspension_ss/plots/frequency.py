@@ -20,6 +20,7 @@ from ..analysis.fourier import FourierSeries, sample
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.modal import ModalModel
 from ..models.protocol import resolve_model
+from ._labels import ratio_label, words
 from ..solvers.frequency import (
     SINGLE_ROAD,
     default_signals,
@@ -103,24 +104,29 @@ def _mark(ax, freqs_hz, *, scale: float = 1.0, label: bool = True) -> None:
         ax.axvline(f * scale, color="0.35", ls=":", lw=1.0, zorder=0)
     if label and len(freqs_hz):
         top = ax.secondary_xaxis("top")
-        top.set_xticks(np.asarray(freqs_hz) * scale,
-                       labels=[f"$f_{{{i + 1}}}$ = {f:.3g} Hz" for i, f in enumerate(freqs_hz)])
+        labels, raised = [], False
+        for i, f in enumerate(freqs_hz):
+            # a mode close to the one before (the half car's pairs) is named a line higher: no overlap
+            raised = (not raised) and i > 0 and f / freqs_hz[i - 1] < 1.8
+            labels.append(f"$f_{{{i + 1}}}$ = {f:.3g} Hz" + ("\n" if raised else ""))
+        top.set_xticks(np.asarray(freqs_hz) * scale, labels=labels)
         top.xaxis.set_minor_locator(NullLocator())
         top.tick_params(labelsize=8, colors="0.25")
 
 
 def _axes(ax):
     if ax is None:
-        _, ax = plt.subplots(figsize=(6.4, 4.2))
+        _, ax = plt.subplots(figsize=(6.4, 4.2), layout="constrained")
     return ax
 
 
 def _ylabel(system, output, input):
-    unit = ratio_unit(system, output, input)
-    return f"|{output} / {input}| [{unit}]"
+    """``"body acceleration / road displacement [1/s^2]"``: the magnitude of the ratio, in words."""
+    return ratio_label(output, input, ratio_unit(system, output, input))
 
 
-def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None, *, hz: bool = True, speed=None):
+def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None, *, hz: bool = True, speed=None,
+              label: str | None = None, control_plot: bool = False):
     """Bode diagram (magnitude and phase) of outputs to one input, by :func:`control.bode_plot`.
 
     Parameters
@@ -143,10 +149,18 @@ def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None,
         Frequency axis in Hz (default) or rad/s.
     speed : float, quantity or str, optional
         Speed for the single road (default the system's ``reference_speed``).
+    label : str, optional
+        Legend entry of the curves; pass the same *ax* again with another model
+        and label to overlay it.
+    control_plot : bool
+        Return python-control's :class:`control.ControlPlot` (its ``lines``,
+        ``axes`` and ``figure``) instead of the figure.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    matplotlib.figure.Figure or control.ControlPlot
+        The figure (its axes: magnitude and phase per output), or the
+        :class:`control.ControlPlot` with *control_plot*.
 
     Raises
     ------
@@ -175,11 +189,12 @@ def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None,
         raise InvalidParameterError(
             f"ax has {axes.shape[0]} axes for {len(outputs)} outputs: give two (magnitude, phase) per output"
         )
+    plots = []
     for i, name in enumerate(outputs):
         # one call per output, so each phase curve starts on its own branch in (-180, 180] deg
         start = float(np.degrees(np.angle(resp.frdata[i, 0, 0])))
-        ct.bode_plot(resp[[name], [input]], ax=axes[2 * i:2 * i + 2], Hz=hz, initial_phase=start,
-                     title=f"Bode diagram: {system.name}", label=None)
+        plots.append(ct.bode_plot(resp[[name], [input]], ax=axes[2 * i:2 * i + 2], Hz=hz, initial_phase=start,
+                                  title=f"Bode diagram: {system.name}", label=label, legend_loc=False))
     fig = axes[0, 0].figure
     for text in fig.texts:  # python-control's "To <output>" row labels: the y labels say it
         if text.get_text().startswith("To "):
@@ -189,12 +204,21 @@ def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None,
         _mark(a, _natural_hz(model), scale=scale, label=(i == 0))
         a.grid(True, which="both", alpha=0.3)
     for i, name in enumerate(outputs):
-        axes[2 * i, 0].set_ylabel(_ylabel(system, name, input))
-        axes[2 * i + 1, 0].set_ylabel("phase [deg]")
+        # two lines: the words of a ratio are longer than a Bode panel is high
+        axes[2 * i, 0].set_ylabel(_ylabel(system, name, input).replace(" / ", " /\n", 1), fontsize=9)
+        axes[2 * i + 1, 0].set_ylabel("phase [deg]", fontsize=9)
     for a in axes[:-1, 0]:
         a.set_xlabel("")
     axes[-1, 0].set_xlabel("frequency [Hz]" if hz else "frequency [rad/s]")
-    fig.suptitle(f"Bode diagram: {system.name} (from {input}{_at(system, input, speed)})")
+    fig.suptitle(f"Bode diagram: {system.name} (from {words(input)}{_at(system, input, speed)})")
+    fig.align_ylabels(list(axes[:, 0]))
+    legends = np.full(axes.shape, None, dtype=object)
+    if label is not None:
+        for i in range(len(outputs)):
+            legends[2 * i, 0] = axes[2 * i, 0].legend(fontsize=8, loc="best")
+    if control_plot:
+        lines = np.concatenate([np.asarray(p.lines, dtype=object).reshape(-1, 1) for p in plots], axis=0)
+        return ct.ControlPlot(lines, axes, fig, legend=legends)
     return fig
 
 
@@ -265,7 +289,7 @@ def _label_zeta(zeta) -> str:
 
 
 def plot_damping_family(model, zetas, f=None, output: str | None = None, input: str | None = None, ax=None, *,
-                        ratio: bool = False, speed=None):
+                        ratio: bool = False, speed=None, label: str | None = None):
     """Design transmissibility curves: one curve per damping ratio on one axes.
 
     Parameters
@@ -287,6 +311,9 @@ def plot_damping_family(model, zetas, f=None, output: str | None = None, input: 
         Plot against ``r = f / f_1`` (the textbook's SDOF design chart).
     speed : float, quantity or str, optional
         Speed for the single road (default the system's ``reference_speed``).
+    label : str, optional
+        Put before each curve's damping ratio in the legend (``"front, zeta = 0.3"``),
+        to overlay families of several cars on one axes.
 
     Returns
     -------
@@ -317,9 +344,10 @@ def plot_damping_family(model, zetas, f=None, output: str | None = None, input: 
     freq = _default_f(models[0], f)
     ax = _axes(ax)
     for z, m in zip(zetas, models):
-        plot_transmissibility(m, freq, output, input, ax=ax, label=_label_zeta(z), ratio=ratio, speed=speed)
+        text = _label_zeta(z) if label is None else f"{label}, {_label_zeta(z)}"
+        plot_transmissibility(m, freq, output, input, ax=ax, label=text, ratio=ratio, speed=speed)
     name = models[0].system.name
-    ax.set_title(f"Design transmissibility: {output} / {input}, {name}", fontsize=10)
+    ax.set_title(f"Design transmissibility of {name}", fontsize=10)
     return ax
 
 
@@ -371,14 +399,15 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=None, input:
     freq = _default_f(model, f)
     for a, names in zip(axes, panels):
         for name in names:
-            tag = name if len(names) > 1 else None
+            tag = words(name) if len(names) > 1 else None
             text = label if tag is None else (tag if label is None else f"{label}, {tag}")
             plot_transmissibility(model, freq, name, input, ax=a, label=text, speed=speed)
         base = names[0]
         for v in RIDE_VARIANTS:
             base = base.removesuffix(v)
-        a.set_ylabel(_ylabel(system, names[0], input) if len(names) == 1
-                     else f"|{base}_* / {input}| [{ratio_unit(system, names[0], input)}]")
+        text = (_ylabel(system, names[0], input) if len(names) == 1
+                else ratio_label(base, input, ratio_unit(system, names[0], input)))
+        a.set_ylabel(text if len(text) <= 45 else text.replace(" / ", " /\n", 1))  # two lines when long
         a.set_title(_TITLES.get(base, base) + ("" if len(names) > 1 or base == names[0]
                                                else f" ({names[0][len(base) + 1:]})"), fontsize=10)
     fig.suptitle(f"Ride transmissibility: {system.name}{_at(system, input, speed)}")
@@ -386,7 +415,7 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=None, input:
     return fig
 
 
-def plot_fourier_reconstruction(series, signal=None, t=None, axes=None):
+def plot_fourier_reconstruction(series, signal=None, t=None, axes=None, *, label: str | None = None):
     """The paper's Figure 4: a periodic signal, its truncated series ``G(t)``, and the error.
 
     Parameters
@@ -399,6 +428,8 @@ def plot_fourier_reconstruction(series, signal=None, t=None, axes=None):
         Times (s); default one period of the first series in 1001 points.
     axes : sequence of two matplotlib.axes.Axes, optional
         Axes for the signal and the error; default a new figure.
+    label : str, optional
+        Put before each series' legend entry (``"road, G(t), n_max = 8"``).
 
     Returns
     -------
@@ -429,18 +460,19 @@ def plot_fourier_reconstruction(series, signal=None, t=None, axes=None):
         top.plot(time, values, color="k", lw=2.4, alpha=0.35, label="F(t)")
     for s in items:
         g = s(time)
-        top.plot(time, g, lw=1.1, label=f"G(t), $n_{{max}}$ = {s.n_max}")
+        prefix = "" if label is None else f"{label}, "
+        top.plot(time, g, lw=1.1, label=f"{prefix}G(t), $n_{{max}}$ = {s.n_max}")
         if values is not None:
             err = np.abs(g - values)
             # rounding can make the error exactly 0 somewhere: floor at the double's resolution
             floor = np.finfo(float).eps * max(np.max(np.abs(values)), np.finfo(float).tiny)
-            axes[1].semilogy(time, np.maximum(err, floor * 1e-2), lw=1.0, label=f"$n_{{max}}$ = {s.n_max}")
-    top.set_ylabel("F(t), G(t)")
+            axes[1].semilogy(time, np.maximum(err, floor * 1e-2), lw=1.0, label=f"{prefix}$n_{{max}}$ = {s.n_max}")
+    top.set_ylabel("signal F(t) and its series G(t)")
     top.set_title(f"Truncated Fourier series, T = {items[0].period:.4g} s")
     top.legend(fontsize=8, loc="best")
     top.grid(True, alpha=0.3)
     if values is not None:
-        axes[1].set_ylabel("|G(t) - F(t)|")
+        axes[1].set_ylabel("error |G(t) - F(t)|")
         axes[1].grid(True, which="both", alpha=0.3)
         axes[1].legend(fontsize=8, loc="center right")
     axes[-1].set_xlabel("time t [s]")

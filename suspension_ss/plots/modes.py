@@ -10,7 +10,7 @@ from ..errors import InvalidParameterError
 __all__ = ["plot_mode_shapes"]
 
 
-def plot_mode_shapes(model, ax=None, *, normalize: bool = True):
+def plot_mode_shapes(model, ax=None, *, normalize: bool = True, label: str | None = None):
     """Draw each mode shape as the displaced degrees of freedom, one panel per mode.
 
     The degrees of freedom are stacked top to bottom in the system's order (a
@@ -28,6 +28,9 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True):
     normalize : bool
         Scale each shape to a largest entry of 1 (default); otherwise plot
         ``S = M^-1/2 P`` in kg^-1/2.
+    label : str, optional
+        Legend entry of this model's shapes; pass the same *ax* again with
+        another model (and another label) to compare the shapes.
 
     Returns
     -------
@@ -48,11 +51,16 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True):
     names = model.system.dof_names
     level = np.arange(len(names))[::-1]
     freqs = model.natural_frequencies_hz
+    overlay = ax is not None and any(len(a.get_lines()) for a in axes)
+    color = f"C{sum(1 for ln in axes[0].get_lines() if ln.get_marker() == 'o') % 10}" if overlay else "C0"
     for i, a in enumerate(axes):
-        a.axvline(0.0, color="0.6", ls="--", lw=1)
-        a.plot(shapes[:, i], level, "-", color="C0", lw=1.5)
-        a.plot(shapes[:, i], level, "o", color="C0", ms=9, mfc="white", mew=2)
-        a.set_title(f"Mode {i + 1}: {freqs[i]:.3g} Hz")
+        if not overlay:
+            a.axvline(0.0, color="0.6", ls="--", lw=1)
+        a.plot(shapes[:, i], level, "-", color=color, lw=1.5)
+        a.plot(shapes[:, i], level, "o", color=color, ms=9, mfc="white", mew=2,
+               label=label if label is not None else "_nolegend_")
+        title = f"Mode {i + 1}: {freqs[i]:.3g} Hz"
+        a.set_title(title if not overlay else f"{a.get_title()}, {freqs[i]:.3g} Hz", fontsize=10)
         a.set_xlabel("relative amplitude" if normalize else "amplitude [kg$^{-1/2}$]")
         lim = 1.15 * max(np.max(np.abs(shapes[:, i])), 1e-12)
         a.set_xlim(-lim, lim)
@@ -60,6 +68,9 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True):
     units = model.system.dof_units
     axes[0].set_yticks(level, [f"{n} [rad]" if u == "rad" else n for n, u in zip(names, units)])
     axes[0].set_ylim(-0.5, len(names) - 0.5)
-    fig.suptitle(f"Mode shapes: {model.system.name}")
-    fig.tight_layout()
+    if label is not None:
+        axes[-1].legend(fontsize=8, loc="best")
+    if not overlay:
+        fig.suptitle(f"Mode shapes: {model.system.name}")
+        fig.tight_layout()
     return fig

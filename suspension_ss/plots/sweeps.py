@@ -25,9 +25,10 @@ __all__ = ["carpet", "pareto"]
 
 
 def _label(dataset, name: str) -> str:
-    """Axis label of variable *name*: its name and units."""
-    units = dataset[name].attrs.get("units", "")
-    text = name.replace("_", " ")
+    """Axis label of variable *name*: its description in words (``long_name``) and its units."""
+    attrs = dataset[name].attrs
+    units = attrs.get("units", "")
+    text = attrs.get("long_name") or name.replace("_", " ")
     return f"{text} [{units}]" if units else text
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -21,7 +22,8 @@ def _default_outputs(system) -> list[str]:
     return list(system.dof_names) + [f"{r}_elevation" for r in system.road_names]
 
 
-def plot_response(response, outputs=None, ax=None, *, unit: str = "m"):
+def plot_response(response, outputs=None, ax=None, *, unit: str = "m", label: str | None = None,
+                  control_plot: bool = False):
     """Plot displacement outputs of a :class:`~suspension_ss.solvers.simulate.SimulationResponse` against time.
 
     Lengths share the axes, in *unit*; angles (outputs in rad, such as the half
@@ -40,11 +42,18 @@ def plot_response(response, outputs=None, ax=None, *, unit: str = "m"):
         Axes to draw on; default a new figure.
     unit : str
         Length unit of the axis, e.g. ``"m"``, ``"mm"``, ``"ft"``, ``"in"``.
+    label : str, optional
+        Put before each output in the legend (``"modal: body"``), to overlay
+        several responses on one axes.
+    control_plot : bool
+        Return python-control's :class:`control.ControlPlot` (``lines``,
+        ``axes``, ``figure``, ``legend``) instead of the axes.
 
     Returns
     -------
-    matplotlib.axes.Axes
-        The lengths' axes (the angles' axes, if any, is its twin, ``ax.right_axis``).
+    matplotlib.axes.Axes or control.ControlPlot
+        The lengths' axes (the angles' axes, if any, is its twin, ``ax.right_axis``),
+        or with *control_plot* the :class:`control.ControlPlot` of both.
 
     Raises
     ------
@@ -68,10 +77,11 @@ def plot_response(response, outputs=None, ax=None, *, unit: str = "m"):
                 f"from response.output({name!r})"
             )
     if ax is None:
-        _, ax = plt.subplots(figsize=(7, 4))
+        _, ax = plt.subplots(figsize=(7, 4), layout="constrained")
+    prefix = "" if label is None else f"{label}: "
     lines = []
     for name in (n for n in outputs if units[n] == "m"):
-        lines += ax.plot(response.time, response.output(name) / scale, label=name.replace("_", " "))
+        lines += ax.plot(response.time, response.output(name) / scale, label=prefix + name.replace("_", " "))
     angles = [n for n in outputs if units[n] == "rad"]
     right = None
     if angles:
@@ -79,18 +89,26 @@ def plot_response(response, outputs=None, ax=None, *, unit: str = "m"):
         styles = iter(["--", "-.", ":"] * len(angles))
         for i, name in enumerate(angles):
             lines += right.plot(response.time, response.output(name), ls=next(styles),
-                                color=f"C{(len(lines) + i) % 10}", label=f"{name.replace('_', ' ')} (right)")
+                                color=f"C{(len(lines) + i) % 10}",
+                                label=f"{prefix}{name.replace('_', ' ')} (right)")
         right.set_ylabel("angle [rad]")
     ax.right_axis = right
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"displacement [{unit}]")
     ax.set_title(getattr(response, "title", None) or "time response")
     ax.grid(True, alpha=0.3)
-    ax.legend(lines, [ln.get_label() for ln in lines], loc="best")
+    old = getattr(ax, "_ss_lines", [])  # an overlay keeps the earlier responses in the legend
+    ax._ss_lines = old + lines
+    legend = ax.legend(ax._ss_lines, [ln.get_label() for ln in ax._ss_lines], loc="best")
+    if control_plot:
+        axes = np.array([[ax]], dtype=object)
+        drawn = np.empty((1, 1), dtype=object)
+        drawn[0, 0] = lines
+        return ct.ControlPlot(drawn, axes, ax.figure, legend=np.array([[legend]], dtype=object))
     return ax
 
 
-def plot_excitation(response, axes=None, *, unit: str = "m"):
+def plot_excitation(response, axes=None, *, unit: str = "m", label: str | None = None):
     """The road under each tire against time and against distance along the road.
 
     Against time, a tire behind another meets the same road later (the
@@ -106,6 +124,8 @@ def plot_excitation(response, axes=None, *, unit: str = "m"):
         Axes for time and distance; default a new figure.
     unit : str
         Length unit of the elevation and distance axes.
+    label : str, optional
+        Put before each road in the legend (``"10 m/s: road front"``).
 
     Returns
     -------
@@ -135,14 +155,14 @@ def plot_excitation(response, axes=None, *, unit: str = "m"):
     s = np.asarray(response.distance)
     for i, road in enumerate(system.road_names):
         y = response.output(f"{road}_elevation") / scale
-        label = road.replace("_", " ")
-        axes[0].plot(response.time, y, color=f"C{i}", ls=("-", "--", ":")[i % 3], label=label)
+        text = ("" if label is None else f"{label}: ") + road.replace("_", " ")
+        axes[0].plot(response.time, y, color=f"C{i}", ls=("-", "--", ":")[i % 3], label=text)
         axes[1].plot((s - offsets.get(road, 0.0)) / scale, y, color=f"C{i}", ls=("-", "--", ":")[i % 3],
-                     label=f"{label} at s - {offsets.get(road, 0.0):.4g} m")
+                     label=f"{text} at s - {offsets.get(road, 0.0):.4g} m")
     axes[0].set_xlabel("time [s]")
     axes[1].set_xlabel(f"distance of the tire along the road [{unit}]")
     for a in axes:
-        a.set_ylabel(f"elevation [{unit}]")
+        a.set_ylabel(f"road elevation [{unit}]")
         a.grid(True, alpha=0.3)
         a.legend(loc="best", fontsize=8)
     axes[0].set_title(f"Road excitation of {system.name}: against time, then against distance", fontsize=10)
@@ -150,7 +170,12 @@ def plot_excitation(response, axes=None, *, unit: str = "m"):
     return fig
 
 
-def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0)):
+def _tag(label, text):
+    """A legend entry: *text*, after *label* if one is given."""
+    return text if label is None else f"{label}: {text}"
+
+
+def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0), label: str | None = None):
     """The paper's Figure 9: chassis, wheel centre, road, shock extension and its limit.
 
     Draws, as the Mathcad sheet does, the chassis position ``b = x_body + 0.75 ft``,
@@ -169,6 +194,8 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0)):
         Length unit of the vertical axis (default the sheet's feet).
     window : (float, float)
         Time range shown (s); default the sheet's 0-2 s.
+    label : str, optional
+        Put before each curve in the legend (``"stiffer: chassis position b"``).
 
     Returns
     -------
@@ -182,17 +209,17 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0)):
     if ax is None:
         _, ax = plt.subplots(figsize=(8, 5.2), layout="constrained")
     t = data.time
-    ax.plot(t, data.chassis / scale, color="C0", lw=1.8, label="chassis position b")
-    ax.plot(t, data.wheel_centre / scale, color="C2", lw=1.5, label="wheel centre")
-    ax.plot(t, data.road / scale, color="0.35", lw=1.2, ls="--", label="road profile")
-    ax.plot(t, data.shock / scale, color="C1", lw=1.5, label="shock extension b - a")
-    ax.axhline(data.max_extension / scale, color="C3", lw=1.2, ls="-.", label="maximum shock extension")
-    ax.axhline(data.equilibrium / scale, color="0.6", lw=0.8, ls=":", label="equilibrium")
+    ax.plot(t, data.chassis / scale, color="C0", lw=1.8, label=_tag(label, "chassis position b"))
+    ax.plot(t, data.wheel_centre / scale, color="C2", lw=1.5, label=_tag(label, "wheel centre"))
+    ax.plot(t, data.road / scale, color="0.35", lw=1.2, ls="--", label=_tag(label, "road profile"))
+    ax.plot(t, data.shock / scale, color="C1", lw=1.5, label=_tag(label, "shock extension b - a"))
+    ax.axhline(data.max_extension / scale, color="C3", lw=1.2, ls="-.", label=_tag(label, "maximum shock extension"))
+    ax.axhline(data.equilibrium / scale, color="0.6", lw=0.8, ls=":", label=_tag(label, "equilibrium"))
     ex = data.exceedance
     if ex.exceeded:
         over = data.shock > data.max_extension
         ax.fill_between(t, data.max_extension / scale, data.shock / scale, where=over, color="C3", alpha=0.35,
-                        label="beyond the limit")
+                        label=_tag(label, "beyond the limit"))
         ax.annotate(f"{ex.excess / 0.0254:.3g} in ({ex.excess * 1e3:.3g} mm) past the limit, t = {ex.peak_time:.2f} s",
                     (ex.peak_time, ex.peak / scale), xytext=(8, 10), textcoords="offset points", color="C3",
                     fontsize=9)
@@ -201,7 +228,7 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0)):
                     xytext=(8, 10), textcoords="offset points", color="C1", fontsize=9)
     ax.set_xlim(*window)
     ax.set_xlabel("time [s]")
-    ax.set_ylabel(f"position [{unit}]")
+    ax.set_ylabel(f"vertical position [{unit}]")
     speed = getattr(data.response, "speed", None)
     where = f" at {speed / 0.44704:.3g} mph" if isinstance(speed, float) else ""
     ax.set_title(f"Quarter-car response over the road{where} (paper's Figure 9)")

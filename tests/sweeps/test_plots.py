@@ -20,7 +20,7 @@ def ds(base, road):
 def test_carpet_in_the_metric_plane(ds):
     ax = carpet(ds, x="a_w", y="tire_load_rms", label="Mini-Baja")
     assert len(ax.lines) == 5 + 4
-    assert ax.get_xlabel() == "a w [m/s^2]"
+    assert ax.get_xlabel() == "ISO 2631-1 Wk-weighted r.m.s. body acceleration [m/s^2]"  # long_name, units
     np.testing.assert_array_equal(ax.lines[0].get_xdata(), ds["a_w"].values[:, 0])
 
 
@@ -39,7 +39,7 @@ def test_pareto_marks_the_chosen_design(ds):
     ax = pareto(ds, x="a_w", y="tire_load_rms", front=front, chosen=0, label="front")
     assert [line.get_label() for line in ax.lines] == ["designs", "front", "chosen design"]
     assert ax.lines[-1].get_xdata()[0] == front["a_w"].values[0]
-    assert pareto(ds, "a_w", "travel_rms").get_ylabel() == "travel rms [m]"
+    assert pareto(ds, "a_w", "travel_rms").get_ylabel() == "r.m.s. suspension travel [m]"
 
 
 def test_bad_names(ds):

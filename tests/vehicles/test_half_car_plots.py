@@ -35,7 +35,8 @@ def test_frequency_plots_with_defaults(car, kind):
     assert isinstance(bode_plot(model), matplotlib.figure.Figure)
     ax = plot_transmissibility(model)
     assert isinstance(ax, Axes)
-    expected = {"quarter": "|body / road|", "half": "|heave / road|", "half_rigid": "|heave / road|"}[car]
+    expected = {"quarter": "body displacement / road displacement", "half": "heave displacement / road displacement",
+                "half_rigid": "heave displacement / road displacement"}[car]
     assert ax.get_ylabel().startswith(expected)
     assert isinstance(plot_damping_family(CARS[car], [0.2, 0.4]), Axes)
     fig = plot_ride_transmissibility(model)
@@ -52,7 +53,7 @@ def test_half_car_ride_panels_overlay_front_and_rear():
     assert len(panels) == 3
     labels = [[ln.get_label() for ln in a.get_lines() if not ln.get_label().startswith("_")] for a in panels]
     assert labels[0] == ["modal"]
-    assert labels[1] == ["modal, suspension_travel_front", "modal, suspension_travel_rear"]
+    assert labels[1] == ["modal, front suspension travel", "modal, rear suspension travel"]
     # overlay another model on the same axes
     plot_ride_transmissibility(CARS["half"].system(), axes=panels, label="physical")
     assert len([ln for ln in panels[2].get_lines() if not ln.get_label().startswith("_")]) == 4

@@ -1,0 +1,52 @@
+"""Axis labels in words with units: ``body_accel / road`` is "body acceleration / road displacement [1/s^2]"."""
+
+from __future__ import annotations
+
+import re
+
+#: Words for the signal names of the cars (a position, ``front``, ``rear`` or ``seat``, is added).
+WORDS = {
+    "body": "body displacement",
+    "body_vel": "body velocity",
+    "body_accel": "body acceleration",
+    "wheel": "wheel displacement",
+    "wheel_vel": "wheel velocity",
+    "wheel_accel": "wheel acceleration",
+    "heave": "heave displacement",
+    "heave_vel": "heave velocity",
+    "heave_accel": "heave acceleration",
+    "pitch": "pitch angle",
+    "pitch_vel": "pitch rate",
+    "pitch_accel": "pitch acceleration",
+    "stroke": "shock stroke",
+    "suspension_travel": "suspension travel",
+    "tire_deflection": "tire deflection",
+    "tire_force": "dynamic tire force",
+    "road": "road displacement",
+    "road_elevation": "road elevation",
+    "heave_force": "heave force",
+    "pitch_moment": "pitch moment",
+}
+_POSITIONS = ("front", "rear", "seat")
+
+
+def words(name: str) -> str:
+    """A signal name in words: ``"wheel_front_vel"`` -> ``"front wheel velocity"``."""
+    tokens = name.split("_")
+    where = [t for t in tokens if t in _POSITIONS]
+    base = "_".join(t for t in tokens if t not in _POSITIONS)
+    text = WORDS.get(base, base.replace("_", " "))
+    if not where:
+        return text
+    return f"{text} at the seat" if where[0] == "seat" else f"{where[0]} {text}"
+
+
+def simplify_unit(unit: str) -> str:
+    """``"(m/s^2)/m"`` -> ``"1/s^2"``; other units unchanged."""
+    match = re.fullmatch(r"\(m/(.+)\)/m", unit)
+    return f"1/{match.group(1)}" if match else unit
+
+
+def ratio_label(output: str, input: str, unit: str) -> str:
+    """``"body acceleration / road displacement [1/s^2]"``."""
+    return f"{words(output)} / {words(input)} [{simplify_unit(unit)}]"
