@@ -114,3 +114,14 @@ def positive(value, dimension: str, name: str, *, allow_zero: bool = False) -> f
         need = "non-negative" if allow_zero else "positive"
         raise InvalidParameterError(f"{name}={out:g}: expected a {need} {dimension}")
     return out
+
+
+def time_step(dt) -> float:
+    """Validate a solver's time step: a finite positive scalar (s), or raise naming ``dt``."""
+    try:
+        value = np.asarray(dt, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0") from None
+    if value.ndim or not np.isfinite(value) or value <= 0:
+        raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0")
+    return float(value)

@@ -40,9 +40,9 @@ def test_paper_case_is_within_the_extension_limit_by_both_methods(fig9):
     ex = fig9.exceedance
     assert not ex.exceeded and ex.intervals == ()
     conv = paper_figure9(method="convolution")
-    # the two solvers agree on the peak extension to O(dt^2) (~5e-4 of it at dt = 1 ms)
-    assert conv.exceedance.peak == pytest.approx(ex.peak, rel=5e-4)
-    assert conv.exceedance.peak_time == pytest.approx(ex.peak_time, abs=2e-3)
+    # the recursion and the exact FOH convolution agree on the peak extension to round-off, at the same sample
+    assert conv.exceedance.peak == pytest.approx(ex.peak, rel=1e-9)
+    assert conv.exceedance.peak_time == ex.peak_time
     # a third, independent solver: scipy's adaptive RK on M x'' + C_eq x' + K x = B_k y + B_c y' with the
     # road's exact slope (C_eq = the modal damping's equivalent matrix); rtol 1e-10 makes it the reference,
     # so the lsim peak must match it to lsim's own O(dt^2) error, at most (w2 dt)^2 / 12 = 5e-4 at dt = 1 ms

@@ -164,9 +164,10 @@ def test_step_kerb_starts_consistently():
     t = np.linspace(0, 3, 3001)
     a = simulate(car.modal(), Step(0.05), speed=5.0, t=t)
     b = simulate(car.modal(), Step(0.05), speed=5.0, t=t, method="convolution")
-    # both settle at the road height (static gain 1), agree to O(dt^2)
+    # both settle at the road height (static gain 1); the road is constant under FOH from t = 0, so the
+    # recursion and the exact convolution agree to round-off
     assert a.output("body")[-1] == pytest.approx(0.05, rel=1e-3)
-    np.testing.assert_allclose(a.output("wheel"), b.output("wheel"), atol=1e-3 * 0.05)
+    np.testing.assert_allclose(a.output("wheel"), b.output("wheel"), atol=1e-9 * 0.05)
 
 
 def test_exceedance_intervals():
@@ -286,11 +287,12 @@ def test_speed_profile():
     np.testing.assert_allclose(a.distance, s, atol=1e-12)
     np.testing.assert_allclose(a.output("road_elevation"), road.elevation(s), atol=1e-12)
     np.testing.assert_allclose(a.inputs[1], road.slope(s) * (2 + 3 * t), atol=1e-12)  # road_rate = slope * v
-    np.testing.assert_allclose(a.output("body"), b.output("body"), atol=1e-3 * np.max(np.abs(a.output("body"))))
+    # the same sampled road through two exact FOH solvers: round-off apart
+    np.testing.assert_allclose(a.output("body"), b.output("body"), atol=1e-9 * np.max(np.abs(a.output("body"))))
 
 
 def test_exceedance_limits_take_the_outputs_unit():
-    from suspension_ss.errors import LinearityWarning, UnitError
+    from suspension_ss.errors import UnitError
 
     car = QuarterCar.mini_baja()
     resp = simulate(car.modal(), paper_road(), speed="10 mph", t=np.linspace(0, 2, 2001))

@@ -87,6 +87,7 @@ import numba
 import numpy as np
 import scipy.linalg
 
+from .._checks import time_step
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 
 __all__ = ["FOHCoefficients", "FOHResult", "foh_coefficients", "foh_recursion"]
@@ -138,7 +139,7 @@ class FOHCoefficients:
             if arr.shape != phi.shape:
                 raise InvalidParameterError(f"{name}: shape {arr.shape}, expected {phi.shape} (the shape of phi)")
             object.__setattr__(self, name, arr)
-        object.__setattr__(self, "dt", _time_step(self.dt))
+        object.__setattr__(self, "dt", time_step(self.dt))
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -164,17 +165,6 @@ class FOHResult:
     outputs: np.ndarray | None
     states: np.ndarray | None
     final_state: np.ndarray
-
-
-def _time_step(dt) -> float:
-    """Validate the time step: a finite positive scalar."""
-    try:
-        value = np.asarray(dt, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0") from None
-    if value.ndim or not np.isfinite(value) or value <= 0:
-        raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0")
-    return float(value)
 
 
 def _finite_array(value, name: str) -> np.ndarray:
@@ -256,7 +246,7 @@ def foh_coefficients(stiffness, damping, dt) -> FOHCoefficients:
         raise InvalidParameterError(
             f"damping: shape {c.shape} does not broadcast with the shape {k.shape} of stiffness"
         ) from None
-    h = _time_step(dt)
+    h = time_step(dt)
     # balancing S = diag(sigma, 1), sigma = 2^round(log2 omega): S A S^-1 = [[0, sigma], [-k/sigma, -c]]
     with np.errstate(divide="ignore"):
         exponent = np.where(k > 0, np.round(0.5 * np.log2(np.where(k > 0, k, 1.0))), 0.0)

@@ -77,6 +77,7 @@ import numpy as np
 from numpy.polynomial.legendre import leggauss
 from scipy import fft as _fft
 
+from .._checks import time_step
 from ..errors import InvalidParameterError, describe
 
 __all__ = ["GAUSS_POINTS", "SPAN", "foh_convolution", "foh_weights", "impulse_response"]
@@ -105,17 +106,6 @@ def _modal_parameters(stiffness, damping):
         if not np.all(np.isfinite(value)) or np.any(value < 0):
             raise InvalidParameterError(f"{name}={describe(value)}: expected finite values >= 0")
     return k, c
-
-
-def _time_step(dt) -> float:
-    """Validate the time step: a finite positive scalar."""
-    try:
-        value = np.asarray(dt, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0") from None
-    if value.ndim or not np.isfinite(value) or value <= 0:
-        raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0")
-    return float(value)
 
 
 def _largest_rate(k, c):
@@ -267,7 +257,7 @@ def foh_weights(stiffness, damping, dt):
     k, c = _modal_parameters(stiffness, damping)
     if k.ndim != 1:
         raise InvalidParameterError(f"stiffness: shape {k.shape}, expected (N,)")
-    dt = _time_step(dt)
+    dt = time_step(dt)
     n_modes = k.shape[0]
     rate = float(np.max(_largest_rate(k, c), initial=0.0))
     n_sub = max(1, int(np.ceil(rate * dt / SPAN)))
@@ -346,7 +336,7 @@ def foh_convolution(stiffness, damping, dt, input_matrix, u, state0=None):
     k, c = _modal_parameters(stiffness, damping)
     if k.ndim != 1:
         raise InvalidParameterError(f"stiffness: shape {k.shape}, expected (N,)")
-    dt = _time_step(dt)
+    dt = time_step(dt)
     n_modes = k.shape[0]
     b = np.asarray(input_matrix, dtype=float)
     _check_shape("input_matrix", b, (n_modes, 2, None), f"(N, 2, J) = ({n_modes}, 2, J)")

@@ -22,7 +22,7 @@ from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .complex_modes import ComplexModes, complex_modes
-from .modal import ModalModel, modal_analysis, rayleigh_damping
+from .modal import modal_analysis, rayleigh_damping
 from .realisation import build_state_space, physical_initial_state
 
 __all__ = ["MechanicalSystem", "RoadInput", "Output", "SINGLE_ROAD"]

@@ -38,7 +38,6 @@ error over a band.
 
 from __future__ import annotations
 
-import numbers
 import warnings
 from collections.abc import Mapping
 

@@ -15,7 +15,6 @@ import scipy.integrate
 
 import suspension_ss as ss
 from suspension_ss.analysis import spectral
-from suspension_ss.analysis.iso2631 import weighting
 from suspension_ss.analysis.spectral import SpectralResponse, spectral_response
 from suspension_ss.errors import InvalidParameterError, ParameterTypeError
 from suspension_ss.roads import N0, iso8608_psd, iso8608_time_psd
