@@ -42,7 +42,8 @@ def test_modes_command_with_units(tmp_path, capsys):
         "value": expected[0], "unit": "rad/s", "description": "undamped, mode 1"}
 
 
-def test_modes_command_linkage_matches_library(tmp_path, capsys):
+def test_modes_command_linkage_matches_library(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
     rc = main(["modes", "--sprung-mass", "5.4 slug", "--unsprung-mass", "0.3 slug", "--tire-stiffness",
                "75 lbf/in", "--shock-stiffness", "200 lbf/in", "--mount-distance", "8 in", "--arm-length",
                "14 in", "--shock-angle", "56 deg", "--convention", "paper", "--zeta", "0.5", "0.15",
@@ -50,6 +51,20 @@ def test_modes_command_linkage_matches_library(tmp_path, capsys):
     assert rc == 0
     assert "8.7049" in capsys.readouterr().out
     assert not list(tmp_path.iterdir())  # nothing written without -o  # 8.705 rad/s, the paper's first mode
+
+
+def test_modes_command_bare_numbers_are_si(capsys):
+    # The help says "bare numbers are SI": --sprung-mass 300 is 300 kg, not a dimensionless error.
+    rc = main(["modes", "--sprung-mass", "300", "--unsprung-mass", "40", "--suspension-stiffness", "2e4",
+               "--tire-stiffness", "200 kN/m", "--zeta", "0.3", "--json"])
+    captured = capsys.readouterr()
+    assert rc == 0, captured.err
+    expected = ss.QuarterCar(300, 40, 2e4, 2e5).modal().natural_frequencies
+    assert json.loads(captured.out)["scalars"]["mode_2_natural_frequency"]["value"] == expected[1]
+    assert main(["modes", "--sprung-mass", "nan", "--unsprung-mass", "40", "--suspension-stiffness", "2e4",
+                 "--tire-stiffness", "2e5"]) == EXIT_INPUT
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "sprung_mass" in err
 
 
 def test_modes_command_bad_unit_is_clear(tmp_path, capsys):
@@ -163,3 +178,22 @@ def test_bad_scenario_is_one_line_with_status_2(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "bad.toml:3:" in err and "sprung_mass" in err
     assert not (tmp_path / "out").exists()
+
+
+def test_output_cannot_be_the_current_folder_or_its_parent(tmp_path, monkeypatch, capsys):
+    # The result folder is replaced as a whole: "-o ." would swap out the folder the user stands in
+    # (Path(".").name is "", so it used to aim the rename at the parent folder).
+    path = str(EXAMPLES / "mini_baja_paper.toml")
+    work = tmp_path / "work"
+    work.mkdir()
+    (work / "mine.txt").write_text("mine")
+    monkeypatch.chdir(work)
+    for target in (".", "..", str(work), "./"):
+        for extra in ([], ["--force"]):
+            assert main(["modes", path, "-o", target, *extra]) == EXIT_FILESYSTEM
+            err = capsys.readouterr().err
+            assert "current folder" in err and err.count("\n") == 1, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["work"]
+    assert [p.name for p in work.iterdir()] == ["mine.txt"]
+    assert main(["modes", path, "-o", "results"]) == 0
+    assert (work / "results" / "summary.json").exists()

@@ -111,9 +111,17 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _bare_si(value: str):
+    """A bare number on the command line is SI (as in a scenario file); anything else stays a string."""
+    try:
+        return float(value)
+    except ValueError:
+        return value
+
+
 def _car_scenario(args, parser) -> Scenario:
     """The ``modes`` command's quarter car from its options, as a scenario."""
-    given = {k: getattr(args, k) for k in CAR_OPTIONS if getattr(args, k) is not None}
+    given = {k: _bare_si(getattr(args, k)) for k in CAR_OPTIONS if getattr(args, k) is not None}
     if args.shock_stiffness is None and args.suspension_stiffness is None:
         parser.error("give a scenario FILE, or --suspension-stiffness, or --shock-stiffness with "
                      "--mount-distance and --arm-length")

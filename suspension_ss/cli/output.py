@@ -73,13 +73,21 @@ def check_target(target) -> Path:
     Raises
     ------
     OutputError
-        If it is a symbolic link or exists and is not a folder.
+        If it is a symbolic link, exists and is not a folder, or is (or
+        contains) the current folder.
     """
     target = Path(target)
     if target.is_symlink():
         raise OutputError(f"{target}: is a symbolic link; refusing to write through it (give a real folder)")
     if target.exists() and not target.is_dir():
         raise OutputError(f"{target}: exists and is not a folder")
+    try:
+        here, cwd = Path(os.path.abspath(target)), Path.cwd()
+    except OSError as err:
+        raise OutputError(f"{target}: {_why(err)}") from None
+    if here == cwd or here in cwd.parents:
+        raise OutputError(f"{target}: is the current folder or contains it; the result folder is replaced as "
+                          "a whole, so give a folder of its own, e.g. -o results")
     return target
 
 
@@ -126,21 +134,22 @@ def write_folder(target, files: Mapping[str, bytes], *, force: bool = False) -> 
     target = check_target(target)
     if is_nonempty(target) and not force:
         raise OutputError(f"{target}: exists and is not empty; pass --force to replace it")
-    parent = target.absolute().parent
+    here = Path(os.path.abspath(target))  # "." and ".." named as the folders they are (target.name is "" for ".")
+    parent = here.parent
     tmp = None
     try:
         parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".tmp", dir=parent))
+        tmp = Path(tempfile.mkdtemp(prefix=f".{here.name}.", suffix=".tmp", dir=parent))
         os.chmod(tmp, 0o755)
         for name, data in files.items():
             _write(tmp, name, data)
-        final = parent / target.name
+        final = here
         check_target(final)
         if is_nonempty(final):
             if not force:
                 raise OutputError(f"{target}: exists and is not empty; pass --force to replace it")
             if not _exchange(tmp, final):
-                old = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=parent))
+                old = Path(tempfile.mkdtemp(prefix=f".{here.name}.", suffix=".old", dir=parent))
                 os.rmdir(old)
                 os.rename(final, old)
                 os.rename(tmp, final)

@@ -131,7 +131,7 @@ class SampledProfile(RoadProfile):
                 col = header.index(col)
             cols.append(col)
         try:
-            data = np.array([[float(r[c]) for c in cols] for r in rows[skip_header:]])
+            data = np.array([[float(r[c]) for c in cols] for r in rows[skip_header:]], float).reshape(-1, 2)
         except (ValueError, IndexError) as err:
             raise InvalidParameterError(f"path={str(path)!r}: could not read numeric columns {cols} ({err})") from None
         sx = to_si(f"1 {distance_unit}", "length", "distance_unit")

@@ -207,9 +207,13 @@ class ScenarioResult:
 def _build_car(cls, base: dict, params: Mapping):
     """The car of *base* with *params* changed (a module-level function, so sweeps can pickle it)."""
     data = dict(base)
-    if {"suspension_stiffness", "suspension_damping"} & set(params):
+    if {"suspension_stiffness", "suspension_damping"} & set(params) and "shock_stiffness" in data:
+        # Leaving the linkage for vertical rates: keep the one not given at the linkage's wheel value.
+        car = cls.from_dict(data)
         for key in ("shock_stiffness", "shock_damping", "mount_distance", "arm_length", "shock_angle", "convention"):
             data.pop(key, None)
+        data["suspension_stiffness"] = car.suspension_stiffness
+        data["suspension_damping"] = car.suspension_damping
     data.update(params)
     return cls.from_dict(data)
 
@@ -394,6 +398,10 @@ class Scenario:
             if bad and (key in (data.get("outputs") or {}) or key in ("time", "transmissibility")):
                 raise where.error(ScenarioValueError, f"{bad[0]!r} is not an output of {car.name}; "
                                   f"outputs are {sorted(names)}", "outputs", key)
+        comfort_unit = car.modal().system.output_unit(outputs["comfort"])
+        if comfort_unit != "m/s^2":
+            raise where.error(ScenarioValueError, f"{outputs['comfort']!r} is in {comfort_unit}: ISO 2631 comfort "
+                              "needs a translational acceleration in m/s^2, e.g. 'body_accel'", "outputs", "comfort")
         analyses = tuple(run.get("analyses", ["modes", "simulate", "transmissibility"]))
         sweep_table = None
         if "sweep" in data:
@@ -410,6 +418,11 @@ class Scenario:
                 car.modal(zeta)
             except SuspensionError as err:
                 raise where.error(ScenarioValueError, str(err).removeprefix("zeta="), "damping", "zeta") from None
+        if (sweep_table is not None and not physical and (zeta is not None or car.zeta is not None)
+                and spec.VEHICLES[model].keys[sweep_table["parameter"]].dimension == "damping"):
+            raise where.error(ScenarioValueError, f"sweeping {sweep_table['parameter']!r} changes nothing while "
+                              "modal damping ratios (zeta) are set: give [damping] physical = true",
+                              "sweep", "parameter")
         return cls(name=data.get("name", where.path), description=data.get("description", ""), car=car,
                    model_kind="physical" if physical else "modal", zeta=zeta, road=road, speed=float(speed), t=t,
                    method=run.get("method", "recursive"), analyses=ordered, outputs=MappingProxyType(outputs),

@@ -145,3 +145,57 @@ def test_result_is_frozen_and_has_units():
         result.scalars["x"] = 1
     assert all(isinstance(s.unit, str) for s in result.scalars.values())
     assert result.summary()["scenario"]["sha256"] == Scenario.from_toml(EXAMPLES / "half_car_class_c.toml").sha256
+
+
+def test_preset_vertical_rate_keeps_the_linkage_damping(tmp_path):
+    # Overriding one vertical rate of the linkage car must keep the other at the linkage's wheel value,
+    # not silently drop the damper (suspension_damping = 0) or refuse the file.
+    preset = ss.QuarterCar.mini_baja()
+    car = Scenario.from_toml(_write(tmp_path, BASE.replace(
+        'preset = "mini_baja"', 'preset = "mini_baja"\nsuspension_stiffness = "20000 N/m"'))).car
+    assert car.suspension_stiffness == 20000.0 and car.suspension_damping == preset.suspension_damping > 0
+    car = Scenario.from_toml(_write(tmp_path, BASE.replace(
+        'preset = "mini_baja"', 'preset = "mini_baja"\nsuspension_damping = "500 N*s/m"'), "d.toml")).car
+    assert car.suspension_damping == 500.0 and car.suspension_stiffness == preset.suspension_stiffness
+
+
+def test_sweep_of_a_vertical_rate_on_the_preset_keeps_its_damper(tmp_path):
+    text = BASE.replace('analyses = ["modes"]', 'analyses = ["sweep"]\nduration = "0.5 s"') + (
+        "[damping]\nphysical = true\n[sweep]\nparameter = 'suspension_stiffness'\nvalues = [1.0e4, 2.0e4]\n"
+        "metrics = ['travel_rms']\n")
+    result = Scenario.from_toml(_write(tmp_path, text)).run()
+    preset = ss.QuarterCar.mini_baja()
+    cars = [preset.replace(suspension_stiffness=k, linkage=None) for k in (1e4, 2e4)]
+    assert all(c.suspension_damping == preset.suspension_damping for c in cars)
+    t = np.arange(501) * 1e-3
+    expected = [ss.working_space(ss.simulate(c.system(), paper_road("10 mph", "4 s"), speed=4.4704, t=t)).rms
+                for c in cars]
+    np.testing.assert_allclose(result.tables["sweep"].column("travel_rms"), expected, rtol=1e-9)
+
+
+def test_damper_sweep_with_modal_ratios_is_refused(tmp_path):
+    # With zeta set the modal model ignores the dampers: every swept value would give the same metrics.
+    text = BASE.replace('type = "paper"', 'type = "iso8608"\nclass = "C"').replace(
+        'analyses = ["modes"]', 'analyses = ["sweep"]') + (
+        "[sweep]\nparameter = 'shock_damping'\nvalues = ['300 N*s/m', '3000 N*s/m']\nmetrics = ['a_w']\n")
+    with pytest.raises(ScenarioValueError, match=r"\[sweep\] parameter.*physical = true"):
+        Scenario.from_toml(_write(tmp_path, text))
+    result = Scenario.from_toml(_write(tmp_path, text + "[damping]\nphysical = true\n", "p.toml")).run()
+    a_w = result.tables["sweep"].column("a_w")
+    assert a_w[0] != a_w[1]
+
+
+@pytest.mark.parametrize("name", ["body", "pitch_accel"])
+def test_comfort_of_a_non_acceleration_is_refused(tmp_path, name):
+    # a_w of a displacement (m) or an angular acceleration (rad/s^2) would be reported in m/s^2 without a word.
+    model = "half_car" if name == "pitch_accel" else "quarter_car"
+    text = BASE.replace("quarter_car", model) + f"[outputs]\ncomfort = '{name}'\n"
+    with pytest.raises(ScenarioValueError, match=r"\[outputs\] comfort.*m/s\^2"):
+        Scenario.from_toml(_write(tmp_path, text))
+
+
+def test_csv_road_with_a_header_and_no_data_is_a_typed_error(tmp_path):
+    (tmp_path / "road.csv").write_text("distance,elevation\n")
+    text = BASE.replace('type = "paper"', 'type = "csv"\npath = "road.csv"')
+    with pytest.raises(ScenarioValueError, match=r"\[road\].*at least 2 points"):
+        Scenario.from_toml(_write(tmp_path, text))
