@@ -59,6 +59,10 @@ __all__ = [
     "evaluate",
 ]
 
+#: The outputs :func:`evaluate` uses when none is named, the first present: the quarter car's body
+#: acceleration, the half car's acceleration at the seat.
+COMFORT_OUTPUTS = ("body_accel", "body_accel_seat")
+
 Q1 = 1.0 / math.sqrt(2.0)
 """Quality factor of the Butterworth band-limiting filters (ISO 8041: 1/sqrt 2)."""
 
@@ -497,6 +501,9 @@ def _record(response, output) -> tuple[np.ndarray, np.ndarray]:
             f"response must have .time and .output(name) (e.g. a SimulationResponse) or be a pair (t, a), "
             f"got {describe(response)}"
         )
+    if output is None:  # the vertical acceleration a rider feels: the body's, or the seat's on a half car
+        labels = list(getattr(response, "output_labels", ()) or ())
+        output = next((name for name in COMFORT_OUTPUTS if name in labels), COMFORT_OUTPUTS[0])
     if not isinstance(output, str):
         raise ParameterTypeError(f"output must be a str naming an output, got {describe(output)}")
     try:
@@ -599,7 +606,7 @@ def comfort_label(a_w):
     return str(out) if out.ndim == 0 else out
 
 
-def evaluate(response, output: str = "body_accel", weighting: str = "Wk", *, settle=None) -> ComfortResult:
+def evaluate(response, output: str | None = None, weighting: str = "Wk", *, settle=None) -> ComfortResult:
     """ISO 2631-1 ride-comfort values of an acceleration record.
 
     The record is weighted (:func:`weighted_signal`), its first *settle*
@@ -615,7 +622,9 @@ def evaluate(response, output: str = "body_accel", weighting: str = "Wk", *, set
         ``(n_t,)`` or ``(n_designs, n_t)`` (e.g. a ``SimulationResponse``), or a
         pair ``(t, a)`` with ``a`` of one of those shapes (m/s^2).
     output : str, optional
-        The output of *response* to evaluate (default ``"body_accel"``);
+        The output of *response* to evaluate; default the first of
+        :data:`COMFORT_OUTPUTS` the response has (``"body_accel"`` of a quarter car,
+        ``"body_accel_seat"`` of a half car);
         ignored for a ``(t, a)`` pair.
     weighting : str, optional
         One of :data:`WEIGHTINGS` (default ``"Wk"``, vertical).

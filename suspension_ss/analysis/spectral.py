@@ -59,7 +59,7 @@ from ..roads.base import RoadProfile
 from ..roads.iso8608 import ISO8608Road, iso8608_psd
 from ..solvers.frequency import form_frf, frequency_array
 from ..units import to_si
-from .iso2631 import weighting_factor
+from .iso2631 import COMFORT_OUTPUTS, weighting_factor
 
 __all__ = ["DEFAULT_POINTS", "SpectralResponse", "spectral_response"]
 
@@ -206,15 +206,17 @@ class SpectralResponse:
         """
         return self.frequency, self.density[..., self._index(output), :]
 
-    def weighted_rms(self, output: str = "body_accel", weighting: str = "Wk", *, band_limiting: bool = True):
+    def weighted_rms(self, output: str | None = None, weighting: str = "Wk", *, band_limiting: bool = True):
         """Frequency-weighted RMS ``sqrt(integral |W(f)|^2 G_o(f) df)`` (ISO 2631-1 ``a_w``).
 
         Integrated with the same rule as :meth:`rms`, on the same frequencies.
 
         Parameters
         ----------
-        output : str
-            An acceleration output (default ``"body_accel"``).
+        output : str, optional
+            An acceleration output; default the first of
+            :data:`suspension_ss.analysis.iso2631.COMFORT_OUTPUTS` present (the quarter
+            car's ``"body_accel"``, the half car's ``"body_accel_seat"``).
         weighting : str
             One of :data:`suspension_ss.analysis.iso2631.WEIGHTINGS` (default ``"Wk"``, vertical).
         band_limiting : bool
@@ -225,6 +227,8 @@ class SpectralResponse:
         float or numpy.ndarray
             The weighted RMS (m/s^2 for an acceleration), per design for a stack.
         """
+        if output is None:
+            output = next((name for name in COMFORT_OUTPUTS if name in self.output_names), COMFORT_OUTPUTS[0])
         g = self.density[..., self._index(output), :]
         w2 = weighting_factor(weighting, self.frequency, band_limiting=band_limiting) ** 2
         var, _ = _integrate(g * w2, self.frequency)
