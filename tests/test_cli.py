@@ -197,3 +197,12 @@ def test_output_cannot_be_the_current_folder_or_its_parent(tmp_path, monkeypatch
     assert [p.name for p in work.iterdir()] == ["mine.txt"]
     assert main(["modes", path, "-o", "results"]) == 0
     assert (work / "results" / "summary.json").exists()
+
+
+def test_half_command_reads_a_bare_speed_as_si(tmp_path, capsys):
+    # 10 mph = 4.4704 m/s exactly: the same report either way
+    assert main(["half", "--speed", "10 mph", "--output-dir", str(tmp_path / "a")]) == 0
+    with_unit = capsys.readouterr().out.replace(str(tmp_path / "a"), "DIR")
+    assert main(["half", "--speed", "4.4704", "--output-dir", str(tmp_path / "b")]) == 0
+    bare = capsys.readouterr().out.replace(str(tmp_path / "b"), "DIR")
+    assert bare == with_unit and "Olley" in bare

@@ -105,7 +105,8 @@ def _parser() -> argparse.ArgumentParser:
     demo.add_argument("--output-dir", default=DEFAULT_OUTPUT, help=f"folder for figures (default {DEFAULT_OUTPUT})")
     half = sub.add_parser("half", help="the Mini-Baja half car (heave and pitch) on one road, with Olley's report",
                           **kw)
-    half.add_argument("--speed", default="10 mph", help="vehicle speed, e.g. '10 mph' (default) or '15 km/h'")
+    half.add_argument("--speed", default="10 mph", type=_bare_si,
+                      help="vehicle speed, e.g. '10 mph' (default) or '15 km/h'; a bare number is m/s")
     half.add_argument("--no-tires", action="store_true", help="rigid tires: the body alone on its wheel rates")
     half.add_argument("--output-dir", default=DEFAULT_OUTPUT)
     return parser

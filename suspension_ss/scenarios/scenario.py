@@ -18,6 +18,7 @@ import hashlib
 import importlib.metadata
 import io
 import json
+import math
 import re
 import tomllib
 import warnings
@@ -201,7 +202,18 @@ class ScenarioResult:
         -------
         str
         """
-        return json.dumps(self.summary(), indent=2, allow_nan=True) + "\n"
+        return json.dumps(_strict_json(self.summary()), indent=2, allow_nan=False) + "\n"
+
+
+def _strict_json(value):
+    """*value* with every non-finite float as ``None`` (``null``): strict JSON has no NaN or Infinity."""
+    if isinstance(value, dict):
+        return {k: _strict_json(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_strict_json(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
 
 
 def _build_car(cls, base: dict, params: Mapping):
@@ -379,6 +391,10 @@ class Scenario:
         speed = run.get("speed", 4.4704)  # 10 mph
         duration, dt = run.get("duration", 2.0), run.get("dt", 1e-3)
         n_t = round(duration / dt) + 1
+        if abs((n_t - 1) * dt - duration) > 1e-9 * duration:
+            raise where.error(ScenarioValueError, f"duration {duration:g} s is not a whole number of steps "
+                              f"dt = {dt:g} s: the record would end at {(n_t - 1) * dt:g} s; choose dt to divide "
+                              "the duration", "run", "dt")
         if n_t > spec.MAX_SAMPLES or n_t < 2:
             raise where.error(ScenarioValueError, f"duration / dt gives {n_t} samples: expected 2 to "
                               f"{spec.MAX_SAMPLES}", "run", "dt")

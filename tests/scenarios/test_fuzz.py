@@ -101,7 +101,7 @@ def _check(path, table=None, key=None):
         assert "\n" not in message and len(message) < 1000, message
         assert message.startswith(str(path)), message
         if table is not None and not isinstance(err, ScenarioSyntaxError):
-            assert f"[{table}]" in message or str(key) in message or "[" in message, message
+            assert f"[{table}]" in message or str(key) in message, message
         return err
     return None
 

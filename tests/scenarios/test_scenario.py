@@ -199,3 +199,21 @@ def test_csv_road_with_a_header_and_no_data_is_a_typed_error(tmp_path):
     text = BASE.replace('type = "paper"', 'type = "csv"\npath = "road.csv"')
     with pytest.raises(ScenarioValueError, match=r"\[road\].*at least 2 points"):
         Scenario.from_toml(_write(tmp_path, text))
+
+
+def test_duration_must_be_a_whole_number_of_steps():
+    # 1 s at 0.3 s steps would end at 0.9 s: refused at [run] dt rather than silently cut short
+    data = {"vehicle": {"model": "quarter_car", "preset": "mini_baja"}, "road": {"type": "paper"},
+            "run": {"duration": "1 s", "dt": "0.3 s", "analyses": ["modes"]}}
+    with pytest.raises(ScenarioValueError, match=r"\[run\] dt.*not a whole number of steps.*end at 0.9 s"):
+        Scenario.from_dict(data)
+
+
+def test_summary_json_is_strict_json():
+    # a NaN result is written as null: strict readers (json.loads with parse_constant raising) accept the file
+    from suspension_ss.scenarios.scenario import _strict_json
+
+    doc = {"scalars": {"a": {"value": float("nan")}, "b": {"value": 1.5}}, "list": [float("inf"), 2.0]}
+    text = json.dumps(_strict_json(doc), allow_nan=False)
+    back = json.loads(text, parse_constant=lambda c: pytest.fail(f"non-standard constant {c}"))
+    assert back == {"scalars": {"a": {"value": None}, "b": {"value": 1.5}}, "list": [None, 2.0]}
