@@ -1,6 +1,7 @@
 """Scenario files: the shipped studies give the library's numbers; cars round-trip through dicts and TOML."""
 
 import json
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -168,8 +169,10 @@ def test_sweep_of_a_vertical_rate_on_the_preset_keeps_its_damper(tmp_path):
     cars = [preset.replace(suspension_stiffness=k, linkage=None) for k in (1e4, 2e4)]
     assert all(c.suspension_damping == preset.suspension_damping for c in cars)
     t = np.arange(501) * 1e-3
-    expected = [ss.working_space(ss.simulate(c.system(), paper_road("10 mph", "4 s"), speed=4.4704, t=t)).rms
-                for c in cars]
+    with warnings.catch_warnings():  # the soft spring lets the tire lift on the paper's bumps: not the point here
+        warnings.simplefilter("ignore", ss.LinearityWarning)
+        expected = [ss.working_space(ss.simulate(c.system(), paper_road("10 mph", "4 s"), speed=4.4704, t=t)).rms
+                    for c in cars]
     np.testing.assert_allclose(result.tables["sweep"].column("travel_rms"), expected, rtol=1e-9)
 
 
