@@ -13,7 +13,7 @@ from __future__ import annotations
 import dataclasses
 import numbers
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -268,6 +268,19 @@ class CarModel:
         control.StateSpace
         """
         return self._system.state_space(**kwargs)
+
+    @classmethod
+    def _fields_of(cls, data, model: str) -> dict:
+        """The constructor fields of a ``to_dict()`` mapping of *model* (``model`` checked and dropped)."""
+        if not isinstance(data, Mapping):
+            raise ParameterTypeError(f"data={describe(data)}: expected a mapping of parameter names to values")
+        data = dict(data)
+        given = data.pop("model", model)
+        if given != model:
+            raise InvalidParameterError(f"model={given!r}: {cls.__name__}.from_dict reads model={model!r}")
+        if isinstance(data.get("zeta"), list):  # JSON and TOML have no tuples
+            data["zeta"] = tuple(data["zeta"])
+        return data
 
     def replace(self, **changes):
         """Return a copy with fields changed, e.g. ``car.replace(zeta=0.3)``.

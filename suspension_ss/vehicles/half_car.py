@@ -441,14 +441,7 @@ class HalfCar(CarModel):
         ParameterTypeError
             For a *data* that is not a mapping.
         """
-        if not isinstance(data, Mapping):
-            raise ParameterTypeError(f"data={describe(data)}: expected a mapping of parameter names to values")
-        data = dict(data)
-        model = data.pop("model", "half_car")
-        if model != "half_car":
-            raise InvalidParameterError(f"model={model!r}: HalfCar.from_dict reads model='half_car'")
-        if isinstance(data.get("zeta"), list):
-            data["zeta"] = tuple(data["zeta"])
+        data = cls._fields_of(data, "half_car")
         fields = [f for f in dataclasses.fields(cls) if f.init]
         names = {f.name for f in fields}
         unknown = sorted(set(data) - names)

@@ -333,14 +333,7 @@ class QuarterCar(CarModel):
         ParameterTypeError
             For a *data* that is not a mapping.
         """
-        if not isinstance(data, Mapping):
-            raise ParameterTypeError(f"data={data!r}: expected a mapping of parameter names to values")
-        data = dict(data)
-        model = data.pop("model", "quarter_car")
-        if model != "quarter_car":
-            raise InvalidParameterError(f"model={model!r}: QuarterCar.from_dict reads model='quarter_car'")
-        if isinstance(data.get("zeta"), list):
-            data["zeta"] = tuple(data["zeta"])
+        data = cls._fields_of(data, "quarter_car")
         common = {"sprung_mass", "unsprung_mass", "tire_stiffness", "tire_damping", "zeta", "wheel_radius", "name"}
         linkage = {"shock_stiffness", "shock_damping", "mount_distance", "arm_length", "shock_angle", "convention"}
         direct = {"suspension_stiffness", "suspension_damping"}
