@@ -1,8 +1,11 @@
 """Helpers of docs/conf.py, importable by name (Sphinx caches its configuration by pickling)."""
 
+import atexit
+import shutil
 import tempfile
 
 OUTPUT = tempfile.mkdtemp(prefix="suspension_ss_docs_")  # where the examples' --output-dir files go
+atexit.register(shutil.rmtree, OUTPUT, ignore_errors=True)  # and gone when the build ends
 
 
 def reset_argv(gallery_conf, script_vars):
