@@ -13,23 +13,51 @@ from .units import to_si
 MATRIX_RTOL = 1e-10
 
 
+def refuse_complex(value, name: str, what: str = "a real numeric array") -> None:
+    """Raise :class:`ParameterTypeError` naming *name* if *value* holds complex numbers.
+
+    ``numpy.asarray(value, float)`` and ``float(value)`` would drop the imaginary
+    part (with at most a warning); every array parameter passes through here
+    first.  A pint quantity is judged by its magnitude.  Values numpy cannot
+    make an array of (ragged lists) are left to the caller's conversion.
+    """
+    if hasattr(value, "magnitude") and hasattr(value, "dimensionality"):
+        value = value.magnitude
+    try:
+        complex_ = np.iscomplexobj(value)
+    except (TypeError, ValueError):  # ragged or unconvertible: not complex, rejected by the caller
+        complex_ = False
+    if complex_:
+        raise ParameterTypeError(
+            f"{name}={describe(value)} is complex: expected {what} (its imaginary part "
+            "would be dropped); pass the real part explicitly if that is what you mean"
+        )
+
+
 def real_array(value, name: str, ndim: int | None = None) -> np.ndarray:
-    """Return *value* as a finite float array, or raise naming *name*."""
+    """Return *value* as a finite float array, or raise naming *name*.
+
+    Raises
+    ------
+    UnitError
+        For a pint quantity (array parameters take SI floats).
+    ParameterTypeError
+        For complex, non-numeric or ragged values.
+    InvalidParameterError
+        For the wrong number of dimensions or a non-finite entry.
+    """
     if hasattr(value, "magnitude") and hasattr(value, "dimensionality"):
         raise UnitError(
             f"{name} is a pint quantity ({value.units}): matrix and array parameters take SI floats; "
             f"convert it first, e.g. {name}.m_as('kg') or .m_as('N/m')"
         )
-    if np.iscomplexobj(value):
-        raise ParameterTypeError(
-            f"{name}={describe(value)} is complex: expected a real numeric array (its imaginary part "
-            "would be dropped); pass the real part explicitly if that is what you mean"
-        )
+    refuse_complex(value, name)
     try:
         arr = np.array(value, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ParameterTypeError(
-            f"{name}={describe(value)}: expected a real numeric array"
+            f"{name}={describe(value)}: expected a real numeric array (a number, or nested lists of "
+            "numbers of equal lengths)"
         ) from None
     if ndim is not None and arr.ndim != ndim:
         raise InvalidParameterError(
@@ -46,10 +74,24 @@ def real_array(value, name: str, ndim: int | None = None) -> np.ndarray:
 
 
 def square_matrix(value, name: str, size: int | None = None) -> np.ndarray:
-    """Return a finite, square, symmetric matrix, or raise naming *name*."""
+    """Return a finite, square, symmetric matrix, or raise naming *name*.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an empty matrix (a system needs at least one degree of freedom), a
+        matrix that is not square, symmetric or of *size*, or non-finite entries.
+    ParameterTypeError, UnitError
+        As for :func:`real_array`.
+    """
     arr = real_array(value, name)
     if arr.ndim == 0:
         arr = arr.reshape(1, 1)
+    if arr.size == 0:
+        raise InvalidParameterError(
+            f"{name} has shape {arr.shape}: a mechanical system needs at least one degree of freedom "
+            "(give a 1x1 or larger matrix)"
+        )
     if arr.ndim != 2 or arr.shape[0] != arr.shape[1]:
         raise InvalidParameterError(
             f"{name} has shape {arr.shape}: it must be a square matrix"
@@ -73,14 +115,34 @@ def square_matrix(value, name: str, size: int | None = None) -> np.ndarray:
 
 
 def check_definite(arr: np.ndarray, name: str, *, strict: bool) -> None:
-    """Raise unless *arr* is positive definite (*strict*) or semi-definite."""
-    eig = np.linalg.eigvalsh(arr)
+    """Raise unless *arr* is positive definite (*strict*) or semi-definite.
+
+    The definite check refuses only what is not positive definite in floating
+    point: a non-positive eigenvalue (for a diagonal matrix, a non-positive
+    entry), or one below ``N eps`` of the largest, which double precision cannot
+    tell from zero (LAPACK's Cholesky then fails or carries no digit).  A
+    diagonal matrix with positive entries is always accepted: its eigenvalues
+    and ``M^-1/2`` are exact.  A wide but resolvable spread of a full matrix
+    (1 kg and 1e12 kg) is accepted; the modal analysis then carries a relative
+    error of about ``cond(M) eps``.
+    """
+    n = arr.shape[0]
+    diag = np.diagonal(arr)
+    diagonal = strict and np.count_nonzero(arr - np.diag(diag)) == 0  # exact eigenvalues, exact M^-1/2
+    eig = np.sort(diag) if diagonal else np.linalg.eigvalsh(arr)
     scale = max(float(np.max(np.abs(eig))), np.finfo(float).tiny)
     lowest = float(eig[0])
-    if strict and lowest <= MATRIX_RTOL * scale:
+    if strict and lowest <= 0:
         raise InvalidParameterError(
             f"{name} is not positive definite (smallest eigenvalue {lowest:.6g}): "
             "every mass and inertia must be positive"
+        )
+    if strict and not diagonal and lowest <= n * np.finfo(float).eps * scale:
+        raise InvalidParameterError(
+            f"{name} is singular to working precision: its eigenvalues span {lowest:.6g} to {scale:.6g} "
+            f"(condition number {scale / lowest:.3g}, above 1/(N eps) = {1 / (n * np.finfo(float).eps):.3g}); "
+            "a mass or inertia this small beside the others cannot be resolved in double precision: "
+            "remove that degree of freedom or model it as massless"
         )
     if not strict and lowest < -MATRIX_RTOL * scale:
         raise InvalidParameterError(
@@ -92,7 +154,10 @@ def check_definite(arr: np.ndarray, name: str, *, strict: bool) -> None:
 def _finite_number(value, name: str) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise ParameterTypeError(f"{name}={describe(value)}: expected a real number")
-    value = float(value)
+    try:
+        value = float(value)
+    except OverflowError:  # an int beyond the float range
+        raise InvalidParameterError(f"{name}={describe(value)}: too large; expected a finite number") from None
     if not np.isfinite(value):
         raise InvalidParameterError(f"{name}={value}: expected a finite number")
     return value

@@ -25,9 +25,8 @@ are grouped into ``N`` modes, each described by the quadratic
   when undamped (a double zero root) or ``inf`` when a damper acts on it (roots
   ``0`` and ``-c/m``), as for :attr:`ModalModel.damping_ratios`.
 
-Zero roots come from the rigid-body modes of ``K`` (eigenvalues of
-``M^-1/2 K M^-1/2`` within :data:`~suspension_ss.models.modal.RIGID_BODY_RTOL` of
-zero, as for :class:`ModalModel`): with ``n_r`` rigid-body modes ``R`` and ``r``
+Zero roots come from the rigid-body modes of ``K`` (its null space, decided by
+:func:`~suspension_ss.models.modal.rigid_body_tolerance` as for :class:`ModalModel`): with ``n_r`` rigid-body modes ``R`` and ``r``
 the rank of ``R^T C R`` (the rigid-body motions a damper resists), the problem
 has exactly ``2 n_r - r`` zero roots, and that many roots of smallest magnitude
 are set to exactly 0.
@@ -40,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from .modal import RIGID_BODY_RTOL, decompose
+from .modal import RIGID_BODY_FACTOR, decompose
 
 __all__ = ["ComplexModes", "complex_modes", "quadratic_eigen", "mac", "zero_root_count"]
 
@@ -208,14 +207,15 @@ def zero_root_count(mass, stiffness, damping) -> int:
         Two per undamped rigid-body mode of ``K``, one per rigid-body motion
         resisted by a damper.
     """
-    lam, _, _, s = decompose(np.asarray(mass, float)[None], np.asarray(stiffness, float)[None])
+    lam, _, _, s, _ = decompose(np.asarray(mass, float)[None], np.asarray(stiffness, float)[None])
     rigid = s[0][:, lam[0] == 0]
     n_r = rigid.shape[1]
     if not n_r:
         return 0
     c = np.asarray(damping, float)
     scale = max(float(np.max(np.abs(s[0].T @ c @ s[0]))), np.finfo(float).tiny)
-    rank = int(np.linalg.matrix_rank(rigid.T @ c @ rigid, tol=RIGID_BODY_RTOL * scale))
+    tol = RIGID_BODY_FACTOR * len(c) * np.finfo(float).eps * scale  # the null-space rule of K, on C
+    rank = int(np.linalg.matrix_rank(rigid.T @ c @ rigid, tol=tol))
     return 2 * n_r - rank
 
 

@@ -16,6 +16,7 @@ from types import MappingProxyType
 from typing import Any
 
 import numpy as np
+import scipy.linalg
 
 from .. import _checks
 from ..core.form import OutputMatrices, SecondOrderForm
@@ -445,8 +446,7 @@ class MechanicalSystem:
     @property
     def is_proportionally_damped(self) -> bool:
         """True when the undamped mode shapes also diagonalise C (``C M^-1 K = K M^-1 C``)."""
-        minv = np.linalg.inv(self.mass)
-        lhs = self.damping @ minv @ self.stiffness
+        lhs = self.damping @ self._mass_solve(self.stiffness)
         scale = max(np.max(np.abs(lhs)), np.finfo(float).tiny)
         return bool(np.max(np.abs(lhs - lhs.T)) <= 1e-9 * scale)
 
@@ -556,15 +556,20 @@ class MechanicalSystem:
     @functools.cached_property
     def form(self) -> SecondOrderForm:
         """The full-state second-order form ``x'' = -M^-1 K x - M^-1 C x' + M^-1 (B_k y + B_c y' + B_f f)``."""
-        minv = np.linalg.inv(self.mass)
-        return SecondOrderForm(
-            transform=np.eye(self.n_dof),
-            stiffness=minv @ self.stiffness,
-            damping=minv @ self.damping,
-            road_gain=minv @ self._road_k,
-            road_rate_gain=minv @ self._road_c,
-            force_gain=minv @ self._force,
-        )
+        n = self.n_dof
+        parts = np.hstack([self.stiffness, self.damping, self._road_k, self._road_c, self._force])
+        sol = self._mass_solve(parts)
+        cuts = np.cumsum([n, n, self._road_k.shape[1], self._road_c.shape[1]])
+        k, c, gk, gc, gf = np.split(sol, cuts, axis=1)
+        return SecondOrderForm(transform=np.eye(n), stiffness=k, damping=c, road_gain=gk,
+                               road_rate_gain=gc, force_gain=gf)
+
+    def _mass_solve(self, rhs: np.ndarray) -> np.ndarray:
+        """``M^-1 rhs``: elementwise for a diagonal ``M``, else by its Cholesky factor (never ``inv(M)``)."""
+        diag = np.diagonal(self.mass)
+        if np.count_nonzero(self.mass - np.diag(diag)) == 0:
+            return rhs / diag[:, None]
+        return scipy.linalg.cho_solve(scipy.linalg.cho_factor(self.mass, lower=True), rhs)
 
     def state_space(self, *, road_rate_inputs: bool = False):
         """The full-state physical model as a named :class:`control.StateSpace`.

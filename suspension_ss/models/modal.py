@@ -24,10 +24,14 @@ from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from .realisation import build_state_space, physical_initial_state
 
-__all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis", "batched_modal_analysis", "decompose"]
+__all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis", "batched_modal_analysis", "decompose",
+           "rigid_body_tolerance"]
 
-#: Eigenvalues of Y below this fraction of the largest are rigid-body (zero) modes.
-RIGID_BODY_RTOL = 1e-9
+#: A direction of ``K`` with stiffness below ``RIGID_BODY_FACTOR * N * eps * ||K||_2`` is a
+#: rigid-body direction (:func:`rigid_body_tolerance`).  Computed null directions of an exactly
+#: singular ``K`` sit at or below ``0.6 N eps ||K||_2`` (3000 random assembled stiffness matrices,
+#: N 2..12, rates spread 1e8); a factor 10 keeps a margin.
+RIGID_BODY_FACTOR = 10.0
 
 
 @dataclass(frozen=True)
@@ -91,14 +95,36 @@ class Rayleigh:
         Parameters
         ----------
         omega : array_like
-            Natural frequencies (rad/s), all positive.
+            Natural frequencies (rad/s), all positive and finite.
 
         Returns
         -------
         numpy.ndarray
+
+        Raises
+        ------
+        InvalidParameterError
+            For a zero (``alpha / (2 w)`` would be infinite), negative or
+            non-finite frequency, or ratios too large for a float.
+        ParameterTypeError
+            For complex or non-numeric frequencies.
         """
-        omega = np.asarray(omega, float)
-        return self.alpha / (2 * omega) + self.beta * omega / 2
+        omega = np.asarray(real_array(omega, "omega"), float)
+        if np.any(omega <= 0):
+            bad = omega[omega <= 0].ravel()[0]
+            raise InvalidParameterError(
+                f"omega contains {bad:g} rad/s: Rayleigh damping ratios need positive natural frequencies "
+                "(alpha / (2 omega) is infinite at 0; a rigid-body mode has no damping ratio)"
+            )
+        with np.errstate(over="ignore"):
+            out = self.alpha / (2 * omega) + self.beta * omega / 2
+        if not np.all(np.isfinite(out)):
+            bad = omega[~np.isfinite(out)].ravel()[0]
+            raise InvalidParameterError(
+                f"omega contains {bad:g} rad/s: with {self} its damping ratio overflows a float; "
+                "give frequencies in rad/s of a physical mode"
+            )
+        return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -137,8 +163,8 @@ class ModalModel:
     system : MechanicalSystem
         The physical system analysed.
     eigenvalues : numpy.ndarray
-        Eigenvalues ``lambda = w^2`` of ``Y`` (rad^2/s^2), ascending; rigid-body
-        eigenvalues within :data:`RIGID_BODY_RTOL` of zero are set to exactly 0.
+        Eigenvalues ``lambda = w^2`` of ``Y`` (rad^2/s^2), ascending; one per
+        null direction of ``K`` (see *rigid_body_tolerance*) is set to exactly 0.
     modal_matrix : numpy.ndarray
         ``P``: orthonormal eigenvectors of ``Y`` as columns.
     mass_inv_sqrt : numpy.ndarray
@@ -150,6 +176,14 @@ class ModalModel:
     damping_coupling : numpy.ndarray
         Off-diagonal part of ``S^T C S`` for a projected physical damping matrix
         (zeros otherwise): the coupling the modal model neglects.
+    mode_shapes : numpy.ndarray
+        ``S = M^-1/2 P`` (kg^-1/2), columns mass-normalised (``S^T M S = I``);
+        computed by the Cholesky route for a non-diagonal ``M`` (see :func:`decompose`).
+        Sign convention: the entry of largest magnitude in each column is positive
+        (the first such entry, where magnitudes tie to 1e-9).
+    rigid_body_tolerance : float
+        The stiffness (in the unit of ``K``) below which a direction of ``K`` counts
+        as rigid-body: the threshold this analysis used (:func:`rigid_body_tolerance`).
     """
 
     system: object
@@ -159,6 +193,8 @@ class ModalModel:
     modal_damping: np.ndarray
     damping_source: str
     damping_coupling: np.ndarray
+    mode_shapes: np.ndarray
+    rigid_body_tolerance: float
 
     def __getstate__(self) -> dict:
         # the fields only: cached derived values (read-only mappings) are rebuilt on demand
@@ -188,13 +224,9 @@ class ModalModel:
         return self.natural_frequencies / (2 * np.pi)
 
     @property
-    def mode_shapes(self) -> np.ndarray:
-        """``S = M^-1/2 P`` (kg^-1/2), columns mass-normalised (``S^T M S = I``).
-
-        Sign convention: the entry of largest magnitude in each column is positive
-        (the first such entry, where magnitudes tie to 1e-9).
-        """
-        return self.mass_inv_sqrt @ self.modal_matrix
+    def n_rigid_body_modes(self) -> int:
+        """Number of rigid-body modes: the dimension of the null space of ``K``."""
+        return int(np.count_nonzero(self.eigenvalues == 0))
 
     @property
     def stiffness_normalized(self) -> np.ndarray:
@@ -348,14 +380,41 @@ class ModalModel:
 
 
 # -------------------------------------------------------------------- analysis
-def _inverse_sqrt(mass: np.ndarray) -> np.ndarray:
-    """``M^-1/2`` of a stack of mass matrices (D, n, n): elementwise where every M is diagonal."""
+def rigid_body_tolerance(stiffness: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The stiffness below which a direction of ``K`` is a rigid-body (null) direction.
+
+    ``K`` is symmetric positive semi-definite; its eigenvalues ``mu`` are computed
+    with an absolute error of a few ``eps ||K||_2``, so an eigenvalue below
+    ``RIGID_BODY_FACTOR * N * eps * ||K||_2`` cannot be told from zero: that
+    direction has no stiffness and its mode is a rigid-body mode.  The decision is
+    made on ``K`` alone (its null space), never on the ratio of natural
+    frequencies: a soft mode of a stiff system keeps its frequency however slow.
+
+    Parameters
+    ----------
+    stiffness : numpy.ndarray, shape (..., N, N)
+        Stiffness matrices (N/m).
+
+    Returns
+    -------
+    tolerance : numpy.ndarray, shape (...)
+        The threshold (in the unit of ``K``).
+    mu : numpy.ndarray, shape (..., N)
+        The eigenvalues of ``K``, ascending.
+    """
+    mu = np.linalg.eigvalsh(stiffness)
+    n = stiffness.shape[-1]
+    tol = RIGID_BODY_FACTOR * n * np.finfo(float).eps * np.max(np.abs(mu), axis=-1)
+    return tol, mu
+
+
+def _symmetric(a: np.ndarray) -> np.ndarray:
+    return 0.5 * (a + np.swapaxes(a, -1, -2))
+
+
+def _is_diagonal(mass: np.ndarray) -> bool:
     diag = np.diagonal(mass, axis1=-2, axis2=-1)
-    if np.count_nonzero(mass - diag[..., :, None] * np.eye(mass.shape[-1])) == 0:
-        return (1.0 / np.sqrt(diag))[..., :, None] * np.eye(mass.shape[-1])  # the paper's elementwise M^-1/2
-    vals, vecs = np.linalg.eigh(mass)
-    out = (vecs / np.sqrt(vals)[..., None, :]) @ np.swapaxes(vecs, -1, -2)
-    return 0.5 * (out + np.swapaxes(out, -1, -2))
+    return np.count_nonzero(mass - diag[..., :, None] * np.eye(mass.shape[-1])) == 0
 
 
 def _fix_signs(p: np.ndarray, s: np.ndarray) -> None:
@@ -369,23 +428,46 @@ def _fix_signs(p: np.ndarray, s: np.ndarray) -> None:
 
 
 def decompose(mass: np.ndarray, stiffness: np.ndarray):
-    """Eigen-solution of ``Y = M^-1/2 K M^-1/2`` for a stack of systems (D, n, n), batched.
+    """Eigen-solution of ``K s = lambda M s`` for a stack of systems (D, n, n), batched.
+
+    A diagonal ``M`` takes the paper's route, ``Y = M^-1/2 K M^-1/2`` with the
+    elementwise ``M^-1/2``.  Any other ``M`` takes the Cholesky route of LAPACK's
+    ``sygv`` (as :func:`scipy.linalg.eigh` ``(K, M)``), batched: ``M = L L^T``,
+    ``L^-1 K L^-T = P_c diag(lambda) P_c^T`` and ``S = L^-T P_c``, which never
+    forms ``M^-1`` nor ``M^-1/2`` on the way to ``S``.  ``P`` (the eigenvectors of
+    ``M^-1/2 K M^-1/2``) is then ``M^1/2 S``.  The frequencies and shapes carry a
+    relative error of about ``cond(M) * eps`` at worst.
+
+    The lowest ``n_r`` eigenvalues are set to exactly 0, ``n_r`` being the
+    dimension of the null space of ``K`` (:func:`rigid_body_tolerance`).
 
     Returns
     -------
-    lam, p, m_inv_sqrt, s : numpy.ndarray
-        Eigenvalues (D, n) ascending with rigid-body ones set to 0, ``P``, ``M^-1/2`` and ``S = M^-1/2 P``.
+    lam, p, m_inv_sqrt, s, tol : numpy.ndarray
+        Eigenvalues (D, n) ascending with rigid-body ones set to 0, ``P``, ``M^-1/2``,
+        ``S`` (``S^T M S = I``) and the rigid-body threshold on ``K`` (D,).
     """
-    m_inv_sqrt = _inverse_sqrt(mass)
-    y = m_inv_sqrt @ stiffness @ m_inv_sqrt
-    y = 0.5 * (y + np.swapaxes(y, -1, -2))
-    lam, p = np.linalg.eigh(y)
-    scale = np.maximum(np.max(np.abs(lam), axis=-1, keepdims=True), np.finfo(float).tiny)
-    lam = np.where(np.abs(lam) <= RIGID_BODY_RTOL * scale, 0.0, lam)
-    lam = np.maximum(lam, 0.0)  # K is validated PSD; remaining negatives are round-off
-    s = m_inv_sqrt @ p
+    n = mass.shape[-1]
+    tol, mu = rigid_body_tolerance(stiffness)
+    n_rigid = np.sum(mu <= tol[..., None], axis=-1)
+    if _is_diagonal(mass):
+        d = 1.0 / np.sqrt(np.diagonal(mass, axis1=-2, axis2=-1))  # the paper's elementwise M^-1/2
+        m_inv_sqrt = d[..., :, None] * np.eye(n)
+        lam, p = np.linalg.eigh(_symmetric(d[..., :, None] * stiffness * d[..., None, :]))
+        s = d[..., :, None] * p
+    else:
+        chol = np.linalg.cholesky(mass)
+        y = np.linalg.solve(chol, np.swapaxes(np.linalg.solve(chol, stiffness), -1, -2))
+        lam, pc = np.linalg.eigh(_symmetric(y))
+        s = np.linalg.solve(np.swapaxes(chol, -1, -2), pc)
+        vals, vecs = np.linalg.eigh(mass)
+        m_inv_sqrt = _symmetric((vecs / np.sqrt(vals)[..., None, :]) @ np.swapaxes(vecs, -1, -2))
+        m_sqrt = _symmetric((vecs * np.sqrt(vals)[..., None, :]) @ np.swapaxes(vecs, -1, -2))
+        p = m_sqrt @ s
+    rigid = np.arange(n) < n_rigid[..., None]
+    lam = np.where(rigid, 0.0, np.maximum(lam, 0.0))  # K is validated PSD: negatives are round-off
     _fix_signs(p, s)
-    return lam, p, m_inv_sqrt, s
+    return lam, p, m_inv_sqrt, s, tol
 
 
 def _damping(zeta, omega, s, system):
@@ -450,12 +532,12 @@ def batched_modal_analysis(systems, zetas) -> tuple[ModalModel, ...]:
     """
     mass = np.stack([sysm.mass for sysm in systems])
     stiffness = np.stack([sysm.stiffness for sysm in systems])
-    lam, p, m_inv_sqrt, s = decompose(mass, stiffness)
+    lam, p, m_inv_sqrt, s, tol = decompose(mass, stiffness)
     models = []
     for i, (sysm, zeta) in enumerate(zip(systems, zetas)):
-        li, pi, mi = lam[i].copy(), p[i].copy(), m_inv_sqrt[i].copy()
-        damping, source, coupling = _damping(zeta, np.sqrt(li), s[i], sysm)
-        for arr in (li, pi, mi, damping, coupling):
+        li, pi, mi, si = lam[i].copy(), p[i].copy(), m_inv_sqrt[i].copy(), s[i].copy()
+        damping, source, coupling = _damping(zeta, np.sqrt(li), si, sysm)
+        for arr in (li, pi, mi, si, damping, coupling):
             arr.setflags(write=False)
-        models.append(ModalModel(sysm, li, pi, mi, damping, source, coupling))
+        models.append(ModalModel(sysm, li, pi, mi, damping, source, coupling, si, float(tol[i])))
     return tuple(models)

@@ -21,8 +21,12 @@ between samples (first-order hold) -- and so equal to round-off at any step:
 For a smooth road the only error left is the road's representation by its
 samples, O(dt^2).  Time-step rule: ``dt <= 1 / (10 f_max)``, ``f_max`` the
 fastest pole of the model in Hz (11.93 Hz, i.e. dt <= 8.38 ms, for the paper's
-car); a coarser step misses the fast mode's motion between samples and the
-road's detail, and raises :class:`TimeStepWarning`.
+car), where a profile sampled at the step is 3.3 % off at the fastest mode
+(``1 - sinc^2(f dt)``, :func:`foh_input_error`); a coarser step raises
+:class:`TimeStepWarning`.  A road profile or force function at
+``dt >= 1/(2 f_max)`` is aliased at the fastest mode and refused: no solver can
+be right there.  Road samples on ``t`` are the input itself, exact at any step,
+and only warn.
 """
 
 from __future__ import annotations
@@ -44,13 +48,17 @@ from .recursive import stepper
 from .limits import check_linearity
 from .signals import InputSignals, force_signals, road_signals, time_grid
 
-__all__ = ["METHODS", "STEPS_PER_PERIOD", "simulate", "fastest_pole_hz", "output_rows", "batched"]
+__all__ = ["METHODS", "STEPS_PER_PERIOD", "simulate", "fastest_pole_hz", "foh_input_error", "output_rows",
+           "batched"]
 
 #: Solvers accepted by :func:`simulate`.
 METHODS = ("recursive", "lsim", "convolution")
 
 #: The time-step rule: at least this many steps per period of the fastest pole.
 STEPS_PER_PERIOD = 10
+
+#: A step of at least this many periods of the fastest pole cannot represent a function input there.
+NYQUIST_FRACTION = 0.5
 
 
 def batched(model):
@@ -99,16 +107,63 @@ def fastest_pole_hz(form) -> float:
     return float(np.max(np.abs(np.linalg.eigvals(a)))) / (2 * np.pi)
 
 
-def _check_step(form, dt: float) -> None:
+def foh_input_error(f_dt):
+    """Relative error of a sampled, linearly interpolated sinusoid at ``f dt`` cycles per step.
+
+    The first-order hold's in-band gain at frequency ``f`` is ``sinc^2(f dt)`` (the
+    Fourier transform of its triangular kernel), so ``1 - sinc^2(f dt)``: 3.3 % at
+    the rule's ``f dt = 0.1``, 0.8 % at 0.05, 60 % at the Nyquist limit ``f dt = 0.5``.
+
+    Parameters
+    ----------
+    f_dt : float or array_like
+        Frequency times step (cycles per step).
+
+    Returns
+    -------
+    float or numpy.ndarray
+    """
+    return 1.0 - np.sinc(f_dt) ** 2
+
+
+def _check_step(form, dt: float, *, functions: bool = False) -> None:
+    """Warn past the rule, and refuse a step that cannot represent a function input at the fastest mode.
+
+    Every solver is exact for an input that is linear between samples, so the
+    step decides only how well that input stands for the road or force: samples
+    given by the user *are* the input (exact at any step, with a warning past the
+    rule that the samples miss the fastest mode's motion), but a profile or a
+    force function is sampled at *dt*, and at ``f_max dt >= 1/2`` its content at
+    the fastest mode (its undamped natural frequency) is aliased: no method can be
+    right, so it is refused.
+    """
     f_max = fastest_pole_hz(form)
-    if f_max > 0 and dt > 1.0 / (STEPS_PER_PERIOD * f_max):
-        warnings.warn(
-            f"time step dt={dt:.4g} s is coarse for the fastest mode ({f_max:.4g} Hz): the rule is "
-            f"dt <= 1/({STEPS_PER_PERIOD} f_max) = {1 / (STEPS_PER_PERIOD * f_max):.4g} s; "
-            "use a finer time grid",
-            TimeStepWarning,
-            stacklevel=3,
+    if f_max <= 0 or dt <= 1.0 / (STEPS_PER_PERIOD * f_max):
+        return
+    rule = 1.0 / (STEPS_PER_PERIOD * f_max)
+    f_dt = f_max * dt
+    # an over-damped mode's fast real pole decays within the step and does not oscillate: what aliases
+    # is the fastest undamped natural frequency
+    f_n = float(np.sqrt(np.max(np.abs(np.linalg.eigvals(form.stiffness.reshape(-1, form.size, form.size))))))
+    f_n /= 2 * np.pi
+    if functions and f_n * dt >= NYQUIST_FRACTION:
+        raise InvalidParameterError(
+            f"dt={dt:.4g} s is too coarse: {1 / (f_n * dt):.3g} steps per period of the "
+            f"fastest mode ({f_n:.4g} Hz), past the Nyquist limit of 2; a road profile or force "
+            "function sampled this coarsely is aliased at that mode and no solver can be right. "
+            f"Use dt <= {rule:.4g} s (the rule dt <= 1/({STEPS_PER_PERIOD} f_max): "
+            f"{100 * foh_input_error(1 / STEPS_PER_PERIOD):.1f} % input error at f_max), or pass road "
+            "samples on t if the coarse record is the data"
         )
+    warnings.warn(
+        f"time step dt={dt:.4g} s is coarse for the fastest mode ({f_max:.4g} Hz): the rule is "
+        f"dt <= 1/({STEPS_PER_PERIOD} f_max) = {rule:.4g} s; "
+        + (f"a function input sampled at this step is {100 * foh_input_error(f_dt):.0f} % off at that mode; "
+           if functions else "the samples cannot show that mode's motion between them; ")
+        + "use a finer time grid",
+        TimeStepWarning,
+        stacklevel=3,
+    )
 
 
 def output_rows(system, outputs) -> list[int]:
@@ -238,7 +293,13 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     Warns
     -----
     TimeStepWarning
-        When ``dt > 1/(10 f_max)``.
+        When ``dt > 1/(10 f_max)``, ``f_max`` the fastest pole (Hz): a road profile
+        or force function sampled at that step is then more than 3.3 % off at the
+        fastest mode (:func:`foh_input_error`).
+    InvalidParameterError
+        When a road profile or a force function would be sampled at
+        ``dt >= 1/(2 f_max)``: aliased at the fastest mode, no solver can be right.
+        Samples on *t* are the input itself (exact at any step) and only warn.
     LinearityWarning
         When a tire leaves the ground (a ``tire_force`` output below minus the
         static load of ``system.static_outputs``) or a travel passes one of
@@ -259,9 +320,11 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     dt = (t[-1] - t[0]) / (t.size - 1)
     system = model.system
     rows = output_rows(system, outputs)
-    _check_step(model.form, dt)
     sig = road_signals(system, road, speed, t)
     sig = InputSignals(sig.road, sig.road_rate, force_signals(system, forces, t), sig.profiles, sig.distance)
+    functions = (any(p is not None for p in sig.profiles.values())
+                 or any(callable(f) for f in dict(forces or {}).values()))
+    _check_step(model.form, dt, functions=functions)
     state0 = np.asarray(model.initial_state(x0, v0, road0=sig.road[:, 0] if sig.road.shape[0] else None))
     stacked = isinstance(model, ModelStack)
     state0 = state0 if stacked else state0[None]

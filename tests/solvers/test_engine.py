@@ -215,9 +215,13 @@ STIFF = ss.QuarterCar.mini_baja().replace(tire_stiffness=1e9)  # wheel hop at 24
 def test_stiff_tire_against_extended_precision(zeta, dt):
     model = STIFF.modal(zeta)
     t = grid(dt, 1.0)
-    with pytest.warns(TimeStepWarning, match="coarse"):  # dt >> 1/(10 * 2405 Hz): intended
-        res = {m: ss.simulate(model, ss.paper_road(), speed="10 mph", t=t, method=m) for m in METHODS}
-    truth = foh_truth(model, paper_inputs(model, t), dt)
+    # dt >> 1/(10 * 2405 Hz), intended: every solver is exact for the FOH input at any step.  The road
+    # is passed as its samples (a profile this coarse would be refused as aliased at the wheel hop) and
+    # the truth's road rate is the samples' own central difference (one-sided at the ends)
+    y = paper_inputs(model, t)[0]
+    with pytest.warns(TimeStepWarning, match="coarse"):
+        res = {m: ss.simulate(model, y, t=t, method=m) for m in METHODS}
+    truth = foh_truth(model, np.vstack([y, np.gradient(y, dt)]), dt)
     for name in model.output_names:
         ref, kappa = truth[name]
         # recursive and convolution (independent code) against the 80-bit FOH
