@@ -27,10 +27,11 @@ from .realisation import build_state_space, physical_initial_state
 __all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis", "batched_modal_analysis", "decompose",
            "rigid_body_tolerance"]
 
-#: A direction of ``K`` with stiffness below ``RIGID_BODY_FACTOR * N * eps * ||K||_2`` is a
-#: rigid-body direction (:func:`rigid_body_tolerance`).  Computed null directions of an exactly
-#: singular ``K`` sit at or below ``0.6 N eps ||K||_2`` (3000 random assembled stiffness matrices,
-#: N 2..12, rates spread 1e8); a factor 10 keeps a margin.
+#: A direction of the diagonally scaled ``K_s`` with an eigenvalue below
+#: ``RIGID_BODY_FACTOR * N * eps * ||K_s||_2`` is a rigid-body direction (:func:`rigid_body_tolerance`).
+#: Computed null directions of an exactly singular ``K`` sit at or below ``0.53 N eps ||K_s||``
+#: (3000 random assembled stiffness matrices, N 2..12, rates spread 1e8, lengths 1e6), and the
+#: smallest elastic one at 7.6e4 N eps; a factor 10 keeps a margin on both sides.
 RIGID_BODY_FACTOR = 10.0
 
 
@@ -56,11 +57,15 @@ class Rayleigh:
             value = getattr(self, label)
             if isinstance(value, bool) or not isinstance(value, numbers.Real):
                 raise ParameterTypeError(f"Rayleigh {label}={describe(value)}: expected a real number")
+            try:
+                value = float(value)
+            except OverflowError:  # an int beyond the float range
+                value = np.inf
             if not np.isfinite(value) or value < 0:
                 raise InvalidParameterError(
-                    f"Rayleigh {label}={value}: expected a finite, non-negative coefficient"
+                    f"Rayleigh {label}={describe(getattr(self, label))}: expected a finite, non-negative coefficient"
                 )
-            object.__setattr__(self, label, float(value))
+            object.__setattr__(self, label, value)
 
     @classmethod
     def from_ratios(cls, zeta1, omega1, zeta2, omega2) -> Rayleigh:
@@ -182,8 +187,9 @@ class ModalModel:
         Sign convention: the entry of largest magnitude in each column is positive
         (the first such entry, where magnitudes tie to 1e-9).
     rigid_body_tolerance : float
-        The stiffness (in the unit of ``K``) below which a direction of ``K`` counts
-        as rigid-body: the threshold this analysis used (:func:`rigid_body_tolerance`).
+        The threshold this analysis used: an eigenvalue of the diagonally scaled
+        stiffness ``D K D`` (``D = diag(K)^-1/2``) below it is a rigid-body
+        direction (:func:`rigid_body_tolerance`).
     """
 
     system: object
@@ -381,14 +387,18 @@ class ModalModel:
 
 # -------------------------------------------------------------------- analysis
 def rigid_body_tolerance(stiffness: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The stiffness below which a direction of ``K`` is a rigid-body (null) direction.
+    """The rigid-body (null) directions of ``K``, decided from the stiffness itself.
 
-    ``K`` is symmetric positive semi-definite; its eigenvalues ``mu`` are computed
-    with an absolute error of a few ``eps ||K||_2``, so an eigenvalue below
-    ``RIGID_BODY_FACTOR * N * eps * ||K||_2`` cannot be told from zero: that
-    direction has no stiffness and its mode is a rigid-body mode.  The decision is
-    made on ``K`` alone (its null space), never on the ratio of natural
-    frequencies: a soft mode of a stiff system keeps its frequency however slow.
+    ``K`` is first made scale-free by its own diagonal, ``K_s = D K D`` with
+    ``D = diag(K)^-1/2`` (a unit diagonal; a coordinate with no stiffness keeps
+    scale 1), so that a soft spring is judged against the springs it shares a
+    coordinate with, not against the stiffest spring of the system: the
+    congruence leaves the null space, and so the number of rigid-body modes,
+    unchanged.  The eigenvalues of ``K_s`` carry an absolute error of a few
+    ``N eps ||K_s||_2``; an eigenvalue below ``RIGID_BODY_FACTOR * N * eps *
+    ||K_s||_2`` cannot be told from zero, and its direction is rigid.  The
+    natural frequencies play no part: a slow mode keeps its frequency however
+    much faster the others are.
 
     Parameters
     ----------
@@ -398,13 +408,15 @@ def rigid_body_tolerance(stiffness: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     Returns
     -------
     tolerance : numpy.ndarray, shape (...)
-        The threshold (in the unit of ``K``).
+        The threshold on the eigenvalues of ``K_s`` (dimensionless).
     mu : numpy.ndarray, shape (..., N)
-        The eigenvalues of ``K``, ascending.
+        The eigenvalues of ``K_s``, ascending.
     """
-    mu = np.linalg.eigvalsh(stiffness)
+    diag = np.diagonal(stiffness, axis1=-2, axis2=-1)
+    d = 1.0 / np.sqrt(np.where(diag > 0, diag, 1.0))
+    mu = np.linalg.eigvalsh(d[..., :, None] * stiffness * d[..., None, :])
     n = stiffness.shape[-1]
-    tol = RIGID_BODY_FACTOR * n * np.finfo(float).eps * np.max(np.abs(mu), axis=-1)
+    tol = RIGID_BODY_FACTOR * n * np.finfo(float).eps * np.max(np.abs(mu), axis=-1, initial=0.0)
     return tol, mu
 
 

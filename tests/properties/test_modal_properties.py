@@ -44,7 +44,7 @@ class Case:
             q = np.linalg.qr(rng.normal(size=(n, n)))[0]
             m = (q * masses) @ q.T
             m = 0.5 * (m + m.T)
-        lam = np.sort(10.0 ** rng.uniform(0.0, 6.0, n))  # rad^2/s^2, 1 to 1e6
+        lam = np.sort(10.0 ** rng.uniform(-4.0, 6.0, n))  # rad^2/s^2, 1e-4 to 1e6: ratios past 1e-9
         if repeated and n >= 2:
             j = int(rng.integers(0, n - 1))
             lam[j + 1] = lam[j]
@@ -57,7 +57,7 @@ class Case:
         ms = m @ s
         k = (ms * lam) @ ms.T
         self.k = 0.5 * (k + k.T)
-        self.m = m
+        self.m, self.lam = m, lam
         self.n, self.n_rigid, self.zeta = n, n_rigid, zeta
         self.cond_m = float(masses.max() / masses.min())
         self.force = rng.normal(size=n)
@@ -96,9 +96,12 @@ def test_frequencies_shapes_and_rigid_body_modes(case):
     model = case.system().modal(case.zeta)
     lam = model.eigenvalues
     assert np.all(np.diff(lam) >= 0) and np.all(lam >= 0)
-    # exactly the rigid-body modes that were built, decided from K, whatever the frequency ratio
-    assert model.n_rigid_body_modes == case.n_rigid
+    # the rigid-body modes that were built, decided from K whatever the frequency ratio; a built
+    # elastic mode may join them only where double precision cannot resolve it from zero (its
+    # eigenvalue below the error bound)
     tol = case.eigen_tolerance()
+    unresolvable = int(np.count_nonzero(case.lam[case.n_rigid:] <= tol))
+    assert case.n_rigid <= model.n_rigid_body_modes <= case.n_rigid + unresolvable
     ref = scipy.linalg.eigh(case.k, case.m, eigvals_only=True)
     assert np.max(np.abs(lam - ref)) <= 2 * tol, (lam, ref, tol)
     s = model.mode_shapes
@@ -167,10 +170,10 @@ def test_slow_mode_is_not_rigid():
 
 
 def test_rigid_body_threshold_is_reported():
-    """A free-free pair has one rigid-body mode; the threshold used is N * eps * ||K|| * factor."""
+    """A free-free pair has one rigid-body mode; the threshold is 10 N eps ||D K D|| = 10 * 2 * eps * 2."""
     k = 1e5 * np.array([[1.0, -1.0], [-1.0, 1.0]])
     model = ss.MechanicalSystem(np.diag([2.0, 3.0]), k).modal()
     assert model.n_rigid_body_modes == 1
     assert model.eigenvalues[0] == 0.0
     assert model.eigenvalues[1] == pytest.approx(1e5 * (1 / 2 + 1 / 3), rel=1e-14)
-    assert model.rigid_body_tolerance == pytest.approx(10 * 2 * EPS * 2e5, rel=1e-12)
+    assert model.rigid_body_tolerance == pytest.approx(10 * 2 * EPS * 2, rel=1e-12)
