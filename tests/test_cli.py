@@ -1,5 +1,6 @@
 """The command line: a thin layer over the library."""
 
+import hashlib
 import io
 import json
 import os
@@ -117,7 +118,6 @@ def test_each_shipped_scenario_runs_through_the_cli_and_equals_the_library(path,
         np.testing.assert_allclose(values[key], scalar.value, rtol=1e-12, atol=0, err_msg=key)
         assert summary["scalars"][key]["unit"] == scalar.unit
     assert summary["suspension_ss_version"] == ss.__version__
-    import hashlib
     assert summary["scenario"]["sha256"] == hashlib.sha256(path.read_bytes()).hexdigest()
     for name, table in expected.tables.items():
         data = np.loadtxt(out / f"{name}.csv", delimiter=",", skiprows=1, ndmin=2)

@@ -2,13 +2,21 @@
 
 A thin layer over the library: ``run`` and the one-off commands read a
 scenario file with :meth:`suspension_ss.Scenario.from_toml`, run it with
-:meth:`~suspension_ss.Scenario.run` and write what it returns.
+:meth:`~suspension_ss.Scenario.run` and write what it returns.  Every command
+that writes files writes them all at once through
+:func:`~suspension_ss.cli.output.write_folder` (a temporary folder, then a
+rename); what it prints is collected and printed once the work has succeeded,
+so a failure prints one line on standard error and nothing else, and a closed
+standard output (``| head``) ends the command quietly.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib.metadata
+import io
+import os
 import sys
 from pathlib import Path
 
@@ -16,9 +24,10 @@ from ..errors import SuspensionError
 from ..scenarios import Scenario, ScenarioError
 from .demo import DEFAULT_OUTPUT, print_worksheet, run_demo, run_half
 from .figures import figures
-from .output import OutputError, check_target, is_nonempty, write_folder
+from .output import OutputError, check_target, write_folder
 
-__all__ = ["main", "run_demo", "EXIT_OK", "EXIT_INPUT", "EXIT_FILESYSTEM", "EXIT_INTERNAL"]
+__all__ = ["main", "run_demo", "EXIT_OK", "EXIT_INPUT", "EXIT_FILESYSTEM", "EXIT_INTERNAL", "EXIT_PIPE",
+           "EXIT_INTERRUPTED"]
 
 #: Exit status: success.
 EXIT_OK = 0
@@ -28,13 +37,21 @@ EXIT_INTERNAL = 1
 EXIT_INPUT = 2
 #: Exit status: a filesystem problem (output folder exists, is a link, permissions, disk full...).
 EXIT_FILESYSTEM = 3
+#: Exit status: interrupted (Ctrl-C), as a shell reports a SIGINT.
+EXIT_INTERRUPTED = 130
+#: Exit status: standard output was closed early (``| head``), as a shell reports a SIGPIPE.
+EXIT_PIPE = 141
 
 EPILOG = f"""exit status:
   {EXIT_OK}  success
   {EXIT_INTERNAL}  unexpected internal error (please report it)
   {EXIT_INPUT}  bad input: command line, scenario file or parameter values
   {EXIT_FILESYSTEM}  filesystem problem: output folder not empty (use --force), a symbolic link,
-     permissions, disk full, unreadable file
+     a file in the way, no parent folder, permissions, disk full, unreadable file
+  {EXIT_INTERRUPTED}  interrupted (Ctrl-C)
+  {EXIT_PIPE}  standard output closed early (e.g. piped into head): ends quietly
+every error is one line on standard error; files are written all at once (a temporary
+folder, then a rename), so a failure leaves the output folder as it was.
 """
 
 #: The analyses each one-off command runs.
@@ -45,6 +62,10 @@ ONE_OFF = {"modes": ("modes",), "simulate": ("simulate",), "transmissibility": (
 CAR_OPTIONS = ("sprung_mass", "unsprung_mass", "tire_stiffness", "tire_damping", "suspension_stiffness",
                "suspension_damping", "shock_stiffness", "shock_damping", "mount_distance", "arm_length",
                "shock_angle", "convention")
+#: The options that describe the shock's linkage: they need ``--shock-stiffness``.
+LINKAGE_OPTIONS = ("shock_damping", "mount_distance", "arm_length", "shock_angle", "convention")
+#: The physical dampers, which ``--zeta`` replaces in the modal model.
+DAMPER_OPTIONS = ("suspension_damping", "tire_damping", "shock_damping")
 
 
 def _version() -> str:
@@ -59,14 +80,50 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_INPUT, f"{self.prog}: error: {' '.join(message.split())}\n")
 
 
+def _folder(value: str) -> str:
+    """An output folder on the command line: any path but the empty one (which would mean here)."""
+    if not value:
+        raise argparse.ArgumentTypeError("the output folder is an empty path; give a folder, e.g. -o results")
+    return value
+
+
+def _bare_si(value: str):
+    """A quantity on the command line: a bare number is SI (as in a scenario file); anything else stays a string.
+
+    Parameters
+    ----------
+    value : str
+        As typed, e.g. ``"250"``, ``"1e5"`` or ``"5.4 slug"``.
+
+    Returns
+    -------
+    float or str
+        The number, or the string for the library's unit parser.
+    """
+    try:
+        return float(value)
+    except ValueError:
+        return value
+
+
 def _outputs(p: argparse.ArgumentParser, *, scenario_required: bool = True) -> None:
     if scenario_required:
         p.add_argument("file", metavar="FILE", help="scenario file (TOML)")
-    p.add_argument("-o", "--output", "--output-dir", dest="output", metavar="DIR",
-                   help="write summary.json and the CSV tables into DIR (atomically)")
-    p.add_argument("--force", action="store_true", help="replace DIR if it exists and is not empty")
+    p.add_argument("-o", "--output", "--output-dir", dest="output", metavar="DIR", type=_folder,
+                   help="write summary.json and the CSV tables into DIR, all at once (a temporary folder, then "
+                        "a rename); DIR's parent must exist")
+    p.add_argument("--force", action="store_true",
+                   help="replace DIR if it exists and is not empty (needs -o; never through a link)")
     p.add_argument("--figures", action="store_true", help="also write PNG figures (needs -o)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+
+def _figure_folder(p: argparse.ArgumentParser) -> None:
+    p.add_argument("-o", "--output-dir", dest="output_dir", metavar="DIR", type=_folder, default=DEFAULT_OUTPUT,
+                   help=f"folder for the figures, written all at once (default {DEFAULT_OUTPUT}, the demos' own "
+                        "folder: each run replaces it while it holds only their figures); another DIR that "
+                        "exists and is not empty needs --force")
+    p.add_argument("--force", action="store_true", help="replace DIR if it exists and is not empty")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -83,54 +140,77 @@ def _parser() -> argparse.ArgumentParser:
         _outputs(sub.add_parser(name, help=help, **kw))
     modes = sub.add_parser(
         "modes", help="modes of a scenario's car, or of a quarter car given with units",
-        description="Give a scenario FILE, or the car: values take units, e.g. --sprung-mass '5.4 slug' "
-                    "--tire-stiffness '75 lbf/in'; bare numbers are SI. Give --suspension-stiffness, or "
-                    "--shock-stiffness with the linkage.", **kw)
+        description="Give a scenario FILE, or the car: values take units, e.g. --sprung-mass '5.4 slug'\n"
+                    "--tire-stiffness '75 lbf/in'; bare numbers are SI (--sprung-mass 245 is 245 kg,\n"
+                    "--shock-angle 0.98 is radians).  Give --suspension-stiffness, or --shock-stiffness with\n"
+                    "the linkage, not both; --zeta replaces the dampers, so not both either.", **kw)
     modes.add_argument("file", metavar="FILE", nargs="?", help="scenario file (TOML)")
     _outputs(modes, scenario_required=False)
-    modes.add_argument("--sprung-mass")
-    modes.add_argument("--unsprung-mass")
-    modes.add_argument("--tire-stiffness")
-    modes.add_argument("--tire-damping")
-    modes.add_argument("--suspension-stiffness", help="vertical wheel rate")
-    modes.add_argument("--suspension-damping")
-    modes.add_argument("--shock-stiffness", help="shock rate on the lower A-arm (needs the linkage options)")
-    modes.add_argument("--shock-damping")
-    modes.add_argument("--mount-distance", help="l1, pivot to shock mount")
-    modes.add_argument("--arm-length", help="l2, pivot to wheel")
-    modes.add_argument("--shock-angle", help="from vertical, e.g. '56 deg'")
-    modes.add_argument("--convention", choices=["virtual_work", "paper"])
+    si = dict(type=_bare_si, metavar="Q")
+    modes.add_argument("--sprung-mass", **si, help="kg, or with units")
+    modes.add_argument("--unsprung-mass", **si, help="kg, or with units")
+    modes.add_argument("--tire-stiffness", **si, help="N/m, or with units")
+    modes.add_argument("--tire-damping", **si, help="N s/m, or with units")
+    modes.add_argument("--suspension-stiffness", **si, help="vertical wheel rate, N/m")
+    modes.add_argument("--suspension-damping", **si, help="vertical wheel damping, N s/m")
+    modes.add_argument("--shock-stiffness", **si,
+                       help="shock rate on the lower A-arm, N/m (needs --mount-distance and --arm-length)")
+    modes.add_argument("--shock-damping", **si, help="shock damping, N s/m (needs --shock-stiffness)")
+    modes.add_argument("--mount-distance", **si, help="l1, pivot to shock mount, m (needs --shock-stiffness)")
+    modes.add_argument("--arm-length", **si, help="l2, pivot to wheel, m (needs --shock-stiffness)")
+    modes.add_argument("--shock-angle", **si,
+                       help="from vertical, e.g. '56 deg'; a bare number is radians; default 0 "
+                            "(needs --shock-stiffness)")
+    modes.add_argument("--convention", choices=["virtual_work", "paper"], help="(needs --shock-stiffness)")
     modes.add_argument("--zeta", type=float, nargs="+", help="modal damping ratio(s), one per mode")
     demo = sub.add_parser("demo", help="the paper's Mini-Baja quarter car, end to end (writes its figures)", **kw)
-    demo.add_argument("--output-dir", default=DEFAULT_OUTPUT, help=f"folder for figures (default {DEFAULT_OUTPUT})")
+    _figure_folder(demo)
     half = sub.add_parser("half", help="the Mini-Baja half car (heave and pitch) on one road, with Olley's report",
                           **kw)
     half.add_argument("--speed", default="10 mph", type=_bare_si,
                       help="vehicle speed, e.g. '10 mph' (default) or '15 km/h'; a bare number is m/s")
     half.add_argument("--no-tires", action="store_true", help="rigid tires: the body alone on its wheel rates")
-    half.add_argument("--output-dir", default=DEFAULT_OUTPUT)
+    _figure_folder(half)
     return parser
 
 
-def _bare_si(value: str):
-    """A bare number on the command line is SI (as in a scenario file); anything else stays a string."""
-    try:
-        return float(value)
-    except ValueError:
-        return value
+def _flag(key: str) -> str:
+    return "--" + key.replace("_", "-")
+
+
+def _refuse_conflicts(args, parser) -> None:
+    """Options that would be ignored, or contradict each other, in the ``modes`` command's car."""
+    if args.suspension_stiffness is not None and args.shock_stiffness is not None:
+        parser.error("--suspension-stiffness and --shock-stiffness: give the vertical wheel rate, or the shock's "
+                     "rate with its linkage, not both")
+    if args.suspension_damping is not None and args.shock_stiffness is not None:
+        parser.error("--suspension-damping and --shock-stiffness: with a shock, give its damping as "
+                     "--shock-damping, not the wheel's")
+    if args.shock_stiffness is None:
+        for key in LINKAGE_OPTIONS:
+            if getattr(args, key) is not None:
+                hint = ("the wheel's damping is --suspension-damping" if key == "shock_damping"
+                        else "the wheel rate --suspension-stiffness needs no linkage")
+                parser.error(f"{_flag(key)} describes the shock's linkage and needs --shock-stiffness ({hint})")
+    if args.zeta:
+        for key in DAMPER_OPTIONS:
+            if getattr(args, key) is not None:
+                parser.error(f"--zeta and {_flag(key)}: the modal damping ratios replace the dampers in the "
+                             "modes, so give one or the other")
 
 
 def _car_scenario(args, parser) -> Scenario:
     """The ``modes`` command's quarter car from its options, as a scenario."""
-    given = {k: _bare_si(getattr(args, k)) for k in CAR_OPTIONS if getattr(args, k) is not None}
+    given = {k: getattr(args, k) for k in CAR_OPTIONS if getattr(args, k) is not None}
     if args.shock_stiffness is None and args.suspension_stiffness is None:
         parser.error("give a scenario FILE, or --suspension-stiffness, or --shock-stiffness with "
                      "--mount-distance and --arm-length")
+    _refuse_conflicts(args, parser)
     if args.shock_stiffness is not None and (args.mount_distance is None or args.arm_length is None):
         parser.error("--shock-stiffness needs --mount-distance and --arm-length")
     for key in ("sprung_mass", "unsprung_mass", "tire_stiffness"):
         if key not in given:
-            parser.error(f"--{key.replace('_', '-')} is required without a scenario FILE")
+            parser.error(f"{_flag(key)} is required without a scenario FILE")
     if args.shock_stiffness is not None:
         given.setdefault("shock_angle", "0 deg")
     data = {"name": "modes", "vehicle": {"model": "quarter_car", **given}, "road": {"type": "flat"},
@@ -162,17 +242,18 @@ def _files(result, with_figures: bool) -> dict:
 def _run(args, parser, out) -> list[Path]:
     if args.figures and not args.output:
         parser.error("--figures needs -o DIR")
+    if args.force and not args.output:
+        parser.error("--force needs -o DIR")
+    if args.command == "modes" and args.file is not None and any(
+            getattr(args, k) is not None for k in CAR_OPTIONS + ("zeta",)):
+        parser.error("give a scenario FILE or the car's options, not both")
     if args.output:
-        target = check_target(args.output)
-        if is_nonempty(target) and not args.force:
-            raise OutputError(f"{target}: exists and is not empty; pass --force to replace it")
+        check_target(args.output, force=args.force)  # before the work
     if args.command == "modes" and args.file is None:
         scenario = _car_scenario(args, parser)
         if not args.json:
             print_worksheet(scenario.car, out)
     else:
-        if args.command == "modes" and any(getattr(args, k) is not None for k in CAR_OPTIONS + ("zeta",)):
-            parser.error("give a scenario FILE or the car's options, not both")
         scenario = Scenario.from_toml(args.file)
         if args.command != "run":
             scenario = scenario.only(*ONE_OFF[args.command])
@@ -192,6 +273,9 @@ def _run(args, parser, out) -> list[Path]:
 def main(argv=None) -> int:
     """Entry point of the ``suspension-ss`` console script.
 
+    What a command prints is collected and written to standard output once the
+    command has succeeded; every error is one line on standard error.
+
     Parameters
     ----------
     argv : list of str, optional
@@ -200,40 +284,80 @@ def main(argv=None) -> int:
     Returns
     -------
     int
-        The exit status: 0 success, 1 internal error, 2 bad input, 3 filesystem problem.
+        The exit status: 0 success, 1 internal error, 2 bad input, 3 filesystem
+        problem, 130 interrupted, 141 standard output closed early.
     """
+    out = io.StringIO()
+    try:
+        status = _main(argv, out)
+    except KeyboardInterrupt:
+        _error("interrupted")
+        return EXIT_INTERRUPTED
+    try:
+        if status == EXIT_OK and sys.stdout is not None:  # None when the shell closed it (>&-)
+            sys.stdout.write(out.getvalue())
+            sys.stdout.flush()
+    except BrokenPipeError:
+        _quiet_stdout()
+        return EXIT_PIPE
+    return status
+
+
+def _main(argv, out) -> int:
     parser = _parser()
     try:
-        args = parser.parse_args(argv)
+        with contextlib.redirect_stdout(out):  # --help and --version, printed with the rest
+            args = parser.parse_args(argv)
     except SystemExit as exit_:
         return int(exit_.code or 0)
-    out = sys.stdout
     try:
         if args.command == "demo":
-            written = run_demo(args.output_dir)
+            written = run_demo(args.output_dir, out, force=args.force)
         elif args.command == "half":
-            written = run_half(args)
+            written = run_half(args.output_dir, out, speed=args.speed, tires=not args.no_tires, force=args.force)
         else:
             written = _run(args, parser, out)
     except SystemExit as exit_:  # parser.error in a command
         return int(exit_.code or 0)
     except OutputError as err:
-        print(f"suspension-ss: error: {_one_line(err)}", file=sys.stderr)
+        _error(_one_line(err))
         return EXIT_FILESYSTEM
     except (ScenarioError, SuspensionError) as err:
-        print(f"suspension-ss: error: {_one_line(err)}", file=sys.stderr)
+        _error(_one_line(err))
         return EXIT_INPUT
     except OSError as err:
-        print(f"suspension-ss: error: {err.filename or ''}: {err.strerror or err}", file=sys.stderr)
+        why = err.strerror or _one_line(err) or err.__class__.__name__
+        _error(f"{err.filename}: {why}" if err.filename else why)
         return EXIT_FILESYSTEM
     except Exception as err:  # noqa: BLE001 - the last line of defence: one line, never a traceback
-        print(f"suspension-ss: internal error: {err.__class__.__name__}: {_one_line(err)} (please report it)",
-              file=sys.stderr)
+        _error(f"{err.__class__.__name__}: {_one_line(err)} (please report it)", internal=True)
         return EXIT_INTERNAL
     if not getattr(args, "json", False):
         for path in written:
             print(f"wrote {path}", file=out)
     return EXIT_OK
+
+
+def _error(message: str, *, internal: bool = False) -> None:
+    """Print one line on standard error (and nothing if standard error is gone)."""
+    try:
+        print(f"suspension-ss: {'internal error' if internal else 'error'}: {message}", file=sys.stderr)
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        pass
+
+
+def _quiet_stdout() -> None:
+    """After a closed pipe: point standard output at the null device, so the exit flush is quiet too.
+
+    The recipe of the Python documentation's note on SIGPIPE.
+    """
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):  # not a real file (captured in tests): nothing to flush
+        pass
 
 
 def _one_line(err: BaseException) -> str:

@@ -1,11 +1,17 @@
 """The worked examples of the command line: ``suspension-ss demo``, ``half`` and the worksheet of ``modes``.
 
 Each builds a model with the public API, prints the worksheet and (for ``demo``
-and ``half``, as they always have) writes figures into an output folder it names.
+and ``half``, as they always have) writes its figures into an output folder,
+all at once through :func:`~suspension_ss.cli.output.write_folder`.  The default
+folder, ``suspension_ss_output``, is the demos' own: a run replaces it when it
+holds nothing but the figures an earlier ``demo`` or ``half`` wrote, so running
+the Quick start again just works; any other folder that is not empty, or that
+one holding anything else, needs ``force``.
 """
 
 from __future__ import annotations
 
+import io
 import sys
 import warnings
 from pathlib import Path
@@ -25,21 +31,33 @@ from ..solvers.frequency import transmissibility
 from ..solvers.simulate import simulate
 from ..vehicles.half_car import HalfCar
 from ..vehicles.quarter_car import QuarterCar
+from .output import check_target, write_folder
 
-__all__ = ["run_demo", "run_half", "print_worksheet", "DEFAULT_OUTPUT"]
+__all__ = ["run_demo", "run_half", "print_worksheet", "DEFAULT_OUTPUT", "DEMO_FIGURES", "HALF_FIGURES"]
 
+#: The demos' own output folder (relative to the current folder), replaced by each run.
 DEFAULT_OUTPUT = "suspension_ss_output"
+#: The figures ``suspension-ss demo`` writes.
+DEMO_FIGURES = ("mode_shapes.png", "figure9_time_response.png", "transmissibility.png")
+#: The figures ``suspension-ss half`` writes.
+HALF_FIGURES = ("mode_shapes.png", "half_car_transmissibility.png", "half_car_bump.png", "half_car_excitation.png")
 
 
-def _save(fig, folder: Path, name: str) -> Path:
-    path = folder / name
-    fig.savefig(path, dpi=120)
+def _png(fig) -> bytes:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=120)
     plt.close(fig)
-    return path
+    return buf.getvalue()
 
 
-def _modes_figure(model, folder: Path) -> list[Path]:
-    return [_save(plot_mode_shapes(model), folder, "mode_shapes.png")]
+def _replaceable(output_dir) -> tuple[str, ...]:
+    """The files a run may replace without ``force``: the demos' figures, in the demos' own folder only."""
+    return DEMO_FIGURES + HALF_FIGURES if Path(output_dir) == Path(DEFAULT_OUTPUT) else ()
+
+
+def _write(output_dir, figures: dict, force: bool) -> list[Path]:
+    folder = write_folder(output_dir, figures, force=force, replaceable=_replaceable(output_dir))
+    return [folder / name for name in figures]
 
 
 def _car_parameters(car) -> list[tuple[str, str]]:
@@ -65,37 +83,44 @@ def _car_parameters(car) -> list[tuple[str, str]]:
     return rows
 
 
-def _report(car, folder: Path, out) -> tuple:
-    model = car.modal()
-    print(modal_worksheet(model, parameters=_car_parameters(car)), file=out)
-    folder.mkdir(parents=True, exist_ok=True)
-    return model, _modes_figure(model, folder)
-
-
-def run_demo(output_dir=DEFAULT_OUTPUT, out=None) -> list[Path]:
+def run_demo(output_dir=DEFAULT_OUTPUT, out=None, *, force: bool = False) -> list[Path]:
     """Run the Mini-Baja demo: print the worksheet and write the figures.
 
     Parameters
     ----------
     output_dir : str or Path
-        Folder for the figures (created if needed).
+        Folder for the figures, written atomically (created if needed; its
+        parent must exist).  The default folder is replaced when it holds only
+        the demos' figures.
     out : file-like, optional
         Where to print; default standard output.
+    force : bool
+        Replace *output_dir* if it exists and is not empty.
 
     Returns
     -------
     list of Path
         The files written.
+
+    Raises
+    ------
+    OutputError
+        If the folder cannot be written; checked before the work starts, and
+        then nothing is written.
     """
     matplotlib.use("Agg")
+    check_target(output_dir, force=force, replaceable=_replaceable(output_dir))
     out = out or sys.stdout
-    folder = Path(output_dir)
     car = QuarterCar.mini_baja()
-    _, written = _report(car, folder, out)
-    return written + _figure9(car, folder, out) + _transmissibility(car, folder, out)
+    model = car.modal()
+    print(modal_worksheet(model, parameters=_car_parameters(car)), file=out)
+    figures = {"mode_shapes.png": _png(plot_mode_shapes(model))}
+    figures.update(_figure9(car, out))
+    figures.update(_transmissibility(car, out))
+    return _write(output_dir, figures, force)
 
 
-def _transmissibility(car, folder: Path, out) -> list[Path]:
+def _transmissibility(car, out) -> dict:
     """Ride transmissibility of the modal model against the physical dampers."""
     f = np.logspace(-1, 2, 1200)
     print("\nRide transmissibility, peak |output / road| and its frequency:", file=out)
@@ -107,17 +132,17 @@ def _transmissibility(car, folder: Path, out) -> list[Path]:
         print(f"  {label}: " + "; ".join(peaks), file=out)
     fig = plot_ride_transmissibility(car.modal(), f, label=f"modal damping {car.zeta}")
     plot_ride_transmissibility(car.system(), f, axes=fig.axes, label="physical dampers")
-    return [_save(fig, folder, "transmissibility.png")]
+    return {"transmissibility.png": _png(fig)}
 
 
-def _figure9(car, folder: Path, out) -> list[Path]:
+def _figure9(car, out) -> dict:
     """The paper's Figure 9 (road response at 10 mph) and its peak values."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", LinearityWarning)  # the summary says it in words
         data = paper_figure9(car)
     print("\nTime response over the paper's road at 10 mph (lsim, dt = 1 ms, 0-2 s):", file=out)
     print(data.summary(), file=out)
-    return [_save(plot_figure9(data).figure, folder, "figure9_time_response.png")]
+    return {"figure9_time_response.png": _png(plot_figure9(data).figure)}
 
 
 def print_worksheet(car, out=None) -> None:
@@ -137,33 +162,44 @@ def print_worksheet(car, out=None) -> None:
         print(modal_worksheet(car.modal(), parameters=_car_parameters(car)), file=out)
 
 
-def run_half(args, out=None) -> list[Path]:
+def run_half(output_dir=DEFAULT_OUTPUT, out=None, *, speed="10 mph", tires: bool = True,
+             force: bool = False) -> list[Path]:
     """The Mini-Baja half car: worksheet with Olley's report, and its figures on one road.
 
     Parameters
     ----------
-    args : argparse.Namespace
-        ``speed``, ``no_tires`` and ``output_dir``.
+    output_dir : str or Path
+        Folder for the figures, written atomically as :func:`run_demo` does.
     out : file-like, optional
         Where to print; default standard output.
+    speed : float or str
+        Vehicle speed, m/s or a string with units.
+    tires : bool
+        False for rigid tires (the body alone on its wheel rates).
+    force : bool
+        Replace *output_dir* if it exists and is not empty.
 
     Returns
     -------
     list of Path
         The files written.
 
+    Raises
+    ------
+    OutputError
+        If the folder cannot be written; checked before the work starts.
+
     Writes the mode shapes, the heave and pitch transmissibility from the single
     road at the speed given (the wheelbase-filtering zeros), and the response to
     a 0.1 m (1 - cos) bump 1 m long, with the road excitation against time and distance.
     """
     matplotlib.use("Agg")
+    car = HalfCar.mini_baja(tires=tires).replace(reference_speed=speed)  # bad input first (exit 2)
+    check_target(output_dir, force=force, replaceable=_replaceable(output_dir))
     out = out or sys.stdout
-    folder = Path(args.output_dir)
-    car = HalfCar.mini_baja(tires=not args.no_tires).replace(reference_speed=args.speed)
     print(half_car_worksheet(car), file=out)
-    folder.mkdir(parents=True, exist_ok=True)
     model = car.modal()
-    written = _modes_figure(model, folder)
+    figures = {"mode_shapes.png": _png(plot_mode_shapes(model))}
     v = car.reference_speed
     f = np.logspace(-1, 1.5, 1500)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
@@ -172,12 +208,12 @@ def run_half(args, out=None) -> list[Path]:
         mag = np.abs(transmissibility(model, f, name, speed=v))
         print(f"  |{name} / road| peaks at {mag.max():.4g} near {f[np.argmax(mag)]:.3g} Hz ({v:.3g} m/s)", file=out)
     fig.tight_layout()
-    written.append(_save(fig, folder, "half_car_transmissibility.png"))
+    figures["half_car_transmissibility.png"] = _png(fig)
     t = np.linspace(0.0, 4.0, 4001)
     resp = simulate(model, CosineBump(0.1, 1.0, start=1.0), speed=v, t=t)
-    written.append(_save(plot_response(resp).figure, folder, "half_car_bump.png"))
-    written.append(_save(plot_excitation(resp), folder, "half_car_excitation.png"))
+    figures["half_car_bump.png"] = _png(plot_response(resp).figure)
+    figures["half_car_excitation.png"] = _png(plot_excitation(resp))
     print(f"\nOver a 0.1 m bump at {v:.3g} m/s: peak heave {np.max(np.abs(resp.output('heave'))):.4g} m, "
           f"peak pitch {np.max(np.abs(resp.output('pitch'))):.4g} rad, rear delayed {car.wheelbase / v:.4g} s",
           file=out)
-    return written
+    return _write(output_dir, figures, force)
