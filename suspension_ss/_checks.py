@@ -7,10 +7,26 @@ import numbers
 import numpy as np
 
 from .errors import InvalidParameterError, ParameterTypeError, UnitError, describe
-from .units import to_si
+from .units import DIMENSIONS, to_si
 
 #: Relative tolerance for symmetry and definiteness checks of M, K and C.
 MATRIX_RTOL = 1e-10
+
+#: The magnitudes (SI units) a physical parameter may take: a positive mass, rate,
+#: length, speed or time (:func:`positive`) lies in ``[PHYSICAL_MIN, PHYSICAL_MAX]``
+#: (a non-negative one, e.g. a damping, may be 0 or tiny: it is never divided by),
+#: and no entry of M, K or C exceeds ``PHYSICAL_MAX``.  Every vehicle quantity lies
+#: far inside (an electron is 9e-31 kg, the sun 2e30 kg), and products of a few
+#: such numbers stay far from float overflow: a sprung mass of 1e308 kg or
+#: 5e-324 kg gave inf in ``M^-1/2 K M^-1/2``.  Outside it is a unit or typing mistake.
+PHYSICAL_MIN = 1e-30
+PHYSICAL_MAX = 1e30
+
+#: The largest modal damping ratio accepted.  Above it an over-damped mode's two
+#: real poles, ``w (zeta -+ sqrt(zeta^2 - 1))``, are more than ``4 zeta^2 = 4e6``
+#: apart: the slow one is lost to rounding and ``2 zeta w`` can overflow (``zeta=1e308``
+#: gave inf); such a ratio is a typing or unit mistake, not a damper.
+MAX_DAMPING_RATIO = 1e3
 
 
 def refuse_complex(value, name: str, what: str = "a real numeric array") -> None:
@@ -42,7 +58,7 @@ def real_array(value, name: str, ndim: int | None = None) -> np.ndarray:
     UnitError
         For a pint quantity (array parameters take SI floats).
     ParameterTypeError
-        For complex, non-numeric or ragged values.
+        For complex, boolean, non-numeric or ragged values.
     InvalidParameterError
         For the wrong number of dimensions or a non-finite entry.
     """
@@ -53,6 +69,8 @@ def real_array(value, name: str, ndim: int | None = None) -> np.ndarray:
         )
     refuse_complex(value, name)
     try:
+        if np.asarray(value).dtype == bool:
+            raise TypeError("a bool is not a number")
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError, OverflowError):
         raise ParameterTypeError(
@@ -102,6 +120,12 @@ def square_matrix(value, name: str, size: int | None = None) -> np.ndarray:
             "M, K and C must have the same size"
         )
     scale = max(float(np.max(np.abs(arr))), np.finfo(float).tiny)
+    if scale > PHYSICAL_MAX:
+        i, j = np.unravel_index(np.argmax(np.abs(arr)), arr.shape)
+        raise InvalidParameterError(
+            f"{name}[{i},{j}]={arr[i, j]:g}: matrix entries must be at most {PHYSICAL_MAX:g} in magnitude "
+            "(SI units: kg, N/m, N s/m); check the units"
+        )
     asym = float(np.max(np.abs(arr - arr.T)))
     if asym > MATRIX_RTOL * scale:
         i, j = np.unravel_index(np.argmax(np.abs(arr - arr.T)), arr.shape)
@@ -109,7 +133,7 @@ def square_matrix(value, name: str, size: int | None = None) -> np.ndarray:
             f"{name} is not symmetric: {name}[{i},{j}]={arr[i, j]} but "
             f"{name}[{j},{i}]={arr[j, i]}; a linear mechanical system has symmetric matrices"
         )
-    sym = 0.5 * (arr + arr.T)
+    sym = 0.5 * arr + 0.5 * arr.T
     sym.setflags(write=False)
     return sym
 
@@ -173,11 +197,27 @@ def signal_name(value, name: str) -> str:
 
 
 def positive(value, dimension: str, name: str, *, allow_zero: bool = False) -> float:
-    """Convert to SI and require a positive (or non-negative) value."""
+    """Convert to SI and require a positive (or non-negative) value.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a negative (or zero, unless *allow_zero*) value, one above
+        ``PHYSICAL_MAX`` or, unless *allow_zero*, below ``PHYSICAL_MIN`` (SI units).
+    UnitError, ParameterTypeError
+        As for :func:`~suspension_ss.units.to_si`.
+    """
     out = to_si(value, dimension, name)
     if out < 0 or (out == 0 and not allow_zero):
         need = "non-negative" if allow_zero else "positive"
         raise InvalidParameterError(f"{name}={out:g}: expected a {need} {dimension}")
+    # a strictly positive value may be divided by, so it has the lower bound too; a tiny damping is as good as 0
+    if out > PHYSICAL_MAX or (not allow_zero and out < PHYSICAL_MIN):
+        unit = DIMENSIONS[dimension]
+        raise InvalidParameterError(
+            f"{name}={out:g}: a {dimension} must lie between {PHYSICAL_MIN:g} and {PHYSICAL_MAX:g} "
+            f"(SI units{', ' + unit if unit else ''}); check the unit"
+        )
     return out
 
 

@@ -13,6 +13,7 @@ __all__ = [
     "InvalidParameterError",
     "ParameterTypeError",
     "UnitError",
+    "MissingFileError",
     "SuspensionWarning",
     "LinearityWarning",
     "TimeStepWarning",
@@ -33,6 +34,10 @@ class ParameterTypeError(SuspensionError, TypeError):
 
 class UnitError(SuspensionError, ValueError):
     """A quantity has the wrong physical dimension, or a unit is unknown."""
+
+
+class MissingFileError(InvalidParameterError, FileNotFoundError):
+    """A file named by a parameter does not exist (also a :class:`FileNotFoundError`)."""
 
 
 class SuspensionWarning(UserWarning):

@@ -15,6 +15,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import ParameterTypeError, describe
+from ..models import ModalModel
+from ..vehicles import HalfCar
+
 __all__ = ["Worksheet", "WorksheetStep", "modal_worksheet", "half_car_worksheet"]
 
 
@@ -125,6 +129,14 @@ def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet
         ``str(worksheet)`` is the report, in SI units (kg m^2, N m/rad and rad
         for rotational coordinates such as pitch).
 
+    Raises
+    ------
+    ParameterTypeError
+        For a *model* that is not a :class:`~suspension_ss.ModalModel` (a car or
+        a system: pass ``car.modal()``, or use :func:`half_car_worksheet` for a
+        half car), a *title* that is not a string, or *parameters* that are not
+        ``(name, value)`` pairs.
+
     Examples
     --------
     >>> from suspension_ss import QuarterCar
@@ -133,6 +145,10 @@ def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet
     >>> print(f"{w[0]:.3f} and {w[1]:.2f} rad/s")
     8.705 and 74.98 rad/s
     """
+    _check_model(model)
+    if title is not None and not isinstance(title, str):
+        raise ParameterTypeError(f"title={describe(title)}: expected a string heading, or None")
+    parameters = _check_parameters(parameters)
     sysm = model.system
     w = model.natural_frequencies
     src = model.damping_source
@@ -162,7 +178,32 @@ def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet
             "Damping coupling neglected by the modal model", "offdiag(S^T C S)", model.damping_coupling, "1/s"))
         steps.append(WorksheetStep(
             "Largest coupling ratio", "max |c_ij| / sqrt(c_ii c_jj)", f"{model.coupling_ratio:.4g}"))
-    return Worksheet(title or f"Modal analysis of the {sysm.name}", tuple(parameters), tuple(steps))
+    return Worksheet(title or f"Modal analysis of the {sysm.name}", parameters, tuple(steps))
+
+
+def _check_model(model) -> None:
+    if isinstance(model, ModalModel):
+        return
+    hint = "pass its modal model, model=car.modal() (or system.modal())"
+    if isinstance(model, HalfCar):
+        hint += ", or use half_car_worksheet(car) for the half car's full sheet"
+    raise ParameterTypeError(f"model={describe(model)}: expected a suspension_ss.ModalModel; {hint}")
+
+
+def _check_parameters(parameters) -> tuple[tuple[str, str], ...]:
+    bad = ParameterTypeError(f"parameters={describe(parameters)}: expected a sequence of (name, value) pairs")
+    if isinstance(parameters, (str, bytes)) or not hasattr(parameters, "__iter__"):
+        raise bad
+    try:
+        rows = tuple(parameters)
+    except TypeError:  # a 0-d array or a scalar quantity claims to be iterable
+        raise bad from None
+    for i, row in enumerate(rows):
+        if not (isinstance(row, (tuple, list)) and len(row) == 2):
+            raise ParameterTypeError(
+                f"parameters[{i}]={describe(row)}: expected a (name, value) pair of strings"
+            )
+    return tuple((str(k), str(v)) for k, v in rows)
 
 
 def _half_car_parameters(car) -> list[tuple[str, str]]:
@@ -215,6 +256,12 @@ def half_car_worksheet(car, zeta=None, title: str | None = None) -> Worksheet:
     -------
     Worksheet
 
+    Raises
+    ------
+    ParameterTypeError
+        For a *car* that is not a :class:`~suspension_ss.HalfCar` (for a quarter
+        car use ``modal_worksheet(car.modal())``).
+
     Examples
     --------
     >>> from suspension_ss import HalfCar
@@ -222,6 +269,11 @@ def half_car_worksheet(car, zeta=None, title: str | None = None) -> Worksheet:
     >>> print(f"{sheet.step('L / v').value[0]:.4f} s")
     0.3409 s
     """
+    if not isinstance(car, HalfCar):
+        raise ParameterTypeError(
+            f"car={describe(car)}: expected a suspension_ss.HalfCar; for another car or a system use "
+            "modal_worksheet(car.modal())"
+        )
     model = car.modal(zeta)
     base = modal_worksheet(model, title or f"Modal analysis of the {car.name}", _half_car_parameters(car))
     loads = car.static_axle_loads

@@ -127,6 +127,11 @@ def _vector(value, name, labels, kind):
     return np.array(arr)
 
 
+def _sequence_or_none(value, name: str, what: str) -> None:
+    if value is not None and (isinstance(value, (str, bytes, Mapping)) or not isinstance(value, (Sequence, np.ndarray))):
+        raise ParameterTypeError(f"{name}={describe(value)}: expected {what}")
+
+
 def _columns(vectors: list[np.ndarray], n: int) -> np.ndarray:
     out = np.column_stack(vectors) if vectors else np.zeros((n, 0))
     out.setflags(write=False)
@@ -257,6 +262,17 @@ class MechanicalSystem:
         else:
             c = _checks.square_matrix(damping, "damping", n)
             _checks.check_definite(c, "damping", strict=False)
+        _sequence_or_none(dof_names, "dof_names", "a sequence of names, one per degree of freedom")
+        _sequence_or_none(dof_units, "dof_units", "a sequence of 'm' or 'rad', one per degree of freedom")
+        for label, value in (("road_inputs", road_inputs), ("force_inputs", force_inputs), ("outputs", outputs),
+                             ("static_outputs", static_outputs), ("road_offsets", road_offsets)):
+            if value is not None and not isinstance(value, Mapping):
+                raise ParameterTypeError(
+                    f"{label}={describe(value)}: expected a mapping of signal name to its definition "
+                    f"(a dict), or None"
+                )
+        if not isinstance(name, str):
+            raise ParameterTypeError(f"name={describe(name)}: expected a string label for reports and plots")
         if dof_names is None:
             dofs = tuple(f"x{i + 1}" for i in range(n))
         else:
@@ -276,9 +292,9 @@ class MechanicalSystem:
         set_("stiffness", k)
         set_("damping", c)
         set_("dof_names", dofs)
-        set_("name", str(name))
+        set_("name", name)
         units = tuple(dof_units) if dof_units is not None else ("m",) * n
-        if len(units) != n or any(u not in ("m", "rad") for u in units):
+        if len(units) != n or any(not isinstance(u, str) or u not in ("m", "rad") for u in units):
             raise InvalidParameterError(
                 f"dof_units={dof_units!r}: expected one of 'm' or 'rad' per degree of freedom ({n})"
             )

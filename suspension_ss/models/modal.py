@@ -19,7 +19,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from .._checks import _finite_number, real_array
+from .._checks import MAX_DAMPING_RATIO, _finite_number, real_array
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from .realisation import build_state_space, physical_initial_state
@@ -44,10 +44,22 @@ class Rayleigh:
     Parameters
     ----------
     alpha : float
-        Mass-proportional coefficient (1/s), non-negative.
+        Mass-proportional coefficient (1/s), non-negative, at most ``MAX_COEFFICIENT``.
     beta : float
-        Stiffness-proportional coefficient (s), non-negative.
+        Stiffness-proportional coefficient (s), non-negative, at most ``MAX_COEFFICIENT``.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a negative, non-finite or larger than ``MAX_COEFFICIENT`` (1e30, the
+        package's largest SI magnitude) coefficient: ``beta = 1e308`` made the
+        modal damping ``beta w^2`` infinite.
+    ParameterTypeError
+        For a coefficient that is not a real number (complex and bool included).
     """
+
+    #: The largest coefficient accepted (SI units), as for every physical parameter.
+    MAX_COEFFICIENT = 1e30
 
     alpha: float = 0.0
     beta: float = 0.0
@@ -61,9 +73,10 @@ class Rayleigh:
                 value = float(value)
             except OverflowError:  # an int beyond the float range
                 value = np.inf
-            if not np.isfinite(value) or value < 0:
+            if not np.isfinite(value) or value < 0 or value > self.MAX_COEFFICIENT:
                 raise InvalidParameterError(
-                    f"Rayleigh {label}={describe(getattr(self, label))}: expected a finite, non-negative coefficient"
+                    f"Rayleigh {label}={describe(getattr(self, label))}: expected a finite, non-negative "
+                    f"coefficient, at most {self.MAX_COEFFICIENT:g}"
                 )
             object.__setattr__(self, label, value)
 
@@ -510,6 +523,11 @@ def _damping(zeta, omega, s, system):
     if np.any(z < 0):
         raise InvalidParameterError(
             f"zeta={z.tolist()}: damping ratios must be non-negative (zeta >= 1 is allowed: over-damped)"
+        )
+    if np.any(z > MAX_DAMPING_RATIO):
+        raise InvalidParameterError(
+            f"zeta={z.tolist()}: damping ratios above {MAX_DAMPING_RATIO:g} are not physical (a mode that "
+            "damped is a rigid link): give ratios up to that, or model the damper in the damping matrix"
         )
     return 2 * z * omega, "ratios", coupling
 

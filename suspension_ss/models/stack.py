@@ -60,7 +60,8 @@ class ModelStack:
     models: tuple
 
     def __post_init__(self) -> None:
-        if isinstance(self.models, (str, bytes)) or not isinstance(self.models, (Sequence, np.ndarray)):
+        if (isinstance(self.models, (str, bytes)) or not isinstance(self.models, (Sequence, np.ndarray))
+                or (isinstance(self.models, np.ndarray) and self.models.ndim == 0)):
             raise ParameterTypeError(f"models={describe(self.models)}: expected a sequence of models")
         models = tuple(self.models)
         if not models:

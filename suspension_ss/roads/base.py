@@ -8,18 +8,27 @@ tire damper's share of the tire force comes from the exact derivative of the
 road the solver sees, never from a finite difference of samples.
 
 This module holds the base class, :func:`distance_travelled`, and the
-combinators: sums ``p + q`` (:class:`SumProfile`), scaling ``2 * p``
+combinators: sums ``p + q`` and differences ``p - q`` (:class:`SumProfile`),
+scaling ``2 * p``, ``-p`` and ``p / 2`` by a finite real factor
 (:class:`ScaledProfile`), shifts :meth:`RoadProfile.shifted`
 (:class:`ShiftedProfile`) and :func:`sequence`.  The
 profiles themselves are in :mod:`suspension_ss.roads.obstacles` (bumps, steps,
 the paper's road), :mod:`suspension_ss.roads.data` (sampled data and Python
 callables) and :mod:`suspension_ss.roads.iso8608` (random roads).
 
+A constant is not a road: ``p + 0.01`` raises :class:`ParameterTypeError` (a
+road raised everywhere would meet the car, at rest on level ground at ``s = 0``,
+as a step; use :class:`~suspension_ss.roads.Step` or
+:class:`~suspension_ss.roads.Ramp`), as does any operand that is not a road or,
+for ``*`` and ``/``, a finite real number.
+
 Profiles are frozen dataclasses; they are evaluated vectorised on numpy arrays.
 """
 
 from __future__ import annotations
 
+import math
+import numbers
 from dataclasses import dataclass
 
 import numpy as np
@@ -63,6 +72,13 @@ class RoadProfile:
     and right slopes, the value a Fourier series converges to; at a jump in
     elevation (:class:`~suspension_ss.roads.Step`, :class:`~suspension_ss.roads.Pothole` edges) the slope ignores the Dirac
     impulse of the true derivative.
+
+    Profiles combine exactly, slope included: ``p + q``, ``p - q``, ``k * p``,
+    ``p * k``, ``p / k`` and ``-p`` for another profile ``q`` and a finite real
+    ``k``.  Any other operand raises :class:`ParameterTypeError` naming it, a
+    constant included (``p + 0.01`` would be a step at the start: use
+    :class:`~suspension_ss.roads.Step`), and a non-finite ``k`` or ``p / 0``
+    raises :class:`InvalidParameterError`.
     """
 
     def elevation(self, distance) -> np.ndarray:
@@ -86,7 +102,9 @@ class RoadProfile:
             If the profile returns complex or non-numeric values.
         """
         s = _distance_array(distance)
-        return _checked(self._elevation(s), s, self, "elevation")
+        with np.errstate(all="ignore"):  # an overflow shows as inf or NaN, refused by _checked
+            values = self._elevation(s)
+        return _checked(values, s, self, "elevation")
 
     def slope(self, distance) -> np.ndarray:
         """Exact road slope ``dy/ds`` (dimensionless) at *distance*.
@@ -102,7 +120,9 @@ class RoadProfile:
             Slopes (m/m), the shape of *distance*.
         """
         s = _distance_array(distance)
-        return _checked(self._slope(s), s, self, "slope")
+        with np.errstate(all="ignore"):  # as in elevation
+            values = self._slope(s)
+        return _checked(values, s, self, "slope")
 
     __call__ = elevation
 
@@ -113,22 +133,33 @@ class RoadProfile:
         raise NotImplementedError
 
     # ------------------------------------------------------------ algebra
+    #: numpy defers to the reflected operators below (``np.float64(2) * p``, ``array + p``).
+    __array_ufunc__ = None
+
     def __add__(self, other) -> RoadProfile:
-        if not isinstance(other, RoadProfile):
-            return NotImplemented
-        return SumProfile((self, other))
+        return SumProfile((self, _profile_operand(other, "+")))
 
     def __radd__(self, other) -> RoadProfile:
-        if isinstance(other, (int, float)) and other == 0:  # sum([...]) starts from 0
+        if isinstance(other, (int, float)) and not isinstance(other, bool) and other == 0:  # sum([...]) starts from 0
             return self
-        return NotImplemented
+        return SumProfile((_profile_operand(other, "+"), self))
+
+    def __sub__(self, other) -> RoadProfile:
+        return SumProfile((self, ScaledProfile(_profile_operand(other, "-"), -1.0)))
+
+    def __rsub__(self, other) -> RoadProfile:
+        return SumProfile((_profile_operand(other, "-"), ScaledProfile(self, -1.0)))
 
     def __mul__(self, factor) -> RoadProfile:
-        if isinstance(factor, bool) or not isinstance(factor, (int, float, np.floating, np.integer)):
-            return NotImplemented
-        return ScaledProfile(self, float(factor))
+        return ScaledProfile(self, _factor(factor, "factor", "*"))
 
     __rmul__ = __mul__
+
+    def __truediv__(self, divisor) -> RoadProfile:
+        value = _factor(divisor, "divisor", "/")
+        if value == 0:
+            raise InvalidParameterError(f"divisor={divisor!r}: a road profile cannot be divided by zero")
+        return ScaledProfile(self, _factor(1.0 / value, "divisor", "/"))
 
     def __neg__(self) -> RoadProfile:
         return ScaledProfile(self, -1.0)
@@ -201,9 +232,10 @@ def distance_travelled(t, speed) -> tuple[np.ndarray, np.ndarray]:
         If the speed is zero, negative or not finite anywhere, or a speed profile
         returns the wrong shape.
     ParameterTypeError
-        If a speed profile returns complex or non-numeric values.
+        If *t* is not real numbers (complex times included), or a speed profile
+        returns complex or non-numeric values.
     """
-    t = np.asarray(t, float)
+    t = np.asarray(real_array(magnitude(t, "s", "t", "time"), "t"), float)
     if callable(speed) and not isinstance(speed, str):
         refine = 8
         t0 = min(0.0, float(t[0]))
@@ -232,6 +264,44 @@ def distance_travelled(t, speed) -> tuple[np.ndarray, np.ndarray]:
         return np.interp(t, fine, sf), np.interp(t, fine, vf)
     v = positive(speed, "speed", "speed")
     return v * t, np.full(t.shape, v)
+
+
+def _profile_operand(other, op: str) -> RoadProfile:
+    """*other* as the second road of ``p + q`` or ``p - q``, or a typed error naming the operand."""
+    if isinstance(other, RoadProfile):
+        return other
+    if isinstance(other, (numbers.Number, np.generic)) and not isinstance(other, (bool, np.bool_)):
+        raise ParameterTypeError(
+            f"operand {describe(other)} of road {op}: a constant added to a road raises it everywhere, which "
+            "the car meets as a step at the start; add a Step(height, at=...) or Ramp profile instead"
+        )
+    raise ParameterTypeError(
+        f"operand {describe(other)} ({type(other).__name__}) of road {op}: roads add to and subtract "
+        "from other RoadProfiles only"
+    )
+
+
+def _profile_field(profile) -> None:
+    if not isinstance(profile, RoadProfile):
+        raise ParameterTypeError(f"profile={describe(profile)}: expected a RoadProfile")
+
+
+def _factor(value, name: str, op: str) -> float:
+    """A finite real scale factor of a road, or a typed error naming the operand."""
+    if isinstance(value, np.generic) and value.shape == () and not isinstance(value, np.complexfloating):
+        value = value.item()
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ParameterTypeError(
+            f"operand {describe(value)} ({type(value).__name__}) of road {op}: a road scales by a real "
+            "number only (a dimensionless factor)"
+        )
+    try:
+        out = float(value)
+    except OverflowError:
+        out = math.inf
+    if not math.isfinite(out):
+        raise InvalidParameterError(f"{name}={describe(value)} of road {op}: a road's scale factor must be finite")
+    return out
 
 
 def _checked(values, s: np.ndarray, profile, what: str) -> np.ndarray:
@@ -277,10 +347,27 @@ class SumProfile(RoadProfile):
     Parameters
     ----------
     profiles : tuple of RoadProfile
-        The terms.
+        The terms, at least one.
+
+    Raises
+    ------
+    ParameterTypeError
+        If a term is not a :class:`RoadProfile`.
+    InvalidParameterError
+        If there is none.
     """
 
     profiles: tuple
+
+    def __post_init__(self):
+        if isinstance(self.profiles, (str, bytes)) or not isinstance(self.profiles, (tuple, list)):
+            raise ParameterTypeError(f"profiles={describe(self.profiles)}: expected a tuple of RoadProfiles")
+        for i, p in enumerate(self.profiles):
+            if not isinstance(p, RoadProfile):
+                raise ParameterTypeError(f"profiles[{i}]={describe(p)}: expected a RoadProfile")
+        if not self.profiles:
+            raise InvalidParameterError("profiles is empty: a sum needs at least one RoadProfile")
+        object.__setattr__(self, "profiles", tuple(self.profiles))
 
     def _elevation(self, s):
         return sum((p.elevation(s) for p in self.profiles), np.zeros_like(s))
@@ -298,11 +385,23 @@ class ScaledProfile(RoadProfile):
     profile : RoadProfile
         The profile scaled.
     factor : float
-        The factor.
+        The factor, a finite real number.
+
+    Raises
+    ------
+    ParameterTypeError
+        For a *profile* that is not a :class:`RoadProfile` or a factor that is
+        not a real number (complex included).
+    InvalidParameterError
+        For a non-finite factor.
     """
 
     profile: RoadProfile
     factor: float
+
+    def __post_init__(self):
+        _profile_field(self.profile)
+        object.__setattr__(self, "factor", _factor(self.factor, "factor", "*"))
 
     def _elevation(self, s):
         return self.factor * self.profile.elevation(s)
@@ -319,12 +418,23 @@ class ShiftedProfile(RoadProfile):
     ----------
     profile : RoadProfile
         The profile moved.
-    offset : float
+    offset : float or quantity
         Distance (m); see :meth:`RoadProfile.shifted`.
+
+    Raises
+    ------
+    ParameterTypeError
+        For a *profile* that is not a :class:`RoadProfile`.
+    InvalidParameterError, UnitError
+        For an offset that is not a finite length.
     """
 
     profile: RoadProfile
     offset: float
+
+    def __post_init__(self):
+        _profile_field(self.profile)
+        object.__setattr__(self, "offset", _length(self.offset, "offset", signed=True))
 
     def _elevation(self, s):
         return self.profile.elevation(s - self.offset)

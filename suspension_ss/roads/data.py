@@ -9,6 +9,8 @@
 from __future__ import annotations
 
 import csv
+import numbers
+import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -18,8 +20,8 @@ from scipy.interpolate import CubicSpline, PchipInterpolator
 
 from .._checks import real_array
 from .._quantity import magnitude
-from ..errors import InvalidParameterError, ParameterTypeError, describe
-from ..units import to_si
+from ..errors import InvalidParameterError, MissingFileError, ParameterTypeError, describe
+from ..units import unit_factor
 from .base import RoadProfile, _checked, _distance_array
 
 __all__ = ["CallableProfile", "SampledProfile", "as_profile"]
@@ -76,10 +78,10 @@ class SampledProfile(RoadProfile):
                 f"distance must be strictly increasing: distance[{i}]={x[i]:g} m, distance[{i + 1}]={x[i + 1]:g} m; "
                 "sort the data and remove duplicates"
             )
-        if self.kind not in _KINDS:
-            raise InvalidParameterError(f"kind={self.kind!r}: expected one of {list(_KINDS)}")
-        if self.outside not in _OUTSIDE:
-            raise InvalidParameterError(f"outside={self.outside!r}: expected one of {list(_OUTSIDE)}")
+        if not isinstance(self.kind, str) or self.kind not in _KINDS:
+            raise InvalidParameterError(f"kind={describe(self.kind)}: expected one of {list(_KINDS)}")
+        if not isinstance(self.outside, str) or self.outside not in _OUTSIDE:
+            raise InvalidParameterError(f"outside={describe(self.outside)}: expected one of {list(_OUTSIDE)}")
         x.setflags(write=False)
         y.setflags(write=False)
         object.__setattr__(self, "distance", x)
@@ -107,11 +109,49 @@ class SampledProfile(RoadProfile):
             Lines to skip; default: 1 if the first line is a header, else 0.
         **kwargs
             ``kind`` and ``outside``, as for the constructor.
+
+        Returns
+        -------
+        SampledProfile
+
+        Raises
+        ------
+        MissingFileError
+            If *path* does not exist (also a :class:`FileNotFoundError`).
+        InvalidParameterError
+            If the file cannot be read (a directory, no permission, not UTF-8
+            text), has no data rows, a non-numeric, missing or non-finite cell,
+            distances that do not increase, or a column or ``skip_header`` out of
+            range; or for a bad option.
+        ParameterTypeError
+            For a *path* that is not a string or path-like, or an option of the wrong type.
+        UnitError
+            For a unit that is not a length (or not a unit alone).
         """
-        with open(path, newline="") as fh:
-            rows = [r for r in csv.reader(fh, delimiter=delimiter) if r and any(c.strip() for c in r)]
+        if not isinstance(path, (str, os.PathLike)):
+            raise ParameterTypeError(f"path={describe(path)}: expected a file name (str or pathlib.Path)")
+        if not isinstance(delimiter, str) or len(delimiter) != 1:
+            raise InvalidParameterError(f"delimiter={describe(delimiter)}: expected a single character, e.g. ','")
+        if skip_header is not None and (isinstance(skip_header, bool) or not isinstance(skip_header, numbers.Integral)
+                                        or skip_header < 0):
+            raise InvalidParameterError(f"skip_header={describe(skip_header)}: expected a non-negative integer or None")
+        # the units first: a bad option is reported before the file is read
+        sx = unit_factor(distance_unit, "length", "distance_unit")
+        sy = unit_factor(elevation_unit, "length", "elevation_unit")
+        where = f"path={os.fspath(path)!r}"
+        try:
+            with open(path, newline="", encoding="utf-8-sig") as fh:
+                rows = [r for r in csv.reader(fh, delimiter=delimiter) if r and any(c.strip() for c in r)]
+        except FileNotFoundError:
+            raise MissingFileError(f"{where}: no such file; check the name and the working directory") from None
+        except UnicodeDecodeError as err:
+            raise InvalidParameterError(
+                f"{where}: not UTF-8 text ({err.reason} at byte {err.start}); save the CSV as UTF-8"
+            ) from None
+        except (OSError, csv.Error) as err:
+            raise InvalidParameterError(f"{where}: cannot be read as a CSV file ({err})") from None
         if not rows:
-            raise InvalidParameterError(f"path={str(path)!r}: the CSV file has no data")
+            raise InvalidParameterError(f"{where}: the CSV file has no data")
         header = None
         if skip_header is None:
             try:
@@ -119,8 +159,14 @@ class SampledProfile(RoadProfile):
                 skip_header = 0
             except ValueError:
                 skip_header = 1
+        if skip_header > len(rows):
+            raise InvalidParameterError(f"skip_header={skip_header}: {where} has only {len(rows)} non-empty lines")
         if skip_header:
             header = [c.strip() for c in rows[skip_header - 1]]
+        if len(rows) == skip_header:
+            raise InvalidParameterError(
+                f"{where}: the CSV file has a header ({header}) but no data rows; a road needs at least 2 points"
+            )
         cols = []
         for col, label in ((distance_column, "distance_column"), (elevation_column, "elevation_column")):
             if isinstance(col, str):
@@ -129,13 +175,24 @@ class SampledProfile(RoadProfile):
                         f"{label}={col!r} is not a column of {str(path)!r}; its header is {header}"
                     )
                 col = header.index(col)
-            cols.append(col)
+            elif isinstance(col, bool) or not isinstance(col, numbers.Integral):
+                raise ParameterTypeError(f"{label}={describe(col)}: expected a column index (int) or a header name")
+            else:
+                width = min(len(r) for r in rows[skip_header:])
+                if not -width <= col < width:
+                    raise InvalidParameterError(
+                        f"{label}={col}: {where} has {width} columns in its shortest row, numbered 0 to {width - 1}"
+                    )
+            cols.append(int(col))
         try:
             data = np.array([[float(r[c]) for c in cols] for r in rows[skip_header:]], float).reshape(-1, 2)
         except (ValueError, IndexError) as err:
-            raise InvalidParameterError(f"path={str(path)!r}: could not read numeric columns {cols} ({err})") from None
-        sx = to_si(f"1 {distance_unit}", "length", "distance_unit")
-        sy = to_si(f"1 {elevation_unit}", "length", "elevation_unit")
+            raise InvalidParameterError(f"{where}: could not read numeric columns {cols} ({err})") from None
+        if not np.all(np.isfinite(data)):
+            i, j = (int(v) for v in np.argwhere(~np.isfinite(data))[0])
+            raise InvalidParameterError(
+                f"{where}: data row {i} has {data[i, j]} in column {cols[j]}: every cell must be a finite number"
+            )
         return cls(data[:, 0] * sx, data[:, 1] * sy, **kwargs)
 
     def _outside(self, s):

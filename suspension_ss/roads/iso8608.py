@@ -35,12 +35,12 @@ from typing import Any
 
 import numpy as np
 
-from .._checks import positive
+from .._checks import positive, real_array
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .base import RoadProfile, _length
 
-__all__ = ["CLASSES", "N0", "ISO8608Road", "iso8608_psd", "iso8608_time_psd"]
+__all__ = ["CLASSES", "N0", "ISO8608Road", "iso8608_psd", "iso8608_time_psd", "WAVINESS_MAX", "MAX_HARMONICS"]
 
 #: Reference spatial frequency n0 (cycles/m).
 N0 = 0.1
@@ -50,6 +50,17 @@ CLASSES = MappingProxyType({c: 16e-6 * 4**i for i, c in enumerate("ABCDEFGH")})
 
 #: Elements of the harmonic sum evaluated at once (memory bound of an evaluation chunk).
 _CHUNK = 2_000_000
+
+#: Accepted range of the waviness ``w``, ``0 < w <= WAVINESS_MAX``.  ISO 8608 fixes
+#: ``w = 2``; measured roads fit ``w`` between about 1.5 and 3.5 (two-slope fits
+#: included).  ``w <= 0`` is not a road (the PSD would grow with frequency), and
+#: at ``w = -50`` the synthesised road was 1e34 m high; ``w = 5`` already gives the
+#: longest wave 1.6e5 times the power density at ``n0``.
+WAVINESS_MAX = 5.0
+
+#: Most harmonics a road synthesises (``length * (n_max - n_min)``): 1e6 harmonics
+#: hold 24 MB and cover 350 km of road over ISO 8608's band.
+MAX_HARMONICS = 1_000_000
 
 
 def _level(road_class) -> float:
@@ -64,10 +75,37 @@ def _level(road_class) -> float:
         raise ParameterTypeError(
             f"road_class={describe(road_class)}: expected a class letter 'A'-'H' or a level G_d(n0) in m^3"
         )
-    value = float(road_class)
+    try:
+        value = float(road_class)
+    except OverflowError:  # an int beyond the float range
+        value = np.inf
     if not np.isfinite(value) or value <= 0:
-        raise InvalidParameterError(f"road_class={value}: a PSD level G_d(n0) must be positive (m^3)")
+        raise InvalidParameterError(
+            f"road_class={describe(road_class)}: a PSD level G_d(n0) must be positive and finite (m^3)"
+        )
     return value
+
+
+def _waviness(value) -> float:
+    """The PSD exponent ``w``, checked to lie in ``(0, WAVINESS_MAX]``."""
+    w = to_si(value, "dimensionless", "waviness")
+    if not 0 < w <= WAVINESS_MAX:
+        raise InvalidParameterError(
+            f"waviness={w:g}: expected 0 < w <= {WAVINESS_MAX:g} (ISO 8608 uses w = 2; measured "
+            "roads lie between about 1.5 and 3.5)"
+        )
+    return w
+
+
+def _frequencies(values, name: str, unit: str) -> np.ndarray:
+    """Positive, finite, real frequencies as a float array (the PSD is defined for ``n > 0`` only)."""
+    arr = np.asarray(real_array(values, name), float)
+    if np.any(arr <= 0):
+        raise InvalidParameterError(
+            f"{name} contains {arr[arr <= 0].ravel()[0]:g} {unit}: the ISO 8608 PSD is defined for positive "
+            "frequencies only (it is infinite at 0)"
+        )
+    return arr
 
 
 def iso8608_psd(n, road_class="C", waviness: float = 2.0) -> np.ndarray:
@@ -80,18 +118,26 @@ def iso8608_psd(n, road_class="C", waviness: float = 2.0) -> np.ndarray:
     road_class : str or float
         ``"A"`` ... ``"H"`` (the geometric-mean level of :data:`CLASSES`) or ``G_d(n0)`` in m^3.
     waviness : float
-        The exponent ``w`` (2 in ISO 8608).
+        The exponent ``w`` (2 in ISO 8608), ``0 < w <= 5``.
 
     Returns
     -------
     numpy.ndarray
+
+    Raises
+    ------
+    InvalidParameterError
+        For a non-positive or non-finite frequency, a bad class or level, or a
+        waviness outside ``(0, 5]``.
+    ParameterTypeError
+        For complex or non-numeric frequencies.
 
     Examples
     --------
     >>> float(iso8608_psd(0.1, "C")), float(iso8608_psd(1.0, "A"))
     (0.000256, 1.6e-07)
     """
-    return _level(road_class) * (np.asarray(n, float) / N0) ** (-float(waviness))
+    return _level(road_class) * (_frequencies(n, "n", "cycles/m") / N0) ** (-_waviness(waviness))
 
 
 def iso8608_time_psd(f, speed, road_class="C", waviness: float = 2.0) -> np.ndarray:
@@ -111,9 +157,14 @@ def iso8608_time_psd(f, speed, road_class="C", waviness: float = 2.0) -> np.ndar
     Returns
     -------
     numpy.ndarray
+
+    Raises
+    ------
+    InvalidParameterError, ParameterTypeError, UnitError
+        As for :func:`iso8608_psd`, naming ``f``, and for a bad speed.
     """
     v = positive(speed, "speed", "speed")
-    return iso8608_psd(np.asarray(f, float) / v, road_class, waviness) / v
+    return iso8608_psd(_frequencies(f, "f", "Hz") / v, road_class, waviness) / v
 
 
 @dataclass(frozen=True, eq=False)
@@ -134,7 +185,20 @@ class ISO8608Road(RoadProfile):
         Band of spatial frequencies synthesised (cycles/m); default ISO 8608's
         0.011 to 2.83.
     waviness : float
-        PSD exponent ``w`` (2 in ISO 8608).
+        PSD exponent ``w`` (2 in ISO 8608), ``0 < w <= 5`` (``WAVINESS_MAX``).
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown class or a non-positive level, a non-positive length, a
+        band that is not ``0 < n_min < n_max`` or holds no harmonic or more than
+        ``MAX_HARMONICS`` (1e6), a waviness outside ``(0, 5]``, a negative seed, or
+        a road whose amplitudes overflow.
+    ParameterTypeError
+        For a seed that is not an int, a Generator or None, or a value of the
+        wrong type.
+    UnitError
+        For a quantity of the wrong dimension (a length in seconds, say).
 
     Attributes
     ----------
@@ -167,10 +231,16 @@ class ISO8608Road(RoadProfile):
         length = _length(self.length, "length")
         n_min = to_si(self.n_min, "spatial frequency", "n_min")
         n_max = to_si(self.n_max, "spatial frequency", "n_max")
-        waviness = to_si(self.waviness, "dimensionless", "waviness")
+        waviness = _waviness(self.waviness)
         if not 0 < n_min < n_max:
             raise InvalidParameterError(
                 f"n_min={n_min:g}, n_max={n_max:g}: expected 0 < n_min < n_max (cycles/m)"
+            )
+        if (n_max - n_min) * length > MAX_HARMONICS:
+            raise InvalidParameterError(
+                f"length={length:g} m with n_min={n_min:g} to n_max={n_max:g} cycles/m needs "
+                f"{(n_max - n_min) * length:.3g} harmonics, more than {MAX_HARMONICS:g}: shorten the road "
+                "(it repeats after length) or narrow the band"
             )
         k = np.arange(np.ceil(n_min * length), np.floor(n_max * length) + 1)
         if k.size == 0:
@@ -181,13 +251,21 @@ class ISO8608Road(RoadProfile):
         if isinstance(self.seed, np.random.Generator):
             rng = self.seed
         elif self.seed is None or (isinstance(self.seed, numbers.Integral) and not isinstance(self.seed, bool)):
+            if self.seed is not None and self.seed < 0:
+                raise InvalidParameterError(f"seed={self.seed}: expected a non-negative integer")
             rng = np.random.default_rng(self.seed)
         else:
             raise ParameterTypeError(
                 f"seed={describe(self.seed)}: expected an int, a numpy.random.Generator or None"
             )
         n = k / length
-        amp = np.sqrt(2.0 * level * (n / N0) ** (-waviness) / length)
+        with np.errstate(over="ignore"):
+            amp = np.sqrt(2.0 * level * (n / N0) ** (-waviness) / length)
+        if not np.all(np.isfinite(amp)):
+            raise InvalidParameterError(
+                f"road_class={describe(self.road_class)} (level {level:g} m^3) with waviness={waviness:g}: "
+                "the harmonics' amplitudes overflow a float; give a class 'A'-'H' or a physical level"
+            )
         phases = rng.uniform(0.0, 2.0 * np.pi, n.size)
         for name, value in (("level", level), ("length", length), ("n_min", n_min), ("n_max", n_max),
                             ("waviness", waviness),

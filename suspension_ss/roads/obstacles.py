@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from .._checks import positive
-from ..errors import InvalidParameterError
+from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .base import RoadProfile, _at_kinks, _length, _window
 
@@ -36,6 +36,16 @@ __all__ = [
     "Step",
     "paper_road",
 ]
+
+
+#: The largest exponent of :class:`SineBumpTrain`.
+MAX_POWER = 1000
+
+
+def _flag(value, name: str) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise ParameterTypeError(f"{name}={describe(value)}: expected True or False")
+    return bool(value)
 
 
 @dataclass(frozen=True)
@@ -62,7 +72,7 @@ class SineBumpTrain(RoadProfile):
     amplitude, period : float or quantity
         ``A`` and the distance between peaks (m).
     power : int
-        Exponent (the paper uses 11); must be a positive integer.
+        Exponent (the paper uses 11); a positive integer up to ``MAX_POWER`` (1000).
     length : float or quantity, optional
         Extent of the train (m); the paper's "first 4 s" at 10 mph is 17.88 m.
     start : float or quantity
@@ -80,7 +90,12 @@ class SineBumpTrain(RoadProfile):
         set_(self, "amplitude", _length(self.amplitude, "amplitude", signed=True))
         set_(self, "period", _length(self.period, "period"))
         if isinstance(self.power, bool) or not isinstance(self.power, (int, np.integer)) or self.power < 1:
-            raise InvalidParameterError(f"power={self.power!r}: expected a positive integer exponent")
+            raise InvalidParameterError(f"power={describe(self.power)}: expected a positive integer exponent")
+        if self.power > MAX_POWER:
+            raise InvalidParameterError(
+                f"power={describe(self.power)}: expected at most {MAX_POWER} (the paper uses 11; a sin^p bump "
+                f"narrows as 1/sqrt(p), to about 2 % of the period at p = {MAX_POWER})"
+            )
         set_(self, "power", int(self.power))
         if self.length is not None:
             set_(self, "length", _length(self.length, "length"))
@@ -282,6 +297,7 @@ class Log(RoadProfile):
     def __post_init__(self):
         object.__setattr__(self, "diameter", _length(self.diameter, "diameter"))
         object.__setattr__(self, "at", _length(self.at, "at", signed=True))
+        object.__setattr__(self, "base", _flag(self.base, "base"))
 
     def _elevation(self, s):
         r = 0.5 * self.diameter
@@ -326,6 +342,7 @@ class Pothole(RoadProfile):
         object.__setattr__(self, "depth", _length(self.depth, "depth"))
         object.__setattr__(self, "length", _length(self.length, "length"))
         object.__setattr__(self, "start", _length(self.start, "start", signed=True))
+        object.__setattr__(self, "rounded", _flag(self.rounded, "rounded"))
 
     def _elevation(self, s):
         if self.rounded:

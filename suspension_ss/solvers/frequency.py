@@ -45,6 +45,7 @@ import control as ct
 import numpy as np
 import pint
 
+from .._checks import refuse_complex
 from ..core.form import select_outputs
 from ..core.frf import dense_frf_sum, modal_frf_sum
 from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
@@ -83,15 +84,17 @@ def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> n
     InvalidParameterError
         If a frequency is negative (or zero with *positive*), not finite, or none is given.
     ParameterTypeError
-        If the values are not numbers.
+        If the values are not real numbers (complex frequencies included: their
+        imaginary part would be dropped).
     """
     if isinstance(value, str):  # "2 Hz", "600 rpm": a quantity, as everywhere at the boundary
         value = _parse_frequency(value, name, unit)
+    refuse_complex(value, name, f"real frequencies in {unit}")
     if hasattr(value, "m_as") and hasattr(value, "dimensionality"):
         value = _quantity_frequency(value, name, unit)
     try:
         arr = np.array(value, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ParameterTypeError(f"{name}={describe(value)}: expected real frequencies in {unit}") from None
     arr = np.atleast_1d(arr)
     if arr.ndim != 1:

@@ -19,8 +19,9 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
-from .._checks import _finite_number
+from .._checks import MAX_DAMPING_RATIO, _finite_number
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
+from ..models import Rayleigh
 
 __all__ = ["CarModel", "DampingCheck", "DamperFamily", "GRAVITY"]
 
@@ -32,6 +33,7 @@ SEARCH_DECADES = 4
 
 #: Points per decade of the damper search grid.
 SEARCH_PER_DECADE = 10
+
 
 
 @dataclass(frozen=True, eq=False)
@@ -161,12 +163,58 @@ def _mode_index(mode, n_modes: int) -> int:
 
 
 def _ratio_value(zeta, name: str = "zeta") -> float:
-    if isinstance(zeta, np.generic):
+    if isinstance(zeta, np.generic) and not isinstance(zeta, np.complexfloating):
         zeta = zeta.item()
     value = _finite_number(zeta, name)
     if value < 0:
         raise InvalidParameterError(f"{name}={value:g}: a damping ratio must be non-negative")
     return value
+
+
+def _car_zeta(zeta):
+    """A car's ``zeta`` field checked *before* any conversion: None, a Rayleigh, a float or a tuple of floats.
+
+    Raises
+    ------
+    ParameterTypeError
+        For anything but None, a real number, a 1-D sequence of real numbers or a
+        :class:`Rayleigh` (complex ratios included).
+    InvalidParameterError
+        For a negative, non-finite or larger than ``MAX_DAMPING_RATIO`` ratio,
+        or a multi-dimensional array.
+    """
+    if zeta is None or isinstance(zeta, Rayleigh):
+        return zeta
+    if isinstance(zeta, np.ndarray) and zeta.ndim != 1:
+        if zeta.ndim == 0:
+            zeta = zeta.item()
+        else:
+            raise InvalidParameterError(
+                f"zeta has shape {zeta.shape}: expected one damping ratio, or a 1-D sequence with one per mode"
+            )
+    if isinstance(zeta, (list, tuple, np.ndarray)):
+        return tuple(_bounded_ratio(z, f"zeta[{i}]") for i, z in enumerate(zeta))
+    if isinstance(zeta, (numbers.Number, np.generic)) and not isinstance(zeta, (bool, np.bool_)):
+        return _bounded_ratio(zeta, "zeta")
+    raise ParameterTypeError(
+        f"zeta={describe(zeta)}: expected None, a damping ratio, one ratio per mode, or Rayleigh(alpha, beta)"
+    )
+
+
+def _bounded_ratio(zeta, name: str) -> float:
+    value = _ratio_value(zeta, name)
+    if value > MAX_DAMPING_RATIO:
+        raise InvalidParameterError(
+            f"{name}={value:g}: a modal damping ratio must be at most {MAX_DAMPING_RATIO:g} (zeta = 1 is critical "
+            "damping); a larger one is a typing or unit mistake"
+        )
+    return value
+
+
+def _car_name(name) -> str:
+    if not isinstance(name, str):
+        raise ParameterTypeError(f"name={describe(name)}: expected a string label for reports and plots")
+    return name
 
 
 def _solve(family: DamperFamily, zeta: float, mode: int, scan=None) -> float:

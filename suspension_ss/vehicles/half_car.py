@@ -47,7 +47,7 @@ from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem, Output, RoadInput
 from ..units import to_si
-from .base import GRAVITY, CarModel, DampingCheck, DamperFamily
+from .base import GRAVITY, CarModel, DampingCheck, DamperFamily, _car_name, _car_zeta
 
 __all__ = ["HalfCar", "OlleyReport", "FLAT_RIDE_MAX_HZ", "BOUNCE_PITCH_MAX_RATIO"]
 
@@ -193,11 +193,17 @@ class HalfCar(CarModel):
     Raises
     ------
     InvalidParameterError
-        For a non-positive mass, inertia, distance or rate, tires on one axle only
-        (or part of the tire data), a wheelbase that disagrees with ``a + b``, a
-        seat or force point outside the body, or tire damping without tires.
+        For a non-positive mass, inertia, distance or rate, a value outside
+        ``[1e-30, 1e30]`` SI, tires on one axle only (or part of the tire data),
+        a wheelbase that disagrees with ``a + b``, a seat or force point outside
+        the body, tire damping without tires, or a negative, non-finite or larger
+        than 1e3 damping ratio.
+    ParameterTypeError
+        For a value that is not a real number, quantity or string (complex
+        included), a *zeta* of the wrong type or a *name* that is not a string.
     UnitError
-        For a quantity of the wrong dimension.
+        For a quantity of the wrong dimension, or a string that is not a number
+        with a unit.
 
     Examples
     --------
@@ -280,8 +286,8 @@ class HalfCar(CarModel):
         for key in ("front_motion_ratio", "rear_motion_ratio"):
             set_(self, key, positive(getattr(self, key), "dimensionless", key))
         set_(self, "reference_speed", positive(self.reference_speed, "speed", "reference_speed"))
-        if isinstance(self.zeta, (list, np.ndarray)):
-            set_(self, "zeta", tuple(float(z) for z in self.zeta))
+        set_(self, "zeta", _car_zeta(self.zeta))  # its type first: no numpy conversion errors
+        set_(self, "name", _car_name(self.name))
         set_(self, "_system", self._build_system())
         if self.zeta is not None:
             self._system.modal(self.zeta)  # validate now

@@ -26,7 +26,7 @@ from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError
 from ..models import MechanicalSystem, Output, RoadInput
 from ..units import to_si
-from .base import GRAVITY, CarModel, DampingCheck, DamperFamily
+from .base import GRAVITY, CarModel, DampingCheck, DamperFamily, _car_name, _car_zeta
 
 __all__ = ["QuarterCar", "Linkage", "wheel_rate_factor", "CONVENTIONS"]
 
@@ -56,22 +56,55 @@ def wheel_rate_factor(mount_distance: float, arm_length: float, angle: float,
     -------
     float
         The factor; multiply a shock stiffness or damping rate by it.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a non-positive or non-finite length (``arm_length=0`` would divide by
+        zero), a mount beyond the arm's end, an angle outside (-90 deg, 90 deg),
+        or an unknown convention.
+    ParameterTypeError, UnitError
+        For a value that is not a real number or a length (angle) quantity.
     """
-    ratio = (mount_distance / arm_length) * np.cos(angle)
-    if convention == "virtual_work":
-        return float(ratio**2)
-    if convention == "paper":
-        return float(ratio)
-    raise InvalidParameterError(
-        f"convention={convention!r}: expected one of {list(CONVENTIONS)}"
-    )
+    l1, l2, theta = _geometry(mount_distance, arm_length, angle, "angle")
+    return _rate_factor(l1, l2, theta, _convention(convention))
+
+
+def _geometry(mount_distance, arm_length, angle, angle_name: str) -> tuple[float, float, float]:
+    """The linkage's lengths and angle in SI, checked: ``0 < l1 <= l2``, ``|theta| < 90 deg``."""
+    l1 = positive(mount_distance, "length", "mount_distance")
+    l2 = positive(arm_length, "length", "arm_length")
+    theta = to_si(angle, "angle", angle_name)
+    if l1 > l2:
+        raise InvalidParameterError(
+            f"mount_distance={l1:g} m exceeds arm_length={l2:g} m: "
+            "the shock mounts on the arm, between its pivot and the wheel"
+        )
+    if not abs(theta) < np.pi / 2:
+        raise InvalidParameterError(
+            f"{angle_name}={theta:g} rad: expected an angle from vertical within "
+            "(-90 deg, 90 deg); give degrees with units, e.g. '56 deg'"
+        )
+    return l1, l2, theta
+
+
+def _convention(convention) -> str:
+    if not isinstance(convention, str) or convention not in CONVENTIONS:
+        raise InvalidParameterError(f"convention={convention!r}: expected one of {list(CONVENTIONS)}")
+    return convention
+
+
+def _rate_factor(l1: float, l2: float, theta: float, convention: str) -> float:
+    ratio = (l1 / l2) * np.cos(theta)
+    return float(ratio**2) if convention == "virtual_work" else float(ratio)
 
 
 @dataclass(frozen=True)
 class Linkage:
     """A shock absorber mounted on the lower A-arm.
 
-    Build through :meth:`QuarterCar.from_linkage`, which converts units.
+    Usually built through :meth:`QuarterCar.from_linkage`.  Each field takes an
+    SI float, a pint quantity or a string with units, stored as an SI float.
 
     Attributes
     ----------
@@ -87,6 +120,15 @@ class Linkage:
         Shock angle from vertical (rad).
     convention : {"virtual_work", "paper"}
         Wheel-rate convention, see :func:`wheel_rate_factor`.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a non-positive stiffness or length (a negative mount distance would
+        flip the sign of ``stroke``), a negative damping, a mount beyond the arm's
+        end, an angle outside (-90 deg, 90 deg) or an unknown convention.
+    ParameterTypeError, UnitError
+        For a value that is not a real number or a quantity of the right dimension.
     """
 
     shock_stiffness: float
@@ -97,20 +139,14 @@ class Linkage:
     convention: str = "virtual_work"
 
     def __post_init__(self) -> None:
-        if self.convention not in CONVENTIONS:
-            raise InvalidParameterError(
-                f"convention={self.convention!r}: expected one of {list(CONVENTIONS)}"
-            )
-        if self.mount_distance > self.arm_length:
-            raise InvalidParameterError(
-                f"mount_distance={self.mount_distance:g} m exceeds arm_length={self.arm_length:g} m: "
-                "the shock mounts on the arm, between its pivot and the wheel"
-            )
-        if not abs(self.shock_angle) < np.pi / 2:
-            raise InvalidParameterError(
-                f"shock_angle={self.shock_angle:g} rad: expected an angle from vertical within "
-                "(-90 deg, 90 deg); give degrees with units, e.g. '56 deg'"
-            )
+        set_ = object.__setattr__
+        set_(self, "convention", _convention(self.convention))
+        set_(self, "shock_stiffness", positive(self.shock_stiffness, "stiffness", "shock_stiffness"))
+        set_(self, "shock_damping", positive(self.shock_damping, "damping", "shock_damping", allow_zero=True))
+        l1, l2, theta = _geometry(self.mount_distance, self.arm_length, self.shock_angle, "shock_angle")
+        set_(self, "mount_distance", l1)
+        set_(self, "arm_length", l2)
+        set_(self, "shock_angle", theta)
 
     @property
     def motion_ratio(self) -> float:
@@ -120,7 +156,7 @@ class Linkage:
     @property
     def rate_factor(self) -> float:
         """Shock-to-wheel rate factor in this linkage's convention (:func:`wheel_rate_factor`)."""
-        return wheel_rate_factor(self.mount_distance, self.arm_length, self.shock_angle, self.convention)
+        return _rate_factor(self.mount_distance, self.arm_length, self.shock_angle, self.convention)
 
 
 @dataclass(frozen=True)
@@ -154,6 +190,21 @@ class QuarterCar(CarModel):
         For plots of the wheel centre (m).
     name : str
         Label for reports and plots.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a non-positive mass, stiffness or wheel radius, a negative damping,
+        a value outside ``[1e-30, 1e30]`` SI (a damping may be 0), a negative,
+        non-finite or larger than 1e3 damping ratio, or rates that disagree with
+        the *linkage*.
+    ParameterTypeError
+        For a value that is not a real number, quantity or string (complex
+        included), a *zeta* of the wrong type, a *linkage* that is not a
+        :class:`Linkage` or a *name* that is not a string.
+    UnitError
+        For a quantity of the wrong dimension or a string that is not a number
+        with a unit.
 
     Examples
     --------
@@ -202,8 +253,8 @@ class QuarterCar(CarModel):
                         f"{rate}={getattr(self, rate):g} disagrees with the linkage, which gives {expected:g}; "
                         "rebuild with QuarterCar.from_linkage(...), or pass linkage=None as well"
                     )
-        if isinstance(self.zeta, (list, np.ndarray)):
-            set_(self, "zeta", tuple(float(z) for z in self.zeta))
+        set_(self, "zeta", _car_zeta(self.zeta))  # its type first: no numpy conversion errors
+        set_(self, "name", _car_name(self.name))
         set_(self, "_system", self._build_system())
         if self.zeta is not None:
             self._system.modal(self.zeta)  # validate the ratios now, not at first use
