@@ -50,6 +50,7 @@ import numpy as np
 from ..analysis import iso2631
 from ..analysis.ride import road_holding, working_space
 from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..models.modal import rigid_body_tolerance
 
 __all__ = [
     "Metric",
@@ -157,10 +158,10 @@ def _gravity_static(system, output: str):
     if output not in spec.names:
         return None
     e = np.array([1.0 if u == "m" else 0.0 for u in system.dof_units])
-    try:
-        x_static = np.linalg.solve(system.stiffness, -system.mass @ (STANDARD_GRAVITY * e))
-    except np.linalg.LinAlgError:
+    tol, mu = rigid_body_tolerance(system.stiffness)
+    if np.any(mu <= tol):  # a rigid-body mode has no static equilibrium under gravity
         return None
+    x_static = np.linalg.solve(system.stiffness, -system.mass @ (STANDARD_GRAVITY * e))
     return float(spec.displacement[spec.names.index(output)] @ x_static)
 
 
