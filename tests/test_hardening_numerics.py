@@ -144,3 +144,60 @@ def test_gravity_static_load_of_a_free_system_is_none_not_garbage():
     assert _gravity_static(ss.MechanicalSystem(np.diag([1.0, 2.0]), link, outputs=gap), "gap") is None
     grounded = ss.MechanicalSystem(np.diag([1.0, 2.0]), link + np.diag([0.0, 1e4]), outputs=gap)
     assert _gravity_static(grounded, "gap") == pytest.approx(-STANDARD_GRAVITY * 1.0 / 1e5, rel=1e-12)
+
+
+# ------------------------------------------------- the road's own scale, and simulate's arguments
+def test_bump_shorter_than_two_samples_is_refused_not_skipped():
+    """0.1 m bump at 30 m/s and 5 ms: 0.15 m per step; the old answer was exactly zero."""
+    model = ss.QuarterCar.mini_baja().modal()
+    bump = ss.roads.HalfSineBump(0.05, 0.1, 0.91)
+    assert bump.shortest_wavelength == 0.2  # the half sine's wavelength, 2 x 0.1 m
+    with pytest.raises(InvalidParameterError, match=r"moves the tire 0.15 m per step.*\(0.2 m\).*dt <= 0.0006667 s"):
+        ss.simulate(model, bump, speed=30.0, t=np.arange(0, 0.4, 0.005))
+    with pytest.raises(InvalidParameterError, match="moves the tire"):
+        ss.simulate(model, ss.paper_road().shifted(2.0) + bump, speed=30.0, t=np.arange(0, 0.4, 0.005))
+    # within a tenth of the wavelength: no warning, and the response is not zero
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", TimeStepWarning)
+        warnings.simplefilter("ignore", ss.LinearityWarning)
+        resp = ss.simulate(model, bump, speed=30.0, t=np.arange(0, 0.4, 0.0005))
+        fine = ss.simulate(model, bump, speed=30.0, t=np.arange(0, 0.4, 0.000125))
+    peak = np.max(np.abs(resp.output("body")))
+    assert peak > 1e-4  # the body feels the bump (it read exactly 0 before)
+    # and the allowed step is converged: the road error is O(ds^2), 1 - sinc^2(0.015/0.2) = 1.8 % at most
+    assert np.max(np.abs(fine.output("body")[::4] - resp.output("body"))) <= 0.02 * peak
+
+
+def test_road_scales_of_the_profiles():
+    assert ss.roads.CosineBump(0.1, 0.5).shortest_wavelength == 0.5
+    assert ss.roads.SineWave(0.01, 3.0).shortest_wavelength == 3.0
+    assert ss.ISO8608Road("C", length=100.0).shortest_wavelength == pytest.approx(1 / 2.83, rel=1e-2)
+    assert ss.roads.Step(0.05, 1.0).shortest_wavelength is None
+    assert (2 * ss.roads.Log(0.2, 1.0)).shortest_wavelength == 0.2
+
+
+def test_duplicated_outputs_are_refused():
+    model = ss.QuarterCar.mini_baja().modal()
+    with pytest.raises(InvalidParameterError, match="outputs names 'body' twice"):
+        ss.simulate(model, t=np.linspace(0, 1, 11), outputs=["body", "body"])
+
+
+@pytest.mark.parametrize("speed", [-5.0, 0.0, float("nan"), "fast"])
+def test_a_bad_speed_is_refused_even_where_unused(speed):
+    model = ss.QuarterCar.mini_baja().modal()
+    with pytest.raises(ss.errors.SuspensionError, match="speed"):
+        ss.simulate(model, np.zeros(11), speed=speed, t=np.linspace(0, 1, 11))
+    with pytest.raises(ss.errors.SuspensionError, match="speed"):
+        ss.transmissibility(model, [1.0], speed=speed)
+
+
+def test_return_states_must_be_a_bool():
+    model = ss.QuarterCar.mini_baja().modal()
+    with pytest.raises(ss.errors.ParameterTypeError, match="return_states='no': expected True or False"):
+        ss.simulate(model, t=np.linspace(0, 1, 11), return_states="no")
+
+
+def test_samples_beyond_the_physical_range_are_refused():
+    model = ss.QuarterCar.mini_baja().modal()
+    with pytest.raises(InvalidParameterError, match=r"road\[3\]=1e\+300 m: samples must be at most 1e\+30"):
+        ss.simulate(model, np.r_[np.zeros(3), 1e300, np.zeros(7)], t=np.linspace(0, 1, 11))

@@ -1,5 +1,6 @@
 """simulate(): closed forms, modal vs full-state, outputs, exceedance, bad input."""
 
+import re
 import warnings
 
 import numpy as np
@@ -190,8 +191,15 @@ def test_exceedance_intervals():
 def test_time_step_warning():
     car = QuarterCar.mini_baja()
     # the paper's 0.04 s step is coarser than 1/(10 * 11.934 Hz) = 8.38 ms
-    with pytest.warns(TimeStepWarning, match="dt=0.04 s.*11.93 Hz.*dt <= 1/\\(10 f_max\\) = 0.008379"):
+    with pytest.warns(TimeStepWarning) as record:
         simulate(car.modal(), paper_road(), speed="10 mph", t=np.arange(0, 2.0001, 0.04))
+    messages = [str(w.message) for w in record]
+    assert any(re.search(r"dt=0.04 s.*11.93 Hz.*dt <= 1/\(10 f_max\) = 0.008379", m) for m in messages)
+    # and in distance: 0.04 s x 4.470 m/s = 0.1788 m against the sin^11 bumps' 1.363 m (twice their
+    # width at half height, 2 * 3.048 * (1 - (2/pi) asin(2^(-1/11)))): 1 - sinc^2(0.1312) = 6 %
+    width = 2 * 3.048 * (1 - 2 / np.pi * np.arcsin(0.5 ** (1 / 11)))
+    assert width == pytest.approx(1.3633, abs=1e-4)
+    assert any(re.search(r"moves the tire 0.1788 m per step.*\(1.363 m\).*6 % off", m) for m in messages)
     with warnings.catch_warnings():
         warnings.simplefilter("error", TimeStepWarning)
         simulate(car.modal(), paper_road(), speed="10 mph", t=np.linspace(0, 1, 201))

@@ -126,6 +126,20 @@ class RoadProfile:
 
     __call__ = elevation
 
+    @property
+    def shortest_wavelength(self) -> float | None:
+        """The shortest wavelength (m) the profile carries, or None where it has no such scale.
+
+        A solver sees the road through its samples ``v dt`` apart, linear between
+        them: a wavelength ``lambda`` is then passed with the error
+        ``1 - sinc^2(v dt / lambda)`` (3.2 % at ``v dt = lambda / 10``), and one
+        shorter than two samples is aliased or skipped altogether.
+        :func:`~suspension_ss.simulate` checks ``v dt`` against this value.  A
+        bump of length ``L`` counts as the wavelength ``2 L`` of its half sine, a
+        cosine bump or pothole as ``L``; a step or a callable has no scale (None).
+        """
+        return None
+
     def _elevation(self, s: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
 
@@ -369,6 +383,12 @@ class SumProfile(RoadProfile):
             raise InvalidParameterError("profiles is empty: a sum needs at least one RoadProfile")
         object.__setattr__(self, "profiles", tuple(self.profiles))
 
+    @property
+    def shortest_wavelength(self) -> float | None:
+        """The shortest of the terms' (None if none has one)."""
+        scales = [p.shortest_wavelength for p in self.profiles if p.shortest_wavelength is not None]
+        return min(scales) if scales else None
+
     def _elevation(self, s):
         return sum((p.elevation(s) for p in self.profiles), np.zeros_like(s))
 
@@ -403,6 +423,11 @@ class ScaledProfile(RoadProfile):
         _profile_field(self.profile)
         object.__setattr__(self, "factor", _factor(self.factor, "factor", "*"))
 
+    @property
+    def shortest_wavelength(self) -> float | None:
+        """That of the profile scaled."""
+        return self.profile.shortest_wavelength
+
     def _elevation(self, s):
         return self.factor * self.profile.elevation(s)
 
@@ -435,6 +460,11 @@ class ShiftedProfile(RoadProfile):
     def __post_init__(self):
         _profile_field(self.profile)
         object.__setattr__(self, "offset", _length(self.offset, "offset", signed=True))
+
+    @property
+    def shortest_wavelength(self) -> float | None:
+        """That of the profile shifted."""
+        return self.profile.shortest_wavelength
 
     def _elevation(self, s):
         return self.profile.elevation(s - self.offset)

@@ -195,6 +195,11 @@ class SampledProfile(RoadProfile):
             )
         return cls(data[:, 0] * sx, data[:, 1] * sy, **kwargs)
 
+    @property
+    def shortest_wavelength(self) -> float:
+        """Twice the smallest spacing of the data (m): the shortest wavelength samples can hold."""
+        return 2 * float(np.min(np.diff(self.distance)))
+
     def _outside(self, s):
         lo, hi = self.distance[0], self.distance[-1]
         out = (s < lo) | (s > hi)

@@ -292,6 +292,11 @@ class ISO8608Road(RoadProfile):
                 out[i:i + step] = (np.cos(arg) * self.amplitudes).sum(axis=1)
         return out.reshape(s.shape)
 
+    @property
+    def shortest_wavelength(self) -> float:
+        """``1 / n_max`` of the harmonics synthesised (m)."""
+        return 1.0 / float(np.max(self.frequencies))
+
     def _elevation(self, s):
         return self._sum(s, derivative=False)
 

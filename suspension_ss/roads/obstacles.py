@@ -101,6 +101,11 @@ class SineBumpTrain(RoadProfile):
             set_(self, "length", _length(self.length, "length"))
         set_(self, "start", _length(self.start, "start", signed=True))
 
+    @property
+    def shortest_wavelength(self) -> float:
+        """Twice the bumps' width at half height, ``2 period (1 - (2/pi) asin(2^(-1/power)))`` (m)."""
+        return 2 * self.period * (1 - 2 / np.pi * math.asin(0.5 ** (1 / self.power)))
+
     def _inside(self, s):
         end = math.inf if self.length is None else self.start + self.length
         return (s >= self.start) & (s < end)
@@ -173,6 +178,11 @@ class HalfSineBump(_Feature):
         Where the bump begins (m).
     """
 
+    @property
+    def shortest_wavelength(self) -> float:
+        """The half sine's wavelength, ``2 length`` (m)."""
+        return 2 * self.length
+
     def _elevation(self, s):
         inside = (s >= self.start) & (s <= self.start + self.length)
         return np.where(inside, self.height * np.sin(np.pi * (s - self.start) / self.length), 0.0)
@@ -200,6 +210,11 @@ class CosineBump(_Feature):
     start : float or quantity
         Where the bump begins (m).
     """
+
+    @property
+    def shortest_wavelength(self) -> float:
+        """The cosine's wavelength, ``length`` (m)."""
+        return self.length
 
     def _elevation(self, s):
         inside = _window(s, self.start, self.length)
@@ -256,6 +271,11 @@ class Ramp(_Feature):
         Where the ramp begins (m).
     """
 
+    @property
+    def shortest_wavelength(self) -> float:
+        """``2 length`` (m): the ramp as half a period of a triangle wave."""
+        return 2 * self.length
+
     def _elevation(self, s):
         return self.height * np.clip((s - self.start) / self.length, 0.0, 1.0)
 
@@ -298,6 +318,11 @@ class Log(RoadProfile):
         object.__setattr__(self, "diameter", _length(self.diameter, "diameter"))
         object.__setattr__(self, "at", _length(self.at, "at", signed=True))
         object.__setattr__(self, "base", _flag(self.base, "base"))
+
+    @property
+    def shortest_wavelength(self) -> float:
+        """The log's diameter (m)."""
+        return self.diameter
 
     def _elevation(self, s):
         r = 0.5 * self.diameter
@@ -344,6 +369,11 @@ class Pothole(RoadProfile):
         object.__setattr__(self, "start", _length(self.start, "start", signed=True))
         object.__setattr__(self, "rounded", _flag(self.rounded, "rounded"))
 
+    @property
+    def shortest_wavelength(self) -> float:
+        """The pothole's length (m)."""
+        return self.length
+
     def _elevation(self, s):
         if self.rounded:
             return CosineBump(-self.depth, self.length, self.start)._elevation(s)
@@ -377,6 +407,11 @@ class SineWave(RoadProfile):
         object.__setattr__(self, "amplitude", _length(self.amplitude, "amplitude", signed=True))
         object.__setattr__(self, "wavelength", _length(self.wavelength, "wavelength"))
         object.__setattr__(self, "phase", to_si(self.phase, "angle", "phase"))
+
+    @property
+    def shortest_wavelength(self) -> float:
+        """The wavelength (m)."""
+        return self.wavelength
 
     def _elevation(self, s):
         return self.amplitude * np.sin(2 * np.pi * s / self.wavelength + self.phase)

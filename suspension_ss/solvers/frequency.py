@@ -265,6 +265,8 @@ def frequency_response(model, omega, *, speed=None):
     model = resolve_model(model)
     w = np.sort(frequency_array(omega, "omega", "rad/s"))
     system = model.system
+    if speed is not None:  # validated even where it is not used: a bad speed is never ignored silently
+        single_road_speed(system, speed)
     single = speed is not None and bool(system.road_offsets) and SINGLE_ROAD not in system.input_names
     if isinstance(model, ModelStack):  # singular frequencies come out of the compiled sum as inf
         h = form_frf(model.form, model.output_matrices, w)
@@ -446,7 +448,7 @@ def transmissibility(model, f, output: str | None = None, input: str | None = No
     scalar = np.ndim(getattr(f, "magnitude", f)) == 0
     hz = frequency_array(f, "f", "Hz")
     w = 2 * np.pi * hz
-    if single:
+    if single or speed is not None:  # validated even where it is not used
         speed = single_road_speed(system, speed)
     if isinstance(model, ModelStack):  # one output, one input, every design in one pass
         form = model.form  # a singular frequency comes out of the compiled sum as inf: _check_finite says so

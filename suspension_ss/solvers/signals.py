@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._checks import real_array
+from .._checks import PHYSICAL_MAX, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..roads import RoadProfile, as_profile, distance_travelled
@@ -136,7 +136,17 @@ def _samples(value, label: str, n_t: int) -> np.ndarray:
         raise InvalidParameterError(
             f"{label} has shape {arr.shape}: road samples need one elevation (m) per time, shape ({n_t},)"
         )
+    _bounded(arr, label, "m")
     return arr
+
+
+def _bounded(arr: np.ndarray, label: str, unit: str) -> None:
+    """Refuse samples beyond ``PHYSICAL_MAX`` (their squares and products would overflow)."""
+    if arr.size and float(np.max(np.abs(arr))) > PHYSICAL_MAX:
+        i = int(np.argmax(np.abs(arr)))
+        raise InvalidParameterError(
+            f"{label}[{i}]={arr[i]:g} {unit}: samples must be at most {PHYSICAL_MAX:g} in magnitude"
+        )
 
 
 def _is_samples(value) -> bool:
@@ -264,5 +274,6 @@ def force_signals(system, forces, t: np.ndarray) -> np.ndarray:
             raise InvalidParameterError(
                 f"{label} has shape {arr.shape}: expected one sample per time ({t.shape})"
             )
+        _bounded(arr, label, "N")
         f[names.index(key)] = arr
     return f

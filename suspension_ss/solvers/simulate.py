@@ -21,7 +21,7 @@ between samples (first-order hold) -- and so equal to round-off at any step:
 For a smooth road the only error left is the road's representation by its
 samples, O(dt^2).  Time-step rule: ``dt <= 1 / (10 f_max)``, ``f_max`` the
 fastest pole of the model in Hz (11.93 Hz, i.e. dt <= 8.38 ms, for the paper's
-car), where a profile sampled at the step is 3.3 % off at the fastest mode
+car), where a profile sampled at the step is 3.2 % off at the fastest mode
 (``1 - sinc^2(f dt)``, :func:`foh_input_error`); a coarser step raises
 :class:`TimeStepWarning`.  A road profile or force function at
 ``dt >= 1/(2 f_max)`` is aliased at the fastest mode and refused: no solver can
@@ -37,6 +37,7 @@ from typing import Any
 
 import numpy as np
 
+from .._checks import boolean, positive
 from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
 from ..models.protocol import resolve_model
@@ -111,7 +112,7 @@ def foh_input_error(f_dt):
     """Relative error of a sampled, linearly interpolated sinusoid at ``f dt`` cycles per step.
 
     The first-order hold's in-band gain at frequency ``f`` is ``sinc^2(f dt)`` (the
-    Fourier transform of its triangular kernel), so ``1 - sinc^2(f dt)``: 3.3 % at
+    Fourier transform of its triangular kernel), so ``1 - sinc^2(f dt)``: 3.2 % at
     the rule's ``f dt = 0.1``, 0.8 % at 0.05, 60 % at the Nyquist limit ``f dt = 0.5``.
 
     Parameters
@@ -166,6 +167,38 @@ def _check_step(form, dt: float, *, functions: bool = False) -> None:
     )
 
 
+def _check_road_spacing(profiles, distance, dt: float) -> None:
+    """Refuse a road sampled less than twice per shortest wavelength; warn past ten times.
+
+    The same rule as the time step's, in distance: a profile is seen through
+    samples ``ds = v dt`` apart, linear between them, so a wavelength ``lambda``
+    is passed with the error ``1 - sinc^2(ds / lambda)`` (3.2 % at ``lambda / 10``),
+    and at ``ds >= lambda / 2`` a feature can fall between two samples and vanish.
+    """
+    scales = [p.shortest_wavelength for p in profiles if p is not None and p.shortest_wavelength is not None]
+    if not scales or distance is None or distance.size < 2:
+        return
+    wavelength = min(scales)
+    ds = float(np.max(np.diff(distance)))
+    if ds <= wavelength / STEPS_PER_PERIOD:
+        return
+    if ds >= NYQUIST_FRACTION * wavelength:
+        raise InvalidParameterError(
+            f"dt={dt:.4g} s moves the tire {ds:.4g} m per step, at least half the road's shortest wavelength "
+            f"({wavelength:.4g} m): a feature that short can fall between two samples and vanish, so no "
+            f"solver can be right; use dt <= {dt * wavelength / (STEPS_PER_PERIOD * ds):.4g} s "
+            f"(at most {wavelength / STEPS_PER_PERIOD:.4g} m per step, "
+            f"{100 * foh_input_error(1 / STEPS_PER_PERIOD):.1f} % error at that wavelength)"
+        )
+    warnings.warn(
+        f"dt={dt:.4g} s moves the tire {ds:.4g} m per step, more than a tenth of the road's shortest "
+        f"wavelength ({wavelength:.4g} m): the road is {100 * foh_input_error(ds / wavelength):.0f} % off at "
+        f"that wavelength; use dt <= {dt * wavelength / (STEPS_PER_PERIOD * ds):.4g} s",
+        TimeStepWarning,
+        stacklevel=3,
+    )
+
+
 def output_rows(system, outputs) -> list[int]:
     """Row numbers of the outputs asked for (all outputs for ``None``).
 
@@ -196,6 +229,8 @@ def output_rows(system, outputs) -> list[int]:
             raise InvalidParameterError(
                 f"outputs names {name!r}, which is not an output of {system.name}; its outputs are {names}"
             )
+        if names.index(name) in rows:
+            raise InvalidParameterError(f"outputs names {name!r} twice: give each output once")
         rows.append(names.index(name))
     return rows
 
@@ -294,7 +329,7 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     -----
     TimeStepWarning
         When ``dt > 1/(10 f_max)``, ``f_max`` the fastest pole (Hz): a road profile
-        or force function sampled at that step is then more than 3.3 % off at the
+        or force function sampled at that step is then more than 3.2 % off at the
         fastest mode (:func:`foh_input_error`).
     InvalidParameterError
         When a road profile or a force function would be sampled at
@@ -316,6 +351,9 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     model = resolve_model(model)
     if not isinstance(method, str) or method not in METHODS:
         raise InvalidParameterError(f"method={method!r}: expected one of {list(METHODS)}")
+    return_states = boolean(return_states, "return_states")
+    if speed is not None and not (callable(speed) and not isinstance(speed, str)):
+        positive(speed, "speed", "speed")  # validated even for road samples, which do not use it
     t = time_grid(t)
     dt = (t[-1] - t[0]) / (t.size - 1)
     system = model.system
@@ -325,6 +363,7 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     functions = (any(p is not None for p in sig.profiles.values())
                  or any(callable(f) for f in dict(forces or {}).values()))
     _check_step(model.form, dt, functions=functions)
+    _check_road_spacing(sig.profiles.values(), sig.distance, dt)
     state0 = np.asarray(model.initial_state(x0, v0, road0=sig.road[:, 0] if sig.road.shape[0] else None))
     stacked = isinstance(model, ModelStack)
     state0 = state0 if stacked else state0[None]
