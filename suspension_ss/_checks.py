@@ -6,7 +6,7 @@ import numbers
 
 import numpy as np
 
-from .errors import InvalidParameterError, ParameterTypeError, UnitError, describe
+from .errors import InvalidParameterError, ParameterTypeError, SuspensionError, UnitError, describe
 from .units import DIMENSIONS, to_si
 
 #: Relative tolerance for symmetry and definiteness checks of M, K and C.
@@ -230,3 +230,37 @@ def time_step(dt) -> float:
     if value.ndim or not np.isfinite(value) or value <= 0:
         raise InvalidParameterError(f"dt={describe(dt)}: expected a finite scalar > 0")
     return float(value)
+
+
+def boolean(value, name: str) -> bool:
+    """Return *value* as a bool if it is one (``numpy.bool_`` included), else raise naming *name*.
+
+    A flag given as ``"no"``, ``0`` or ``None`` is refused rather than read by its truth
+    value (``"no"`` is truthy).
+
+    Raises
+    ------
+    ParameterTypeError
+        For anything but ``True`` or ``False``.
+    """
+    if not isinstance(value, (bool, np.bool_)):
+        raise ParameterTypeError(f"{name}={describe(value)}: expected True or False")
+    return bool(value)
+
+
+def call_user(func, arg, what: str):
+    """Call a user's function; an exception inside it becomes one :class:`InvalidParameterError`.
+
+    The message names the function (*what*, e.g. ``"road callable"``) and the
+    original error, which stays chained as ``__cause__``; the package's own typed
+    errors pass through unchanged.
+    """
+    try:
+        return func(arg)
+    except SuspensionError:
+        raise
+    except Exception as err:  # noqa: BLE001 - any failure of user code is reported as bad input
+        raise InvalidParameterError(
+            f"{what} {describe(func)} raised {type(err).__name__}: {err}; it must accept a float array "
+            "and return an array of the same shape"
+        ) from err

@@ -201,3 +201,19 @@ def test_samples_beyond_the_physical_range_are_refused():
     model = ss.QuarterCar.mini_baja().modal()
     with pytest.raises(InvalidParameterError, match=r"road\[3\]=1e\+300 m: samples must be at most 1e\+30"):
         ss.simulate(model, np.r_[np.zeros(3), 1e300, np.zeros(7)], t=np.linspace(0, 1, 11))
+
+
+@pytest.mark.parametrize("where", ["road", "speed", "force"])
+def test_an_error_inside_a_user_callable_is_one_typed_error(where):
+    def broken(x):
+        return 1 / 0
+
+    model = ss.QuarterCar.mini_baja().modal()
+    sysm = ss.MechanicalSystem([[1.0]], [[100.0]], force_inputs={"f": [1.0]})
+    t = np.linspace(0, 1, 101)
+    call = {"road": lambda: ss.simulate(model, broken, speed=5.0, t=t),
+            "speed": lambda: ss.simulate(model, ss.paper_road(), speed=broken, t=t),
+            "force": lambda: ss.simulate(sysm.modal(0.1), t=t, forces={"f": broken})}[where]
+    with pytest.raises(InvalidParameterError, match="raised ZeroDivisionError: division by zero") as info:
+        call()
+    assert isinstance(info.value.__cause__, ZeroDivisionError)

@@ -34,7 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 import pint
 
-from .._checks import positive, real_array
+from .._checks import call_user, positive, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 from ..units import to_si
@@ -256,7 +256,7 @@ def distance_travelled(t, speed) -> tuple[np.ndarray, np.ndarray]:
         grid = np.unique(np.concatenate([[t0, 0.0], t]))
         frac = np.arange(refine) / refine
         fine = np.append((grid[:-1, None] + np.diff(grid)[:, None] * frac).ravel(), grid[-1])
-        raw = np.asarray(speed(fine))
+        raw = np.asarray(call_user(speed, fine, "speed callable"))
         if np.iscomplexobj(raw) or raw.dtype.kind not in "biuf":
             raise ParameterTypeError(
                 f"speed(t) returned {describe(raw)} ({raw.dtype}): a speed profile must return real speeds in m/s"

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 from scipy.interpolate import CubicSpline, PchipInterpolator
 
-from .._checks import real_array
+from .._checks import call_user, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, MissingFileError, ParameterTypeError, describe
 from ..units import unit_factor
@@ -271,13 +271,13 @@ class CallableProfile(RoadProfile):
             )
 
     def _elevation(self, s):
-        return self.func(s)
+        return call_user(self.func, s, "road callable")
 
     def _slope(self, s):
         if self.slope_func is not None:
-            return self.slope_func(s)
+            return call_user(self.slope_func, s, "slope_func")
         h = np.finfo(float).eps ** 0.2 * np.maximum(1.0, np.abs(s))
-        f = lambda x: _checked(self.func(x), x, self, "elevation")
+        f = lambda x: _checked(call_user(self.func, x, "road callable"), x, self, "elevation")
         return (8 * (f(s + h) - f(s - h)) - (f(s + 2 * h) - f(s - 2 * h))) / (12 * h)
 
 

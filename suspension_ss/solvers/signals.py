@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._checks import PHYSICAL_MAX, real_array
+from .._checks import PHYSICAL_MAX, call_user, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..roads import RoadProfile, as_profile, distance_travelled
@@ -266,7 +266,7 @@ def force_signals(system, forces, t: np.ndarray) -> np.ndarray:
                 f"forces names the input {key!r}, which is not a force input; the force inputs are {list(names)}"
             )
         label = f"forces[{key!r}]"
-        samples = value(t.copy()) if callable(value) else value
+        samples = call_user(value, t.copy(), f"forces[{key!r}] callable") if callable(value) else value
         arr = np.asarray(real_array(samples, label), float)
         if arr.shape == ():
             arr = np.full(t.shape, float(arr))
