@@ -206,3 +206,9 @@ def test_half_command_reads_a_bare_speed_as_si(tmp_path, capsys):
     assert main(["half", "--speed", "4.4704", "--output-dir", str(tmp_path / "b")]) == 0
     bare = capsys.readouterr().out.replace(str(tmp_path / "b"), "DIR")
     assert bare == with_unit and "Olley" in bare
+
+
+def test_python_dash_m_suspension_ss_is_the_command():
+    done = subprocess.run([sys.executable, "-m", "suspension_ss", "--version"], capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 0 and done.stdout.strip().endswith(ss.__version__)

@@ -1,0 +1,6 @@
+"""``python -m suspension_ss``: the ``suspension-ss`` command."""
+
+from .cli import main
+
+if __name__ == "__main__":  # pragma: no cover - importing this module (e.g. for doctests) runs nothing
+    raise SystemExit(main())
