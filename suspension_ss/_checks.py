@@ -238,6 +238,17 @@ def boolean(value, name: str) -> bool:
     A flag given as ``"no"``, ``0`` or ``None`` is refused rather than read by its truth
     value (``"no"`` is truthy).
 
+    Parameters
+    ----------
+    value : object
+        The flag given.
+    name : str
+        The parameter's name, for the message.
+
+    Returns
+    -------
+    bool
+
     Raises
     ------
     ParameterTypeError

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._checks import positive, real_array
+from .._checks import boolean, positive, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 
@@ -32,6 +32,11 @@ __all__ = ["FIGURE4_PERIOD", "PERIODIC_RTOL", "FourierSeries", "figure4_forcing"
 
 #: ``max |F(t + T) - F(t)|`` above this fraction of ``max |F|`` means F is not T-periodic.
 PERIODIC_RTOL = 1e-8
+
+#: Most samples per period :func:`fourier_series` takes (8 MB of float64); ``n_max`` is then at most
+#: ``(MAX_SAMPLES - 1) // 2`` (Nyquist).  Beyond it a typing slip (``n_max=10**9``) would ask for
+#: hundreds of GiB.
+MAX_SAMPLES = 10**6
 
 #: The period of the paper's Figure 4 forcing (s).
 FIGURE4_PERIOD = np.pi
@@ -56,6 +61,63 @@ def figure4_forcing(t):
     w = 2 * np.pi / FIGURE4_PERIOD
     wt = w * np.asarray(t, dtype=float)
     return 100.0 * (np.sin(wt) ** 3 * np.cos(wt)) ** 4
+
+
+def _gib(count: int) -> str:
+    """Memory of *count* float64 values, for a message."""
+    size = 8.0 * count
+    return f"{size / 2**30:.3g} GiB" if size >= 2**30 else f"{size / 2**20:.3g} MiB"
+
+
+def sample_count(n_max: int, n_samples, label: str = "signal") -> int:
+    """Samples per period for a callable: *n_samples* checked, or the default for *n_max*.
+
+    The default is ``max(4096, 16 (n_max + 1))``, capped at :data:`MAX_SAMPLES`.
+
+    Parameters
+    ----------
+    n_max : int
+        The highest harmonic (already an int ``>= 0``).
+    n_samples : int or None
+        Samples per period asked for, or ``None`` for the default.
+    label : str
+        The signal's name in messages.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    InvalidParameterError
+        For ``n_max`` or ``n_samples`` needing more than :data:`MAX_SAMPLES`
+        samples, or ``n_samples <= 2 n_max`` (Nyquist).
+    ParameterTypeError
+        For a non-integer ``n_samples``.
+    """
+    top = (MAX_SAMPLES - 1) // 2
+    if n_max > top:
+        need = 2 * n_max + 1
+        raise InvalidParameterError(
+            f"n_max={n_max}: resolving it needs more than 2 * n_max = {2 * n_max} samples per period "
+            f"({_gib(need)} of float64, {_gib(16 * (n_max + 1))} at the default oversampling); at most "
+            f"{MAX_SAMPLES} samples are taken, so keep n_max <= {top}"
+        )
+    if n_samples is None:
+        return min(max(4096, 16 * (n_max + 1)), MAX_SAMPLES)
+    n_samples = _integer(n_samples, "n_samples", minimum=1)
+    if n_samples > MAX_SAMPLES:
+        raise InvalidParameterError(
+            f"n_samples={n_samples}: would need {_gib(n_samples)} of float64 per sampled array; "
+            f"take at most {MAX_SAMPLES} samples per period (the default for n_max={n_max} is "
+            f"{min(max(4096, 16 * (n_max + 1)), MAX_SAMPLES)})"
+        )
+    if n_samples <= 2 * n_max:
+        raise InvalidParameterError(
+            f"n_samples={n_samples}: {n_samples} samples per period cannot resolve n_max={n_max} of {label}; "
+            f"give n_samples > 2 * n_max = {2 * n_max} (Nyquist), or omit it for the default"
+        )
+    return n_samples
 
 
 def _integer(value, name: str, *, minimum: int) -> int:
@@ -278,8 +340,9 @@ def fourier_series(signal, period, n_max: int, *, n_samples: int | None = None,
     n_max : int
         Highest harmonic kept, ``>= 0``.
     n_samples : int, optional
-        Samples per period for a callable, ``> 2 n_max``; default
-        ``max(4096, 16 (n_max + 1))``.
+        Samples per period for a callable, ``> 2 n_max`` and at most
+        :data:`MAX_SAMPLES` (1e6); default ``max(4096, 16 (n_max + 1))``, capped at
+        :data:`MAX_SAMPLES`.
     check_periodic : bool
         For a callable, verify ``F(t + T) = F(t)`` at the sample times (to
         :data:`PERIODIC_RTOL` of ``max |F|``) and raise if not.
@@ -292,10 +355,14 @@ def fourier_series(signal, period, n_max: int, *, n_samples: int | None = None,
     Raises
     ------
     InvalidParameterError
-        For a non-positive period, a negative ``n_max``, too few samples, a
-        non-finite sample, or a signal that is not ``T``-periodic.
+        For a non-positive period, a negative ``n_max``, too few samples
+        (``n_samples <= 2 n_max``), more than :data:`MAX_SAMPLES` samples (an
+        ``n_max`` above ``(MAX_SAMPLES - 1) // 2`` or a larger ``n_samples``: the
+        message gives the memory it would take), a non-finite sample, or a signal
+        that is not ``T``-periodic.
     ParameterTypeError
-        For a non-integer ``n_max`` or a signal that is neither callable nor numeric.
+        For a non-integer ``n_max`` or ``n_samples``, a *check_periodic* that is
+        not ``True`` or ``False``, or a signal that is neither callable nor numeric.
 
     Examples
     --------
@@ -311,10 +378,9 @@ def fourier_series(signal, period, n_max: int, *, n_samples: int | None = None,
     """
     period = positive(period, "time", "period")
     n_max = _integer(n_max, "n_max", minimum=0)
+    check_periodic = boolean(check_periodic, "check_periodic")
     if callable(signal):
-        if n_samples is None:
-            n_samples = max(4096, 16 * (n_max + 1))
-        n_samples = _integer(n_samples, "n_samples", minimum=1)
+        n_samples = sample_count(n_max, n_samples)
         t = period * np.arange(n_samples) / n_samples
         values = sample(signal, t, "signal")
         if check_periodic:
@@ -328,8 +394,8 @@ def fourier_series(signal, period, n_max: int, *, n_samples: int | None = None,
         n_samples = values.size
     if n_samples <= 2 * n_max:
         raise InvalidParameterError(
-            f"{n_samples} samples per period cannot resolve n_max={n_max}: "
-            f"give more than 2 * n_max = {2 * n_max} (Nyquist)"
+            f"signal has {n_samples} samples: {n_samples} samples per period cannot resolve n_max={n_max}; "
+            f"give more than 2 * n_max = {2 * n_max} samples (Nyquist) or a smaller n_max"
         )
     spectrum = np.fft.rfft(values)[: n_max + 1] / n_samples
     a = 2 * spectrum.real

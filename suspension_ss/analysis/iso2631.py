@@ -26,6 +26,16 @@ to complex Schur (triangular) form; where its eigenvectors are well
 conditioned (every weighting but ``Wm``) it is then diagonalised and run as
 independent first-order modes in one compiled loop, otherwise as a cascade of
 first-order ``scipy.signal.lfilter`` sections along the time axis.
+
+**Sampling.** Exact for the straight line through the samples is not exact for
+the signal sampled: the first-order hold passes a component at ``f`` scaled by
+``sinc^2(f dt)``.  A record whose step exceeds ``1 / (2 f_m)`` (Nyquist at the
+top ``f_m`` of the weighting's main band, 12.5 Hz for ``Wk``: ``dt > 40 ms``) is
+refused -- a unit 8 Hz sine at 50 ms gave ``a_w = 0.51`` for the exact 0.73 --
+and one that loses more than 2 % at ``f_m`` warns
+(:class:`~suspension_ss.TimeStepWarning`, :func:`coarse_step`, :data:`COARSE_LOSS`).  Only the weighted quantities
+check the unit of a named output: a frequency weighting applies to
+accelerations (m/s^2; rad/s^2 for the rotational ``We``).
 """
 
 from __future__ import annotations
@@ -34,13 +44,17 @@ import dataclasses
 import functools
 import math
 
+import warnings
+
 import control
 import numba
 import numpy as np
 import scipy.linalg
+import scipy.optimize
 import scipy.signal
 
-from ..errors import InvalidParameterError, ParameterTypeError, describe
+from .._checks import boolean
+from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
 
 __all__ = [
     "WeightingParameters",
@@ -48,6 +62,8 @@ __all__ = [
     "COMFORT_BANDS",
     "SETTLE_FRACTION",
     "MTVV_WINDOW",
+    "COARSE_LOSS",
+    "coarse_step",
     "ADDITIONAL_EVALUATION_LIMITS",
     "EvaluationRatios",
     "ComfortResult",
@@ -74,6 +90,27 @@ MTVV_WINDOW = 1.0
 
 UNIFORM_RTOL = 1e-6
 """Largest relative deviation of a time step from the mean step for a grid to count as uniform."""
+
+COARSE_LOSS = 0.02
+"""A record warns when the first-order hold loses more than this fraction of the amplitude at
+the top of the weighting's main band, ``f_m = max(f4, f6)``.
+
+The filter is exact for the straight line through the samples (first-order
+hold), so a component at ``f`` reaches it scaled by ``sinc^2(f dt)``
+(normalised sinc) plus images near ``k / dt +- f``.  The error that matters is
+in the weighting's main band, whose top ``f_m`` (``Wk`` 12.5 Hz, ``Wd`` 2 Hz,
+``Wf`` 0.25 Hz) is the highest corner of the weighting proper.  Past
+``dt = 1 / (2 f_m)`` (Nyquist at ``f_m``) the record is refused: the main band
+then folds onto itself and no evaluation can be right (a unit 8 Hz sine at
+50 ms gave ``a_w = 0.51`` for the exact 0.73).  Content between ``f_m`` and the
+band limit ``f2`` (100 Hz for ``Wk``) is weighted down steeply and a vehicle
+record holds little of it: the Mini-Baja on a class C road gives an ``a_w``
+0.2 % from the 1 ms value at 5 ms and 0.9 % at 10 ms, so a record sampled below
+``2 f2`` is accepted.  Below the refusal a 2 % loss at ``f_m``, ``sinc^2(f_m dt) = 0.98``
+at ``f_m dt = 0.078``, is the warning threshold, and everything below ``f_m`` loses less.  For ``Wk`` the
+warning starts at 6.2 ms (at 5 ms a component at 12.5 Hz keeps
+``sinc^2(0.0625) = 0.987``) and the refusal at 40 ms; for ``Wf`` at 0.31 s and 2 s.
+"""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -274,10 +311,18 @@ def weighting(name: str, *, band_limiting: bool = True) -> control.TransferFunct
     control.TransferFunction
         ``W(s)`` with input ``"a"`` (acceleration) and output ``"a_w"``
         (weighted acceleration), ``s`` in rad/s, denominator monic.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown weighting name.
+    ParameterTypeError
+        For a name that is not a str, or a *band_limiting* that is not ``True`` or ``False``.
     """
     p = _parameters(name)
+    band_limiting = boolean(band_limiting, "band_limiting")
     num, den = np.array([1.0]), np.array([1.0])
-    for b, a in _blocks(p, bool(band_limiting)):
+    for b, a in _blocks(p, band_limiting):
         num, den = np.polymul(num, b), np.polymul(den, a)
     return control.tf(num / den[0], den / den[0], inputs="a", outputs="a_w", name=p.name)
 
@@ -299,12 +344,21 @@ def weighting_factor(name: str, f_hz, *, band_limiting: bool = True):
     float or numpy.ndarray
         The factor at each frequency, same shape as *f_hz* (a float for a scalar).
 
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown weighting name, or frequencies that are negative or not finite.
+    ParameterTypeError
+        For a name that is not a str, non-numeric frequencies, or a
+        *band_limiting* that is not ``True`` or ``False``.
+
     Examples
     --------
     >>> round(weighting_factor("Wk", 1.0), 3), round(weighting_factor("Wd", 1.0), 3)
     (0.482, 1.011)
     """
     p = _parameters(name)
+    band_limiting = boolean(band_limiting, "band_limiting")
     f = _real_array(f_hz, "f_hz")
     if not np.all(np.isfinite(f)) or np.any(f < 0):
         raise InvalidParameterError(
@@ -312,7 +366,7 @@ def weighting_factor(name: str, f_hz, *, band_limiting: bool = True):
         )
     s = 2j * math.pi * f
     h = np.ones_like(s)
-    for b, a in _blocks(p, bool(band_limiting)):
+    for b, a in _blocks(p, band_limiting):
         h = h * np.polyval(b, s) / np.polyval(a, s)
     mag = np.abs(h)
     return float(mag) if mag.ndim == 0 else mag
@@ -488,7 +542,104 @@ def _time_grid(t) -> tuple[np.ndarray, float]:
     return t, float(dt)
 
 
-def _record(response, output) -> tuple[np.ndarray, np.ndarray]:
+@functools.lru_cache(maxsize=64)
+def coarse_step(name: str) -> float:
+    """The step (s) above which a record warns for weighting *name*: ``x / f_m`` with ``sinc^2(x) = 1 - COARSE_LOSS``.
+
+    ``f_m = max(f4, f6)`` is the top of the weighting's main band (see :data:`COARSE_LOSS`).
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`WEIGHTINGS`.
+
+    Returns
+    -------
+    float
+        The step in seconds (6.2 ms for ``Wk``, 0.31 s for ``Wf``).
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown weighting name.
+    ParameterTypeError
+        For a name that is not a str.
+    """
+    p = _parameters(name)
+    f_m = max(f for f in (p.f4, p.f6) if f is not None)
+    x = scipy.optimize.brentq(lambda u: np.sinc(u) ** 2 - (1.0 - COARSE_LOSS), 1e-6, 0.5)
+    return float(x / f_m)
+
+
+def _sampling(dt: float, p: WeightingParameters) -> None:
+    """Refuse a step past the Nyquist rate of the top of the weighting's main band; warn when coarse.
+
+    See :data:`COARSE_LOSS` for the accuracy behind the warning threshold.
+    """
+    f_m = max(f for f in (p.f4, p.f6) if f is not None)
+    limit = 1.0 / (2.0 * f_m)
+    if dt > limit * (1 + UNIFORM_RTOL):
+        raise InvalidParameterError(
+            f"t has a step dt={dt:.6g} s (sampling at {1 / dt:.6g} Hz) but weighting {p.name}'s main band "
+            f"reaches f_m={f_m:g} Hz, which needs dt <= 1/(2 f_m) = {limit:.6g} s (Nyquist): the "
+            "first-order hold of so coarse a record loses and folds the weighted band (a_w too low); "
+            f"resample or simulate with dt <= {coarse_step(p.name):.3g} s"
+        )
+    warn_above = coarse_step(p.name)
+    if dt > warn_above * (1 + UNIFORM_RTOL):
+        warnings.warn(
+            f"t has a step dt={dt:.6g} s, coarse for weighting {p.name}: the first-order hold of the samples "
+            f"keeps sinc^2(f dt) = {np.sinc(f_m * dt) ** 2:.3f} of a component at f={f_m:g} Hz, the top of the "
+            f"weighting's main band (more than {COARSE_LOSS:.0%} lost, a_w too low); use dt <= {warn_above:.3g} s",
+            TimeStepWarning, stacklevel=3,
+        )
+
+
+#: The unit of the acceleration each weighting applies to: ``We`` is rotational, the others translational.
+_ACCELERATION_UNITS = {"We": "rad/s^2"}
+
+
+def check_acceleration_unit(output: str, unit: str | None, weighting: str) -> None:
+    """Refuse weighting *output* unless its unit is the weighting's acceleration unit.
+
+    Parameters
+    ----------
+    output : str
+        Name of the output (for the message).
+    unit : str or None
+        Its unit; ``None`` (unknown) is accepted.
+    weighting : str
+        One of :data:`WEIGHTINGS`.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a unit other than m/s^2 (rad/s^2 for the rotational ``We``).
+    """
+    name = _parameters(weighting).name
+    expected = _ACCELERATION_UNITS.get(name, "m/s^2")
+    if unit is None or unit == expected:
+        return
+    example = COMFORT_OUTPUTS[0] if expected == "m/s^2" else "pitch_accel"
+    raise InvalidParameterError(
+        f"output={output!r} is in {unit}, not {expected}: frequency weighting {name} applies to "
+        f"accelerations, e.g. {example!r}"
+    )
+
+
+def _output_unit(response, output: str) -> str | None:
+    """The unit of *output* from the response's model, or ``None`` if it has none to tell."""
+    system = getattr(getattr(response, "model", None), "system", None)
+    unit_of = getattr(system, "output_unit", None)
+    if not callable(unit_of):
+        return None
+    try:
+        return unit_of(output)
+    except Exception:  # noqa: BLE001 - a duck-typed model: no unit to check
+        return None
+
+
+def _record(response, output, weighting: str = "Wk") -> tuple[np.ndarray, np.ndarray]:
     """``(t, a)`` from a ``(t, a)`` pair or from a response's ``.time`` and ``.output(output)``."""
     if isinstance(response, (tuple, list)):
         if len(response) != 2:
@@ -514,6 +665,7 @@ def _record(response, output) -> tuple[np.ndarray, np.ndarray]:
         raise InvalidParameterError(
             f"output={output!r} is not an output of this response{known}; pass one of them as output="
         ) from err
+    check_acceleration_unit(output, _output_unit(response, output), weighting)
     return response.time, a
 
 
@@ -571,10 +723,27 @@ def weighted_signal(t, a, weighting: str = "Wk") -> np.ndarray:
     -------
     numpy.ndarray
         ``a_w`` with the shape of *a*.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown weighting, a time vector that is not uniform and
+        increasing, a step ``dt > 1 / (2 f_m)`` (Nyquist at the top of the
+        weighting's main band: 40 ms for ``Wk``), or a record of the wrong
+        shape or with non-finite values.
+    ParameterTypeError
+        For a weighting that is not a str, or non-numeric ``t`` or ``a``.
+
+    Warns
+    -----
+    TimeStepWarning
+        For ``dt >`` :func:`coarse_step` (``Wk``: 6.2 ms; ``Wf``: 0.31 s), see
+        :data:`COARSE_LOSS`.
     """
-    name = _parameters(weighting).name
+    p = _parameters(weighting)
     t, dt = _time_grid(t)
-    return _filter(name, dt, _acceleration(a, t.size))
+    _sampling(dt, p)
+    return _filter(p.name, dt, _acceleration(a, t.size))
 
 
 def comfort_label(a_w):
@@ -637,10 +806,35 @@ def evaluate(response, output: str | None = None, weighting: str = "Wk", *, sett
     -------
     ComfortResult
         Scalars for a 1-D record, arrays over designs for a 2-D one.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown weighting or output; an output whose unit (read from the
+        response's ``model``) is not an acceleration, m/s^2 (rad/s^2 for the
+        rotational ``We``); a time vector that is not uniform and increasing; a
+        step ``dt > 1 / (2 f_m)`` (Nyquist at the top of the weighting's main
+        band: 40 ms for ``Wk``, where the first-order hold of the samples folds
+        the band, e.g. a unit 8 Hz sine at 50 ms gave a_w 0.51 instead of 0.73);
+        a record of the wrong shape or with non-finite
+        values; a bad *settle*; or a record shorter than ``settle + 1 s``.
+    ParameterTypeError
+        For a response that is neither a pair nor has ``.time`` and
+        ``.output``, a non-str output or weighting, non-numeric data, or a
+        non-numeric *settle*.
+
+    Warns
+    -----
+    TimeStepWarning
+        For ``dt >`` :func:`coarse_step`, where a component at the top of the
+        weighting's main band loses more than 2 % (see :data:`COARSE_LOSS`;
+        ``Wk``: 6.2 ms; ``Wf``: 0.31 s).
     """
-    name = _parameters(weighting).name
-    t, a = _record(response, output)
+    p = _parameters(weighting)
+    name = p.name
+    t, a = _record(response, output, name)
     t, dt = _time_grid(t)
+    _sampling(dt, p)
     a = _acceleration(a, t.size)
     settle = _settle(settle, name)
     window = max(1, round(MTVV_WINDOW / dt))

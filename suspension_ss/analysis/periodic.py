@@ -24,7 +24,7 @@ from collections.abc import Mapping
 import control as ct
 import numpy as np
 
-from .._checks import positive, real_array
+from .._checks import boolean, positive, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
@@ -129,7 +129,7 @@ def _series(signal, period, n_max, speed, n_samples, check_periodic, label):
             # look periodic on [0, lambda), e.g. a bump train that starts at s = 0 and is zero before it)
             return delayed(_series(base, period, n_max, speed, n_samples, check_periodic, label), offset / v)
         n_max = _fourier._integer(n_max, "n_max", minimum=0)
-        count = max(4096, 16 * (n_max + 1)) if n_samples is None else _fourier._integer(n_samples, "n_samples", minimum=1)
+        count = _fourier.sample_count(n_max, n_samples, label)
         x = wavelength * np.arange(count) / count
         values = _fourier.sample(signal, x, label)
         if check_periodic:
@@ -192,9 +192,11 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
         For a non-positive period or speed, ``n_max < 0``, a signal that is not
         periodic with the period given, an unknown or ambiguous input, the single
         road without a speed, bad times, or a model with an undamped or
-        rigid-body mode hit by a harmonic.
+        rigid-body mode hit by a harmonic, or more than
+        :data:`~suspension_ss.analysis.fourier.MAX_SAMPLES` samples per period.
     ParameterTypeError
-        For a non-integer ``n_max`` or a signal that is not callable.
+        For a non-integer ``n_max`` or ``n_samples``, a *check_periodic* that is
+        not ``True`` or ``False``, or a signal that is not callable.
     UnitError
         For a period, speed or times of the wrong dimension.
 
@@ -212,6 +214,7 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     True
     """
     model = resolve_model(model)
+    check_periodic = boolean(check_periodic, "check_periodic")
     system = model.system
     inputs = list(system.input_names)
     single_ok = bool(system.road_offsets) and SINGLE_ROAD not in inputs

@@ -50,7 +50,7 @@ from typing import Any
 import numpy as np
 import scipy.integrate
 
-from .._checks import positive
+from .._checks import boolean, positive
 from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.protocol import resolve_model
@@ -59,7 +59,7 @@ from ..roads.base import RoadProfile
 from ..roads.iso8608 import ISO8608Road, iso8608_psd
 from ..solvers.frequency import form_frf, frequency_array
 from ..units import to_si
-from .iso2631 import COMFORT_OUTPUTS, weighting_factor
+from .iso2631 import COMFORT_OUTPUTS, check_acceleration_unit, weighting_factor
 
 __all__ = ["DEFAULT_POINTS", "SpectralResponse", "spectral_response"]
 
@@ -71,6 +71,14 @@ MIN_POINTS = 5
 
 #: Frequencies per block of the FRF evaluation (bounds the complex intermediates' memory).
 _BLOCK = 512
+
+#: An eigenvalue ``lambda`` of the state matrix with ``|Re lambda| <= UNDAMPED_RTOL |lambda|`` is an
+#: undamped mode (a damping ratio below 1e-9): its response is unbounded at ``|Im lambda| / 2 pi``.
+UNDAMPED_RTOL = 1e-9
+
+#: Relative rank tolerance of the Popov-Belevitch-Hautus tests: below it the road does not
+#: excite a mode (``[A - lambda I, B]`` loses rank), or no requested output sees it.
+PBH_RTOL = 1e-9
 
 
 @dataclass(frozen=True, eq=False)
@@ -225,17 +233,29 @@ class SpectralResponse:
         Returns
         -------
         float or numpy.ndarray
-            The weighted RMS (m/s^2 for an acceleration), per design for a stack.
+            The weighted RMS (m/s^2, rad/s^2 for the rotational ``"We"``), per design for a stack.
+
+        Raises
+        ------
+        InvalidParameterError
+            For an output that is not in this response, or one that is not an
+            acceleration in the weighting's unit (m/s^2; rad/s^2 for ``"We"``):
+            a frequency weighting applies to accelerations only.
+        ParameterTypeError
+            For a *band_limiting* that is not ``True`` or ``False``.
         """
+        band_limiting = boolean(band_limiting, "band_limiting")
         if output is None:
             output = next((name for name in COMFORT_OUTPUTS if name in self.output_names), COMFORT_OUTPUTS[0])
-        g = self.density[..., self._index(output), :]
+        i = self._index(output)
+        check_acceleration_unit(output, self.output_units[i], weighting)
+        g = self.density[..., i, :]
         w2 = weighting_factor(weighting, self.frequency, band_limiting=band_limiting) ** 2
         var, _ = _integrate(g * w2, self.frequency)
         return self._value(np.sqrt(var))
 
 
-def spectral_response(model, road, *, speed, f=None, n_points: int = DEFAULT_POINTS, band=None,
+def spectral_response(model, road, *, speed, f=None, n_points: int | None = None, band=None,
                       delays=None, wheelbase=None, outputs=None) -> SpectralResponse:
     """Stationary response of a model to a random road: output PSDs and RMS values.
 
@@ -262,9 +282,10 @@ def spectral_response(model, road, *, speed, f=None, n_points: int = DEFAULT_POI
         grid: increasing, at least 5, inside the band ``v n_min .. v n_max``; the
         mean square then covers ``f[0] .. f[-1]`` only (Simpson's rule in ``ln f``
         on the given points).
-    n_points : int
+    n_points : int, optional
         Number of log-spaced frequencies over the band (default 4001); an even
-        number is raised by one (Simpson's rule wants an odd count).
+        number is raised by one (Simpson's rule wants an odd count).  Not with
+        *f*, which fixes the frequencies itself.
     band : (float, float), optional
         Spatial band ``(n_min, n_max)`` in cycles/m, ``0 < n_min < n_max``;
         required for a callable road, and overrides an ISO8608Road's own limits.
@@ -274,11 +295,14 @@ def spectral_response(model, road, *, speed, f=None, n_points: int = DEFAULT_POI
         value a float or, for a stack, an array over designs.  Default 0 for a
         one-input model; a multi-input model needs *delays* or *wheelbase*
         unless its system has a ``road_offsets`` mapping.
+        Every distance must be finite and ``>= 0`` (the road reaches the
+        inputs in the order of travel).
     wheelbase : float or quantity, optional
         For a model with two road inputs: the second is this far behind the
-        first (shorthand for *delays*).
+        first (shorthand for *delays*), ``>= 0`` (0 puts both inputs on the same
+        point of the road).
     outputs : sequence of str, optional
-        The outputs to compute (default all of ``model.output_names``).
+        The outputs to compute (default all of ``model.output_names``), each once.
 
     Returns
     -------
@@ -293,9 +317,13 @@ def spectral_response(model, road, *, speed, f=None, n_points: int = DEFAULT_POI
         of the wrong type, or parameters of the wrong type.
     InvalidParameterError
         For a non-positive speed, a missing or bad band, a PSD that is negative,
-        not finite or of the wrong shape, bad frequencies, a multi-input model
-        without delays, unknown road-input or output names, or an undamped
-        resonance inside the band.
+        not finite or of the wrong shape, bad frequencies, both *f* and
+        *n_points*, a multi-input model without delays, a negative or
+        non-finite *wheelbase* or delay, unknown or repeated road-input or output
+        names, or an undamped mode (zero damping) that the road excites and a
+        requested output sees, with its natural frequency inside the band
+        ``v n_min .. v n_max`` (or ``f[0] .. f[-1]``): its response, and the true
+        RMS, is infinite there, whatever grid would sample it.
 
     Examples
     --------
@@ -309,7 +337,12 @@ def spectral_response(model, road, *, speed, f=None, n_points: int = DEFAULT_POI
     system = model.system
     v = positive(speed, "speed", "speed")
     psd_fn, (n_lo, n_hi) = _road(road, band)
-    hz = _frequencies(f, n_points, v * n_lo, v * n_hi)
+    if f is not None and n_points is not None:
+        raise InvalidParameterError(
+            f"f and n_points={describe(n_points)} were both given: f fixes the frequencies itself; "
+            "pass one of them (drop n_points=, or drop f= for a log-spaced grid over the band)"
+        )
+    hz = _frequencies(f, DEFAULT_POINTS if n_points is None else n_points, v * n_lo, v * n_hi)
     stacked = isinstance(model, ModelStack)
     n_designs = model.n_designs if stacked else None
     if stacked and delays is None and wheelbase is None and len(system.road_names) > 1 \
@@ -320,6 +353,7 @@ def spectral_response(model, road, *, speed, f=None, n_points: int = DEFAULT_POI
     names = list(model.output_names)
     index = _output_index(outputs, names, system.name)
     out = select_outputs(model.output_matrices, index)
+    _refuse_undamped(model.form, out, len(system.road_names), hz[0], hz[-1], system.name, n_designs)
 
     g_road = _road_density(psd_fn, road, hz, v)
     road_names = system.road_names
@@ -367,6 +401,70 @@ def _integrate(g: np.ndarray, hz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         keep = np.append(keep, hz.size - 1)
     coarse = scipy.integrate.simpson(y[..., keep], x=x[keep], axis=-1)
     return fine, np.abs(fine - coarse) / 15.0
+
+
+def _refuse_undamped(form, out, n_road: int, f_lo: float, f_hi: float, system_name: str, n_designs) -> None:
+    """Raise for an undamped mode inside ``f_lo..f_hi`` that the road excites and an output sees.
+
+    Sampling cannot find such a resonance: the grid almost never hits ``f_n``
+    exactly, so the sum is finite and depends on the grid while the true mean
+    square is infinite.  The modes are the eigenvalues ``lambda`` of the state
+    matrix ``A = [[0, I], [-K_z, -C_z]]`` with ``|Re lambda| <= UNDAMPED_RTOL
+    |lambda|`` (a rigid-body mode, ``lambda = 0``, lies below every band, which
+    starts at ``v n_min > 0``).  Such a mode matters only if the road reaches it,
+    ``rank [A - lambda I, B_road] = 2n``, and a requested output sees it,
+    ``rank [A - lambda I; C] = 2n`` (the Popov-Belevitch-Hautus tests); a mode the
+    road input leaves alone (zero modal road gain) is bounded and accepted.
+    """
+    k = np.asarray(form.stiffness, float)
+    c = np.asarray(form.damping, float)
+    n = k.shape[-1]
+    gk = np.asarray(form.road_gain, float)[..., :n_road]
+    gc = np.asarray(form.road_rate_gain, float)[..., :n_road]
+    designs = n_designs or 1
+    k, c = np.broadcast_to(k, (designs, n, n)), np.broadcast_to(c, (designs, n, n))
+    gk, gc = np.broadcast_to(gk, (designs, n, n_road)), np.broadcast_to(gc, (designs, n, n_road))
+    obs = np.concatenate([np.asarray(out.position, float), np.asarray(out.velocity, float)], axis=-1)
+    obs = np.broadcast_to(obs, (designs,) + obs.shape[-2:])
+    eye, zero = np.broadcast_to(np.eye(n), (designs, n, n)), np.zeros((designs, n, n))
+    a = np.concatenate([np.concatenate([zero, eye], axis=-1), np.concatenate([-k, -c], axis=-1)], axis=-2)
+    b = np.concatenate([gc, gk - c @ gc], axis=-2)
+    lam = np.linalg.eigvals(a)  # (D, 2n)
+    f_n = np.abs(lam.imag) / (2 * np.pi)
+    suspect = (np.abs(lam.real) <= UNDAMPED_RTOL * np.abs(lam)) & (f_n >= f_lo * (1 - 1e-12)) \
+        & (f_n <= f_hi * (1 + 1e-12)) & (lam.imag > 0)
+    for d, j in zip(*np.nonzero(suspect)):
+        ad, lj = a[d], lam[d, j]
+        scale = np.linalg.norm(ad, 2) + abs(lj)
+        shifted = ad - lj * np.eye(2 * n)
+        bd, cd = b[d], obs[d]
+        if not (_full_rank(np.hstack([shifted, _scaled(bd, scale)]), scale)
+                and _full_rank(np.vstack([shifted, _scaled(cd, scale)]), scale)):
+            continue  # the road does not excite this mode, or no requested output sees it
+        if form.modal:
+            i = int(np.argmin(np.abs(np.sqrt(np.diagonal(k[d])) - abs(lj))))
+            which = f"mode {i + 1} (zero modal damping)"
+        else:
+            which = "an undamped mode (no damper acts on it)"
+        where = f" of design {d}" if n_designs else ""
+        raise InvalidParameterError(
+            f"{which}{where} of {system_name!r} has natural frequency f_n={f_n[d, j]:g} Hz inside the band "
+            f"{f_lo:g}..{f_hi:g} Hz and the road excites it: the response is unbounded at f_n and the true RMS "
+            "is infinite (a sampled sum would only depend on the grid); add damping, e.g. "
+            "car.modal(zeta=0.05) or a damper on that mode"
+        )
+
+
+def _scaled(m: np.ndarray, scale: float) -> np.ndarray:
+    """*m* scaled to norm *scale* (a zero matrix stays zero)."""
+    size = np.linalg.norm(m, 2) if m.size else 0.0
+    return m * (scale / size) if size > 0 else m
+
+
+def _full_rank(m: np.ndarray, scale: float) -> bool:
+    """Whether the smallest singular value of *m* exceeds ``PBH_RTOL * scale``."""
+    sv = np.linalg.svd(m, compute_uv=False)
+    return bool(sv.size == min(m.shape) and sv[-1] > PBH_RTOL * scale)
 
 
 def _band(band, default, label: str) -> tuple[float, float]:
@@ -482,6 +580,12 @@ def _offsets(system, delays, wheelbase, n_designs) -> dict:
             f"delays={describe(delays)} and wheelbase={describe(wheelbase)} were both given: pass one of them"
         )
     if wheelbase is not None:
+        wheelbase = _distance(wheelbase, "wheelbase", n_designs)
+        if np.any(np.asarray(wheelbase) < 0):
+            raise InvalidParameterError(
+                f"wheelbase={describe(wheelbase)}: expected a distance >= 0 (m), how far the second road "
+                "input is behind the first (the road reaches the front first), e.g. wheelbase=car.wheelbase"
+            )
         if len(names) != 2:
             raise InvalidParameterError(
                 f"wheelbase={describe(wheelbase)}: {system.name!r} has road inputs {names}, wheelbase needs "
@@ -510,7 +614,15 @@ def _offsets(system, delays, wheelbase, n_designs) -> dict:
             + (f" (unknown: {unknown})" if unknown else "") + (f" (missing: {missing})" if missing else "")
             + "; give one distance per road input"
         )
-    return {n: _distance(delays[n], f"delays[{n!r}]", n_designs) for n in names}
+    out = {n: _distance(delays[n], f"delays[{n!r}]", n_designs) for n in names}
+    for n, value in out.items():
+        if np.any(np.asarray(value) < 0):
+            raise InvalidParameterError(
+                f"delays[{n!r}]={describe(value)}: a road input's distance behind the first must be >= 0 (m), "
+                f"the road reaches the inputs in the order of travel; e.g. delays={{{names[0]!r}: 0.0"
+                + (f", {names[1]!r}: car.wheelbase}}" if len(names) > 1 else "}")
+            )
+    return out
 
 
 def _distance(value, name: str, n_designs):
@@ -542,7 +654,12 @@ def _output_index(outputs, names: list, system_name: str) -> list:
         wanted = list(outputs)
     except TypeError:
         raise ParameterTypeError(f"outputs={describe(outputs)}: expected a sequence of output names") from None
-    unknown = [o for o in wanted if o not in names]
+    unknown = [o for o in wanted if not isinstance(o, str) or o not in names]
+    repeated = sorted({o for o in wanted if isinstance(o, str) and wanted.count(o) > 1})
+    if repeated and not unknown:
+        raise InvalidParameterError(
+            f"outputs={describe(outputs)}: {repeated} given more than once; name each output once"
+        )
     if unknown or not wanted:
         raise InvalidParameterError(
             f"outputs={describe(outputs)}: {unknown if unknown else 'none given'}; "

@@ -18,10 +18,12 @@ from typing import Any
 import numpy as np
 import pint
 
-from ..errors import LinearityWarning, ParameterTypeError, UnitError, describe
+from .._checks import boolean, positive
+from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, UnitError, describe
+from ..results import SimulationResponse
 from ..roads import paper_road
 from ..solvers.simulate import simulate
-from ..units import to_si, unit_registry
+from ..units import _parse, to_si
 from ..vehicles.quarter_car import QuarterCar
 
 __all__ = [
@@ -105,11 +107,13 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
     Raises
     ------
     UnitError
-        If *limit* has a dimension other than the output's.
+        If *limit* has a dimension other than the output's, or is a string that
+        is not a quantity (``"abc"``, an unknown unit).
     InvalidParameterError
-        If *output* is not an output of the response.
+        If *output* is not an output of the response, or *limit* is not finite.
     ParameterTypeError
-        If *response* is not a simulation response or *upper* not a bool.
+        If *response* is not a simulation response, is the response of a stack
+        of designs (index the stack and simulate one design), or *upper* is not a bool.
 
     Examples
     --------
@@ -119,12 +123,14 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
     >>> exceedance(resp, "stroke", "2 in").exceeded
     False
     """
-    if not (hasattr(response, "output") and hasattr(response, "model") and hasattr(response, "time")):
+    check_response(response)
+    upper = boolean(upper, "upper")
+    if response.n_designs is not None or np.ndim(response.output(output)) != 1:
+        n = response.n_designs if response.n_designs is not None else np.shape(response.output(output))[0]
         raise ParameterTypeError(
-            f"response={describe(response)}: expected a SimulationResponse from suspension_ss.simulate"
+            f"response is a stack of {n} designs: exceedance takes one design (it returns one Exceedance); "
+            "index it -- simulate(stack[i], ...) for design i -- or loop over the designs"
         )
-    if not isinstance(upper, (bool, np.bool_)):
-        raise ParameterTypeError(f"upper={describe(upper)}: expected True (a maximum) or False (a minimum)")
     y = response.output(output)  # an unknown name fails here, naming the outputs
     lim = _limit_in_output_unit(response, output, limit)
     tt = np.asarray(response.time)
@@ -148,6 +154,33 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
         intervals.append((float(start), float(tt[-1])))
     intervals = [(float(a), float(b)) for a, b in intervals]
     return Exceedance(output, lim, upper, float(y[i]), float(tt[i]), float(over[i]), tuple(intervals))
+
+
+def check_response(response, name: str = "response") -> SimulationResponse:
+    """Return *response* if it is a :class:`~suspension_ss.results.SimulationResponse`, else raise naming *name*.
+
+    Parameters
+    ----------
+    response : object
+        The value given.
+    name : str
+        The parameter's name, for the message.
+
+    Returns
+    -------
+    SimulationResponse
+
+    Raises
+    ------
+    ParameterTypeError
+        For anything else (a model, a car, an array, ...).
+    """
+    if not isinstance(response, SimulationResponse):
+        raise ParameterTypeError(
+            f"{name}={describe(response)} ({type(response).__name__}): expected a SimulationResponse from "
+            "suspension_ss.simulate(model, road, speed=..., t=...)"
+        )
+    return response
 
 
 # ---------------------------------------------------------------- Figure 9
@@ -231,13 +264,25 @@ def _limit_in_output_unit(response, output: str, limit) -> float:
     model = response.model
     system = model.system
     unit = "m" if output.endswith("_elevation") else system.output_unit(output)
-    if isinstance(limit, str) or (hasattr(limit, "magnitude") and hasattr(limit, "dimensionality")):
-        quantity = unit_registry()(limit) if isinstance(limit, str) else limit
+    if isinstance(limit, str):
+        # the package's parser (as to_si's): refuses junk ("abc", unknown units, a bare unit "in" that pint
+        # would read as 1 inch) with a UnitError naming limit, where pint raised its own errors
         try:
-            return float(quantity.m_as(unit.replace("^", "**")))
-        except (pint.errors.DimensionalityError, AttributeError):
-            raise UnitError(f"limit={limit!s} cannot be compared with {output!r}, which is in {unit}") from None
-    return to_si(limit, "dimensionless", "limit")
+            quantity = _parse(limit, "limit")
+        except UnitError as err:
+            raise UnitError(f"{err}; limit is compared with {output!r}, which is in {unit}") from None
+    elif hasattr(limit, "magnitude") and hasattr(limit, "dimensionality"):
+        quantity = limit
+    else:
+        return to_si(limit, "dimensionless", "limit")
+    try:
+        value = float(quantity.m_as(unit.replace("^", "**")))
+    except (pint.errors.DimensionalityError, AttributeError, TypeError, ValueError):
+        raise UnitError(f"limit={limit!s} cannot be compared with {output!r}, which is in {unit}: "
+                        f"give it in a unit of that dimension") from None
+    if not np.isfinite(value):
+        raise InvalidParameterError(f"limit={limit!s}: expected a finite limit")
+    return value
 
 
 def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = "lsim",
@@ -270,6 +315,10 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     ------
     ParameterTypeError
         If *car* is not a QuarterCar.
+    InvalidParameterError
+        If *equilibrium* or *max_extension* is not a positive length.
+    UnitError
+        If *equilibrium* or *max_extension* is not a length.
 
     Warns
     -----
@@ -279,7 +328,7 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     if car is None:
         car = QuarterCar.mini_baja()
     if not isinstance(car, QuarterCar):
-            raise ParameterTypeError(
+        raise ParameterTypeError(
             f"car={describe(car)}: Figure 9 is the quarter car's (its A-arm mount and wheel radius); "
             "pass a QuarterCar, or use simulate() and exceedance() for other models"
         )
@@ -287,8 +336,8 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
         t = np.linspace(0.0, 2.0, 2001)
     if road is None:
         road = paper_road(speed)
-    eq = to_si(equilibrium, "length", "equilibrium")
-    travel = to_si(max_extension, "length", "max_extension")
+    eq = positive(equilibrium, "length", "equilibrium")
+    travel = positive(max_extension, "length", "max_extension")
     resp = simulate(car.modal(), road, speed=speed, t=t, method=method)
     body, wheel = resp.output("body"), resp.output("wheel")
     mount = car.motion_ratio * wheel

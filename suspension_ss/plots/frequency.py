@@ -9,17 +9,19 @@ frequencies marked.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.ticker import NullLocator
 
+from .._checks import boolean
 from ..analysis.fourier import FourierSeries, sample
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.modal import ModalModel
 from ..models.protocol import resolve_model
+from ._inputs import check_ax, check_axes
 from ._labels import ratio_label, words
 from ..solvers.frequency import (
     SINGLE_ROAD,
@@ -166,8 +168,15 @@ def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None,
     ------
     InvalidParameterError
         For unknown names or frequencies that are not positive.
+    ParameterTypeError
+        For a model that is not a ModalModel, MechanicalSystem or ModelStack
+        (a car: pass ``car.modal()``), *ax* that are not matplotlib Axes, or
+        *hz* or *control_plot* not a bool.
     """
     model = resolve_model(model)
+    checked = check_axes(ax, "ax")
+    hz = boolean(hz, "hz")
+    control_plot = boolean(control_plot, "control_plot")
     system = model.system
     output, input = default_signals(system, output, input)
     outputs = [output] if isinstance(output, str) else list(output)
@@ -184,7 +193,8 @@ def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None,
     if ax is None:
         fig = plt.figure(figsize=(6.4, 2.6 + 2.4 * len(outputs)))
         ax = np.array(fig.subplots(2 * len(outputs), 1, sharex=True)).reshape(-1, 1)
-    axes = np.asarray(ax, dtype=object).reshape(-1, 1)
+        checked = ax
+    axes = np.asarray(checked, dtype=object).reshape(-1, 1)
     if axes.shape[0] != 2 * len(outputs):
         raise InvalidParameterError(
             f"ax has {axes.shape[0]} axes for {len(outputs)} outputs: give two (magnitude, phase) per output"
@@ -259,8 +269,15 @@ def plot_transmissibility(model, f=None, output: str | None = None, input: str |
     ------
     InvalidParameterError
         For frequencies that are not positive (a log axis) or unknown names.
+    ParameterTypeError
+        For a model that is not a ModalModel, MechanicalSystem or ModelStack
+        (a car: pass ``car.modal()``), *ax* not a matplotlib Axes, or
+        *mark_modes* or *ratio* not a bool.
     """
     model = resolve_model(model)
+    ax = check_ax(ax)
+    mark_modes = boolean(mark_modes, "mark_modes")
+    ratio = boolean(ratio, "ratio")
     system = model.system
     output, input = default_signals(system, output, input)
     freq = _default_f(model, f)
@@ -324,7 +341,8 @@ def plot_damping_family(model, zetas, f=None, output: str | None = None, input: 
     InvalidParameterError
         For an empty *zetas* or bad frequencies.
     ParameterTypeError
-        For a model that cannot be rebuilt with damping ratios.
+        For a model that cannot be rebuilt with damping ratios, *ax* not a
+        matplotlib Axes, or *ratio* not a bool.
     """
     if isinstance(model, ModalModel):
         build = model.system.modal
@@ -337,6 +355,8 @@ def plot_damping_family(model, zetas, f=None, output: str | None = None, input: 
             f"model={describe(model)}: expected a QuarterCar, MechanicalSystem, ModalModel "
             "or a function zeta -> model"
         )
+    ax = check_ax(ax)
+    ratio = boolean(ratio, "ratio")
     if isinstance(zetas, (str, bytes)) or not isinstance(zetas, Sequence | np.ndarray) or len(zetas) == 0:
         raise InvalidParameterError(f"zetas={describe(zetas)}: give a non-empty list of damping ratios")
     models = [build(z) for z in zetas]
@@ -383,8 +403,12 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=None, input:
     ------
     InvalidParameterError
         For a wrong number of axes, unknown names or bad frequencies.
+    ParameterTypeError
+        For a model that is not a ModalModel, MechanicalSystem or ModelStack
+        (a car: pass ``car.modal()``), or *axes* that are not matplotlib Axes.
     """
     model = resolve_model(model)
+    checked = check_axes(axes)
     system = model.system
     input = default_signals(system, None, input)[1]
     panels = _ride_panels(system, outputs)
@@ -392,7 +416,7 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=None, input:
         fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.8), squeeze=False)
         axes = axes[0]
     else:
-        axes = np.ravel(np.asarray(axes, dtype=object))
+        axes = checked
         if axes.size != len(panels):
             raise InvalidParameterError(f"axes has {axes.size} axes for {len(panels)} outputs: give one per output")
         fig = axes[0].figure
@@ -439,9 +463,23 @@ def plot_fourier_reconstruction(series, signal=None, t=None, axes=None, *, label
     ------
     InvalidParameterError
         For an empty sequence or a wrong number of axes.
+    ParameterTypeError
+        For a *series* that is not a FourierSeries or a sequence of them, or
+        *axes* that are not matplotlib Axes.
     """
-    items = [series] if isinstance(series, FourierSeries) else list(series)
-    if not items or not all(isinstance(s, FourierSeries) for s in items):
+    checked = check_axes(axes)
+    if isinstance(series, FourierSeries):
+        items = [series]
+    elif isinstance(series, (str, bytes, Mapping)) or not isinstance(series, Iterable):
+        items = None
+    else:
+        items = list(series)
+    if items is None or not all(isinstance(s, FourierSeries) for s in items):
+        raise ParameterTypeError(
+            f"series={describe(series)}: expected a FourierSeries (suspension_ss.analysis.fourier) "
+            "or a non-empty list of them"
+        )
+    if not items:
         raise InvalidParameterError(f"series={describe(series)}: give a FourierSeries or a non-empty list of them")
     time = np.linspace(0.0, items[0].period, 1001) if t is None else np.asarray(t, dtype=float)
     rows = 2 if signal is not None else 1
@@ -449,7 +487,7 @@ def plot_fourier_reconstruction(series, signal=None, t=None, axes=None, *, label
         fig, axes = plt.subplots(rows, 1, figsize=(6.4, 2.6 + 2.2 * rows), sharex=True, squeeze=False)
         axes = axes[:, 0]
     else:
-        axes = np.ravel(np.asarray(axes, dtype=object))
+        axes = checked
         if axes.size != rows:
             raise InvalidParameterError(f"axes has {axes.size} axes: give {rows} (signal{' and error' if rows == 2 else ''})")
         fig = axes[0].figure

@@ -5,7 +5,9 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .._checks import boolean
 from ..errors import InvalidParameterError
+from ._inputs import check_axes, check_modal
 
 __all__ = ["plot_mode_shapes"]
 
@@ -22,7 +24,7 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True, label: str | Non
     Parameters
     ----------
     model : ModalModel
-        The modal model.
+        The modal model (of a car: ``car.modal()``).
     ax : sequence of matplotlib.axes.Axes, optional
         One axes per mode; default a new figure.
     normalize : bool
@@ -35,7 +37,18 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True, label: str | Non
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    ParameterTypeError
+        If *model* is not a ModalModel (a car: pass ``car.modal()``), *ax* not
+        matplotlib Axes, or *normalize* not a bool.
+    InvalidParameterError
+        If *ax* does not hold one axes per mode.
     """
+    model = check_modal(model)
+    checked = check_axes(ax, "ax")
+    normalize = boolean(normalize, "normalize")
     shapes = np.array(model.mode_shapes)
     if normalize:
         shapes = shapes / np.max(np.abs(shapes), axis=0)
@@ -44,7 +57,7 @@ def plot_mode_shapes(model, ax=None, *, normalize: bool = True, label: str | Non
         fig, axes = plt.subplots(1, n, figsize=(2.6 * n + 1, 3.6), sharey=True, squeeze=False)
         axes = axes[0]
     else:
-        axes = np.atleast_1d(ax)
+        axes = checked
         if axes.size != n:
             raise InvalidParameterError(f"ax has {axes.size} axes for {n} modes: give one per mode")
         fig = axes[0].figure

@@ -17,9 +17,11 @@ import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
 
+from .._checks import boolean
 from .._quantity import is_quantity
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..sweeps.pareto import flatten, pareto_front
+from ._inputs import check_ax
 
 __all__ = ["carpet", "pareto"]
 
@@ -120,8 +122,13 @@ def carpet(dataset, x: str, y: str, *, metric: str | None = None, ax=None, label
     InvalidParameterError
         For names that are neither variables nor dimensions, a mix of the two,
         more than two dimensions, or a parameter plane without *metric*.
+    ParameterTypeError
+        For a *dataset* that is not an :class:`xarray.Dataset`, *ax* not a
+        matplotlib Axes, or *annotate* not a bool.
     """
     _check(dataset)
+    ax = check_ax(ax)
+    annotate = boolean(annotate, "annotate")
     if x in dataset.data_vars and y in dataset.data_vars:
         sweep_dims = list(dataset[x].dims)
         if len(sweep_dims) > 2 or not sweep_dims:
@@ -218,8 +225,11 @@ def pareto(dataset, x: str, y: str, *, front=None, chosen=None, ax=None, label: 
     ------
     InvalidParameterError
         For names that are not metrics of the dataset.
+    ParameterTypeError
+        For a *dataset* that is not an :class:`xarray.Dataset` or *ax* not a matplotlib Axes.
     """
     _check(dataset)
+    ax = check_ax(ax)
     for name in (x, y):
         if name not in dataset.data_vars:
             raise InvalidParameterError(

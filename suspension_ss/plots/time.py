@@ -6,9 +6,11 @@ import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..errors import InvalidParameterError
-from ..paper.figure9 import paper_figure9
+from .._checks import boolean
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..paper.figure9 import Figure9, paper_figure9
 from ..units import to_si
+from ._inputs import check_ax, check_axes, check_response
 
 __all__ = ["plot_excitation", "plot_figure9", "plot_response"]
 
@@ -58,14 +60,38 @@ def plot_response(response, outputs=None, ax=None, *, unit: str = "m", label: st
     Raises
     ------
     InvalidParameterError
-        For an unknown output or one that is neither a length nor an angle.
+        For an unknown output, one that is neither a length nor an angle, or an
+        empty list of outputs.
+    ParameterTypeError
+        If *response* is not a SimulationResponse, *outputs* not a name or a
+        sequence of names, *ax* not a matplotlib Axes, or *control_plot* not a bool.
     """
+    response = check_response(response)
+    ax = check_ax(ax)
+    control_plot = boolean(control_plot, "control_plot")
     scale = _scale(unit)
     model = response.model
     system = model.system
     if outputs is None:
         outputs = [n for n in _default_outputs(system) if n in response.output_labels]
-    outputs = [outputs] if isinstance(outputs, str) else list(outputs)
+    elif isinstance(outputs, str):
+        outputs = [outputs]
+    else:
+        try:
+            outputs = list(outputs)
+        except TypeError:
+            raise ParameterTypeError(
+                f"outputs={describe(outputs)}: expected an output name or a sequence of names, "
+                f"e.g. ['body', 'wheel']; outputs are {response.output_labels}"
+            ) from None
+        if not outputs:
+            raise InvalidParameterError(
+                f"outputs=[]: nothing to plot; name at least one output, e.g. {response.output_labels[:2]}, "
+                "or leave outputs=None for the displacements and the road"
+            )
+    for name in outputs:
+        if not isinstance(name, str):
+            raise ParameterTypeError(f"outputs entry {describe(name)}: expected an output name (str)")
     units = {}
     for name in outputs:
         response.output(name)  # an unknown name fails here, naming the outputs
@@ -136,7 +162,11 @@ def plot_excitation(response, axes=None, *, unit: str = "m", label: str | None =
     InvalidParameterError
         For a response without a speed (road samples: no distance) or a wrong
         number of axes.
+    ParameterTypeError
+        If *response* is not a SimulationResponse or *axes* are not matplotlib Axes.
     """
+    response = check_response(response)
+    checked = check_axes(axes)
     scale = _scale(unit)
     system = response.model.system
     if getattr(response, "distance", None) is None:
@@ -147,7 +177,7 @@ def plot_excitation(response, axes=None, *, unit: str = "m", label: str | None =
     if axes is None:
         fig, axes = plt.subplots(2, 1, figsize=(7, 5.6))
     else:
-        axes = list(np.ravel(np.asarray(axes, dtype=object)))
+        axes = list(checked)
         if len(axes) != 2:
             raise InvalidParameterError(f"axes has {len(axes)} axes: give two (time, distance)")
         fig = axes[0].figure
@@ -200,11 +230,31 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0), lab
     Returns
     -------
     matplotlib.axes.Axes
+
+    Raises
+    ------
+    ParameterTypeError
+        If *data* is not a :class:`~suspension_ss.paper.figure9.Figure9`, *ax* not
+        a matplotlib Axes, or *window* not a pair of numbers.
+    InvalidParameterError
+        If *window* does not have start < end.
     """
+    if data is not None and not isinstance(data, Figure9):
+        raise ParameterTypeError(
+            f"data={describe(data)} ({type(data).__name__}): expected the Figure9 of "
+            "suspension_ss.paper.figure9.paper_figure9(car, ...), or None for the paper's case"
+        )
+    ax = check_ax(ax)
+    try:
+        start, end = (float(w) for w in window)
+    except (TypeError, ValueError):
+        raise ParameterTypeError(
+            f"window={describe(window)}: expected a pair (start, end) of times in seconds, e.g. (0.0, 2.0)"
+        ) from None
+    if not start < end:
+        raise InvalidParameterError(f"window={window!r}: expected (start, end) with start < end, in seconds")
     if data is None:
         data = paper_figure9()
-    if len(window) != 2 or not window[0] < window[1]:
-        raise InvalidParameterError(f"window={window!r}: expected (start, end) with start < end, in seconds")
     scale = _scale(unit)
     if ax is None:
         _, ax = plt.subplots(figsize=(8, 5.2), layout="constrained")
@@ -226,7 +276,7 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0), lab
     else:
         ax.annotate(f"margin {-ex.excess / 0.0254:.3g} in ({-ex.excess * 1e3:.3g} mm)", (ex.peak_time, ex.peak / scale),
                     xytext=(8, 10), textcoords="offset points", color="C1", fontsize=9)
-    ax.set_xlim(*window)
+    ax.set_xlim(start, end)
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"vertical position [{unit}]")
     speed = getattr(data.response, "speed", None)

@@ -24,6 +24,18 @@ representation) with exactly the class's power in each band:
 for ``n_min <= n_k <= n_max`` and independent uniform phases ``phi_k`` drawn from
 a seeded generator.  It is periodic with period ``L``, evaluated exactly at any
 distance, and its exact slope is the term-by-term derivative.
+
+Each line carries the power ``G_d(n_k) / L`` of a band ``1/L`` wide (a
+rectangle-rule sum of the PSD), and the lines start at the first multiple of
+``1/L`` at or above ``n_min``, ``ceil(n_min L) / L``, so the realised band,
+:attr:`ISO8608Road.realised_band`, can start well above ``n_min``: for
+the default ``L = 200`` m it is 0.015 .. 2.83 cycles/m, not 0.011 .. 2.83, and
+:attr:`ISO8608Road.variance` (2.01e-4 m^2 for class C) is 13 % less than the
+PSD's integral over the nominal band, :attr:`ISO8608Road.band_variance`
+(``G_d(n0) n0^2 (1/n_min - 1/n_max)`` = 2.32e-4 m^2).  A road of
+``L >= 1 / (n_min * 0.01)`` ~ 9 km realises the nominal variance within ~1 %.
+:func:`~suspension_ss.spectral_response` integrates the PSD over the nominal
+band.
 """
 
 from __future__ import annotations
@@ -182,8 +194,14 @@ class ISO8608Road(RoadProfile):
         The phases' source: the same integer gives the same road.  ``None`` draws
         fresh entropy (not reproducible).
     n_min, n_max : float
-        Band of spatial frequencies synthesised (cycles/m); default ISO 8608's
-        0.011 to 2.83.
+        Nominal band of spatial frequencies (cycles/m); default ISO 8608's
+        0.011 to 2.83.  The harmonics synthesised are the multiples of ``1/L``
+        inside it, so the band actually realised, :attr:`realised_band`, starts
+        at ``ceil(n_min L) / L``: for the default 200 m road 0.015 cycles/m,
+        which leaves out the longest (most powerful) waves: the realised
+        :attr:`variance` is then 13 % below :attr:`band_variance`, the PSD's
+        integral over ``n_min .. n_max`` (2.01e-4 vs 2.32e-4 m^2 for class C).
+        Lengthen the road to close the gap.
     waviness : float
         PSD exponent ``w`` (2 in ISO 8608), ``0 < w <= 5`` (``WAVINESS_MAX``).
 
@@ -276,8 +294,39 @@ class ISO8608Road(RoadProfile):
 
     @property
     def variance(self) -> float:
-        """``sum A_k^2 / 2`` (m^2): the profile's mean square over one period."""
+        """``sum A_k^2 / 2`` (m^2): the realised profile's mean square over one period.
+
+        The power of the harmonics actually synthesised, ``sum G_d(n_k) / L``
+        over :attr:`realised_band`; not the PSD's integral over the nominal band
+        ``n_min .. n_max`` (:attr:`band_variance`), which it undershoots when the
+        first harmonic ``ceil(n_min L) / L`` lies above ``n_min`` (13 % for class C
+        at the default ``L = 200`` m).
+        """
         return float(np.sum(self.amplitudes**2) / 2)
+
+    @property
+    def realised_band(self) -> tuple[float, float]:
+        """``(n_1, n_K)``: the lowest and highest harmonic synthesised (cycles/m).
+
+        ``ceil(n_min L) / L`` and ``floor(n_max L) / L``: the band the profile
+        actually holds, inside the nominal ``(n_min, n_max)`` (0.015 .. 2.83
+        for the default 200 m road, against the nominal 0.011 .. 2.83).
+        """
+        return float(self.frequencies[0]), float(self.frequencies[-1])
+
+    @property
+    def band_variance(self) -> float:
+        """``integral G_d(n) dn`` over the nominal band ``n_min .. n_max`` (m^2), in closed form.
+
+        ``G_d(n0) n0^w (n_max^(1-w) - n_min^(1-w)) / (1 - w)``, or
+        ``G_d(n0) n0 ln(n_max / n_min)`` for ``w = 1``; for ISO 8608's ``w = 2``
+        ``G_d(n0) n0^2 (1/n_min - 1/n_max)``.  The mean square the PSD promises
+        over the band; compare :attr:`variance`, the synthesised profile's.
+        """
+        w, lo, hi = self.waviness, self.n_min, self.n_max
+        if w == 1.0:
+            return float(self.level * N0 * np.log(hi / lo))
+        return float(self.level * N0**w * (hi ** (1.0 - w) - lo ** (1.0 - w)) / (1.0 - w))
 
     def _sum(self, s, derivative):
         flat = s.ravel()

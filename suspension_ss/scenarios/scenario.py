@@ -50,6 +50,7 @@ from .schema import (
     ScenarioTypeError,
     ScenarioValueError,
     check_table,
+    check_unique,
     check_value,
 )
 
@@ -379,6 +380,9 @@ class Scenario:
                                        f"{list(spec.TOP_LEVEL)}", where.path, line, str(key)[:40])
             if key in ("name", "description") and not isinstance(value, str):
                 raise ScenarioTypeError(f"{value!r:.40}: expected a string", where.path, line, key)
+            if key == "name" and not value.strip():
+                raise ScenarioValueError(f"name={value!r} is empty: give the study a name for its reports, "
+                                         "or leave name out (the file's name is used)", where.path, line, key)
         if "vehicle" not in data:
             raise where.error(ScenarioKeyError, "missing table [vehicle]", "vehicle")
         car = _vehicle(data["vehicle"], where)
@@ -688,6 +692,7 @@ def _sweep_table(data, where: Location, model: str) -> dict:
         raise where.error(ScenarioValueError, f"{parameter!r} is not a numeric vehicle parameter; "
                           f"expected one of {numeric}", "sweep", "parameter")
     values = [check_value(item, x, where, "sweep", "values") for x in v["values"]]
+    check_unique(values, where, "sweep", "values")  # "1 m" and 1.0 are one value
     v["values"] = values
     v["unit"] = DIMENSIONS.get(item.dimension, "") if item.kind == "quantity" else ""
     return v

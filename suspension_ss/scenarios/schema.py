@@ -37,6 +37,7 @@ __all__ = [
     "Table",
     "Location",
     "check_table",
+    "check_unique",
 ]
 
 #: The longest unit string accepted (characters).
@@ -180,6 +181,8 @@ class Key:
         Bounds on the SI value (inclusive).
     max_items : int
         Longest array accepted.
+    unique : bool
+        For arrays: refuse an item given twice (``analyses = ["modes", "modes"]``).
     help : str
         One line on what the key means (for messages and documentation).
     """
@@ -191,6 +194,7 @@ class Key:
     minimum: float | None = None
     maximum: float | None = None
     max_items: int = 10_000
+    unique: bool = False
     help: str = ""
 
 
@@ -308,7 +312,10 @@ def check_value(spec: Key, value, where: Location, table: str, key: str):
         item = Key({"numbers": "number", "strs": "str", "quantities": "quantity", "any_list": "any"}[kind],
                    spec.dimension,
                    choices=spec.choices, minimum=spec.minimum, maximum=spec.maximum)
-        return [check_value(item, v, where, table, key) for v in value]
+        out = [check_value(item, v, where, table, key) for v in value]
+        if spec.unique:
+            check_unique(out, where, table, key)
+        return out
     if kind == "quantity":
         out = quantity(value, spec.dimension, where, table, key)
     elif kind == "number":
@@ -345,6 +352,31 @@ def check_value(spec: Key, value, where: Location, table: str, key: str):
     if spec.maximum is not None and out > spec.maximum:
         raise where.error(ScenarioValueError, f"{out:g}: expected at most {spec.maximum:g}", table, key)
     return out
+
+
+def check_unique(values, where: Location, table: str, key: str) -> None:
+    """Refuse an item repeated in the array *values* of ``[table] key`` (as sweep grids refuse a repeated value).
+
+    Parameters
+    ----------
+    values : list
+        The converted items.
+    where : Location
+        For messages.
+    table, key : str
+        For messages.
+
+    Raises
+    ------
+    ScenarioValueError
+        Naming the repeated item and its two positions.
+    """
+    seen = {}
+    for i, v in enumerate(values):
+        j = seen.setdefault(v, i)
+        if j != i:
+            raise where.error(ScenarioValueError, f"repeats {_show(v)} (items {j} and {i}): give each once",
+                              table, key)
 
 
 def check_table(spec: Table, data, where: Location) -> dict:

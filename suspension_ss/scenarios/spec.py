@@ -107,13 +107,13 @@ RUN = Table("run", {
     "duration": _q("time", minimum=1e-9, maximum=1e5, help="simulated time"),
     "dt": _q("time", minimum=1e-9, maximum=1.0, help="time step"),
     "method": Key("str", choices=("recursive", "lsim", "convolution")),
-    "analyses": Key("strs", choices=ANALYSES, max_items=len(ANALYSES), help="what to compute"),
+    "analyses": Key("strs", choices=ANALYSES, max_items=len(ANALYSES), unique=True, help="what to compute"),
 }, "speed, time grid and analyses")
 
 #: The ``[outputs]`` table.
 OUTPUTS = Table("outputs", {
-    "time": Key("strs", max_items=100, help="outputs tabulated against time"),
-    "transmissibility": Key("strs", max_items=100, help="outputs tabulated against frequency"),
+    "time": Key("strs", max_items=100, unique=True, help="outputs tabulated against time"),
+    "transmissibility": Key("strs", max_items=100, unique=True, help="outputs tabulated against frequency"),
     "input": Key("str", help="input of the transmissibility (default the single road)"),
     "f_min": _q("frequency", minimum=1e-6), "f_max": _q("frequency", maximum=1e6),
     "n_f": Key("int", minimum=2, maximum=100_000),
@@ -127,6 +127,6 @@ OUTPUTS = Table("outputs", {
 SWEEP = Table("sweep", {
     "parameter": Key("str", required=True, help="a vehicle parameter"),
     "values": Key("any_list", required=True, max_items=10_000, help="its values, numbers (SI) or with units"),
-    "metrics": Key("strs", choices=tuple(METRICS), max_items=len(METRICS), required=True),
+    "metrics": Key("strs", choices=tuple(METRICS), max_items=len(METRICS), unique=True, required=True),
     "method": Key("str", choices=("time", "spectral")),
 }, "a one-parameter design sweep")

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
+from .._checks import boolean
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionError, describe
 from ..roads import RoadProfile, as_profile
 from ..solvers import time_grid
@@ -46,6 +47,7 @@ __all__ = [
     "format_params",
     "check_method",
     "check_batch_size",
+    "check_seed",
     "run_attrs",
 ]
 
@@ -197,6 +199,36 @@ def check_batch_size(batch_size) -> int:
     if batch_size < 1:
         raise InvalidParameterError(f"batch_size={batch_size}: expected a positive number of designs per stack")
     return int(batch_size)
+
+
+def check_seed(seed, name: str = "seed"):
+    """Validate a random seed: a non-negative int or None.
+
+    Parameters
+    ----------
+    seed : int or None
+        The seed (None: fresh entropy).
+    name : str
+        Parameter name for the message.
+
+    Returns
+    -------
+    int or None
+
+    Raises
+    ------
+    ParameterTypeError
+        For anything but an int (a bool included) or None.
+    InvalidParameterError
+        For a negative int.
+    """
+    if seed is None:
+        return None
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
+        raise ParameterTypeError(f"{name}={describe(seed)}: expected a non-negative int (e.g. 0) or None")
+    if seed < 0:
+        raise InvalidParameterError(f"{name}={seed}: expected a non-negative int (e.g. 0) or None")
+    return int(seed)
 
 
 def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
@@ -501,10 +533,12 @@ def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, 
     InvalidParameterError
         For an empty grid or axis, a parameter the builder does not take, an
         unknown metric, a metric needing an output the model lacks or a time
-        history with ``method="spectral"``, a bad time grid, speed or road.
+        history with ``method="spectral"``, a bad time grid, speed or road, or
+        a *batch_size* below 1.
     ParameterTypeError
         For a builder that is not callable or returns no model, a grid or metric
-        of the wrong type, or (with ``executor="processes"``) a builder that cannot be pickled.
+        of the wrong type, *progress* not a bool, *batch_size* not an int, or
+        (with ``executor="processes"``) a builder that cannot be pickled.
     SweepError
         When the builder raises for a design, or a batch cannot be stacked or
         evaluated: the message names the design's parameters and
@@ -532,6 +566,7 @@ def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, 
     """
     method = check_method(method)
     batch_size = check_batch_size(batch_size)
+    progress = boolean(progress, "progress")
     axes = parse_grid(grid)
     check_names(builder, [a.name for a in axes], "grid")
     resolved = resolve_metrics(metrics, method)

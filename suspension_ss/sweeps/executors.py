@@ -38,6 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 from tqdm.auto import tqdm
 
+from .._checks import boolean
 from ..analysis.spectral import spectral_response
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem, ModalModel
@@ -511,7 +512,13 @@ def run(job: Job, batches, executor, *, progress: bool = True, desc: str = "swee
     -------
     list of BatchResult
         The batches that ran, in completion order; the last failure, if any, is among them.
+
+    Raises
+    ------
+    ParameterTypeError
+        For *progress* not a bool.
     """
+    progress = boolean(progress, "progress")
     kind = check_executor(executor, job)
     with tqdm(total=len(batches), desc=desc, unit="batch", disable=not show_progress(progress)) as bar:
         if kind == "serial":

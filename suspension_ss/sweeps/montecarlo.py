@@ -32,6 +32,7 @@ import numpy as np
 import scipy.stats
 import xarray as xr
 
+from .._checks import boolean
 from .._quantity import is_quantity
 from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 from ..roads import ISO8608Road
@@ -40,6 +41,7 @@ from .core import (
     DEFAULT_BATCH_SIZE,
     check_batch_size,
     check_method,
+    check_seed,
     collect,
     failure_error,
     make_job,
@@ -245,6 +247,17 @@ def _seeds(seeds) -> list:
         raise ParameterTypeError(f"seeds={describe(seeds)}: expected a sequence of road seeds or a count") from None
     if not out:
         raise InvalidParameterError("seeds is empty: give at least one road seed")
+    seen = {}
+    for i, s in enumerate(out):
+        try:
+            j = seen.setdefault(s, i)
+        except TypeError:
+            raise ParameterTypeError(f"seeds[{i}]={describe(s)}: expected a road seed (an int)") from None
+        if j != i:
+            raise InvalidParameterError(
+                f"seeds repeats the seed {s!r} (at {j} and {i}): each seed is one road realisation, so a "
+                "repeat counts one road twice; give distinct seeds, e.g. seeds=range(8)"
+            )
     return out
 
 
@@ -283,7 +296,8 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
         the nominal's unit), a quantity, or a percentage of the nominal
         (``"5%"``).  ``None``: no scatter (road variability only).
     seeds : sequence of int or int, optional
-        Seeds of the road realisations (an int ``k``: ``range(k)``); default ``range(8)``.
+        Seeds of the road realisations (an int ``k``: ``range(k)``); default
+        ``range(8)``.  Each must be distinct: a repeated seed would count one road twice.
     road_factory : callable, optional
         ``road_factory(seed)`` returning the road of one realisation; default
         :func:`default_road` (ISO 8608 class C).  With ``method="spectral"`` only
@@ -319,7 +333,10 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
     ------
     InvalidParameterError
         For a tolerance on a parameter without a nominal, a negative tolerance,
-        no seeds, a bad ``n`` or confidence, or any input :func:`~suspension_ss.sweep` rejects.
+        no seeds or a repeated seed (one road counted twice), a bad ``n`` or
+        confidence, or any input :func:`~suspension_ss.sweep` rejects.
+    ParameterTypeError
+        For *progress* not a bool or *seed* not an int or None.
     ParameterTypeError, UnitError
         For nominal values or tolerances of the wrong type or unit.
     SweepError
@@ -338,6 +355,8 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
     """
     method = check_method(method)
     batch_size = check_batch_size(batch_size)
+    progress = boolean(progress, "progress")
+    seed = check_seed(seed)
     params = _nominal(nominal)
     check_names(builder, list(params), "nominal")
     if n is None:

@@ -33,14 +33,15 @@ import numpy as np
 import scipy.optimize
 import xarray as xr
 
+from .._checks import boolean
 from .._quantity import is_quantity
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, UnitError, describe
 from ..units import unit_registry
-from .core import check_method, collect, failure_error, make_job, probe
+from .core import check_batch_size, check_method, check_seed, collect, failure_error, make_job, probe
 from .errors import ModalRatioWarning
 from .executors import as_model, make_batches, reissue_warnings, run
 from .grid import EncodedQuantity, check_names, decode_params
-from .metrics import resolve_metrics
+from .metrics import Metric, resolve_metrics
 
 __all__ = ["FD_STEP", "OPTIMIZERS", "GRADIENT_OPTIMIZERS", "CONSTRAINED_OPTIMIZERS", "OptimizationResult",
            "optimize"]
@@ -476,9 +477,9 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
     polish : bool
         Refine a differential-evolution result with SLSQP (default True).
     seed : int or None
-        Seed of differential evolution.
+        Seed of differential evolution (checked whatever the optimiser).
     batch_size : int
-        Largest stack.
+        Largest stack, at least 1.
 
     Returns
     -------
@@ -490,7 +491,12 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
     ------
     InvalidParameterError
         For empty or inverted bounds, a parameter the builder does not take, an
-        unknown metric or optimiser, constraints with an optimiser that takes none, a start point outside the bounds.
+        unknown metric or optimiser, constraints with an optimiser that takes none, a start point outside the bounds,
+        a *batch_size* below 1 or a negative *seed*.
+    ParameterTypeError
+        For an *objective* that is not one metric (a list of several: optimize
+        takes exactly one, bound the others with *constraints*), *maximize* or
+        *polish* not a bool, *seed* not an int or None, *batch_size* not an int.
     ParameterTypeError, UnitError
         For bounds, constraints or start values of the wrong type or unit.
     SweepError
@@ -512,6 +518,16 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
     (True, True)
     """
     method = check_method(method)
+    batch_size = check_batch_size(batch_size)
+    seed = check_seed(seed)
+    maximize = boolean(maximize, "maximize")
+    polish = boolean(polish, "polish")
+    if not (isinstance(objective, (str, Metric)) or callable(objective)):
+        raise ParameterTypeError(
+            f"objective={describe(objective)}: optimize takes exactly one metric to minimise (a name such as "
+            "'a_w', a callable f(response) -> array or a Metric); bound the others with constraints=, e.g. "
+            "constraints={'tire_load_rms': 0.3}, or compare several with sweep() and pareto_front()"
+        )
     variables = _variables(bounds)
     check_names(builder, [v.name for v in variables], "bounds")
     (goal,) = resolve_metrics([objective], method)

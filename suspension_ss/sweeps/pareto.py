@@ -8,6 +8,8 @@ Designs with a NaN objective (cells not computed) are left out.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
+
 import numpy as np
 import xarray as xr
 
@@ -88,7 +90,14 @@ def _names(value, label: str, dataset) -> list[str]:
     """The metric names of *value* (a name or a sequence), checked against the dataset."""
     if value is None:
         return []
-    names = [value] if isinstance(value, str) else list(value)
+    if isinstance(value, str):
+        names = [value]
+    elif isinstance(value, (bytes, Mapping)) or not isinstance(value, Iterable):
+        raise ParameterTypeError(
+            f"{label}={describe(value)}: expected a metric name or a list of names, e.g. ['a_w', 'tire_load_rms']"
+        )
+    else:
+        names = list(value)
     for name in names:
         if not isinstance(name, str):
             raise ParameterTypeError(f"{label} entry {describe(name)}: expected a metric name (str)")
@@ -127,7 +136,8 @@ def pareto_front(dataset: xr.Dataset, minimize, maximize=None) -> xr.Dataset:
         For no objective, a name that is not a variable, an objective named
         twice, or no design with every objective computed.
     ParameterTypeError
-        For a dataset that is not an :class:`xarray.Dataset`.
+        For a dataset that is not an :class:`xarray.Dataset`, or *minimize* or
+        *maximize* that is not a metric name or a list of names.
 
     Examples
     --------

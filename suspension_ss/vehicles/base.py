@@ -258,6 +258,16 @@ def _solve(family: DamperFamily, zeta: float, mode: int, scan=None) -> float:
     return float(found)
 
 
+def _check_fields(car, changes) -> None:
+    """Refuse a change of a name that is not a constructor field of *car* (``dataclasses.replace`` gives a raw TypeError)."""
+    fields = [f.name for f in dataclasses.fields(car) if f.init]
+    for name in changes:
+        if name not in fields:
+            raise InvalidParameterError(
+                f"replace({name}=...): {type(car).__name__} has no field {name!r}; fields are {fields}"
+            )
+
+
 class CarModel:
     """Base of the frozen car dataclasses: each builds a ``_system`` in ``__post_init__``
     and has a ``zeta`` field of default modal damping ratios.
@@ -341,7 +351,16 @@ class CarModel:
         Returns
         -------
         same type as the car
+
+        Raises
+        ------
+        InvalidParameterError
+            For a name that is not a field of the car (the message lists the fields),
+            or a value the constructor refuses.
+        ParameterTypeError, UnitError
+            For a value of the wrong type or unit, as in the constructor.
         """
+        _check_fields(self, changes)
         return dataclasses.replace(self, **changes)
 
     # ------------------------------------------------ dampers from damping ratios

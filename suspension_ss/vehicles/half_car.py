@@ -379,10 +379,15 @@ class HalfCar(CarModel):
         Returns
         -------
         HalfCar
+
+        Raises
+        ------
+        InvalidParameterError
+            For a name that is not a field of the car, or a value the constructor refuses.
         """
         if ({"front_distance", "rear_distance"} & set(changes)) and "wheelbase" not in changes:
             changes["wheelbase"] = None
-        return dataclasses.replace(self, **changes)
+        return super().replace(**changes)  # checks the names: a raw TypeError from dataclasses otherwise
 
     # ------------------------------------------------------- save and load
     def to_dict(self) -> dict:

@@ -4,6 +4,8 @@ import concurrent.futures
 import io
 import sys
 
+import warnings
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -107,7 +109,9 @@ def test_tuple_axis_is_an_integer_dimension_with_the_tuples_as_a_coordinate(moda
     assert ds["zeta"].values.tolist() == [0, 1, 2]
     assert list(ds["zeta_value"].values) == zetas
     for i, zeta in enumerate(zetas):
-        resp = ss.simulate(modal_car.modal(zeta), road, speed=10.0, t=t_modal)
+        with warnings.catch_warnings():  # the sweep's own settings: its road-step warning is not the point
+            warnings.simplefilter("ignore", ss.TimeStepWarning)
+            resp = ss.simulate(modal_car.modal(zeta), road, speed=10.0, t=t_modal)
         np.testing.assert_allclose(ds["a_w"].values[i], ss.iso2631.evaluate(resp).a_w, rtol=1e-12)
 
 
