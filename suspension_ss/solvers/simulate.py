@@ -24,8 +24,10 @@ fastest pole of the model in Hz (11.93 Hz, i.e. dt <= 8.38 ms, for the paper's
 car), where a profile sampled at the step is 3.2 % off at the fastest mode
 (``1 - sinc^2(f dt)``, :func:`foh_input_error`); a coarser step raises
 :class:`TimeStepWarning`.  A road profile or force function at
-``dt >= 1/(2 f_max)`` is aliased at the fastest mode and refused: no solver can
-be right there.  Road samples on ``t`` are the input itself, exact at any step,
+``dt >= 1/(2 f_n)`` (``f_n`` the fastest undamped natural frequency) is aliased
+at the fastest mode and refused: no solver can be right there.  The same rule
+holds in distance against the road's
+:attr:`~suspension_ss.roads.RoadProfile.shortest_wavelength`.  Road samples on ``t`` are the input itself, exact at any step,
 and only warn.
 """
 
@@ -58,7 +60,8 @@ METHODS = ("recursive", "lsim", "convolution")
 #: The time-step rule: at least this many steps per period of the fastest pole.
 STEPS_PER_PERIOD = 10
 
-#: A step of at least this many periods of the fastest pole cannot represent a function input there.
+#: A step of at least this fraction of the fastest period (or of the shortest road wavelength, in
+#: distance) cannot represent a function input there: the Nyquist limit.
 NYQUIST_FRACTION = 0.5
 
 
@@ -320,21 +323,26 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     InvalidParameterError
         For a bad time grid, zero or negative speed, a road returning NaN or the
         wrong shape, road samples of the wrong length or with NaN, initial
-        conditions of the wrong length, unknown input or output names, or
-        ``method="convolution"`` on a non-proportionally damped system.
+        conditions of the wrong length, unknown or repeated output names, samples
+        beyond 1e30, an error inside a road, speed or force callable, or
+        ``method="convolution"`` on a non-proportionally damped system.  And when
+        a road profile or force function would be sampled at ``dt >= 1/(2 f_n)``,
+        ``f_n`` the fastest undamped natural frequency, or with the tire moving
+        at least half the road's shortest wavelength per step
+        (:attr:`~suspension_ss.roads.RoadProfile.shortest_wavelength`): aliased,
+        no solver can be right.  Samples on *t* are the input itself (exact at
+        any step) and only warn.
     ParameterTypeError
-        For a model or road of the wrong type (a QuarterCar: pass ``car.modal()``).
+        For a model or road of the wrong type (a QuarterCar: pass ``car.modal()``),
+        or a *return_states* that is not a bool.
 
     Warns
     -----
     TimeStepWarning
         When ``dt > 1/(10 f_max)``, ``f_max`` the fastest pole (Hz): a road profile
         or force function sampled at that step is then more than 3.2 % off at the
-        fastest mode (:func:`foh_input_error`).
-    InvalidParameterError
-        When a road profile or a force function would be sampled at
-        ``dt >= 1/(2 f_max)``: aliased at the fastest mode, no solver can be right.
-        Samples on *t* are the input itself (exact at any step) and only warn.
+        fastest mode (:func:`foh_input_error`); or when the tire moves more than a
+        tenth of the road's shortest wavelength per step.
     LinearityWarning
         When a tire leaves the ground (a ``tire_force`` output below minus the
         static load of ``system.static_outputs``) or a travel passes one of
