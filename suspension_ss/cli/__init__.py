@@ -18,6 +18,7 @@ import importlib.metadata
 import io
 import os
 import sys
+import warnings
 from pathlib import Path
 
 from ..errors import SuspensionError
@@ -257,7 +258,11 @@ def _run(args, parser, out) -> list[Path]:
         scenario = Scenario.from_toml(args.file)
         if args.command != "run":
             scenario = scenario.only(*ONE_OFF[args.command])
-    result = scenario.run()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # run() raises its recorded warnings again: printed below, one line each
+        result = scenario.run()
+    for w in result.warnings:
+        _warning(f"{w.category}: {w.message}")
     written = []
     if args.output:
         files = _files(result, args.figures)
@@ -342,6 +347,15 @@ def _error(message: str, *, internal: bool = False) -> None:
     """Print one line on standard error (and nothing if standard error is gone)."""
     try:
         print(f"suspension-ss: {'internal error' if internal else 'error'}: {message}", file=sys.stderr)
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        pass
+
+
+def _warning(message: str) -> None:
+    """Print one warning as one line on standard error, at once (standard output waits for success)."""
+    try:
+        print(f"suspension-ss: warning: {_one_line(message)}", file=sys.stderr)
         sys.stderr.flush()
     except (OSError, ValueError):
         pass

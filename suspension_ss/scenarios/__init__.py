@@ -37,7 +37,7 @@ returns a :class:`ScenarioResult`; every problem in a file raises a
 line and the key.
 """
 
-from .scenario import ResultTable, Scalar, Scenario, ScenarioResult
+from .scenario import RecordedWarning, ResultTable, Scalar, Scenario, ScenarioResult
 from .schema import (
     ScenarioError,
     ScenarioKeyError,
@@ -50,6 +50,7 @@ from .schema import (
 __all__ = [
     "Scenario",
     "ScenarioResult",
+    "RecordedWarning",
     "ResultTable",
     "Scalar",
     "ScenarioError",

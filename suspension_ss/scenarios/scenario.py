@@ -54,7 +54,7 @@ from .schema import (
     check_value,
 )
 
-__all__ = ["Scenario", "ScenarioResult", "ResultTable", "Scalar"]
+__all__ = ["Scenario", "ScenarioResult", "RecordedWarning", "ResultTable", "Scalar"]
 
 _CARS = {"quarter_car": QuarterCar, "half_car": HalfCar}
 
@@ -147,6 +147,33 @@ class ResultTable:
         return out.getvalue()
 
 
+@dataclass(frozen=True)
+class RecordedWarning:
+    """One warning raised while a scenario ran.
+
+    Attributes
+    ----------
+    category : str
+        The warning's class name, e.g. ``"LinearityWarning"``.
+    message : str
+        Its text.
+    """
+
+    category: str
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.category}: {self.message}"
+
+
+def _recorded(caught) -> dict:
+    """The caught :class:`warnings.WarningMessage` list as :class:`RecordedWarning` to its class, deduplicated in order."""
+    out = {}
+    for w in caught:
+        out.setdefault(RecordedWarning(w.category.__name__, str(w.message)), w.category)
+    return out
+
+
 @dataclass(frozen=True, eq=False)
 class ScenarioResult:
     """What :meth:`Scenario.run` computed.
@@ -168,6 +195,10 @@ class ScenarioResult:
         The model the analyses ran on.
     version : str
         The package version that computed it.
+    warnings : tuple of RecordedWarning
+        Every warning the analyses raised (a tire lifting off, a coarse step, ...),
+        deduplicated, in the order first raised; also in :meth:`summary` under
+        ``"warnings"``.
     """
 
     scenario: Any
@@ -177,6 +208,7 @@ class ScenarioResult:
     response: Any
     model: Any
     version: str
+    warnings: tuple = ()
 
     def summary(self) -> dict:
         """Every scalar with its unit, the labels, the version and the scenario's hash, for JSON.
@@ -194,6 +226,7 @@ class ScenarioResult:
             "labels": dict(self.labels),
             "tables": {k: {"kind": t.kind, "columns": list(t.columns), "units": list(t.units),
                            "file": f"{k}.csv"} for k, t in self.tables.items()},
+            "warnings": [{"category": w.category, "message": w.message} for w in self.warnings],
         }
 
     def to_json(self) -> str:
@@ -485,30 +518,41 @@ class Scenario:
         Returns
         -------
         ScenarioResult
+            Its :attr:`~ScenarioResult.warnings` hold every warning the analyses
+            raised, deduplicated in order (also written to ``summary.json``).
 
         Raises
         ------
         ScenarioError
             When an analysis fails on the scenario's values (the message names
             the analysis and says why).
+
+        Warns
+        -----
+        SuspensionWarning
+            Each recorded warning (a :class:`~suspension_ss.LinearityWarning` when a
+            tire lifts off, ...) is raised again once, after the run: none is silenced.
         """
         model = self.model()
         scalars, labels, tables = {}, {}, {}
         response = None
-        for analysis in self.analyses:
-            try:
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore")
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")  # every warning recorded, none lost to the once-per-place registry
+            for analysis in self.analyses:
+                try:
                     if analysis in ("simulate", "comfort", "road_holding", "working_space") and response is None:
                         response = simulate(model, self.road, speed=self.speed, t=self.t, method=self.method)
                     getattr(self, f"_{analysis}")(model, response, scalars, labels, tables)
-            except ScenarioError:
-                raise
-            except SuspensionError as err:
-                raise ScenarioValueError(f"the {analysis} analysis failed: {err}", self.path, None,
-                                         "[run] analyses") from None
+                except ScenarioError:
+                    raise
+                except SuspensionError as err:
+                    raise ScenarioValueError(f"the {analysis} analysis failed: {err}", self.path, None,
+                                             "[run] analyses") from None
+        recorded = _recorded(caught)
+        for w, category in recorded.items():  # raised again, once each, to the caller: recorded, never silenced
+            warnings.warn(w.message, category, stacklevel=2)
         return ScenarioResult(self, MappingProxyType(scalars), MappingProxyType(labels), MappingProxyType(tables),
-                              response, model, _version())
+                              response, model, _version(), tuple(recorded))
 
     def _modes(self, model, response, scalars, labels, tables):
         modal = self.car.modal(self.zeta)
