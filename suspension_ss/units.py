@@ -10,6 +10,28 @@ constructors accept, for every physical parameter,
 
 A quantity of the wrong dimension, such as a stiffness given in kg, raises
 :class:`~suspension_ss.errors.UnitError` naming the parameter.
+
+This module is the package's one units boundary: every string or pint quantity
+is converted here (array quantities by :mod:`suspension_ss._quantity`), and no
+other module imports pint.
+
+**The frequency rule.**  pint takes the radian as 1, so on its own it would read
+``"1 Hz"`` and ``"1 rad/s"`` as the same number.  Everywhere a frequency is
+accepted (:func:`to_si` with ``"frequency"``, :func:`frequency_values` and so
+:func:`~suspension_ss.transmissibility`, :func:`~suspension_ss.frequency_response`,
+the spectral and ISO 2631 analyses, the plots, the scenarios and the CLI):
+
+* a unit without an angle, a bare ``1/s`` or ``Hz`` (``kHz``, ``1/min``), is
+  **cycles per second**: ``"1 1/s"`` is 1 Hz;
+* a unit with an angle, ``rad/s``, ``deg/s``, ``rpm``, ``rps``, ``cycle/s``,
+  ``turn/min``, is **angular**, converted with its angle: ``"6.283 rad/s"``
+  (``2 pi``) and ``"60 rpm"`` are 1 Hz;
+* the result is in Hz where a frequency ``f`` is expected and in rad/s (``2 pi``
+  times the Hz) where an angular frequency ``omega`` is expected; a bare number
+  is taken to be in that unit already.
+
+Spatial frequencies follow the same rule per metre (``"1 1/m"`` is one cycle per
+metre, ``"1 rad/m"`` is ``1/(2 pi)``).
 """
 
 from __future__ import annotations
@@ -25,7 +47,7 @@ import pint
 
 from .errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 
-__all__ = ["unit_registry", "to_si", "unit_factor", "DIMENSIONS"]
+__all__ = ["unit_registry", "to_si", "unit_factor", "frequency_values", "force_si", "quantity_in", "parse_quantity", "DIMENSIONS"]
 
 #: The SI unit of each physical dimension the package understands.
 DIMENSIONS: dict[str, str] = {
@@ -43,6 +65,18 @@ DIMENSIONS: dict[str, str] = {
 }
 
 _ANGLES = ("radian", "turn", "cycle", "degree", "revolution")
+
+#: The units an expected frequency is returned in: cycles per second or radians per second.
+FREQUENCY_UNITS = ("Hz", "rad/s")
+
+
+def _angular(quantity) -> bool:
+    """Whether a quantity's unit holds an angle (rad/s, rpm, cycle/m, deg): pint would take it as 1."""
+    return any(a in str(quantity.units) for a in _ANGLES)
+
+
+def _is_quantity(value) -> bool:
+    return hasattr(value, "magnitude") and hasattr(value, "dimensionality")
 
 
 @functools.cache
@@ -87,6 +121,29 @@ def _parse(text: str, name: str):
             f"{name}={text!r} could not be parsed as a quantity ({err}); "
             "write a number and a unit pint knows, e.g. '200 lbf/in'"
         ) from None
+
+
+def parse_quantity(text: str, name: str):
+    """Parse *text*, a number followed by a unit (``"2 in"``), as a quantity of the package's registry.
+
+    Parameters
+    ----------
+    text : str
+        The string.
+    name : str
+        The parameter's name, used in error messages.
+
+    Returns
+    -------
+    pint.Quantity
+
+    Raises
+    ------
+    UnitError
+        For a string that does not start with a number (pint reads a bare ``"in"``
+        as 1 inch), two numbers in a row, or an unknown unit.
+    """
+    return _parse(text, name)
 
 
 def to_si(value: Any, dimension: str, name: str) -> float:
@@ -138,7 +195,7 @@ def to_si(value: Any, dimension: str, name: str) -> float:
         raise ParameterTypeError(f"{name}={value!r}: expected a number or a quantity, not a bool")
     if hasattr(value, "magnitude") and hasattr(value, "dimensionality"):
         try:
-            angular = any(a in str(value.units) for a in _ANGLES)
+            angular = _angular(value)
             if dimension == "spatial frequency" and angular:
                 # pint takes the radian as 1: read an angle per metre as cycles per metre (ISO 8608's n)
                 si_unit = "turn/m"
@@ -211,3 +268,133 @@ def unit_factor(unit: Any, dimension: str, name: str) -> float:
     if not unit.strip() or _STARTS_WITH_NUMBER.match(unit) or any(c.isdigit() for c in unit.split("**")[0]):
         raise UnitError(f"{name}={unit!r}: expected a unit alone, such as 'm', 'mm' or 'ft' (no number)")
     return to_si(f"1 {unit}", dimension, name)
+
+
+def frequency_values(value, name: str, unit: str = "Hz"):
+    """Frequencies by the package's one frequency rule (see the module's notes), in *unit*.
+
+    Parameters
+    ----------
+    value : float, array_like, pint.Quantity or str
+        A bare number or array is returned unchanged (it is in *unit* already); a
+        quantity or a string such as ``"2 Hz"``, ``"1 1/s"``, ``"6.283 rad/s"`` or
+        ``"600 rpm"`` is converted: a unit without an angle is cycles per second,
+        one with an angle (rad, deg, rev, cycle, turn) is angular.
+    name : str
+        The parameter's name, used in error messages.
+    unit : {"Hz", "rad/s"}
+        The unit wanted: ``"Hz"`` for a frequency ``f``, ``"rad/s"`` for an angular
+        frequency ``omega``.
+
+    Returns
+    -------
+    numpy.ndarray or object
+        The magnitudes in *unit* (a float array of the quantity's shape), or
+        *value* unchanged if it is neither a string nor a quantity.
+
+    Raises
+    ------
+    ParameterTypeError
+        For a string that is not a number followed by a unit (``"fast"``).
+    UnitError
+        For a quantity that is not a frequency (``"2 m"``).
+    InvalidParameterError
+        For a *unit* other than ``"Hz"`` and ``"rad/s"`` (a programming error of the caller).
+
+    Examples
+    --------
+    >>> [float(frequency_values(s, "f")) for s in ("1 1/s", "1 Hz", "60 rpm")]
+    [1.0, 1.0, 1.0]
+    >>> float(frequency_values("1 Hz", "omega", "rad/s"))
+    6.283185307179586
+    """
+    if unit not in FREQUENCY_UNITS:
+        raise InvalidParameterError(f"unit={describe(unit)}: expected one of {list(FREQUENCY_UNITS)}")
+    if isinstance(value, str):  # "2 Hz", "600 rpm": a quantity, as everywhere at the boundary
+        try:
+            value = _parse(value, name)
+        except UnitError:
+            raise ParameterTypeError(
+                f"{name}={value!r}: expected real frequencies in {unit}, or a string with a unit such as '2 Hz'"
+            ) from None
+    if not _is_quantity(value):
+        return value
+    try:
+        hz = np.asarray(value.m_as("turn/s" if _angular(value) else "Hz"), dtype=float)
+    except pint.errors.DimensionalityError:
+        raise UnitError(
+            f"{name}={value!s} has dimension {value.dimensionality}; expected a frequency in {unit}"
+        ) from None
+    return hz * (2 * np.pi) if unit == "rad/s" else hz
+
+
+def force_si(value, name: str) -> float:
+    """A force in newtons from a float (N), a pint quantity or a string such as ``"180 lbf"``.
+
+    Parameters
+    ----------
+    value : float, quantity or str
+    name : str
+        The parameter's name, for error messages.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    UnitError
+        For a unit that is unknown or not a force.
+    ParameterTypeError
+        For a value that is not a number, a quantity or a string.
+    InvalidParameterError
+        For a value that is not finite.
+    """
+    if isinstance(value, str) or _is_quantity(value):
+        try:
+            quantity = unit_registry()(value) if isinstance(value, str) else value
+            value = quantity.m_as("N")
+        except (pint.errors.DimensionalityError, pint.errors.UndefinedUnitError, AttributeError,
+                ValueError, TypeError):
+            raise UnitError(f"{name}={value!s}: expected a force (N, or e.g. '180 lbf')") from None
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value.item()
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise ParameterTypeError(
+            f"{name}={describe(value)}: expected a number in N (a force), a pint quantity or a string such as '180 lbf'"
+        )
+    if not np.isfinite(value):
+        raise InvalidParameterError(f"{name}={value!r}: expected a finite force (N)")
+    return float(value)
+
+
+def quantity_in(value, unit: str, name: str) -> float:
+    """A scalar quantity, or a string parsed as :func:`to_si` does, as a float in *unit*.
+
+    For a unit known only at run time (an output's unit, e.g. ``"m/s^2"``; ``^``
+    is read as a power).
+
+    Parameters
+    ----------
+    value : pint.Quantity or str
+        The quantity.
+    unit : str
+        The unit wanted.
+    name : str
+        The parameter's name, used in error messages.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    UnitError
+        If a string is not a number and a unit pint knows, or *value* cannot be
+        expressed in *unit* (another dimension, or a *unit* pint does not know).
+    """
+    quantity = _parse(value, name) if isinstance(value, str) else value
+    try:
+        return float(quantity.m_as(unit.replace("^", "**")))
+    except (pint.errors.DimensionalityError, AttributeError, TypeError, ValueError):
+        raise UnitError(f"{name}={value!s} cannot be expressed in {unit}") from None

@@ -113,3 +113,17 @@ def test_no_import_cycles():
     for module in sorted(edges):
         if module not in state:
             visit(module, [])
+
+
+#: The package's one units boundary (issue 16): the only modules that import pint.
+PINT_MODULES = {"suspension_ss.units", "suspension_ss._quantity"}
+
+
+def test_pint_imported_only_at_the_units_boundary():
+    """Every string or quantity is converted in units.py (arrays in _quantity.py): pint is imported nowhere else."""
+    offenders = [f"{_module_name(path)}:{line} imports {target}"
+                 for path in _files() for target, line, _ in _imports(path)
+                 if target.split(".")[0] == "pint" and _module_name(path) not in PINT_MODULES]
+    assert not offenders, "pint imported outside units.py/_quantity.py: " + "; ".join(offenders)
+    # the rule sees what it checks: the two boundary modules do import pint
+    assert {_module_name(p) for p in _files() for t, _, _ in _imports(p) if t.split(".")[0] == "pint"} == PINT_MODULES

@@ -16,14 +16,14 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import pint
 
 from .._checks import boolean, positive
+from .._quantity import is_quantity
 from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, UnitError, describe
 from ..results import SimulationResponse
 from ..roads import paper_road
 from ..solvers.simulate import simulate
-from ..units import _parse, to_si
+from ..units import parse_quantity, quantity_in, to_si
 from ..vehicles.quarter_car import QuarterCar
 
 __all__ = [
@@ -264,20 +264,17 @@ def _limit_in_output_unit(response, output: str, limit) -> float:
     model = response.model
     system = model.system
     unit = "m" if output.endswith("_elevation") else system.output_unit(output)
-    if isinstance(limit, str):
-        # the package's parser (as to_si's): refuses junk ("abc", unknown units, a bare unit "in" that pint
-        # would read as 1 inch) with a UnitError naming limit, where pint raised its own errors
-        try:
-            quantity = _parse(limit, "limit")
-        except UnitError as err:
-            raise UnitError(f"{err}; limit is compared with {output!r}, which is in {unit}") from None
-    elif hasattr(limit, "magnitude") and hasattr(limit, "dimensionality"):
-        quantity = limit
-    else:
+    if not (isinstance(limit, str) or is_quantity(limit)):
         return to_si(limit, "dimensionless", "limit")
     try:
-        value = float(quantity.m_as(unit.replace("^", "**")))
-    except (pint.errors.DimensionalityError, AttributeError, TypeError, ValueError):
+        # the package's parser (as to_si's): refuses junk ("abc", unknown units, a bare unit "in" that pint
+        # would read as 1 inch) with a UnitError naming limit, where pint raised its own errors
+        quantity = parse_quantity(limit, "limit") if isinstance(limit, str) else limit
+    except UnitError as err:
+        raise UnitError(f"{err}; limit is compared with {output!r}, which is in {unit}") from None
+    try:
+        value = quantity_in(quantity, unit, "limit")
+    except UnitError:
         raise UnitError(f"limit={limit!s} cannot be compared with {output!r}, which is in {unit}: "
                         f"give it in a unit of that dimension") from None
     if not np.isfinite(value):

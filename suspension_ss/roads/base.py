@@ -32,11 +32,10 @@ import numbers
 from dataclasses import dataclass
 
 import numpy as np
-import pint
 
 from .._checks import call_user, positive, real_array
 from .._quantity import magnitude
-from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
+from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 
 __all__ = [
@@ -56,11 +55,7 @@ def _length(value, name, *, allow_zero=False, signed=False) -> float:
 
 
 def _distance_array(distance) -> np.ndarray:
-    if hasattr(distance, "magnitude") and hasattr(distance, "dimensionality"):
-        try:
-            distance = distance.m_as("m")
-        except pint.errors.DimensionalityError:
-            raise UnitError(f"distance={distance!s}: expected a length") from None
+    distance = magnitude(distance, "m", "distance", "length")
     return np.asarray(real_array(distance, "distance"), dtype=float)
 
 

@@ -43,16 +43,15 @@ from collections.abc import Mapping
 
 import control as ct
 import numpy as np
-import pint
 
 from .._checks import refuse_complex
 from ..core.form import select_outputs
 from ..core.frf import dense_frf_sum, modal_frf_sum
-from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
+from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
 from ..models.stack import ModelStack
-from ..units import to_si, unit_registry
+from ..units import frequency_values, to_si
 
 __all__ = ["frequency_array", "frequency_response", "modal_frf", "transmissibility", "road_delays", "SINGLE_ROAD", "default_signals", "single_road_speed"]
 
@@ -64,7 +63,9 @@ def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> n
     ----------
     value : array_like, pint.Quantity or str
         Frequencies; a bare number or array is taken to be in *unit* already, a
-        string such as ``"2 Hz"`` or ``"600 rpm"`` is parsed with its unit.
+        quantity or a string such as ``"2 Hz"``, ``"1 1/s"`` or ``"600 rpm"`` is
+        converted by the frequency rule of :mod:`suspension_ss.units` (``1/s`` and
+        ``Hz`` are cycles per second, ``rad/s`` and ``rpm`` angular).
     name : str
         Parameter name for error messages.
     unit : {"rad/s", "Hz"}
@@ -87,11 +88,8 @@ def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> n
         If the values are not real numbers (complex frequencies included: their
         imaginary part would be dropped).
     """
-    if isinstance(value, str):  # "2 Hz", "600 rpm": a quantity, as everywhere at the boundary
-        value = _parse_frequency(value, name, unit)
     refuse_complex(value, name, f"real frequencies in {unit}")
-    if hasattr(value, "m_as") and hasattr(value, "dimensionality"):
-        value = _quantity_frequency(value, name, unit)
+    value = frequency_values(value, name, unit)  # strings and quantities: the one frequency rule of units.py
     try:
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError, OverflowError):
@@ -113,38 +111,6 @@ def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> n
             "use numpy.logspace for a log-spaced range"
         )
     return arr
-
-
-def _parse_frequency(text: str, name: str, unit: str):
-    """A string with a unit as a pint quantity; anything else is not a frequency."""
-    try:
-        quantity = unit_registry()(text)
-    except Exception:  # noqa: BLE001 - pint's parser raises assorted errors on junk
-        quantity = None
-    if not (hasattr(quantity, "m_as") and hasattr(quantity, "dimensionality")):
-        raise ParameterTypeError(
-            f"{name}={text!r}: expected real frequencies in {unit}, or a string with a unit such as '2 Hz'"
-        )
-    return quantity
-
-
-def _quantity_frequency(value, name: str, unit: str):
-    """Magnitude of a pint frequency in *unit*, keeping cycles (Hz) and radians apart.
-
-    pint takes the radian as 1, so it would convert 1 Hz to "1 rad/s"; a unit
-    containing ``hertz`` is read as cycles per second, any other (rad/s, rpm,
-    deg/s, 1/s) as an angular frequency.
-    """
-    try:
-        if "hertz" in str(value.units):
-            hz = np.asarray(value.m_as("Hz"), dtype=float)
-            return hz * 2 * np.pi if unit == "rad/s" else hz
-        rad = np.asarray(value.m_as("rad/s"), dtype=float)
-    except pint.errors.DimensionalityError:
-        raise UnitError(
-            f"{name}={value!s} has dimension {value.dimensionality}; expected a frequency in {unit}"
-        ) from None
-    return rad if unit == "rad/s" else rad / (2 * np.pi)
 
 
 def _combine_rates(system, h_aug: np.ndarray, omega: np.ndarray) -> np.ndarray:

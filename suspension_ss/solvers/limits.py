@@ -34,11 +34,10 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
-import pint
 
-from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, UnitError, describe
+from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, describe
 from ..models.stack import ModelStack
-from ..units import to_si, unit_registry
+from ..units import force_si, to_si
 
 __all__ = [
     "TIRE_FORCE",
@@ -207,46 +206,6 @@ def static_outputs_of(response, output: str) -> np.ndarray | None:
     if any(v is None for v in values):
         return None
     return np.array(values, dtype=float)
-
-
-def force_si(value, name: str) -> float:
-    """A force in newtons from a float (N), a pint quantity or a string such as ``"180 lbf"``.
-
-    Parameters
-    ----------
-    value : float, quantity or str
-    name : str
-        The parameter's name, for error messages.
-
-    Returns
-    -------
-    float
-
-    Raises
-    ------
-    UnitError
-        For a unit that is unknown or not a force.
-    ParameterTypeError
-        For a value that is not a number, a quantity or a string.
-    InvalidParameterError
-        For a value that is not finite.
-    """
-    if isinstance(value, str) or (hasattr(value, "magnitude") and hasattr(value, "dimensionality")):
-        try:
-            quantity = unit_registry()(value) if isinstance(value, str) else value
-            value = quantity.m_as("N")
-        except (pint.errors.DimensionalityError, pint.errors.UndefinedUnitError, AttributeError,
-                ValueError, TypeError):
-            raise UnitError(f"{name}={value!s}: expected a force (N, or e.g. '180 lbf')") from None
-    if isinstance(value, np.ndarray) and value.ndim == 0:
-        value = value.item()
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ParameterTypeError(
-            f"{name}={describe(value)}: expected a number in N (a force), a pint quantity or a string such as '180 lbf'"
-        )
-    if not np.isfinite(value):
-        raise InvalidParameterError(f"{name}={value!r}: expected a finite force (N)")
-    return float(value)
 
 
 def travel_limits(value, name: str = "limits") -> tuple[float | None, float | None]:
