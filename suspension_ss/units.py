@@ -59,6 +59,7 @@ DIMENSIONS: dict[str, str] = {
     "speed": "m/s",
     "time": "s",
     "frequency": "Hz",
+    "angular frequency": "rad/s",
     "inertia": "kg*m**2",
     "spatial frequency": "1/m",
     "dimensionless": "",
@@ -157,8 +158,10 @@ def to_si(value: Any, dimension: str, name: str) -> float:
         One of the keys of :data:`DIMENSIONS`, e.g. ``"stiffness"``.  A
         ``"spatial frequency"`` is returned in cycles per metre: ``"0.1 1/m"`` and
         ``"0.1 cycle/m"`` give 0.1, an angular ``"1 rad/m"`` gives ``1/(2 pi)``;
-        likewise a ``"frequency"`` is in Hz (``"1 rad/s"`` gives ``1/(2 pi)``,
-        ``"60 rpm"`` gives 1), and an angle is not ``"dimensionless"``.
+        likewise a ``"frequency"`` is in Hz by the frequency rule (``"1 1/s"``
+        and ``"60 rpm"`` give 1, ``"1 rad/s"`` gives ``1/(2 pi)``), an
+        ``"angular frequency"`` in rad/s (``"1 Hz"`` and ``"1 1/s"`` give
+        ``2 pi``), and an angle is not ``"dimensionless"``.
     name : str
         The parameter's name, used in error messages.
 
@@ -199,18 +202,20 @@ def to_si(value: Any, dimension: str, name: str) -> float:
             if dimension == "spatial frequency" and angular:
                 # pint takes the radian as 1: read an angle per metre as cycles per metre (ISO 8608's n)
                 si_unit = "turn/m"
-            elif dimension == "frequency" and angular:
-                # likewise rad/s and rpm as cycles per second: 1 rad/s is 1/(2 pi) Hz, 60 rpm is 1 Hz
-                si_unit = "turn/s"
+            elif dimension in ("frequency", "angular frequency"):
+                # the frequency rule: 1/s and Hz are cycles per second, rad/s and rpm angular
+                si_unit = "turn/s" if angular else "Hz"
             elif dimension == "dimensionless" and angular:
                 raise UnitError(
                     f"{name}={value!s} is an angle: expected a pure number (pint takes 1 rad as 1, 1 deg as 0.017)"
                 )
             magnitude = value.m_as(si_unit) if si_unit else value.m_as("")
+            if dimension == "angular frequency":
+                magnitude = magnitude * (2 * math.pi)  # Hz by the rule, then rad/s
         except pint.errors.DimensionalityError:
             raise UnitError(
                 f"{name}={value!s} has dimension {value.dimensionality}; "
-                f"expected a {dimension} (convertible to {si_unit or 'a pure number'})"
+                f"expected a {dimension} (convertible to {DIMENSIONS[dimension] or 'a pure number'})"
             ) from None
         value = magnitude
     if isinstance(value, np.ndarray) and value.shape == ():
@@ -288,9 +293,10 @@ def frequency_values(value, name: str, unit: str = "Hz"):
 
     Returns
     -------
-    numpy.ndarray or object
-        The magnitudes in *unit* (a float array of the quantity's shape), or
-        *value* unchanged if it is neither a string nor a quantity.
+    numpy.ndarray, list or object
+        The magnitudes in *unit* (a float array of the quantity's shape; a list
+        for a list or tuple of strings or quantities, each converted), or *value*
+        unchanged if it is none of these.
 
     Raises
     ------
@@ -310,6 +316,14 @@ def frequency_values(value, name: str, unit: str = "Hz"):
     """
     if unit not in FREQUENCY_UNITS:
         raise InvalidParameterError(f"unit={describe(unit)}: expected one of {list(FREQUENCY_UNITS)}")
+    if isinstance(value, (list, tuple)) and any(isinstance(v, str) or _is_quantity(v) for v in value):
+        # a band or a list written with units, ["0.5 Hz", "600 rpm"]: each item by the rule (a number in *unit*)
+        items = [frequency_values(v, f"{name}[{i}]", unit) for i, v in enumerate(value)]
+        if any(np.ndim(v) for v in items):
+            raise ParameterTypeError(
+                f"{name}={describe(value)}: a list of frequencies with units takes one frequency per item"
+            )
+        return [float(v) if isinstance(v, np.ndarray) else v for v in items]
     if isinstance(value, str):  # "2 Hz", "600 rpm": a quantity, as everywhere at the boundary
         try:
             value = _parse(value, name)

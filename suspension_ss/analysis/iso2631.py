@@ -55,6 +55,7 @@ import scipy.signal
 
 from .._checks import boolean
 from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
+from ..units import frequency_values
 
 __all__ = [
     "WeightingParameters",
@@ -334,8 +335,10 @@ def weighting_factor(name: str, f_hz, *, band_limiting: bool = True):
     ----------
     name : str
         One of :data:`WEIGHTINGS`.
-    f_hz : float or array_like
-        Frequencies (Hz), finite and non-negative.
+    f_hz : float, array_like, pint.Quantity or str
+        Frequencies (Hz), finite and non-negative; a quantity or a string such as
+        ``"8 Hz"`` or ``"480 rpm"`` is converted by the frequency rule of
+        :mod:`suspension_ss.units`.
     band_limiting : bool, optional
         Include the band-limiting filters (default, as in the standard's tables).
 
@@ -359,7 +362,7 @@ def weighting_factor(name: str, f_hz, *, band_limiting: bool = True):
     """
     p = _parameters(name)
     band_limiting = boolean(band_limiting, "band_limiting")
-    f = _real_array(f_hz, "f_hz")
+    f = _real_array(frequency_values(f_hz, "f_hz", "Hz"), "f_hz")  # "8 Hz", "50 rad/s": the units.py rule
     if not np.all(np.isfinite(f)) or np.any(f < 0):
         raise InvalidParameterError(
             f"f_hz must be finite and non-negative (Hz), got {describe(f_hz)}; pass frequencies >= 0"

@@ -20,8 +20,10 @@ from types import MappingProxyType
 import numpy as np
 
 from .._checks import MAX_DAMPING_RATIO, _finite_number, real_array
+from .._quantity import is_quantity
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..units import to_si
 from .realisation import build_state_space, physical_initial_state
 
 __all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis", "batched_modal_analysis", "decompose",
@@ -89,7 +91,9 @@ class Rayleigh:
         Parameters
         ----------
         zeta1, omega1 : float
-            Damping ratio wanted at the first frequency (rad/s).
+            Damping ratio wanted at the first frequency (rad/s; a quantity or a
+            string such as ``"2 Hz"`` is converted by the frequency rule of
+            :mod:`suspension_ss.units`).
         zeta2, omega2 : float
             Damping ratio wanted at the second, different frequency (rad/s).
 
@@ -97,7 +101,8 @@ class Rayleigh:
         -------
         Rayleigh
         """
-        w1, w2 = (_finite_number(w, label) for w, label in ((omega1, "omega1"), (omega2, "omega2")))
+        w1, w2 = (_finite_number(to_si(w, "angular frequency", label) if isinstance(w, str) or is_quantity(w) else w,
+                                 label) for w, label in ((omega1, "omega1"), (omega2, "omega2")))
         if w1 <= 0 or w2 <= 0 or w1 == w2:
             raise InvalidParameterError(
                 f"omega1={w1}, omega2={w2}: expected two different positive frequencies (rad/s)"
