@@ -6,11 +6,18 @@ import numbers
 
 import numpy as np
 
+from ._quantity import magnitude
 from .errors import InvalidParameterError, ParameterTypeError, SuspensionError, UnitError, describe
 from .units import DIMENSIONS, to_si
 
 #: Relative tolerance for symmetry and definiteness checks of M, K and C.
 MATRIX_RTOL = 1e-10
+
+#: Largest deviation of a time step from the grid's step, relative to that step, for a grid to count as
+#: uniform (:func:`time_grid`, the ISO 2631 filters, the chunks of ``stream``).  ``numpy.linspace`` over
+#: 1e7 steps of a 1e4 s record deviates by about ``t_max eps / dt = 1e4 * 2.2e-16 / 1e-3 = 2e-9``; a
+#: resampling mistake (one step of 1.1 ms in a 1 ms grid) by 0.1: 1e-6 lies between.
+UNIFORM_RTOL = 1e-6
 
 #: The magnitudes (SI units) a physical parameter may take: a positive mass, rate,
 #: length, speed or time (:func:`positive`) lies in ``[PHYSICAL_MIN, PHYSICAL_MAX]``
@@ -275,3 +282,184 @@ def call_user(func, arg, what: str):
             f"{what} {describe(func)} raised {type(err).__name__}: {err}; it must accept a float array "
             "and return an array of the same shape"
         ) from err
+
+
+def uniform_steps(steps: np.ndarray, dt: float) -> bool:
+    """Whether every step lies within ``UNIFORM_RTOL * dt`` of *dt* (an empty *steps* is uniform)."""
+    return not steps.size or float(np.max(np.abs(steps - dt))) <= UNIFORM_RTOL * dt
+
+
+def time_grid(t, name: str = "t") -> np.ndarray:
+    """Validate a time grid: 1-D, at least 2 points, finite, strictly increasing, uniform.
+
+    The one time-grid validator of the package: the solvers' ``t``, the records the
+    ISO 2631 evaluation reads and the sweeps' grids all pass here.
+
+    Parameters
+    ----------
+    t : array_like or pint.Quantity
+        Times (s); a quantity is converted to seconds.
+    name : str
+        Parameter name for the messages.
+
+    Returns
+    -------
+    numpy.ndarray
+        The grid as floats in seconds (read-only).
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming *name*, for an empty, too short, non-finite, non-increasing or
+        non-uniform grid (steps further than ``UNIFORM_RTOL`` from the mean step).
+    ParameterTypeError
+        For values that are not real numbers.
+    UnitError
+        For a quantity that is not a time.
+    """
+    arr = real_array(magnitude(t, "s", name, "time"), name)
+    if arr.ndim != 1 or arr.size < 2:
+        raise InvalidParameterError(
+            f"{name} has shape {arr.shape}: expected a 1-D array of at least 2 times (s), "
+            "e.g. numpy.linspace(0, 2, 2001)"
+        )
+    steps = np.diff(arr)
+    if np.any(steps <= 0):
+        i = int(np.flatnonzero(steps <= 0)[0])
+        raise InvalidParameterError(
+            f"{name} must be strictly increasing; {name}[{i + 1}]={arr[i + 1]!r} s <= {name}[{i}]={arr[i]!r} s: "
+            "sort the times and drop repeated ones"
+        )
+    dt = float((arr[-1] - arr[0]) / (arr.size - 1))
+    if not uniform_steps(steps, dt):
+        spread = float(np.max(np.abs(steps - dt)) / dt)
+        raise InvalidParameterError(
+            f"{name} is not uniformly spaced (steps from {steps.min():.6g} to {steps.max():.6g} s, relative "
+            f"spread {spread:.3g} > {UNIFORM_RTOL:g}): {name} must be uniformly spaced, every solver and filter "
+            "needs equal steps; use numpy.linspace(t0, t1, n), or resample a record onto such a grid (numpy.interp)"
+        )
+    return arr
+
+
+def grid_step(t: np.ndarray) -> float:
+    """The step of a grid checked by :func:`time_grid`: ``(t[-1] - t[0]) / (n - 1)``."""
+    return float((t[-1] - t[0]) / (t.size - 1))
+
+
+def integer(value, name: str, *, minimum: int | None = None, example: str = "") -> int:
+    """Return *value* as an int if it is an integer (``numpy.integer`` included), else raise naming *name*.
+
+    Parameters
+    ----------
+    value : object
+        The value given.
+    name : str
+        The parameter's name, for the messages.
+    minimum : int, optional
+        The smallest value accepted.
+    example : str
+        Appended to the messages, e.g. ``", e.g. 256"``.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    ParameterTypeError
+        For anything but an integer (a bool, ``3.0`` and ``"3"`` included).
+    InvalidParameterError
+        For an integer below *minimum*.
+    """
+    need = "an integer" if minimum is None else f"an integer >= {minimum}"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise ParameterTypeError(f"{name}={describe(value)}: expected {need}{example}")
+    if minimum is not None and value < minimum:
+        raise InvalidParameterError(f"{name}={value}: expected {need}{example}")
+    return int(value)
+
+
+def seed(value, name: str = "seed", *, generator: bool = False):
+    """Validate a random seed: a non-negative int or None (or, with *generator*, a numpy Generator).
+
+    Parameters
+    ----------
+    value : int, numpy.random.Generator or None
+        The seed (None: fresh entropy).
+    name : str
+        Parameter name for the message.
+    generator : bool
+        Also accept a :class:`numpy.random.Generator`, returned as it is.
+
+    Returns
+    -------
+    int, numpy.random.Generator or None
+
+    Raises
+    ------
+    ParameterTypeError
+        For anything else (a bool included).
+    InvalidParameterError
+        For a negative int.
+    """
+    if value is None or (generator and isinstance(value, np.random.Generator)):
+        return value
+    need = f"a non-negative int (e.g. 0){', a numpy.random.Generator' if generator else ''} or None"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise ParameterTypeError(f"{name}={describe(value)}: expected {need}")
+    if value < 0:
+        raise InvalidParameterError(f"{name}={value}: expected {need}")
+    return int(value)
+
+
+def output_list(outputs, names, owner: str, *, action: str, name: str = "outputs") -> list[str]:
+    """The output names asked for, checked against *names*: each a known name, given once.
+
+    Parameters
+    ----------
+    outputs : str or sequence of str
+        One name or a sequence of names (``None`` is the caller's default, not handled here).
+    names : sequence of str
+        The outputs there are.
+    owner : str
+        What has them, for the messages (a system's name, ``"this response"``).
+    action : str
+        What the list is for, e.g. ``"simulate"`` or ``"plot"``, for the message on an empty list.
+    name : str
+        The parameter's name.
+
+    Returns
+    -------
+    list of str
+
+    Raises
+    ------
+    ParameterTypeError
+        For something that is not a name or a sequence of names.
+    InvalidParameterError
+        For an empty list, an unknown name or a name given twice.
+    """
+    names = list(names)
+    wanted = [outputs] if isinstance(outputs, str) else outputs
+    try:
+        wanted = list(wanted)
+    except TypeError:
+        raise ParameterTypeError(
+            f"{name}={describe(outputs)}: expected an output name or a sequence of names, e.g. {names[:2]}; "
+            f"the outputs are {names}"
+        ) from None
+    if not wanted:
+        raise InvalidParameterError(
+            f"{name}=[]: nothing to {action} (the list asks for nothing); name at least one of {names}"
+        )
+    for item in wanted:
+        if not isinstance(item, str):
+            raise ParameterTypeError(f"{name} entry {describe(item)}: expected an output name (str)")
+        if item not in names:
+            raise InvalidParameterError(
+                f"{name} names {item!r}, which is not an output of {owner}; its outputs are {names}"
+            )
+    for i, item in enumerate(wanted):
+        if item in wanted[:i]:
+            raise InvalidParameterError(f"{name} names {item!r} twice: give each output once")
+    return wanted

@@ -19,12 +19,11 @@ integrand, exact for every trigonometric polynomial of degree below
 
 from __future__ import annotations
 
-import numbers
 from dataclasses import dataclass
 
 import numpy as np
 
-from .._checks import boolean, positive, real_array
+from .._checks import boolean, integer, positive, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 
@@ -105,7 +104,7 @@ def sample_count(n_max: int, n_samples, label: str = "signal") -> int:
         )
     if n_samples is None:
         return min(max(4096, 16 * (n_max + 1)), MAX_SAMPLES)
-    n_samples = _integer(n_samples, "n_samples", minimum=1)
+    n_samples = integer(n_samples, "n_samples", minimum=1)
     if n_samples > MAX_SAMPLES:
         raise InvalidParameterError(
             f"n_samples={n_samples}: would need {_gib(n_samples)} of float64 per sampled array; "
@@ -118,17 +117,6 @@ def sample_count(n_max: int, n_samples, label: str = "signal") -> int:
             f"give n_samples > 2 * n_max = {2 * n_max} (Nyquist), or omit it for the default"
         )
     return n_samples
-
-
-def _integer(value, name: str, *, minimum: int) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
-        raise ParameterTypeError(
-            f"{name}={describe(value)} ({type(value).__name__}): expected an integer >= {minimum}"
-        )
-    value = int(value)
-    if value < minimum:
-        raise InvalidParameterError(f"{name}={value}: expected an integer >= {minimum}")
-    return value
 
 
 @dataclass(frozen=True, eq=False)
@@ -223,7 +211,7 @@ class FourierSeries:
         -------
         FourierSeries
         """
-        n_max = _integer(n_max, "n_max", minimum=0)
+        n_max = integer(n_max, "n_max", minimum=0)
         if n_max > self.n_max:
             raise InvalidParameterError(
                 f"n_max={n_max} exceeds this series' n_max={self.n_max}; recompute with fourier_series"
@@ -377,7 +365,7 @@ def fourier_series(signal, period, n_max: int, *, n_samples: int | None = None,
     True
     """
     period = positive(period, "time", "period")
-    n_max = _integer(n_max, "n_max", minimum=0)
+    n_max = integer(n_max, "n_max", minimum=0)
     check_periodic = boolean(check_periodic, "check_periodic")
     if callable(signal):
         n_samples = sample_count(n_max, n_samples)

@@ -53,7 +53,7 @@ import scipy.linalg
 import scipy.optimize
 import scipy.signal
 
-from .._checks import boolean
+from .._checks import UNIFORM_RTOL, boolean, grid_step, time_grid
 from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
 from ..units import frequency_values
 
@@ -89,8 +89,6 @@ SETTLE_FRACTION = 1e-3
 MTVV_WINDOW = 1.0
 """Integration time (s) of the linear running r.m.s. behind the MTVV (ISO 2631-1 6.3.2.1)."""
 
-UNIFORM_RTOL = 1e-6
-"""Largest relative deviation of a time step from the mean step for a grid to count as uniform."""
 
 COARSE_LOSS = 0.02
 """A record warns when the first-order hold loses more than this fraction of the amplitude at
@@ -517,32 +515,9 @@ def _real_array(value, name: str) -> np.ndarray:
 
 
 def _time_grid(t) -> tuple[np.ndarray, float]:
-    """Validated 1-D uniform increasing time vector and its step."""
-    t = _real_array(t, "t")
-    if t.ndim != 1 or t.size < 2:
-        raise InvalidParameterError(
-            f"t must be a 1-D array of at least 2 times (s), got shape {t.shape}; "
-            "pass the record's time vector"
-        )
-    if not np.all(np.isfinite(t)):
-        i = int(np.flatnonzero(~np.isfinite(t))[0])
-        raise InvalidParameterError(f"t must be finite; t[{i}] = {t[i]!r}; remove or fix that sample")
-    steps = np.diff(t)
-    if np.any(steps <= 0):
-        i = int(np.flatnonzero(steps <= 0)[0])
-        raise InvalidParameterError(
-            f"t must be strictly increasing; t[{i + 1}] = {t[i + 1]!r} <= t[{i}] = {t[i]!r}; sort the record "
-            "and drop repeated times"
-        )
-    dt = (t[-1] - t[0]) / (t.size - 1)
-    spread = float(np.max(np.abs(steps - dt)) / dt)
-    if spread > UNIFORM_RTOL:
-        raise InvalidParameterError(
-            f"t must be uniformly spaced: steps range from {steps.min():.6g} s to {steps.max():.6g} s "
-            f"(relative spread {spread:.3g} > {UNIFORM_RTOL:g}); "
-            "resample onto a uniform grid, e.g. numpy.interp"
-        )
-    return t, float(dt)
+    """The record's time vector, validated by the package's one time-grid check, and its step."""
+    t = time_grid(t)
+    return t, grid_step(t)
 
 
 @functools.lru_cache(maxsize=64)

@@ -24,7 +24,7 @@ from collections.abc import Mapping
 import control as ct
 import numpy as np
 
-from .._checks import boolean, positive, real_array
+from .._checks import boolean, integer, positive, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
@@ -111,7 +111,7 @@ def _series(signal, period, n_max, speed, n_samples, check_periodic, label):
                     f"period={given:g} s but the FourierSeries {label} has period {signal.period:g} s; "
                     "pass period=None to use the series' own"
                 )
-        n_max = _fourier._integer(n_max, "n_max", minimum=0)
+        n_max = integer(n_max, "n_max", minimum=0)
         return signal.truncate(n_max) if n_max < signal.n_max else signal
     if period is None:
         raise InvalidParameterError(f"period=None: give the period of {label} (or pass a FourierSeries)")
@@ -128,7 +128,7 @@ def _series(signal, period, n_max, speed, n_samples, check_periodic, label):
             # p.shifted(d) is p met d / v later: the series of p, delayed (p.shifted(d) itself need not
             # look periodic on [0, lambda), e.g. a bump train that starts at s = 0 and is zero before it)
             return delayed(_series(base, period, n_max, speed, n_samples, check_periodic, label), offset / v)
-        n_max = _fourier._integer(n_max, "n_max", minimum=0)
+        n_max = integer(n_max, "n_max", minimum=0)
         count = _fourier.sample_count(n_max, n_samples, label)
         x = wavelength * np.arange(count) / count
         values = _fourier.sample(signal, x, label)

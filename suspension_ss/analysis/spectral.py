@@ -41,7 +41,6 @@ with a 16 times finer grid to round-off (~1e-14 relative; 401 points give
 
 from __future__ import annotations
 
-import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -50,7 +49,7 @@ from typing import Any
 import numpy as np
 import scipy.integrate
 
-from .._checks import boolean, positive
+from .._checks import boolean, integer, positive
 from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.protocol import resolve_model
@@ -541,8 +540,7 @@ def _road_density(psd_fn, road, hz: np.ndarray, v: float) -> np.ndarray:
 def _frequencies(f, n_points, f_lo: float, f_hi: float) -> np.ndarray:
     """The integration grid: log-spaced over the band, or the given *f* checked against it."""
     if f is None:
-        if isinstance(n_points, bool) or not isinstance(n_points, numbers.Integral):
-            raise ParameterTypeError(f"n_points={describe(n_points)}: expected an int (e.g. {DEFAULT_POINTS})")
+        integer(n_points, "n_points", example=f" (e.g. {DEFAULT_POINTS})")
         if n_points < MIN_POINTS:
             raise InvalidParameterError(
                 f"n_points={n_points}: Simpson's rule and its error estimate need at least {MIN_POINTS} "

@@ -6,7 +6,7 @@ import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .._checks import boolean
+from .._checks import boolean, output_list
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..paper.figure9 import Figure9, paper_figure9
 from ..units import to_si
@@ -74,24 +74,8 @@ def plot_response(response, outputs=None, ax=None, *, unit: str = "m", label: st
     system = model.system
     if outputs is None:
         outputs = [n for n in _default_outputs(system) if n in response.output_labels]
-    elif isinstance(outputs, str):
-        outputs = [outputs]
-    else:
-        try:
-            outputs = list(outputs)
-        except TypeError:
-            raise ParameterTypeError(
-                f"outputs={describe(outputs)}: expected an output name or a sequence of names, "
-                f"e.g. ['body', 'wheel']; outputs are {response.output_labels}"
-            ) from None
-        if not outputs:
-            raise InvalidParameterError(
-                f"outputs=[]: nothing to plot; name at least one output, e.g. {response.output_labels[:2]}, "
-                "or leave outputs=None for the displacements and the road"
-            )
-    for name in outputs:
-        if not isinstance(name, str):
-            raise ParameterTypeError(f"outputs entry {describe(name)}: expected an output name (str)")
+    else:  # None: the displacements and the road
+        outputs = output_list(outputs, response.output_labels, "this response", action="plot")
     units = {}
     for name in outputs:
         response.output(name)  # an unknown name fails here, naming the outputs

@@ -47,7 +47,7 @@ from typing import Any
 
 import numpy as np
 
-from .._checks import positive, real_array
+from .._checks import positive, real_array, seed as check_seed
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .base import RoadProfile, _length
@@ -266,16 +266,8 @@ class ISO8608Road(RoadProfile):
                 f"length={length:g} m holds no harmonic between n_min={n_min:g} and n_max={n_max:g} cycles/m: "
                 "make the road longer"
             )
-        if isinstance(self.seed, np.random.Generator):
-            rng = self.seed
-        elif self.seed is None or (isinstance(self.seed, numbers.Integral) and not isinstance(self.seed, bool)):
-            if self.seed is not None and self.seed < 0:
-                raise InvalidParameterError(f"seed={self.seed}: expected a non-negative integer")
-            rng = np.random.default_rng(self.seed)
-        else:
-            raise ParameterTypeError(
-                f"seed={describe(self.seed)}: expected an int, a numpy.random.Generator or None"
-            )
+        seed = check_seed(self.seed, "seed", generator=True)
+        rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
         n = k / length
         with np.errstate(over="ignore"):
             amp = np.sqrt(2.0 * level * (n / N0) ** (-waviness) / length)

@@ -10,13 +10,13 @@ a band.
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass
 
 import control as ct
 import numpy as np
 
+from .._checks import integer
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
@@ -88,14 +88,6 @@ def _pade_phase_error(tau_total: float, order: int, sections: int, omega: np.nda
     jw = 1j * omega
     phase = np.unwrap(np.angle(np.polyval(num, jw) / np.polyval(den, jw)))
     return float(np.max(np.abs(sections * phase + omega * tau_total)))
-
-
-def _integer(value, name: str, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ParameterTypeError(f"{name}={describe(value)}: expected an int")
-    if value < minimum:
-        raise InvalidParameterError(f"{name}={value}: expected an integer of at least {minimum}")
-    return int(value)
 
 
 def _cascade(tau: float, order: int, sections: int):
@@ -187,7 +179,7 @@ def pade_road_model(model, speed=None, *, band=None, order: int = 4, sections: i
             f"road_offsets {dict(system.road_offsets)}: a negative offset is an advance, which no causal "
             "rational model has; measure the offsets from the foremost axle"
         )
-    order = _integer(order, "order", 1)
+    order = integer(order, "order", minimum=1)
     tol = float(to_si(tol, "angle", "tol"))
     if not tol > 0:
         raise InvalidParameterError(f"tol={tol:g}: expected a positive phase error (rad)")
@@ -213,7 +205,7 @@ def pade_road_model(model, speed=None, *, band=None, order: int = 4, sections: i
                     f"order {order} for the {longest:.4g} s delay: raise order or tol, or narrow band"
                 )
         sections = count
-    sections = _integer(sections, "sections", 1)
+    sections = integer(sections, "sections", minimum=1)
     error = max(_pade_phase_error(tau, order, sections, omega) for tau in delays.values())
     car = model.state_space(road_rate_inputs=road_rate_inputs)
     state_space = _series_with_delays(car, system, delays, order, sections, road_rate_inputs)

@@ -19,16 +19,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._checks import PHYSICAL_MAX, call_user, real_array
+from .._checks import PHYSICAL_MAX, UNIFORM_RTOL, call_user, real_array, time_grid
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..roads import RoadProfile, as_profile, distance_travelled
 
 __all__ = ["InputSignals", "UNIFORM_RTOL", "time_grid", "road_signals", "force_signals", "sample_rate"]
-
-#: Relative tolerance on the spacing of a "uniform" time grid.
-UNIFORM_RTOL = 1e-6
-
 
 @dataclass(frozen=True, eq=False)
 class InputSignals:
@@ -55,50 +51,6 @@ class InputSignals:
     def stacked(self) -> np.ndarray:
         """``[y; f]``: the inputs of the realisation (road displacement and force), shape (J, n_t)."""
         return self.road if not self.force.shape[0] else np.vstack([self.road, self.force])
-
-
-def time_grid(t, name: str = "t") -> np.ndarray:
-    """Validate a simulation time grid: 1-D, at least 2 points, increasing, uniform.
-
-    Parameters
-    ----------
-    t : array_like or pint.Quantity
-        Times (s).
-    name : str
-        Parameter name for the messages.
-
-    Returns
-    -------
-    numpy.ndarray
-        The grid as floats in seconds.
-
-    Raises
-    ------
-    InvalidParameterError
-        Naming *name*, for an empty, too short, non-increasing or non-uniform grid.
-    UnitError
-        For a quantity that is not a time.
-    """
-    arr = np.asarray(real_array(magnitude(t, "s", name, "time"), name), float)
-    if arr.ndim != 1 or arr.size < 2:
-        raise InvalidParameterError(
-            f"{name} has shape {arr.shape}: expected a 1-D array of at least 2 times, "
-            "e.g. numpy.linspace(0, 2, 2001)"
-        )
-    steps = np.diff(arr)
-    low, high = float(steps.min()), float(steps.max())
-    if low <= 0:
-        i = int(np.flatnonzero(steps <= 0)[0])
-        raise InvalidParameterError(
-            f"{name} must be strictly increasing: {name}[{i}]={arr[i]:g} s, {name}[{i + 1}]={arr[i + 1]:g} s"
-        )
-    dt = (arr[-1] - arr[0]) / (arr.size - 1)
-    if max(high - dt, dt - low) > UNIFORM_RTOL * dt:
-        raise InvalidParameterError(
-            f"{name} is not uniformly spaced (steps from {low:.6g} to {high:.6g} s): "
-            "every solver needs equal steps; use numpy.linspace(t0, t1, n)"
-        )
-    return arr
 
 
 def sample_rate(y: np.ndarray, dt: float) -> np.ndarray:

@@ -39,9 +39,9 @@ from typing import Any
 
 import numpy as np
 
-from .._checks import boolean, positive
+from .._checks import boolean, output_list, positive
 from ..core.form import select_outputs
-from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
+from ..errors import InvalidParameterError, TimeStepWarning
 from ..models.protocol import resolve_model
 from ..models.stack import ModelStack
 from ..results import SimulationResponse
@@ -218,24 +218,7 @@ def output_rows(system, outputs) -> list[int]:
     names = list(system.output_names)
     if outputs is None:
         return list(range(len(names)))
-    if isinstance(outputs, str):
-        outputs = [outputs]
-    try:
-        wanted = list(outputs)
-    except TypeError:
-        raise ParameterTypeError(f"outputs={describe(outputs)}: expected a list of output names") from None
-    if not wanted:
-        raise InvalidParameterError(f"outputs=[] asks for nothing: name at least one of {names}")
-    rows = []
-    for name in wanted:
-        if name not in names:
-            raise InvalidParameterError(
-                f"outputs names {name!r}, which is not an output of {system.name}; its outputs are {names}"
-            )
-        if names.index(name) in rows:
-            raise InvalidParameterError(f"outputs names {name!r} twice: give each output once")
-        rows.append(names.index(name))
-    return rows
+    return [names.index(n) for n in output_list(outputs, names, system.name, action="simulate")]
 
 
 def _recursive(model, t, signals: InputSignals, state0, rows, *, return_states=False):

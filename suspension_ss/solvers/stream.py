@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._checks import positive, real_array
+from .._checks import positive, real_array, uniform_steps
 from .._quantity import magnitude
 from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, describe
@@ -27,7 +27,6 @@ from ..models.protocol import resolve_model
 from ..models.stack import ModelStack
 from ..units import to_si
 from .recursive import stepper
-from .signals import UNIFORM_RTOL
 from .simulate import _check_step, batched, output_rows
 
 __all__ = ["OutputChunk", "stream"]
@@ -109,7 +108,7 @@ def _chunk_samples(chunk, index: int, names, dt: float, expected_t0):
                 f"chunks[{index}] has {times.size} times for {y.shape[1]} samples: give one time per sample"
             )
         steps = np.diff(np.concatenate([[expected_t0 - dt], times])) if expected_t0 is not None else np.diff(times)
-        if steps.size and np.max(np.abs(steps - dt)) > UNIFORM_RTOL * dt:
+        if not uniform_steps(steps, dt):
             raise InvalidParameterError(
                 f"chunks[{index}] times step by {steps.min():.6g} to {steps.max():.6g} s, not dt={dt:g} s "
                 "(or do not continue the previous chunk): every chunk must continue the grid of step dt"

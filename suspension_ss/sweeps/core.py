@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .._checks import boolean
+from .._checks import boolean, seed as _seed
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionError, describe
 from ..roads import RoadProfile, as_profile
 from ..solvers import time_grid
@@ -222,13 +222,7 @@ def check_seed(seed, name: str = "seed"):
     InvalidParameterError
         For a negative int.
     """
-    if seed is None:
-        return None
-    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
-        raise ParameterTypeError(f"{name}={describe(seed)}: expected a non-negative int (e.g. 0) or None")
-    if seed < 0:
-        raise InvalidParameterError(f"{name}={seed}: expected a non-negative int (e.g. 0) or None")
-    return int(seed)
+    return _seed(seed, name)
 
 
 def make_job(builder, roads, speed, t, method: str, metrics) -> Job:

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
-from .._checks import MAX_DAMPING_RATIO, _finite_number
+from .._checks import MAX_DAMPING_RATIO, _finite_number, integer
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
 from ..models import Rayleigh
 
@@ -153,8 +153,7 @@ class DampingCheck:
 
 
 def _mode_index(mode, n_modes: int) -> int:
-    if isinstance(mode, bool) or not isinstance(mode, numbers.Integral):
-        raise ParameterTypeError(f"mode={describe(mode)}: expected an integer mode index")
+    integer(mode, "mode", example=" (a mode index)")
     if not 0 <= mode < n_modes:
         raise InvalidParameterError(
             f"mode={mode}: the car has {n_modes} modes, numbered 0 to {n_modes - 1} in ascending frequency"
