@@ -327,7 +327,8 @@ def time_grid(t, name: str = "t") -> np.ndarray:
     if np.any(steps <= 0):
         i = int(np.flatnonzero(steps <= 0)[0])
         raise InvalidParameterError(
-            f"{name} must be strictly increasing; {name}[{i + 1}]={arr[i + 1]!r} s <= {name}[{i}]={arr[i]!r} s: "
+            f"{name} must be strictly increasing; {name}[{i + 1}]={float(arr[i + 1])!r} s <= "
+            f"{name}[{i}]={float(arr[i])!r} s: "
             "sort the times and drop repeated ones"
         )
     dt = float((arr[-1] - arr[0]) / (arr.size - 1))
