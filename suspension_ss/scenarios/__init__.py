@@ -34,7 +34,11 @@ string with units, e.g. ``"5.4 slug"``; nothing is ever evaluated)::
 :meth:`Scenario.from_toml` reads and checks a file, :meth:`Scenario.run`
 returns a :class:`ScenarioResult`; every problem in a file raises a
 :class:`ScenarioError` subclass whose one-line message names the file, the
-line and the key.
+line and the key.  No warning of a run is silenced: each (a tire lifting off, a
+coarse step, ...) is recorded as a :class:`RecordedWarning` in
+:attr:`ScenarioResult.warnings` and in ``summary.json`` under ``"warnings"``
+(``{"category": "LinearityWarning", "message": ...}``), raised again once to the
+caller, and printed by the command line on standard error.
 """
 
 from .scenario import RecordedWarning, ResultTable, Scalar, Scenario, ScenarioResult
