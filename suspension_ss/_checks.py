@@ -458,7 +458,7 @@ def output_list(outputs, names, owner: str, *, action: str, name: str = "outputs
             raise ParameterTypeError(f"{name} entry {describe(item)}: expected an output name (str)")
         if item not in names:
             raise InvalidParameterError(
-                f"{name} names {item!r}, which is not an output of {owner}; its outputs are {names}"
+                f"{name} names {item!r}: output={item!r} is not an output of {owner}; its outputs are {names}"
             )
     for i, item in enumerate(wanted):
         if item in wanted[:i]:

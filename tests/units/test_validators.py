@@ -106,7 +106,7 @@ def test_seed():
 def test_output_list(car):
     names = car.output_names
     assert _checks.output_list("body", names, "car", action="simulate") == ["body"]
-    with pytest.raises(InvalidParameterError, match=r"outputs names 'nope', which is not an output of car"):
+    with pytest.raises(InvalidParameterError, match=r"outputs names 'nope': output='nope' is not an output of car"):
         _checks.output_list(["nope"], names, "car", action="simulate")
     t = np.linspace(0, 0.1, 101)
     with pytest.raises(InvalidParameterError, match=r"outputs names 'body' twice: give each output once"):
