@@ -36,7 +36,7 @@ from .._checks import boolean
 from .._quantity import is_quantity
 from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 from ..roads import ISO8608Road
-from ..units import unit_registry
+from ..units import parse_quantity, unit_registry
 from .core import (
     DEFAULT_BATCH_SIZE,
     check_batch_size,
@@ -162,9 +162,9 @@ def _std(name: str, tolerance, nominal):
             mag = float(nominal_q.magnitude) if is_quantity(nominal_q) else nominal_q
             return value * abs(float(mag))
         try:
-            tolerance = unit_registry()(tolerance)
-        except Exception as err:  # pint's assorted errors
-            raise UnitError(f"{label}={tolerance!r} could not be parsed ({err}): write '5%' or e.g. '20 N s/m'") from None
+            tolerance = parse_quantity(tolerance, label)
+        except UnitError as err:
+            raise UnitError(f"{err}; or a percentage of the nominal, e.g. '5%'") from None
     if is_quantity(tolerance):
         if not is_quantity(nominal_q):
             raise InvalidParameterError(

@@ -36,7 +36,7 @@ import xarray as xr
 from .._checks import boolean
 from .._quantity import is_quantity
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, UnitError, describe
-from ..units import unit_registry
+from ..units import parse_quantity, unit_registry
 from .core import check_batch_size, check_method, check_seed, collect, failure_error, make_job, probe
 from .errors import ModalRatioWarning
 from .executors import as_model, make_batches, reissue_warnings, run
@@ -136,19 +136,14 @@ class _Variable:
         return (mag - self.low) / (self.high - self.low)
 
 
-def _quantity(value):
-    """A string parsed as a quantity; anything else unchanged."""
-    if isinstance(value, str):
-        try:
-            return unit_registry()(value)
-        except Exception as err:  # pint raises assorted errors on junk
-            raise UnitError(f"{value!r} could not be parsed as a quantity ({err}): write e.g. '700 N s/m'") from None
-    return value
+def _quantity(value, label: str):
+    """A string parsed as a quantity by the units boundary (``"700 N s/m"``); anything else unchanged."""
+    return parse_quantity(value, label) if isinstance(value, str) else value
 
 
 def _magnitude(value, units, label: str) -> float:
     """The magnitude of *value* in *units* (a plain number when *units* is None)."""
-    value = _quantity(value)
+    value = _quantity(value, label)
     if is_quantity(value):
         if units is None:
             raise InvalidParameterError(
@@ -180,7 +175,7 @@ def _variables(bounds) -> list[_Variable]:
             raise ParameterTypeError(f"bounds key {describe(name)}: expected a parameter name")
         if isinstance(pair, (str, bytes)) or not hasattr(pair, "__len__") or len(pair) != 2:
             raise ParameterTypeError(f"bounds[{name!r}]={describe(pair)}: expected a pair (low, high)")
-        low, high = _quantity(pair[0]), _quantity(pair[1])
+        low, high = _quantity(pair[0], f"bounds[{name!r}][0]"), _quantity(pair[1], f"bounds[{name!r}][1]")
         units = str(low.units) if is_quantity(low) else (str(high.units) if is_quantity(high) else None)
         lo = _magnitude(low, units, f"bounds[{name!r}][0]")
         hi = _magnitude(high, units, f"bounds[{name!r}][1]")
@@ -194,7 +189,7 @@ def _bound(value, metric, label: str):
     """A constraint bound in the metric's unit (None stays None)."""
     if value is None:
         return None
-    value = _quantity(value)
+    value = _quantity(value, label)
     if is_quantity(value):
         try:
             mag = float(np.asarray(value.m_as(metric.units or "")))
