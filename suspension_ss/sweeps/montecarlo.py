@@ -192,8 +192,8 @@ def _nominal(nominal) -> dict:
             raise ParameterTypeError(f"nominal key {describe(name)}: expected a parameter name")
         if isinstance(value, str) and _NUMBER_FIRST.match(value):
             try:
-                value = unit_registry()(value)
-            except Exception:  # noqa: BLE001 - a plain string parameter, passed through
+                value = parse_quantity(value, f"nominal[{name!r}]")
+            except UnitError:  # a plain string parameter, passed through
                 pass
         out[name] = encode_value(value)
     return out
