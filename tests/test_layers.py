@@ -13,7 +13,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "suspension_ss"
 
 LAYERS = {
-    "errors": 0, "units": 0, "_checks": 0, "_quantity": 0,
+    "errors": 0, "units": 0, "_checks": 0, "_quantity": 0, "_xarray": 3,
     "core": 1, "models": 2, "roads": 2, "results": 3, "vehicles": 4, "solvers": 4,
     "analysis": 5, "paper": 6, "sweeps": 6, "scenarios": 6, "plots": 7, "cli": 8, "__init__": 9, "__main__": 9,
 }

@@ -47,10 +47,14 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
+import warnings
+
 import numpy as np
 import scipy.integrate
+import xarray as xr
 
 from .._checks import boolean, positive
+from .._xarray import DESIGN, FREQUENCY, OUTPUT, ResultMixin, dataset, output_coords, squared_units
 from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.protocol import resolve_model
@@ -82,7 +86,7 @@ PBH_RTOL = 1e-9
 
 
 @dataclass(frozen=True, eq=False)
-class SpectralResponse:
+class SpectralResponse(ResultMixin):
     """Output PSDs and RMS values of a model on a random road at constant speed.
 
     For a single model the per-output arrays have no design axis; for a
@@ -90,9 +94,10 @@ class SpectralResponse:
 
     Attributes
     ----------
-    frequency : numpy.ndarray, shape (n_f,)
+    f : numpy.ndarray, shape (n_f,)
         Temporal frequencies (Hz), increasing, log-spaced over the road's band
-        unless given as ``f=``.
+        unless given as ``f=`` (formerly ``frequency``, still readable with a
+        FutureWarning).
     road_psd : numpy.ndarray, shape (n_f,)
         The road input's one-sided PSD ``G_y(f) = G_d(f/v)/v`` (m^2/Hz).
     density : numpy.ndarray, shape (n_outputs, n_f) or (n_designs, n_outputs, n_f)
@@ -109,8 +114,10 @@ class SpectralResponse:
         Vehicle speed (m/s).
     road : object
         The road as given (an ISO8608Road, a callable ``G_d(n)`` or an object with ``psd``).
-    band : tuple of float
-        Spatial band ``(n_min, n_max)`` (cycles/m) of the road's PSD.
+    spatial_band : tuple of float
+        Spatial band ``(n_min, n_max)`` (cycles/m) of the road's PSD (formerly
+        ``band``, still readable with a FutureWarning: ``band`` means a temporal
+        band in Hz everywhere else).
     delays : mapping
         Distance (m) of each road input behind the first (a float, or an array
         over designs); the time delay is ``distance / speed``.
@@ -118,7 +125,7 @@ class SpectralResponse:
         Number of designs of a stack; ``None`` for a single model.
     """
 
-    frequency: np.ndarray = field(repr=False)
+    f: np.ndarray = field(repr=False)
     road_psd: np.ndarray = field(repr=False)
     density: np.ndarray = field(repr=False)
     variance: np.ndarray = field(repr=False)
@@ -127,9 +134,55 @@ class SpectralResponse:
     output_units: tuple
     speed: float
     road: Any
-    band: tuple
+    spatial_band: tuple
     delays: Mapping
     n_designs: int | None = None
+
+    @property
+    def frequency(self) -> np.ndarray:
+        """Deprecated name of :attr:`f` (Hz)."""
+        warnings.warn("SpectralResponse.frequency is renamed f (Hz); frequency will be removed",
+                      FutureWarning, stacklevel=2)
+        return self.f
+
+    @property
+    def band(self) -> tuple:
+        """Deprecated name of :attr:`spatial_band` (cycles/m)."""
+        warnings.warn("SpectralResponse.band is renamed spatial_band (cycles/m); band will be removed",
+                      FutureWarning, stacklevel=2)
+        return self.spatial_band
+
+    def to_xarray(self) -> xr.Dataset:
+        """The PSDs and mean squares as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``psd`` over ``(design, output, frequency)`` (``design`` only for a
+            stack), ``variance``, ``variance_error``, ``rms``, ``rms_error`` over
+            ``(design, output)``, ``road_psd`` over ``frequency``; the unit of each
+            in ``attrs["units"]`` (one per output along ``output``); attrs
+            ``speed`` (m/s) and ``spatial_band`` (cycles/m).
+        """
+        d = (DESIGN,) if self.n_designs is not None else ()
+        units = list(self.output_units)
+        var = self.variance
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rms_err = np.where(var > 0, self.variance_errors / (2 * np.sqrt(np.where(var > 0, var, 1.0))),
+                               np.sqrt(self.variance_errors))
+        sq = [u[:-3] for u in squared_units(units)]  # unit^2
+        return dataset(
+            {"psd": (d + (OUTPUT, FREQUENCY), self.density, squared_units(units), "one-sided output PSD"),
+             "variance": (d + (OUTPUT,), var, sq, "mean square over the band"),
+             "variance_error": (d + (OUTPUT,), self.variance_errors, sq, "estimated error of the mean square"),
+             "rms": (d + (OUTPUT,), np.sqrt(var), units, "root mean square over the band"),
+             "rms_error": (d + (OUTPUT,), rms_err, units, "estimated error of the rms"),
+             "road_psd": ((FREQUENCY,), self.road_psd, "m^2/Hz", "one-sided road input PSD G_d(f/v)/v")},
+            coords={FREQUENCY: ((FREQUENCY,), self.f, "Hz"), **output_coords(self.output_names, units)},
+            attrs={"result": "SpectralResponse", "speed": self.speed, "speed_units": "m/s",
+                   "spatial_band": list(self.spatial_band), "spatial_band_units": "1/m"},
+            n_designs=self.n_designs,
+        )
 
     def _index(self, output) -> int:
         if not isinstance(output, str):
@@ -212,7 +265,7 @@ class SpectralResponse:
         G : numpy.ndarray, shape (n_f,) or (n_designs, n_f)
             ``G_o(f)`` (output unit squared per Hz).
         """
-        return self.frequency, self.density[..., self._index(output), :]
+        return self.f, self.density[..., self._index(output), :]
 
     def weighted_rms(self, output: str | None = None, weighting: str = "Wk", *, band_limiting: bool = True):
         """Frequency-weighted RMS ``sqrt(integral |W(f)|^2 G_o(f) df)`` (ISO 2631-1 ``a_w``).
@@ -250,13 +303,13 @@ class SpectralResponse:
         i = self._index(output)
         check_acceleration_unit(output, self.output_units[i], weighting)
         g = self.density[..., i, :]
-        w2 = weighting_factor(weighting, self.frequency, band_limiting=band_limiting) ** 2
-        var, _ = _integrate(g * w2, self.frequency)
+        w2 = weighting_factor(weighting, self.f, band_limiting=band_limiting) ** 2
+        var, _ = _integrate(g * w2, self.f)
         return self._value(np.sqrt(var))
 
 
-def spectral_response(model, road, *, speed, f=None, n_points: int | None = None, band=None,
-                      delays=None, wheelbase=None, outputs=None) -> SpectralResponse:
+def spectral_response(model, road, *, speed, f=None, n_points: int | None = None, spatial_band=None,
+                      delays=None, wheelbase=None, outputs=None, band=None) -> SpectralResponse:
     """Stationary response of a model to a random road: output PSDs and RMS values.
 
     ``G_o(f) = |sum_k H_ok(j 2 pi f) exp(-j 2 pi f d_k / v)|^2 G_d(f/v) / v``
@@ -273,8 +326,8 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
         An :class:`~suspension_ss.ISO8608Road` (its class level, waviness and
         band ``n_min..n_max``); a callable ``G_d(n)`` returning the one-sided
         spatial displacement PSD (m^3) at spatial frequencies ``n`` (cycles/m,
-        an array), with *band*; or an object with a ``psd(n)`` method (and
-        ``n_min``/``n_max`` attributes, or *band*).
+        an array), with *spatial_band*; or an object with a ``psd(n)`` method (and
+        ``n_min``/``n_max`` attributes, or *spatial_band*).
     speed : float, quantity or str
         Constant vehicle speed (m/s, or e.g. ``"10 mph"``), positive.
     f : array_like or quantity, optional
@@ -286,7 +339,7 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
         Number of log-spaced frequencies over the band (default 4001); an even
         number is raised by one (Simpson's rule wants an odd count).  Not with
         *f*, which fixes the frequencies itself.
-    band : (float, float), optional
+    spatial_band : (float, float), optional
         Spatial band ``(n_min, n_max)`` in cycles/m, ``0 < n_min < n_max``;
         required for a callable road, and overrides an ISO8608Road's own limits.
     delays : mapping, optional
@@ -303,6 +356,9 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
         point of the road).
     outputs : sequence of str, optional
         The outputs to compute (default all of ``model.output_names``), each once.
+    band : (float, float), optional
+        Deprecated name of *spatial_band* (a FutureWarning): ``band`` is a
+        temporal band in Hz everywhere else in the package.
 
     Returns
     -------
@@ -336,7 +392,16 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
     model = resolve_model(model)
     system = model.system
     v = positive(speed, "speed", "speed")
-    psd_fn, (n_lo, n_hi) = _road(road, band)
+    if band is not None:
+        if spatial_band is not None:
+            raise InvalidParameterError(
+                f"band={describe(band)} and spatial_band={describe(spatial_band)} were both given: band is the "
+                "old name of spatial_band; pass spatial_band= only"
+            )
+        warnings.warn("spectral_response(band=) is renamed spatial_band= (cycles/m); band= will be removed",
+                      FutureWarning, stacklevel=2)
+        spatial_band = band
+    psd_fn, (n_lo, n_hi) = _road(road, spatial_band)
     if f is not None and n_points is not None:
         raise InvalidParameterError(
             f"f and n_points={describe(n_points)} were both given: f fixes the frequencies itself; "
@@ -382,9 +447,9 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
     for arr in (hz, g_road, density, variance, error):
         arr.setflags(write=False)
     return SpectralResponse(
-        frequency=hz, road_psd=g_road, density=density, variance=variance, variance_errors=error,
+        f=hz, road_psd=g_road, density=density, variance=variance, variance_errors=error,
         output_names=tuple(names[i] for i in index), output_units=tuple(out.units), speed=v, road=road,
-        band=(n_lo, n_hi), delays=MappingProxyType(dict(offsets)), n_designs=n_designs,
+        spatial_band=(n_lo, n_hi), delays=MappingProxyType(dict(offsets)), n_designs=n_designs,
     )
 
 
@@ -471,19 +536,19 @@ def _band(band, default, label: str) -> tuple[float, float]:
     if band is None:
         if default is None:
             raise InvalidParameterError(
-                f"band=None: {label} has no band of its own; pass band=(n_min, n_max) in cycles/m, "
-                "e.g. band=(0.011, 2.83) (ISO 8608)"
+                f"spatial_band=None: {label} has no band of its own; pass spatial_band=(n_min, n_max) in "
+                "cycles/m, e.g. spatial_band=(0.011, 2.83) (ISO 8608)"
             )
         band = default
     if isinstance(band, (str, bytes)) or not hasattr(band, "__len__") or len(band) != 2:
         raise ParameterTypeError(
-            f"band={describe(band)}: expected a pair (n_min, n_max) of spatial frequencies in cycles/m"
+            f"spatial_band={describe(band)}: expected a pair (n_min, n_max) of spatial frequencies in cycles/m"
         )
-    lo = to_si(band[0], "spatial frequency", "band[0]")
-    hi = to_si(band[1], "spatial frequency", "band[1]")
+    lo = to_si(band[0], "spatial frequency", "spatial_band[0]")
+    hi = to_si(band[1], "spatial frequency", "spatial_band[1]")
     if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi):
         raise InvalidParameterError(
-            f"band=({lo:g}, {hi:g}): expected finite 0 < n_min < n_max (cycles/m), e.g. (0.011, 2.83)"
+            f"spatial_band=({lo:g}, {hi:g}): expected finite 0 < n_min < n_max (cycles/m), e.g. (0.011, 2.83)"
         )
     return float(lo), float(hi)
 
@@ -501,7 +566,7 @@ def _road(road, band):
     if isinstance(road, RoadProfile) or not callable(road):
         raise ParameterTypeError(
             f"road={describe(road)} has no displacement PSD: pass an ISO8608Road, a callable G_d(n) "
-            "returning the one-sided spatial PSD (m^3) at n cycles/m together with band=(n_min, n_max), "
+            "returning the one-sided spatial PSD (m^3) at n cycles/m together with spatial_band=(n_min, n_max), "
             "or an object with a psd(n) method; a deterministic profile goes to simulate() instead"
         )
     return road, _band(band, None, f"the callable road {describe(road)}")
@@ -563,7 +628,7 @@ def _frequencies(f, n_points, f_lo: float, f_hi: float) -> np.ndarray:
     if hz[0] < f_lo - tol or hz[-1] > f_hi + tol:
         raise InvalidParameterError(
             f"f spans {hz[0]:g}..{hz[-1]:g} Hz but the road has power only in v*band = {f_lo:g}..{f_hi:g} Hz; "
-            "keep f inside it (or widen band=)"
+            "keep f inside it (or widen spatial_band=)"
         )
     return hz
 

@@ -106,11 +106,11 @@ def _designs():
 
 def test_white_road_velocity_matches_lyapunov():
     models = _designs()
-    res = spectral_response(ss.stack(models[:3]), _iso_psd, band=WIDE, speed=V, n_points=WIDE_POINTS,
+    res = spectral_response(ss.stack(models[:3]), _iso_psd, spatial_band=WIDE, speed=V, n_points=WIDE_POINTS,
                             outputs=WHITE_OUTPUTS)
-    single = spectral_response(models[0], _iso_psd, band=WIDE, speed=V, n_points=WIDE_POINTS,
+    single = spectral_response(models[0], _iso_psd, spatial_band=WIDE, speed=V, n_points=WIDE_POINTS,
                                outputs=WHITE_OUTPUTS)
-    full = spectral_response(models[3], _iso_psd, band=WIDE, speed=V, n_points=WIDE_POINTS,
+    full = spectral_response(models[3], _iso_psd, spatial_band=WIDE, speed=V, n_points=WIDE_POINTS,
                              outputs=WHITE_OUTPUTS)
     worst = 0.0
     for k, model in enumerate(models):
@@ -126,9 +126,9 @@ def test_white_road_velocity_matches_lyapunov():
 
 def test_ornstein_uhlenbeck_road_matches_lyapunov_for_body_and_stroke():
     models = _designs()
-    res = spectral_response(ss.stack(models[:3]), _ou_psd, band=WIDE, speed=V, n_points=WIDE_POINTS,
+    res = spectral_response(ss.stack(models[:3]), _ou_psd, spatial_band=WIDE, speed=V, n_points=WIDE_POINTS,
                             outputs=OU_OUTPUTS)
-    full = spectral_response(models[3], _ou_psd, band=WIDE, speed=V, n_points=WIDE_POINTS, outputs=OU_OUTPUTS)
+    full = spectral_response(models[3], _ou_psd, spatial_band=WIDE, speed=V, n_points=WIDE_POINTS, outputs=OU_OUTPUTS)
     for k, model in enumerate(models):
         truth = _lyapunov_ou(model, OU_OUTPUTS)
         for o in OU_OUTPUTS:
@@ -173,7 +173,7 @@ def test_weighted_rms_matches_lyapunov_of_the_weighting_in_series():
         series = control.series(series, block)
     p = control.lyap(series.A, INTENSITY * series.B @ series.B.T)
     truth = float(np.sqrt(series.C @ p @ series.C.T)[0, 0])
-    res = spectral_response(model, _iso_psd, band=WIDE, speed=V, n_points=WIDE_POINTS, outputs=["body_accel"])
+    res = spectral_response(model, _iso_psd, spatial_band=WIDE, speed=V, n_points=WIDE_POINTS, outputs=["body_accel"])
     assert res.weighted_rms("body_accel", "Wk") == pytest.approx(truth, rel=1e-8)
     assert res.weighted_rms() < res.rms("body_accel")
 
@@ -186,16 +186,16 @@ def test_default_grid_is_converged_and_error_estimate_is_honest():
     res = spectral_response(model, road, speed=V)
     fine = spectral_response(model, road, speed=V, n_points=64001)
     coarse = spectral_response(model, road, speed=V, n_points=201)
-    assert res.frequency.size == spectral.DEFAULT_POINTS
-    assert res.frequency[0] == pytest.approx(V * 0.011) and res.frequency[-1] == pytest.approx(V * 2.83)
+    assert res.f.size == spectral.DEFAULT_POINTS
+    assert res.f[0] == pytest.approx(V * 0.011) and res.f[-1] == pytest.approx(V * 2.83)
     for o in ("body", "stroke", "tire_deflection", "body_accel", "tire_force"):
         assert res.rms(o) == pytest.approx(fine.rms(o), rel=1e-12)
         assert res.rms_error(o) < 1e-12 * res.rms(o)
         assert abs(coarse.rms(o) - fine.rms(o)) <= 2 * coarse.rms_error(o)
     # an ISO8608Road is its level and band: the same as the callable iso8608_psd with that band
-    same = spectral_response(model, lambda n: iso8608_psd(n, "C"), band=(0.011, 2.83), speed=V)
+    same = spectral_response(model, lambda n: iso8608_psd(n, "C"), spatial_band=(0.011, 2.83), speed=V)
     np.testing.assert_allclose(same.density, res.density, rtol=1e-14)
-    np.testing.assert_allclose(res.road_psd, iso8608_time_psd(res.frequency, V, "C"), rtol=1e-14)
+    np.testing.assert_allclose(res.road_psd, iso8608_time_psd(res.f, V, "C"), rtol=1e-14)
 
 
 # ---------------------------------------------------------------- (b) Monte Carlo
@@ -245,7 +245,7 @@ def test_monte_carlo_time_domain_agrees_with_spectral_rms():
                                            atol=1e-12 * np.abs(direct.output(o)).max())
         ms[seed] = [np.mean(resp.output(o)[keep] ** 2) for o in MC_OUTPUTS]
     spec = spectral_response(model, road, speed=V)
-    assert spec.band == pytest.approx((road.n_min, road.n_max))
+    assert spec.spatial_band == pytest.approx((road.n_min, road.n_max))
 
     sys_d = control.sample_system(model.state_space(), MC_DT, method="foh")
     w = 2 * np.pi * V * road.frequencies
@@ -286,7 +286,7 @@ def test_half_car_delay_matches_explicit_sum():
     L = car.wheelbase
     road = ss.ISO8608Road("C")
     res = spectral_response(model, road, speed=V, wheelbase=L)
-    f = res.frequency
+    f = res.f
     outputs = ["heave", "pitch", "suspension_travel_front", "tire_force_rear"]
     coherent, incoherent = _by_hand(model, f, outputs, L / V)
     g_y = iso8608_time_psd(f, V, "C")
@@ -358,7 +358,7 @@ def test_result_interface():
     assert res.output_names == ("body", "body_accel") and res.output_units == ("m", "m/s^2")
     assert res.speed == 10.0 and res.road is road and res.n_designs is None
     f, g = res.psd("body")
-    assert f is res.frequency and g.shape == f.shape and not g.flags.writeable
+    assert f is res.f and g.shape == f.shape and not g.flags.writeable
     assert isinstance(res.rms("body"), float) and isinstance(res.weighted_rms(), float)
     assert res.variance_error("body") >= 0
     with pytest.raises(AttributeError):
@@ -383,15 +383,15 @@ def test_result_interface():
     ({"speed": 0.0}, InvalidParameterError, "speed=0: expected a positive speed"),
     ({"speed": -5.0}, InvalidParameterError, "speed=-5"),
     ({"speed": lambda t: 10.0}, ParameterTypeError, "speed="),
-    ({"road": _iso_psd}, InvalidParameterError, r"band=None: the callable road .* pass band=\(n_min, n_max\)"),
-    ({"road": _iso_psd, "band": (2.0, 1.0)}, InvalidParameterError, r"band=\(2, 1\): expected finite 0 < n_min"),
-    ({"road": _iso_psd, "band": (0.0, 1.0)}, InvalidParameterError, r"band=\(0, 1\)"),
-    ({"road": _iso_psd, "band": (0.1,)}, ParameterTypeError, r"band=\(0.1,\): expected a pair"),
-    ({"band": (0.1, np.inf)}, InvalidParameterError, "band.1.=inf"),
-    ({"road": lambda n: -np.ones_like(n), "band": (0.1, 1.0)}, InvalidParameterError,
+    ({"road": _iso_psd}, InvalidParameterError, r"spatial_band=None: the callable road .* pass spatial_band=\(n_min, n_max\)"),
+    ({"road": _iso_psd, "spatial_band": (2.0, 1.0)}, InvalidParameterError, r"band=\(2, 1\): expected finite 0 < n_min"),
+    ({"road": _iso_psd, "spatial_band": (0.0, 1.0)}, InvalidParameterError, r"band=\(0, 1\)"),
+    ({"road": _iso_psd, "spatial_band": (0.1,)}, ParameterTypeError, r"band=\(0.1,\): expected a pair"),
+    ({"spatial_band": (0.1, np.inf)}, InvalidParameterError, "band.1.=inf"),
+    ({"road": lambda n: -np.ones_like(n), "spatial_band": (0.1, 1.0)}, InvalidParameterError,
      "its PSD is -1 at n=0.1 cycles/m"),
-    ({"road": lambda n: np.ones(3), "band": (0.1, 1.0)}, InvalidParameterError, "returned shape"),
-    ({"road": lambda n: 1 / 0, "band": (0.1, 1.0)}, InvalidParameterError, "raised ZeroDivisionError"),
+    ({"road": lambda n: np.ones(3), "spatial_band": (0.1, 1.0)}, InvalidParameterError, "returned shape"),
+    ({"road": lambda n: 1 / 0, "spatial_band": (0.1, 1.0)}, InvalidParameterError, "raised ZeroDivisionError"),
     ({"n_points": 3}, InvalidParameterError, "n_points=3"),
     ({"n_points": 100.0}, ParameterTypeError, "n_points=100.0: expected an int"),
     ({"f": np.linspace(0.05, 5, 9)}, InvalidParameterError, "keep f inside it"),
