@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-__all__ = ["DESIGN", "FREQUENCY", "OUTPUT", "TIME", "ResultMixin", "dataset", "design_dims", "output_coords",
+__all__ = ["DESIGN", "FREQUENCY", "OUTPUT", "TIME", "ResultMixin", "dataset", "design_dims", "output_coords", "scalars",
            "squared_units"]
 
 #: Dimension of a stack's designs (first, and absent for a single model).
@@ -147,3 +147,33 @@ class ResultMixin:
         if not ds.sizes:
             return pd.DataFrame({k: [v.values.item()] for k, v in ds.data_vars.items()})
         return ds.to_dataframe()
+
+
+def scalars(fields: Mapping, *, attrs: Mapping | None = None) -> xr.Dataset:
+    """A dataset of per-design scalars: a float each for one model, an array over ``design`` for a stack.
+
+    Parameters
+    ----------
+    fields : mapping
+        ``name -> (value, units, long_name)``; each value of shape ``()`` or
+        ``(n_designs,)`` (all the arrays the same length).
+    attrs : mapping, optional
+        The dataset's attributes.
+
+    Returns
+    -------
+    xarray.Dataset
+        Dimension ``design`` when any value is an array, none otherwise.
+    """
+    sizes = {np.shape(v)[0] for v, *_ in fields.values() if np.ndim(v) >= 1}
+    if len(sizes) > 1:
+        raise ValueError(f"per-design values of different lengths {sorted(sizes)}")
+    n_designs = sizes.pop() if sizes else None
+    variables = {}
+    for name, (value, units, long_name) in fields.items():
+        dims = design_dims(value, n_designs)
+        if n_designs is not None and not dims:
+            value = np.full(n_designs, value)  # a value shared by every design
+            dims = (DESIGN,)
+        variables[name] = (dims, value, units, long_name)
+    return dataset(variables, attrs=attrs, n_designs=n_designs)

@@ -52,8 +52,10 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 import scipy.signal
+import xarray as xr
 
 from .._checks import boolean
+from .._xarray import ResultMixin, scalars
 from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
 
 __all__ = [
@@ -212,7 +214,7 @@ ADDITIONAL_EVALUATION_LIMITS = EvaluationRatios(crest_factor=9.0, mtvv=1.5, vdv=
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
-class ComfortResult:
+class ComfortResult(ResultMixin):
     """ISO 2631-1 evaluation of one acceleration record, or one per design.
 
     For a record of shape ``(n_t,)`` the attributes are floats (``comfort`` a
@@ -255,6 +257,30 @@ class ComfortResult:
     weighting: str
     settle: float
     duration: float
+
+    def to_xarray(self) -> xr.Dataset:
+        """The evaluation as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``a_w``, ``mtvv`` (m/s^2; rad/s^2 for ``"We"``), ``vdv`` (m/s^1.75),
+            ``crest_factor``, ``mtvv_ratio``, ``vdv_ratio`` (-), ``comfort`` (the
+            label) and ``additional_evaluation``; over ``design`` for a stack.
+            attrs ``weighting``, ``settle`` and ``duration`` (s).
+        """
+        base = "rad" if self.weighting.lower() == "we" else "m"
+        return scalars({
+            "a_w": (self.a_w, f"{base}/s^2", "weighted rms acceleration"),
+            "vdv": (self.vdv, f"{base}/s^1.75", "vibration dose value"),
+            "mtvv": (self.mtvv, f"{base}/s^2", "maximum transient vibration value"),
+            "crest_factor": (self.crest_factor, "", "peak |a_w(t)| / a_w"),
+            "mtvv_ratio": (self.ratios.mtvv, "", "MTVV / a_w"),
+            "vdv_ratio": (self.ratios.vdv, "", "VDV / (a_w T^(1/4))"),
+            "comfort": (self.comfort, "", "ISO 2631-1 Annex C comfort label"),
+            "additional_evaluation": (self.additional_evaluation, "", "whether the standard asks for MTVV or VDV"),
+        }, attrs={"result": "ComfortResult", "weighting": self.weighting, "settle": self.settle,
+                  "settle_units": "s", "duration": self.duration, "duration_units": "s"})
 
 
 # ------------------------------------------------------------------ weightings

@@ -30,7 +30,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import xarray as xr
 
+from .._xarray import ResultMixin, scalars
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..solvers.limits import (
     Excursion,
@@ -45,8 +47,15 @@ from ..solvers.limits import (
 __all__ = ["Excursion", "RoadHolding", "LimitExceedance", "WorkingSpace", "road_holding", "working_space"]
 
 
+def _counts(events: tuple):
+    """Number of events: an int for one model's tuple, an array for a stack's tuple of tuples."""
+    if events and isinstance(events[0], tuple):
+        return np.array([len(e) for e in events])
+    return len(events)
+
+
 @dataclass(frozen=True, eq=False)
-class RoadHolding:
+class RoadHolding(ResultMixin):
     """Dynamic tire load of a response against the static load: its r.m.s., its minimum and lift-offs.
 
     For a stack of designs each numeric attribute is an array over designs and
@@ -91,9 +100,32 @@ class RoadHolding:
         """True where the tire leaves the ground at least once."""
         return self.minimum < -self.static_load
 
+    def to_xarray(self) -> xr.Dataset:
+        """The road-holding figures as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            Scalars (arrays over ``design`` for a stack) ``static_load``, ``rms``,
+            ``minimum`` (N), ``rms_ratio``, ``minimum_ratio`` (-), ``minimum_time``,
+            ``lift_off_time`` (s), ``lifts_off`` and ``n_lift_offs``, each with
+            ``attrs["units"]``; ``attrs["output"]`` the tire-force output.
+        """
+        return scalars({
+            "static_load": (self.static_load, "N", "static tire load F0"),
+            "rms": (self.rms, "N", "rms dynamic tire load"),
+            "rms_ratio": (self.rms_ratio, "", "rms / static_load"),
+            "minimum": (self.minimum, "N", "most negative dynamic tire load"),
+            "minimum_time": (self.minimum_time, "s", "time of the minimum"),
+            "minimum_ratio": (self.minimum_ratio, "", "minimum / static_load"),
+            "lift_off_time": (self.lift_off_time, "s", "total time off the ground"),
+            "lifts_off": (self.lifts_off, "", "whether the tire leaves the ground"),
+            "n_lift_offs": (_counts(self.lift_offs), "", "number of lift-offs"),
+        }, attrs={"result": "RoadHolding", "output": self.output})
+
 
 @dataclass(frozen=True, eq=False)
-class LimitExceedance:
+class LimitExceedance(ResultMixin):
     """Where a travel output passes one of its limits.
 
     Attributes
@@ -123,9 +155,26 @@ class LimitExceedance:
         """True where the limit is passed."""
         return self.margin < 0
 
+    def to_xarray(self) -> xr.Dataset:
+        """The limit check as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``limit``, ``margin`` (m), ``time`` (s), ``exceeded``, ``n_events``
+            (over ``design`` for a stack); ``attrs["side"]``.
+        """
+        return scalars({
+            "limit": (self.limit, "m", f"{self.side} limit"),
+            "margin": (self.margin, "m", "room left at the worst point"),
+            "time": (self.time, "s", "total time past the limit"),
+            "exceeded": (self.exceeded, "", "whether the limit is passed"),
+            "n_events": (_counts(self.events), "", "number of intervals past the limit"),
+        }, attrs={"result": "LimitExceedance", "side": self.side})
+
 
 @dataclass(frozen=True, eq=False)
-class WorkingSpace:
+class WorkingSpace(ResultMixin):
     """Suspension travel used by a response, and its limits.
 
     For a stack of designs each numeric attribute is an array over designs.
@@ -189,6 +238,34 @@ class WorkingSpace:
             return None
         m = checks[0].margin if len(checks) == 1 else np.minimum(checks[0].margin, checks[1].margin)
         return float(m) if np.ndim(m) == 0 else m
+
+    def to_xarray(self) -> xr.Dataset:
+        """The travel figures as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``rms``, ``peak``, ``minimum``, ``maximum`` (m), ``peak_time`` (s)
+            and, per limit given, ``<side>_limit``, ``<side>_margin`` (m),
+            ``<side>_time`` (s), ``<side>_exceeded``, plus ``margin`` and
+            ``exceedance_time`` with any limit; over ``design`` for a stack.
+        """
+        fields = {
+            "rms": (self.rms, "m", "rms travel"),
+            "peak": (self.peak, "m", "signed travel of largest magnitude"),
+            "peak_time": (self.peak_time, "s", "time of the peak"),
+            "minimum": (self.minimum, "m", "deepest bump (negative)"),
+            "maximum": (self.maximum, "m", "highest rebound"),
+        }
+        for side, check in self.exceedances.items():
+            fields[f"{side}_limit"] = (check.limit, "m", f"{side} limit")
+            fields[f"{side}_margin"] = (check.margin, "m", f"room left to the {side} limit")
+            fields[f"{side}_time"] = (check.time, "s", f"total time past the {side} limit")
+            fields[f"{side}_exceeded"] = (check.exceeded, "", f"whether the {side} limit is passed")
+        if self.exceedances:
+            fields["margin"] = (self.margin, "m", "smaller margin of the limits")
+            fields["exceedance_time"] = (self.exceedance_time, "s", "total time past either limit")
+        return scalars(fields, attrs={"result": "WorkingSpace", "output": self.output})
 
 
 # ------------------------------------------------------------------ helpers

@@ -35,7 +35,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import pint
+import xarray as xr
 
+from .._xarray import ResultMixin, scalars
 from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, UnitError, describe
 from ..models.stack import ModelStack
 from ..units import to_si, unit_registry
@@ -59,7 +61,7 @@ TIRE_FORCE = "tire_force"
 
 
 @dataclass(frozen=True)
-class Excursion:
+class Excursion(ResultMixin):
     """One interval during which a signal is past a level.
 
     Crossing times are linearly interpolated between the samples on either
@@ -93,6 +95,28 @@ class Excursion:
     def duration(self) -> float:
         """``end_time - start_time`` (s)."""
         return self.end_time - self.start_time
+
+    def to_xarray(self) -> xr.Dataset:
+        """The interval as an :class:`xarray.Dataset` of scalars.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``start_time``, ``end_time``, ``duration``, ``peak_time`` (s),
+            ``start_distance``, ``end_distance`` (m, NaN when not known), ``peak``
+            and ``excess`` (the signal's unit, not known here: ``units`` ``""``).
+        """
+        nan = float("nan")
+        return scalars({
+            "start_time": (self.start_time, "s", "crossing out"),
+            "end_time": (self.end_time, "s", "crossing back"),
+            "duration": (self.duration, "s", "end_time - start_time"),
+            "start_distance": (nan if self.start_distance is None else self.start_distance, "m", "distance at start"),
+            "end_distance": (nan if self.end_distance is None else self.end_distance, "m", "distance at end"),
+            "peak": (self.peak, "", "extreme value inside the interval (the signal's unit)"),
+            "peak_time": (self.peak_time, "s", "time of the peak"),
+            "excess": (self.excess, "", "how far the peak is past the level (the signal's unit)"),
+        }, attrs={"result": "Excursion"})
 
 
 def find_excursions(time, signal, level: float, *, below: bool = False, distance=None) -> tuple[Excursion, ...]:
