@@ -99,7 +99,7 @@ def _units(units):
     if isinstance(units, str):
         return units
     if isinstance(units, Sequence):
-        return [str(u) for u in units]
+        return [_units(u) for u in units]
     return str(units)
 
 

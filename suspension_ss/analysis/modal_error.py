@@ -29,16 +29,19 @@ are not what the physical dampers give, and are not used here.)
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
 import numpy as np
+import xarray as xr
 
+from .._xarray import FREQUENCY, OUTPUT, TIME, ResultMixin, dataset, output_coords
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem
 from ..roads import paper_road
-from ..solvers.frequency import frequency_array, frequency_response, modal_frf
+from ..solvers.frequency import frequency_array, frequency_response, modal_frf, ratio_unit
 from ..solvers.simulate import simulate
 from ..vehicles import CarModel
 
@@ -65,7 +68,7 @@ def _mapping(names, values) -> Mapping[str, float]:
 
 
 @dataclass(frozen=True, eq=False)
-class ModalError:
+class ModalError(ResultMixin):
     """The error of the projected-damping modal model against the full-state model, per output.
 
     Built by :func:`modal_error`; arrays are read-only.  Index the per-output
@@ -80,8 +83,9 @@ class ModalError:
         Output names, in the system's order.
     inputs : tuple of str
         Input names (road inputs, then forces) of the frequency responses.
-    frequencies_hz : numpy.ndarray
-        The frequencies of the comparison (Hz), ascending.
+    f : numpy.ndarray
+        The frequencies of the comparison (Hz), ascending (formerly
+        ``frequencies_hz``, still readable with a FutureWarning).
     frf_full, frf_modal : numpy.ndarray, complex, shape (n_outputs, n_inputs, n_f)
         The two frequency responses.
     frf_error_db : numpy.ndarray, shape (n_outputs, n_inputs, n_f)
@@ -119,7 +123,7 @@ class ModalError:
     system: MechanicalSystem
     outputs: tuple
     inputs: tuple
-    frequencies_hz: np.ndarray
+    f: np.ndarray
     frf_full: np.ndarray
     frf_modal: np.ndarray
     frf_error_db: np.ndarray
@@ -140,6 +144,61 @@ class ModalError:
     natural_frequencies_modal: np.ndarray
     damping_ratios_modal: np.ndarray
     road: str
+
+    @property
+    def frequencies_hz(self) -> np.ndarray:
+        """Deprecated name of :attr:`f` (Hz)."""
+        warnings.warn("ModalError.frequencies_hz is renamed f (Hz); frequencies_hz will be removed",
+                      FutureWarning, stacklevel=2)
+        return self.f
+
+    def to_xarray(self) -> xr.Dataset:
+        """The comparison as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``frf_full``, ``frf_modal`` (complex) and ``frf_error_db`` (dB) over
+            ``(output, input, frequency)``; ``response_full``, ``response_modal``
+            over ``(output, time)``; per output ``frf_max_db``, ``frf_rms_db``,
+            ``peak_full``, ``peak_modal``, ``peak_error``, ``rms_error``; per
+            ``mode`` the natural frequencies (rad/s) and damping ratios; units in
+            ``attrs["units"]`` (per output, and per output and input for the
+            responses).  attrs ``coupling_ratio``, ``damping_mismatch``,
+            ``proportionally_damped``, ``road``.
+        """
+        units = [self.system.output_unit(n) for n in self.outputs]
+        frf_units = [[ratio_unit(self.system, o, i) for i in self.inputs] for o in self.outputs]
+        per = (OUTPUT,)
+        names = self.outputs
+
+        def col(mapping):
+            return np.array([mapping[n] for n in names])
+
+        return dataset(
+            {"frf_full": (per + ("input", FREQUENCY), self.frf_full, frf_units, "full-state frequency response"),
+             "frf_modal": (per + ("input", FREQUENCY), self.frf_modal, frf_units, "modal frequency response"),
+             "frf_error_db": (per + ("input", FREQUENCY), self.frf_error_db, "dB", "20 log10(|H_modal| / |H_full|)"),
+             "frf_max_db": (per, col(self.frf_max_db), "dB", "largest |frf_error_db|"),
+             "frf_rms_db": (per, col(self.frf_rms_db), "dB", "rms of frf_error_db"),
+             "response_full": (per + (TIME,), self.response_full, units, "full-state time response"),
+             "response_modal": (per + (TIME,), self.response_modal, units, "modal time response"),
+             "peak_full": (per, col(self.peak_full), units, "largest |y| of the full-state response"),
+             "peak_modal": (per, col(self.peak_modal), units, "largest |y| of the modal response"),
+             "peak_error": (per, col(self.peak_error), "", "peak_modal / peak_full - 1"),
+             "rms_error": (per, col(self.rms_error), "", "rms(y_modal - y_full) / rms(y_full)"),
+             "natural_frequencies_full": (("mode",), self.natural_frequencies_full, "rad/s",
+                                          "natural frequencies of the full-state complex modes"),
+             "damping_ratios_full": (("mode",), self.damping_ratios_full, "", "damping ratios, full-state"),
+             "natural_frequencies_modal": (("mode",), self.natural_frequencies_modal, "rad/s",
+                                           "undamped natural frequencies of the modal model"),
+             "damping_ratios_modal": (("mode",), self.damping_ratios_modal, "", "projected damping ratios")},
+            coords={FREQUENCY: ((FREQUENCY,), self.f, "Hz"), TIME: ((TIME,), self.time, "s"),
+                    "input": (("input",), list(self.inputs), ""), **output_coords(names, units)},
+            attrs={"result": "ModalError", "system": self.system.name, "coupling_ratio": self.coupling_ratio,
+                   "damping_mismatch": self.damping_mismatch,
+                   "proportionally_damped": int(self.proportionally_damped), "road": self.road},
+        )
 
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)
@@ -167,7 +226,7 @@ class ModalError:
         -------
         str
         """
-        f = self.frequencies_hz
+        f = self.f
         lines = [
             f"modal model (projected damping) vs full-state model: {self.system.name}",
             f"  proportionally damped: {self.proportionally_damped}; coupling ratio {self.coupling_ratio:.4g}; "
@@ -344,7 +403,7 @@ def modal_error(system, *, f=None, band=None, road=None, speed=None, t=None) -> 
         a.setflags(write=False)
     (freqs, h_full, h_modal, err_db, time, y_full, y_modal, wf, zf, wm, zm) = arrays
     return ModalError(
-        system=system, outputs=names, inputs=tuple(system.input_names), frequencies_hz=freqs,
+        system=system, outputs=names, inputs=tuple(system.input_names), f=freqs,
         frf_full=h_full, frf_modal=h_modal, frf_error_db=err_db,
         frf_max_db=_mapping(names, frf_max), frf_rms_db=_mapping(names, frf_rms),
         time=time, response_full=y_full, response_modal=y_modal,

@@ -33,8 +33,8 @@ def test_frequency_error_matches_a_direct_solution(mini):
     # full-state system with the modal model's equivalent damping (the same response exactly)
     sysm = MINI.system()
     equiv = sysm.modal().full_state_system()
-    pick = np.arange(0, mini.frequencies_hz.size, 37)
-    omega = 2 * np.pi * mini.frequencies_hz[pick]
+    pick = np.arange(0, mini.f.size, 37)
+    omega = 2 * np.pi * mini.f[pick]
     x_full, x_modal = _dynamic_stiffness_solve(sysm, omega), _dynamic_stiffness_solve(equiv, omega)
     for dof, name in enumerate(sysm.dof_names):
         i = mini.outputs.index(name)
@@ -50,7 +50,7 @@ def test_frequency_error_matches_a_direct_solution(mini):
 
 
 def test_default_band_and_time_grid(mini):
-    f = mini.frequencies_hz
+    f = mini.f
     assert f.size == 400 and f[0] == pytest.approx(0.1, rel=1e-14) and f[-1] == pytest.approx(100.0, rel=1e-14)
     np.testing.assert_allclose(np.diff(np.log(f)), np.log(1000) / 399, rtol=1e-9)
     assert mini.time[0] == 0.0 and mini.time[-1] == pytest.approx(2.0) and mini.time.size == 2001
@@ -117,7 +117,7 @@ def test_frequencies_given_and_a_sampled_road():
     t = np.linspace(0, 1, 1001)
     y = 0.02 * np.sin(2 * np.pi * 1.5 * t) ** 2
     err = modal_error(MINI, f=[10.0, 1.0, 3.0], road=y, t=t)  # a car is taken as its system
-    np.testing.assert_array_equal(err.frequencies_hz, [1.0, 3.0, 10.0])
+    np.testing.assert_array_equal(err.f, [1.0, 3.0, 10.0])
     assert err.time.size == 1001 and err.road.startswith("road array(")
     assert err.system.name == MINI.name
 
