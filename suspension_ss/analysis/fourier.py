@@ -23,9 +23,11 @@ import numbers
 from dataclasses import dataclass
 
 import numpy as np
+import xarray as xr
 
 from .._checks import boolean, positive, real_array
 from .._quantity import magnitude
+from .._xarray import ResultMixin, dataset
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 
 __all__ = ["FIGURE4_PERIOD", "PERIODIC_RTOL", "FourierSeries", "figure4_forcing", "fourier_series"]
@@ -132,7 +134,7 @@ def _integer(value, name: str, *, minimum: int) -> int:
 
 
 @dataclass(frozen=True, eq=False)
-class FourierSeries:
+class FourierSeries(ResultMixin):
     """A truncated Fourier series ``G(t) = a_0/2 + sum_n a_n cos(n w t) + b_n sin(n w t)``.
 
     Built by :func:`fourier_series`; may also be made from known coefficients.
@@ -176,6 +178,28 @@ class FourierSeries:
         object.__setattr__(self, "a", a)
         object.__setattr__(self, "b", b)
         object.__setattr__(self, "period", positive(self.period, "time", "period"))
+
+    def to_xarray(self) -> xr.Dataset:
+        """The coefficients as an :class:`xarray.Dataset` along ``harmonic`` (``n = 0..n_max``).
+
+        Returns
+        -------
+        xarray.Dataset
+            ``a``, ``b``, ``amplitude`` (the signal's unit, not known here:
+            ``units`` ``""``) and ``phasor`` (complex); coordinates ``harmonic``
+            (n), ``omega`` (``n w``, rad/s) and ``f`` (``n / T``, Hz); attrs
+            ``period`` (s) and ``mean``.
+        """
+        n = np.arange(self.n_max + 1)
+        return dataset(
+            {"a": (("harmonic",), self.a, "", "cosine coefficients"),
+             "b": (("harmonic",), self.b, "", "sine coefficients"),
+             "amplitude": (("harmonic",), self.amplitudes, "", "|a_0/2| and sqrt(a_n^2 + b_n^2)"),
+             "phasor": (("harmonic",), self.phasors, "", "a_0/2 and a_n - j b_n")},
+            coords={"harmonic": (("harmonic",), n, ""), "omega": (("harmonic",), self.harmonics, "rad/s"),
+                    "f": (("harmonic",), n / self.period, "Hz")},
+            attrs={"result": "FourierSeries", "period": self.period, "period_units": "s", "mean": self.mean},
+        )
 
     @property
     def n_max(self) -> int:

@@ -17,8 +17,10 @@ from typing import Any
 
 import numpy as np
 import pint
+import xarray as xr
 
 from .._checks import boolean, positive
+from .._xarray import TIME, ResultMixin, dataset, scalars
 from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, UnitError, describe
 from ..results import SimulationResponse
 from ..roads import paper_road
@@ -40,7 +42,7 @@ STANDARD_GRAVITY = 9.80665
 
 # ---------------------------------------------------------------- limits
 @dataclass(frozen=True)
-class Exceedance:
+class Exceedance(ResultMixin):
     """When and by how much an output crosses a limit.
 
     Attributes
@@ -59,6 +61,8 @@ class Exceedance:
     intervals : tuple of (float, float)
         Times (s) at which the output crosses the limit out and back in
         (linearly interpolated between samples).
+    unit : str
+        The output's (SI) unit, that of ``limit``, ``peak`` and ``excess``.
     """
 
     output: str
@@ -68,6 +72,7 @@ class Exceedance:
     peak_time: float
     excess: float
     intervals: tuple
+    unit: str = ""
 
     @property
     def exceeded(self) -> bool:
@@ -78,6 +83,27 @@ class Exceedance:
     def first_time(self) -> float | None:
         """First crossing time (s), or None."""
         return self.intervals[0][0] if self.intervals else None
+
+    def to_xarray(self) -> xr.Dataset:
+        """The check as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``limit``, ``peak``, ``excess`` (in :attr:`unit`), ``peak_time`` and ``first_time`` (s, NaN
+            when never crossed), ``exceeded`` and ``n_intervals``; attrs
+            ``output`` and ``upper``.
+        """
+        first = self.first_time
+        return scalars({
+            "limit": (self.limit, self.unit, "the limit (SI)"),
+            "peak": (self.peak, self.unit, "extreme value on the limit's side"),
+            "peak_time": (self.peak_time, "s", "time of the peak"),
+            "excess": (self.excess, self.unit, "how far the peak is past the limit (positive: exceeded)"),
+            "first_time": (float("nan") if first is None else first, "s", "first crossing"),
+            "exceeded": (self.exceeded, "", "whether the limit is crossed"),
+            "n_intervals": (len(self.intervals), "", "number of intervals past the limit"),
+        }, attrs={"result": "Exceedance", "output": self.output, "upper": int(self.upper)})
 
     @property
     def duration(self) -> float:
@@ -153,7 +179,8 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
     if start is not None:
         intervals.append((float(start), float(tt[-1])))
     intervals = [(float(a), float(b)) for a, b in intervals]
-    return Exceedance(output, lim, upper, float(y[i]), float(tt[i]), float(over[i]), tuple(intervals))
+    return Exceedance(output, lim, upper, float(y[i]), float(tt[i]), float(over[i]), tuple(intervals),
+                      unit=_output_unit(response, output))
 
 
 def check_response(response, name: str = "response") -> SimulationResponse:
@@ -185,7 +212,7 @@ def check_response(response, name: str = "response") -> SimulationResponse:
 
 # ---------------------------------------------------------------- Figure 9
 @dataclass(frozen=True, eq=False)
-class Figure9:
+class Figure9(ResultMixin):
     """The signals of the paper's Figure 9 (SI units, metres and seconds).
 
     Attributes
@@ -226,6 +253,30 @@ class Figure9:
     exceedance: Exceedance
     static_tire_load: float
 
+    def to_xarray(self) -> xr.Dataset:
+        """The figure's signals as an :class:`xarray.Dataset` along ``time``.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``chassis``, ``wheel_centre``, ``road``, ``mount``, ``shock`` (m)
+            over ``time`` (s); attrs ``equilibrium``, ``max_extension`` (m),
+            ``static_tire_load`` (N) and the extension check's ``excess`` (m)
+            and ``exceeded``.
+        """
+        t = (TIME,)
+        return dataset(
+            {"chassis": (t, self.chassis, "m", "chassis position b"),
+             "wheel_centre": (t, self.wheel_centre, "m", "wheel centre"),
+             "road": (t, self.road, "m", "road profile under the tire"),
+             "mount": (t, self.mount, "m", "lower A-arm mounting point a"),
+             "shock": (t, self.shock, "m", "shock extension b - a")},
+            coords={TIME: (t, self.time, "s")},
+            attrs={"result": "Figure9", "equilibrium": self.equilibrium, "max_extension": self.max_extension,
+                   "length_units": "m", "static_tire_load": self.static_tire_load, "static_tire_load_units": "N",
+                   "excess": self.exceedance.excess, "exceeded": int(self.exceedance.exceeded)},
+        )
+
     def summary(self) -> str:
         """Peak values and the extension check, in the paper's feet and inches."""
         ft, inch = 0.3048, 0.0254
@@ -260,10 +311,13 @@ class Figure9:
         return "\n".join(lines)
 
 
+def _output_unit(response, output: str) -> str:
+    """The SI unit of *output* of *response* (a road elevation is in m)."""
+    return "m" if output.endswith("_elevation") else response.model.system.output_unit(output)
+
+
 def _limit_in_output_unit(response, output: str, limit) -> float:
-    model = response.model
-    system = model.system
-    unit = "m" if output.endswith("_elevation") else system.output_unit(output)
+    unit = _output_unit(response, output)
     if isinstance(limit, str):
         # the package's parser (as to_si's): refuses junk ("abc", unknown units, a bare unit "in" that pint
         # would read as 1 inch) with a UnitError naming limit, where pint raised its own errors
@@ -343,7 +397,7 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     mount = car.motion_ratio * wheel
     shock = resp.output("stroke") + eq
     ex = exceedance(resp, "stroke", travel)
-    ex = Exceedance("shock", eq + travel, True, ex.peak + eq, ex.peak_time, ex.excess, ex.intervals)
+    ex = Exceedance("shock", eq + travel, True, ex.peak + eq, ex.peak_time, ex.excess, ex.intervals, unit="m")
     if ex.exceeded:
         warnings.warn(
             f"the shock extends {ex.excess * 1000:.2f} mm past its maximum extension (first at "
