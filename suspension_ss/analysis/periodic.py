@@ -23,9 +23,11 @@ from collections.abc import Mapping
 
 import control as ct
 import numpy as np
+import xarray as xr
 
 from .._checks import boolean, positive, real_array
 from .._quantity import magnitude
+from .._xarray import OUTPUT, TIME, dataset, output_coords
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
@@ -34,7 +36,7 @@ from ..solvers.frequency import _evaluate, _single_road, single_road_speed
 from . import fourier as _fourier
 from .fourier import FourierSeries, fourier_series
 
-__all__ = ["periodic_response", "bump_passing_frequency", "delayed"]
+__all__ = ["PeriodicResponse", "periodic_response", "bump_passing_frequency", "delayed"]
 
 
 def delayed(series: FourierSeries, delay: float) -> FourierSeries:
@@ -180,8 +182,8 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
 
     Returns
     -------
-    control.TimeResponseData
-        ``outputs`` named as ``model.output_names`` (shape (n_outputs, len(t))),
+    PeriodicResponse
+        A :class:`control.TimeResponseData` with ``to_xarray()``: ``outputs`` named as ``model.output_names`` (shape (n_outputs, len(t))),
         and ``inputs`` the truncated series ``G(t)`` of each input that was
         applied (the excitation whose exact steady state this is; for the single
         road, each road input's delayed copy).
@@ -218,23 +220,24 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     system = model.system
     inputs = list(system.input_names)
     single_ok = bool(system.road_offsets) and SINGLE_ROAD not in inputs
+    drive = input  # the input name (the builtin stays unshadowed below)
     if isinstance(signal, Mapping):
         drives = dict(signal)
-        if input is not None:
+        if drive is not None:
             raise InvalidParameterError("input= names the single input of a signal; a mapping names its own inputs")
     else:
-        if input is None:
+        if drive is None:
             if len(inputs) == 1:
-                input = inputs[0]
+                drive = inputs[0]
             elif system.default_input is not None and (speed is not None or system.default_input != SINGLE_ROAD):
-                input = system.default_input
+                drive = system.default_input
             else:
                 raise InvalidParameterError(
                     f"{system.name!r} has inputs {inputs}: say which one the signal drives with input=, "
                     "or pass a mapping {input_name: signal}"
                     + (f"; a road profile with speed= drives them all as input={SINGLE_ROAD!r}" if single_ok else "")
                 )
-        drives = {input: signal}
+        drives = {drive: signal}
     for name in drives:
         if name == SINGLE_ROAD and single_ok:
             if speed is None:
@@ -270,8 +273,56 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
             h = _evaluate(model, series.harmonics)[:, inputs.index(name), :]  # (n_out, n_harm)
             applied[inputs.index(name)] += series(time)
         outputs += np.real((h * series.phasors) @ phase.T)
-    return ct.TimeResponseData(
+    input_units = [_input_unit(system, name) for name in inputs]
+    return PeriodicResponse(
         time, outputs, inputs=applied, output_labels=list(model.output_names), input_labels=inputs,
         title=f"Periodic steady state of {system.name} (period {periods[0]:.4g} s)",
         sysname=system.name, issiso=False, plot_inputs=True,
+        output_units=tuple(model.output_matrices.units), input_units=tuple(input_units), period=periods[0],
     )
+
+
+def _input_unit(system, name: str) -> str:
+    """The unit of input *name*: m for a road, N for a force, N m for a moment on rotations only."""
+    if name in system.road_names:
+        return "m"
+    acts = np.flatnonzero(system.force_inputs[name])
+    return "N m" if acts.size and all(system.dof_units[i] == "rad" for i in acts) else "N"
+
+
+class PeriodicResponse(ct.TimeResponseData):
+    """The steady state of :func:`periodic_response`: a :class:`control.TimeResponseData` with units.
+
+    Parameters
+    ----------
+    *args, **kwargs
+        As for :class:`control.TimeResponseData`.
+    output_units, input_units : tuple of str
+        The unit of each output and input.
+    period : float
+        The period (s) of the excitation.
+    """
+
+    def __init__(self, *args, output_units=(), input_units=(), period=None, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.output_units = tuple(output_units)
+        self.input_units = tuple(input_units)
+        self.period = period
+
+    def to_xarray(self) -> xr.Dataset:
+        """The steady state as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``outputs`` over ``(output, time)`` and ``inputs`` (the applied
+            truncated series) over ``(input, time)``, time in s, the unit of each
+            signal in ``attrs["units"]``; attrs ``period`` (s).
+        """
+        return dataset(
+            {"outputs": ((OUTPUT, TIME), np.asarray(self.y), list(self.output_units), "steady-state outputs"),
+             "inputs": (("input", TIME), np.asarray(self.u), list(self.input_units), "applied periodic inputs")},
+            coords={TIME: ((TIME,), np.asarray(self.time), "s"), **output_coords(self.output_labels, self.output_units),
+                    "input": (("input",), list(self.input_labels), "")},
+            attrs={"result": "PeriodicResponse", "system": self.sysname, "period": self.period, "period_units": "s"},
+        )

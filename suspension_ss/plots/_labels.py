@@ -47,6 +47,6 @@ def simplify_unit(unit: str) -> str:
     return f"1/{match.group(1)}" if match else unit
 
 
-def ratio_label(output: str, input: str, unit: str) -> str:
+def ratio_label(output: str, input_name: str, unit: str) -> str:
     """``"body acceleration / road displacement [1/s^2]"``."""
-    return f"{words(output)} / {words(input)} [{simplify_unit(unit)}]"
+    return f"{words(output)} / {words(input_name)} [{simplify_unit(unit)}]"

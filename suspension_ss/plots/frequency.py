@@ -61,8 +61,8 @@ _TITLES = {
 }
 
 
-def _single(system, input) -> bool:
-    return input == SINGLE_ROAD and input not in system.input_names and bool(system.road_offsets)
+def _single(system, input_name) -> bool:
+    return input_name == SINGLE_ROAD and input_name not in system.input_names and bool(system.road_offsets)
 
 
 def _ride_panels(system, outputs):
@@ -122,9 +122,9 @@ def _axes(ax):
     return ax
 
 
-def _ylabel(system, output, input):
+def _ylabel(system, output, input_name):
     """``"body acceleration / road displacement [1/s^2]"``: the magnitude of the ratio, in words."""
-    return ratio_label(output, input, ratio_unit(system, output, input))
+    return ratio_label(output, input_name, ratio_unit(system, output, input_name))
 
 
 def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None, *, hz: bool = True, speed=None,
@@ -232,8 +232,8 @@ def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None,
     return fig
 
 
-def _at(system, input, speed) -> str:
-    return f" at {single_road_speed(system, speed):.3g} m/s" if _single(system, input) else ""
+def _at(system, input_name, speed) -> str:
+    return f" at {single_road_speed(system, speed):.3g} m/s" if _single(system, input_name) else ""
 
 
 def plot_transmissibility(model, f=None, output: str | None = None, input: str | None = None, ax=None, *,

@@ -44,8 +44,10 @@ from collections.abc import Mapping
 import control as ct
 import numpy as np
 import pint
+import xarray as xr
 
 from .._checks import refuse_complex
+from .._xarray import FREQUENCY, OUTPUT, dataset
 from ..core.form import select_outputs
 from ..core.frf import dense_frf_sum, modal_frf_sum
 from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
@@ -54,7 +56,7 @@ from ..models.protocol import resolve_model
 from ..models.stack import ModelStack
 from ..units import to_si, unit_registry
 
-__all__ = ["frequency_array", "frequency_response", "modal_frf", "transmissibility", "road_delays", "SINGLE_ROAD", "default_signals", "single_road_speed"]
+__all__ = ["FrequencyResponse", "frequency_array", "frequency_response", "modal_frf", "transmissibility", "road_delays", "SINGLE_ROAD", "default_signals", "single_road_speed"]
 
 
 def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> np.ndarray:
@@ -236,10 +238,12 @@ def frequency_response(model, omega, *, speed=None):
 
     Returns
     -------
-    control.FrequencyResponseData or numpy.ndarray
-        Outputs named as ``model.output_names`` and inputs as the system's
-        ``input_names`` (and ``"road"`` last with *speed*); frequencies sorted
-        ascending (as python-control does).
+    FrequencyResponse or numpy.ndarray
+        A :class:`control.FrequencyResponseData` (with ``to_xarray()`` and the
+        unit of each ratio in ``ratio_units``), outputs named as
+        ``model.output_names`` and inputs as the system's ``input_names`` (and
+        ``"road"`` last with *speed*); frequencies sorted ascending (as
+        python-control does).
         For a :class:`~suspension_ss.ModelStack`, a complex array of shape
         ``(n_designs, n_outputs, n_inputs, n_omega)`` evaluated in one vectorised
         pass (the modal sum, or a batched solve for full-state designs).
@@ -286,10 +290,52 @@ def frequency_response(model, omega, *, speed=None):
     if single:
         h = np.concatenate([h, _single_road(model, h, w, speed)[:, None, :]], axis=1)
         inputs.append(SINGLE_ROAD)
-    return ct.FrequencyResponseData(
-        h, np.asarray(resp.omega), inputs=inputs, outputs=list(sys_aug.output_labels),
-        name=sys_aug.name, plot_type="bode",
+    outputs = list(sys_aug.output_labels)
+    return FrequencyResponse(
+        h, np.asarray(resp.omega), inputs=inputs, outputs=outputs, name=sys_aug.name, plot_type="bode",
+        ratio_units=tuple(tuple(ratio_unit(system, o, i) for i in inputs) for o in outputs),
     )
+
+
+class FrequencyResponse(ct.FrequencyResponseData):
+    """A :class:`control.FrequencyResponseData` that knows its units and converts to xarray.
+
+    Built by :func:`frequency_response`.
+
+    Parameters
+    ----------
+    *args, **kwargs
+        As for :class:`control.FrequencyResponseData`.
+    ratio_units : tuple of tuple of str, optional
+        The unit of each ``output / input`` ratio (:func:`ratio_unit`), outputs by inputs.
+    """
+
+    def __init__(self, *args, ratio_units=None, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.ratio_units = ratio_units
+
+    def to_xarray(self) -> xr.Dataset:
+        """The response as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``response`` (complex) over ``(output, input, frequency)``,
+            ``frequency`` in Hz (``omega / 2 pi``) with the non-dimension
+            coordinate ``omega`` (rad/s); ``attrs["units"]`` of ``response`` the
+            unit of each ratio, outputs by inputs.
+        """
+        omega = np.asarray(self.omega, float)
+        n_o, n_i = len(self.output_labels), len(self.input_labels)
+        units = self.ratio_units if self.ratio_units is not None else [[""] * n_i] * n_o
+        return dataset(
+            {"response": ((OUTPUT, "input", FREQUENCY), np.asarray(self.frdata).reshape(n_o, n_i, omega.size),
+                          units, "frequency response output / input")},
+            coords={FREQUENCY: ((FREQUENCY,), omega / (2 * np.pi), "Hz"), "omega": ((FREQUENCY,), omega, "rad/s"),
+                    OUTPUT: ((OUTPUT,), list(self.output_labels), ""),
+                    "input": (("input",), list(self.input_labels), "")},
+            attrs={"result": "FrequencyResponse", "system": self.name},
+        )
 
 
 def modal_frf(model, omega) -> np.ndarray:
@@ -434,16 +480,16 @@ def transmissibility(model, f, output: str | None = None, input: str | None = No
     model = resolve_model(model)
     system = model.system
     names = list(model.output_names)
-    output, input = default_signals(system, output, input)
+    output, drive = default_signals(system, output, input)
     if output not in names:
         raise InvalidParameterError(
             f"output={output!r} is not an output of {system.name}; choose one of {names}"
         )
     inputs = list(system.input_names)
-    single = input == SINGLE_ROAD and input not in inputs and bool(system.road_offsets)
-    if input not in inputs and not single:
+    single = drive == SINGLE_ROAD and drive not in inputs and bool(system.road_offsets)
+    if drive not in inputs and not single:
         raise InvalidParameterError(
-            f"input={input!r} is not an input of {system.name}; choose one of {inputs}"
+            f"input={drive!r} is not an input of {system.name}; choose one of {inputs}"
         )
     scalar = np.ndim(getattr(f, "magnitude", f)) == 0
     hz = frequency_array(f, "f", "Hz")
@@ -454,14 +500,14 @@ def transmissibility(model, f, output: str | None = None, input: str | None = No
         form = model.form  # a singular frequency comes out of the compiled sum as inf: _check_finite says so
         h = form_frf(form, select_outputs(model.output_matrices, [names.index(output)]), w)
         _check_finite(h, w, model)
-        h = _single_road(model, h, w, speed)[:, 0] if single else h[:, 0, inputs.index(input)]
+        h = _single_road(model, h, w, speed)[:, 0] if single else h[:, 0, inputs.index(drive)]
         return h[:, 0] if scalar else h
     h = _evaluate(model, w)[[names.index(output)]]
-    h = _single_road(model, h, w, speed)[0] if single else h[0, inputs.index(input)]
+    h = _single_road(model, h, w, speed)[0] if single else h[0, inputs.index(drive)]
     return complex(h[0]) if scalar else h
 
 
-def default_signals(system, output=None, input=None) -> tuple[str, str]:
+def default_signals(system, output=None, input_name=None) -> tuple[str, str]:
     """The output and input to use when none is named: the system's declared defaults.
 
     Parameters
@@ -469,7 +515,7 @@ def default_signals(system, output=None, input=None) -> tuple[str, str]:
     system : MechanicalSystem
         Its ``default_output``/``default_input`` (set by the vehicles), else its
         first degree of freedom and first input.
-    output, input : str, optional
+    output, input_name : str, optional
         Names given by the caller (returned as they are).
 
     Returns
@@ -478,11 +524,11 @@ def default_signals(system, output=None, input=None) -> tuple[str, str]:
     """
     if output is None:
         output = getattr(system, "default_output", None) or system.dof_names[0]
-    if input is None:
-        input = getattr(system, "default_input", None) or (system.input_names[0] if system.input_names else None)
-        if input is None:
+    if input_name is None:
+        input_name = getattr(system, "default_input", None) or (system.input_names[0] if system.input_names else None)
+        if input_name is None:
             raise InvalidParameterError(f"{system.name!r} has no inputs: there is no transfer function to show")
-    return output, input
+    return output, input_name
 
 
 def single_road_speed(system, speed) -> float:
@@ -575,12 +621,12 @@ def _single_road(model, h: np.ndarray, omega: np.ndarray, speed) -> np.ndarray:
     return np.einsum("dorw,drw->dow", h[:, :, :n_road, :], phase)
 
 
-def ratio_unit(system, output: str, input: str) -> str:
-    """Unit of ``output / input`` for axis labels (``"m/m"`` is written ``"-"``)."""
+def ratio_unit(system, output: str, input_name: str) -> str:
+    """Unit of ``output / input_name`` for axis labels (``"m/m"`` is written ``"-"``)."""
     out_unit = system.output_unit(output)
-    in_unit = "m" if input in system.road_names or input == SINGLE_ROAD else "N"
-    if input in system.force_names:
-        acts = np.flatnonzero(system.force_inputs[input])
+    in_unit = "m" if input_name in system.road_names or input_name == SINGLE_ROAD else "N"
+    if input_name in system.force_names:
+        acts = np.flatnonzero(system.force_inputs[input_name])
         if acts.size and all(system.dof_units[i] == "rad" for i in acts):
             in_unit = "N m"  # a moment
     if out_unit == in_unit:
