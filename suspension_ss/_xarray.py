@@ -128,9 +128,10 @@ def squared_units(units) -> list:
 class ResultMixin:
     """``to_pandas()`` for a result with ``to_xarray()``.
 
-    A result with dimensions converts by :meth:`xarray.Dataset.to_dataframe`
-    (one row per combination of its dimensions); one with scalars only gives a
-    one-row frame.
+    A result with dimensions converts by :meth:`xarray.Dataset.to_dataframe`:
+    one row per combination of the dimensions of its first variable, one
+    column per variable over those dimensions (or fewer of them); one with
+    scalars only gives a one-row frame.
     """
 
     def to_xarray(self) -> xr.Dataset:  # pragma: no cover - every result defines it
@@ -146,7 +147,9 @@ class ResultMixin:
         ds = self.to_xarray()
         if not ds.sizes:
             return pd.DataFrame({k: [v.values.item()] for k, v in ds.data_vars.items()})
-        return ds.to_dataframe()
+        main = set(next(iter(ds.data_vars.values())).dims)
+        keep = [k for k, v in ds.data_vars.items() if set(v.dims) <= main]
+        return ds[keep].drop_vars([c for c in ds.coords if not set(ds[c].dims) <= main]).to_dataframe()
 
 
 def scalars(fields: Mapping, *, attrs: Mapping | None = None) -> xr.Dataset:

@@ -34,6 +34,7 @@ import xarray as xr
 
 from .._checks import boolean
 from .._quantity import is_quantity
+from .._xarray import DESIGN, ResultMixin
 from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 from ..roads import ISO8608Road
 from ..units import unit_registry
@@ -80,7 +81,7 @@ def default_road(seed) -> ISO8608Road:
 
 
 @dataclass(frozen=True, eq=False)
-class MonteCarloResult:
+class MonteCarloResult(ResultMixin):
     """The samples of a Monte Carlo run and their statistics.
 
     Attributes
@@ -102,6 +103,33 @@ class MonteCarloResult:
     summary: xr.Dataset = field(repr=False)
     confidence: float
     n_samples: int
+
+    def to_xarray(self) -> xr.Dataset:
+        """The samples, design axis first, and their statistics as one :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            Each metric over ``(design, seed)``: ``design`` is the parameter
+            draw (``draw`` in :attr:`samples`), put first as in every result,
+            ``seed`` the road seed; the scattered parameters are coordinates
+            along ``design``; ``<metric>_summary`` along ``statistic``.  Every
+            variable has ``attrs["units"]``.  attrs ``confidence``,
+            ``n_samples`` and ``draw_seed`` (the seed of the parameter draws;
+            ``seed`` is the road seeds' dimension).
+        """
+        ds = self.samples.rename({"draw": DESIGN}).transpose(DESIGN, "seed")
+        for name in ds.variables:
+            ds[name].attrs.setdefault("units", "")
+        for name, var in self.summary.data_vars.items():
+            ds[f"{name}_summary"] = var
+        ds = ds.assign_coords(statistic=self.summary["statistic"])
+        ds["statistic"].attrs["units"] = ""
+        attrs = dict(ds.attrs)
+        attrs["draw_seed"] = attrs.pop("seed", None)
+        attrs.update(confidence=self.confidence, n_samples=self.n_samples)
+        ds.attrs = {k: v for k, v in attrs.items() if v is not None}
+        return ds
 
     def mean(self, metric: str) -> float:
         """The mean of *metric* over the samples.

@@ -35,6 +35,7 @@ import xarray as xr
 
 from .._checks import boolean
 from .._quantity import is_quantity
+from .._xarray import ResultMixin
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, UnitError, describe
 from ..units import unit_registry
 from .core import check_batch_size, check_method, check_seed, collect, failure_error, make_job, probe
@@ -64,7 +65,7 @@ FEASIBILITY_RTOL = 1e-6
 
 
 @dataclass(frozen=True, eq=False)
-class OptimizationResult:
+class OptimizationResult(ResultMixin):
     """The outcome of :func:`optimize`.
 
     Attributes
@@ -115,6 +116,32 @@ class OptimizationResult:
     history: xr.Dataset = field(repr=False)
     optimizer: str = "SLSQP"
     raw: object = field(default=None, repr=False)
+
+    def to_xarray(self) -> xr.Dataset:
+        """The optimum and the history as one :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            :attr:`history` along ``evaluation`` (numbered from 0), plus
+            ``optimum_<parameter>`` and ``optimum_<metric>`` scalars; every
+            variable and coordinate with ``attrs["units"]``.  attrs
+            ``objective``, ``value``, ``feasible``, ``success``, ``message``,
+            ``optimizer`` and ``n_evaluations``.
+        """
+        ds = self.history.copy()
+        ds = ds.assign_coords(evaluation=np.arange(ds.sizes.get("evaluation", 0)))
+        for name in ds.variables:
+            ds[name].attrs.setdefault("units", self.units.get(name, ""))
+        for name, value in zip(self.units, np.asarray(self.x, float)):
+            ds[f"optimum_{name}"] = xr.DataArray(value, attrs={"units": self.units[name], "long_name": f"optimal {name}"})
+        for name, value in self.metrics.items():
+            unit = ds[name].attrs.get("units", "") if name in ds else ""
+            ds[f"optimum_{name}"] = xr.DataArray(float(value), attrs={"units": unit, "long_name": f"{name} at the optimum"})
+        ds.attrs.update(result="OptimizationResult", objective=self.objective, value=float(self.value),
+                        feasible=int(self.feasible), success=int(self.success), message=str(self.message),
+                        optimizer=self.optimizer, n_evaluations=int(self.n_evaluations))
+        return ds
 
 
 @dataclass(frozen=True)
