@@ -29,7 +29,9 @@ from types import MappingProxyType
 from typing import Any
 
 import numpy as np
+import xarray as xr
 
+from .._xarray import FREQUENCY, TIME, ResultMixin, dataset
 from ..analysis import iso2631
 from ..analysis.ride import road_holding, working_space
 from ..errors import ParameterTypeError, SuspensionError
@@ -95,8 +97,12 @@ class Scalar:
     description: str = ""
 
 
+#: The dimension of a table of each kind (a sweep's is its parameter, the first column).
+TABLE_DIMS = {"time": TIME, "frequency": FREQUENCY}
+
+
 @dataclass(frozen=True, eq=False)
-class ResultTable:
+class ResultTable(ResultMixin):
     """A result against time, frequency or a swept parameter: named columns with units.
 
     Attributes
@@ -133,6 +139,27 @@ class ResultTable:
         """
         return self.data[:, self.columns.index(name)]
 
+    @property
+    def dim(self) -> str:
+        """The table's dimension: ``"time"``, ``"frequency"`` or the swept parameter."""
+        return TABLE_DIMS.get(self.kind, self.columns[0])
+
+    def to_xarray(self) -> xr.Dataset:
+        """The table as an :class:`xarray.Dataset` along :attr:`dim`.
+
+        Returns
+        -------
+        xarray.Dataset
+            The first column as the coordinate :attr:`dim`, every other column a
+            variable along it; ``attrs["units"]`` on each.
+        """
+        dim = self.dim
+        return dataset(
+            {c: ((dim,), self.data[:, i], u) for i, (c, u) in enumerate(zip(self.columns, self.units)) if i},
+            coords={dim: ((dim,), self.data[:, 0], self.units[0])},
+            attrs={"result": "ResultTable", "name": self.name, "kind": self.kind},
+        )
+
     def to_csv(self) -> str:
         """The table as CSV text: a header ``name [unit]`` and every value as ``repr`` of its float.
 
@@ -148,7 +175,7 @@ class ResultTable:
 
 
 @dataclass(frozen=True, eq=False)
-class ScenarioResult:
+class ScenarioResult(ResultMixin):
     """What :meth:`Scenario.run` computed.
 
     Attributes
@@ -195,6 +222,30 @@ class ScenarioResult:
             "tables": {k: {"kind": t.kind, "columns": list(t.columns), "units": list(t.units),
                            "file": f"{k}.csv"} for k, t in self.tables.items()},
         }
+
+    def to_xarray(self) -> xr.Dataset:
+        """Every scalar, label and table as one :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            Each scalar a 0-d variable (its unit in ``attrs["units"]``, its
+            description as ``long_name``), each label a 0-d str variable, each
+            table's columns along its dimension (``time``, ``frequency`` or the
+            swept parameter; a column whose name is already taken is
+            ``<table>_<column>``).  attrs ``scenario`` and ``version``.
+        """
+        variables = {k: ((), s.value, s.unit, s.description) for k, s in self.scalars.items()}
+        variables.update({k: ((), str(v), "", "label") for k, v in self.labels.items() if k not in variables})
+        coords = {}
+        for name, table in self.tables.items():
+            ds = table.to_xarray()
+            coords[table.dim] = ((table.dim,), ds[table.dim].values, ds[table.dim].attrs["units"])
+            for col, var in ds.data_vars.items():
+                key = col if col not in variables and col not in coords else f"{name}_{col}"
+                variables[key] = ((table.dim,), var.values, var.attrs["units"])
+        return dataset(variables, coords=coords,
+                       attrs={"result": "ScenarioResult", "scenario": self.scenario.name, "version": self.version})
 
     def to_json(self) -> str:
         """:meth:`summary` as JSON text (floats exactly, by ``repr``).
