@@ -28,7 +28,7 @@ road = ss.ISO8608Road("C", seed=1)
 grid = {"suspension_damping": np.linspace(200.0, 3000.0, 8),
         "suspension_stiffness": np.linspace(0.6, 1.6, 6) * car.suspension_stiffness}
 ds = ss.sweep(car.replace, grid, road=road, speed=10.0, metrics=["a_w", "tire_load_rms"],
-              method="spectral", progress=False)
+              domain="spectral", progress=False)
 print(ds[["a_w", "tire_load_rms"]])
 
 # %%
@@ -51,7 +51,7 @@ print(f"{front.sizes['design']} of {ds['a_w'].size} designs are on the front")
 # stays under 9.2 % of the static load: the limit binds, so the optimum sits on
 # it, a little stiffer in damping than the unconstrained optimum.
 res = ss.optimize(car.replace, {"suspension_damping": (200.0, 3000.0)}, objective="a_w",
-                  constraints={"tire_load_rms": 0.092}, road=road, speed=10.0, method="spectral")
+                  constraints={"tire_load_rms": 0.092}, road=road, speed=10.0, domain="spectral")
 print(res.message, res.parameters, {k: round(float(v), 4) for k, v in res.metrics.items()})
 ax = pareto(ds, x="a_w", y="tire_load_rms", front=front, chosen=res)
 ax.axhline(0.092, color="k", ls=":", lw=0.8, label="tire load limit")

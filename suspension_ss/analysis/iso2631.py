@@ -353,42 +353,55 @@ def weighting(name: str, *, band_limiting: bool = True) -> control.TransferFunct
     return control.tf(num / den[0], den / den[0], inputs="a", outputs="a_w", name=p.name)
 
 
-def weighting_factor(name: str, f_hz, *, band_limiting: bool = True):
+def weighting_factor(name: str, f=None, *, band_limiting: bool = True, f_hz=None):
     """Magnitude ``|W(j 2 pi f)|`` of weighting *name* (the standard's "weighting factor").
 
     Parameters
     ----------
     name : str
         One of :data:`WEIGHTINGS`.
-    f_hz : float or array_like
+    f : float or array_like
         Frequencies (Hz), finite and non-negative.
     band_limiting : bool, optional
         Include the band-limiting filters (default, as in the standard's tables).
+    f_hz : float or array_like, optional
+        Deprecated name of *f* (a FutureWarning): ``f`` is in Hz everywhere.
 
     Returns
     -------
     float or numpy.ndarray
-        The factor at each frequency, same shape as *f_hz* (a float for a scalar).
+        The factor at each frequency, same shape as *f* (a float for a scalar).
 
     Raises
     ------
     InvalidParameterError
         For an unknown weighting name, or frequencies that are negative or not finite.
     ParameterTypeError
-        For a name that is not a str, non-numeric frequencies, or a
-        *band_limiting* that is not ``True`` or ``False``.
+        For a name that is not a str, non-numeric or missing frequencies (or
+        both *f* and *f_hz*), or a *band_limiting* that is not ``True`` or ``False``.
 
     Examples
     --------
     >>> round(weighting_factor("Wk", 1.0), 3), round(weighting_factor("Wd", 1.0), 3)
     (0.482, 1.011)
     """
+    if f_hz is not None:
+        if f is not None:
+            raise ParameterTypeError(
+                f"f={describe(f)} and f_hz={describe(f_hz)} were both given: f_hz is the old name of f (Hz); pass f"
+            )
+        warnings.warn("weighting_factor(f_hz=) is renamed f= (Hz); f_hz= will be removed", FutureWarning,
+                      stacklevel=2)
+        f = f_hz
+    if f is None:
+        raise ParameterTypeError("weighting_factor needs the frequencies f (Hz), e.g. weighting_factor('Wk', 1.0)")
+    given = f
     p = _parameters(name)
     band_limiting = boolean(band_limiting, "band_limiting")
-    f = _real_array(f_hz, "f_hz")
+    f = _real_array(given, "f")
     if not np.all(np.isfinite(f)) or np.any(f < 0):
         raise InvalidParameterError(
-            f"f_hz must be finite and non-negative (Hz), got {describe(f_hz)}; pass frequencies >= 0"
+            f"f must be finite and non-negative (Hz), got {describe(given)}; pass frequencies >= 0"
         )
     s = 2j * math.pi * f
     h = np.ones_like(s)

@@ -626,7 +626,7 @@ class Scenario:
         builder = functools.partial(_sweep_builder, cls, self.car.to_dict(), zeta)
         method = s.get("method", "spectral" if isinstance(self.road, ISO8608Road) else "time")
         ds = sweep(builder, {s["parameter"]: list(s["values"])}, road=self.road, speed=self.speed,
-                   metrics=list(s["metrics"]), method=method, t=self.t if method == "time" else None,
+                   metrics=list(s["metrics"]), domain=method, t=self.t if method == "time" else None,
                    progress=False)
         x = np.asarray(s["values"], float)
         cols, units = [x], [s["unit"]]

@@ -12,12 +12,13 @@ every batch (:class:`PrecomputedRoad`), giving exactly the signals
 :func:`~suspension_ss.simulate` would compute, so each cell equals the design
 simulated alone.  Before the batches run, the first design is built and
 evaluated alone in the calling process, so bad inputs (a time grid too short
-for the ISO 2631 metrics, a road without a PSD for ``method="spectral"``, an
+for the ISO 2631 metrics, a road without a PSD for ``domain="spectral"``, an
 output the model lacks) raise their own typed errors at once.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -45,6 +46,7 @@ __all__ = [
     "collect",
     "failure_error",
     "format_params",
+    "check_domain",
     "check_method",
     "check_batch_size",
     "check_seed",
@@ -182,6 +184,46 @@ def check_method(method) -> str:
     return method
 
 
+def check_domain(domain, method=None, where: str = "sweep") -> str:
+    """The evaluation domain of a sweep, from *domain* or the deprecated *method*.
+
+    ``method`` names a time-domain solver everywhere else in the package
+    (:func:`~suspension_ss.simulate`'s ``"recursive"``, ``"lsim"``,
+    ``"convolution"``), so the sweeps' choice between a simulation and a
+    spectral evaluation is ``domain``; ``method=`` still works with a FutureWarning.
+
+    Parameters
+    ----------
+    domain : str or None
+        ``"time"`` (the default, for ``None``) or ``"spectral"``.
+    method : str or None
+        The deprecated name of *domain*.
+    where : str
+        The function's name, for the messages.
+
+    Returns
+    -------
+    str
+    """
+    if method is not None:
+        if domain is not None:
+            raise InvalidParameterError(
+                f"domain={describe(domain)} and method={describe(method)} were both given to {where}: method= is "
+                "the old name of domain=; pass domain= only"
+            )
+        warnings.warn(f"{where}(method=) is renamed domain= ('time' or 'spectral'; method names a solver of "
+                      "simulate elsewhere); method= will be removed", FutureWarning, stacklevel=3)
+        domain = method
+    if domain is None:
+        return "time"
+    if not isinstance(domain, str) or domain not in METHODS:
+        raise InvalidParameterError(
+            f"domain={describe(domain)}: expected 'time' (simulated response over the road) or 'spectral' "
+            "(stationary response to the road's PSD)"
+        )
+    return domain
+
+
 def check_batch_size(batch_size) -> int:
     """Validate the batch size.
 
@@ -243,7 +285,7 @@ def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
     speed : float, quantity, str or callable
         The speed.
     t : array_like or None
-        The time grid (required for ``method="time"``, unused for ``"spectral"``).
+        The time grid (required for ``domain="time"``, unused for ``"spectral"``).
     method : {"time", "spectral"}
         The evaluation method.
     metrics : tuple of Metric
@@ -256,8 +298,8 @@ def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
     if method == "time":
         if t is None:
             raise InvalidParameterError(
-                "t=None: method='time' simulates the designs and needs a time grid, e.g. "
-                "t=numpy.linspace(0, 20, 20001); or use method='spectral' for a random road"
+                "t=None: domain='time' simulates the designs and needs a time grid, e.g. "
+                "t=numpy.linspace(0, 20, 20001); or use domain='spectral' for a random road"
             )
         t = time_grid(t)
         roads = tuple(prepare_road(r, speed, t) for r in roads)
@@ -430,13 +472,13 @@ def run_attrs(road, speed, method: str, job: Job, builder, batch_size: int) -> d
     -------
     dict
         ``road`` (its repr), ``speed`` (m/s, or the repr of a speed profile), ``speed_units``,
-        ``method``, ``t`` (the time grid, s; ``method="time"`` only), ``builder`` and ``batch_size``.
+        ``domain``, ``t`` (the time grid, s; ``domain="time"`` only), ``builder`` and ``batch_size``.
     """
     if callable(speed) and not isinstance(speed, str):
         speed_attr = repr(speed)
     else:
         speed_attr = to_si(speed, "speed", "speed")
-    attrs = {"road": repr(road), "speed": speed_attr, "speed_units": "m/s", "method": method,
+    attrs = {"road": repr(road), "speed": speed_attr, "speed_units": "m/s", "domain": method,
              "builder": builder_name(builder), "batch_size": batch_size}
     if job.t is not None:
         attrs["t"] = job.t
@@ -469,8 +511,8 @@ def _check_names(axes, metrics) -> None:
             )
 
 
-def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, executor=None,
-          progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE) -> xr.Dataset:
+def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=None, executor=None,
+          progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE, method: str | None = None) -> xr.Dataset:
     """Evaluate every design of a parameter grid, in stacks, and collect the metrics.
 
     Parameters
@@ -490,23 +532,23 @@ def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, 
         (``{"zeta": [(0.3, 0.1), (0.5, 0.15)]}``).  Separate axes combine as an
         outer product (the last varying fastest).
     road : RoadProfile, callable, array_like or mapping
-        As for :func:`~suspension_ss.simulate` with ``method="time"``; an
+        As for :func:`~suspension_ss.simulate` with ``domain="time"``; an
         :class:`~suspension_ss.ISO8608Road` (or anything with a PSD) for
-        ``method="spectral"``.
+        ``domain="spectral"``.
     speed : float, quantity or str
-        Vehicle speed (m/s, or e.g. ``"10 m/s"``); a callable ``v(t)`` for ``method="time"`` only.
+        Vehicle speed (m/s, or e.g. ``"10 m/s"``); a callable ``v(t)`` for ``domain="time"`` only.
     metrics : str, callable, Metric, or a sequence or mapping of them
         Named metrics (see :mod:`suspension_ss.sweeps.metrics`: ``"a_w"``,
         ``"vdv"``, ``"mtvv"``, ``"crest_factor"``, ``"tire_load_rms"``,
         ``"tire_load_min"``, ``"lift_off_time"``, ``"travel_peak"``,
         ``"travel_rms"``) or callables ``f(response) -> array over designs``.
-    method : {"time", "spectral"}
+    domain : {"time", "spectral"}
         ``"time"`` (default): simulate each batch over *road* on *t*;
         ``"spectral"``: the stationary response to the road's PSD
         (:func:`~suspension_ss.analysis.spectral.spectral_response`), r.m.s.
         metrics only, far faster.
     t : array_like, optional
-        Uniform time grid (s) for ``method="time"``; unused by ``"spectral"``.
+        Uniform time grid (s) for ``domain="time"``; unused by ``"spectral"``.
     executor : None, "processes", "dask", concurrent.futures.Executor or dask.distributed.Client
         ``None`` (default) runs the batches one after the other in this process;
         ``"processes"`` over a process pool of 2 workers; ``"dask"`` on a
@@ -517,6 +559,9 @@ def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, 
         stderr is not a terminal).
     batch_size : int
         Designs per stack (default 256).
+    method : str, optional
+        Deprecated name of *domain* (a FutureWarning): ``method`` names a solver
+        of :func:`~suspension_ss.simulate` everywhere else.
 
     Returns
     -------
@@ -525,15 +570,15 @@ def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, 
         ``units`` attribute for a quantity axis; a tuple axis has an integer
         dimension and a ``<name>_value`` coordinate holding the tuples), one
         variable per metric with ``units`` and ``long_name`` attributes, and
-        the attributes ``road``, ``speed`` (m/s), ``method``, ``t`` (the time
-        grid, ``method="time"`` only), ``builder`` and ``batch_size``.
+        the attributes ``road``, ``speed`` (m/s), ``domain``, ``t`` (the time
+        grid, ``domain="time"`` only), ``builder`` and ``batch_size``.
 
     Raises
     ------
     InvalidParameterError
         For an empty grid or axis, a parameter the builder does not take, an
         unknown metric, a metric needing an output the model lacks or a time
-        history with ``method="spectral"``, a bad time grid, speed or road, or
+        history with ``domain="spectral"``, a bad time grid, speed or road, or
         a *batch_size* below 1.
     ParameterTypeError
         For a builder that is not callable or returns no model, a grid or metric
@@ -560,11 +605,11 @@ def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, 
     >>> import suspension_ss as ss
     >>> car = ss.QuarterCar.mini_baja().replace(linkage=None, zeta=None)
     >>> ds = sweep(car.replace, {"suspension_damping": [300.0, 600.0, 900.0]}, road=ss.ISO8608Road("C", seed=1),
-    ...            speed=10.0, metrics=["a_w", "tire_load_rms"], method="spectral", progress=False)
-    >>> ds["a_w"].dims, ds.attrs["method"]
+    ...            speed=10.0, metrics=["a_w", "tire_load_rms"], domain="spectral", progress=False)
+    >>> ds["a_w"].dims, ds.attrs["domain"]
     (('suspension_damping',), 'spectral')
     """
-    method = check_method(method)
+    method = check_domain(domain, method, "sweep")  # the evaluation domain, "time" or "spectral"
     batch_size = check_batch_size(batch_size)
     progress = boolean(progress, "progress")
     axes = parse_grid(grid)

@@ -97,7 +97,7 @@ class Job:
     speed : object
         As for :func:`~suspension_ss.simulate`.
     t : numpy.ndarray or None
-        The time grid (``method="time"``).
+        The time grid (``domain="time"``).
     method : {"time", "spectral"}
         How the designs are evaluated.
     metrics : tuple of Metric

@@ -17,12 +17,12 @@ name               output                 unit      value
 ``travel_rms``     ``suspension_travel``  m         r.m.s. suspension travel
 =================  =====================  ========  ===============================================================
 
-With ``method="time"`` they come from a simulated response (the ISO 2631
+With ``domain="time"`` they come from a simulated response (the ISO 2631
 values after the weighting's settling time, :func:`~suspension_ss.iso2631.settling_time`;
 the road-holding and working-space values over the whole record, as
 :func:`~suspension_ss.analysis.ride.road_holding` and
 :func:`~suspension_ss.analysis.ride.working_space` give them).  With
-``method="spectral"`` only the r.m.s. metrics exist -- ``a_w`` (``Wk``-weighted
+``domain="spectral"`` only the r.m.s. metrics exist -- ``a_w`` (``Wk``-weighted
 r.m.s. of the acceleration PSD), ``tire_load_rms`` and ``travel_rms`` -- from
 :func:`~suspension_ss.analysis.spectral.spectral_response`; peaks, doses and
 times need a time history.
@@ -34,9 +34,9 @@ rotations) read through the output's displacement row.  For the quarter car
 that is ``(m_s + m_u) g``.
 
 A user metric is a callable ``f(response) -> array over designs``, given the
-:class:`~suspension_ss.SimulationResponse` of the stack (``method="time"``) or
+:class:`~suspension_ss.SimulationResponse` of the stack (``domain="time"``) or
 its :class:`~suspension_ss.analysis.spectral.SpectralResponse`
-(``method="spectral"``); wrap it in :class:`Metric` to give it a unit and the
+(``domain="spectral"``); wrap it in :class:`Metric` to give it a unit and the
 outputs it needs.
 """
 
@@ -79,8 +79,8 @@ class Metric:
         The name of the dataset variable.
     function : callable, optional
         ``function(response) -> array of shape (n_designs,)``; *response* is the
-        stack's SimulationResponse (``method="time"``) or SpectralResponse
-        (``method="spectral"``).  ``None`` for the named metrics, which use their
+        stack's SimulationResponse (``domain="time"``) or SpectralResponse
+        (``domain="spectral"``).  ``None`` for the named metrics, which use their
         own implementations.
     units : str
         Unit of the values (the variable's ``units`` attribute); ``""`` for a ratio.
@@ -357,7 +357,7 @@ def resolve_metrics(metrics, method: str) -> tuple[Metric, ...]:
     ------
     InvalidParameterError
         For an unknown or repeated name, no metric at all, or a named metric that
-        has no spectral form with ``method="spectral"``.
+        has no spectral form with ``domain="spectral"``.
     ParameterTypeError
         For an entry that is neither a name, a callable nor a Metric.
     """
@@ -382,7 +382,7 @@ def resolve_metrics(metrics, method: str) -> tuple[Metric, ...]:
         for m in resolved:
             if not m.spectral:
                 raise InvalidParameterError(
-                    f"metric {m.name!r} needs a time history: use method='time', or with method='spectral' "
+                    f"metric {m.name!r} needs a time history: use domain='time', or with domain='spectral' "
                     f"choose among {spectral} (or a callable of the SpectralResponse)"
                 )
     return tuple(resolved)

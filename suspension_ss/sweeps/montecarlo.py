@@ -41,7 +41,7 @@ from ..units import unit_registry
 from .core import (
     DEFAULT_BATCH_SIZE,
     check_batch_size,
-    check_method,
+    check_domain,
     check_seed,
     collect,
     failure_error,
@@ -307,8 +307,9 @@ def _summary(samples: xr.Dataset, metrics, confidence: float) -> xr.Dataset:
 
 
 def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=None, speed, metrics,
-                method: str = "time", t=None, n=None, seed=0, confidence: float = 0.95, executor=None,
-                progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE) -> MonteCarloResult:
+                domain: str | None = None, t=None, n=None, seed=0, confidence: float = 0.95, executor=None,
+                progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE,
+                method: str | None = None) -> MonteCarloResult:
     """Metrics over random-road realisations and normal scatter of the parameters.
 
     Parameters
@@ -328,16 +329,16 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
         ``range(8)``.  Each must be distinct: a repeated seed would count one road twice.
     road_factory : callable, optional
         ``road_factory(seed)`` returning the road of one realisation; default
-        :func:`default_road` (ISO 8608 class C).  With ``method="spectral"`` only
+        :func:`default_road` (ISO 8608 class C).  With ``domain="spectral"`` only
         the road's PSD matters: every seed gives the same values.
     speed : float, quantity or str
         Vehicle speed.
     metrics : str, callable, Metric, or a sequence or mapping of them
         As for :func:`~suspension_ss.sweep`.
-    method : {"time", "spectral"}
-        As for :func:`~suspension_ss.sweep`.
+    domain : {"time", "spectral"}
+        As for :func:`~suspension_ss.sweep` (default ``"time"``).
     t : array_like, optional
-        Time grid for ``method="time"``.
+        Time grid for ``domain="time"``.
     n : int, optional
         Parameter draws per road (default 32 with tolerances, 1 without).
     seed : int or None
@@ -350,6 +351,9 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
         Progress bar over the batches.
     batch_size : int
         Designs per stack.
+    method : str, optional
+        Deprecated name of *domain* (a FutureWarning): ``method`` names a solver
+        of :func:`~suspension_ss.simulate` everywhere else.
 
     Returns
     -------
@@ -376,12 +380,12 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
     >>> import suspension_ss as ss
     >>> base = ss.QuarterCar.mini_baja().replace(linkage=None, zeta=None)
     >>> res = monte_carlo(base.replace, {"suspension_damping": 700.0}, tolerances={"suspension_damping": "10%"},
-    ...                   seeds=[0], speed=10.0, metrics=["a_w"], method="spectral", n=16, progress=False)
+    ...                   seeds=[0], speed=10.0, metrics=["a_w"], domain="spectral", n=16, progress=False)
     >>> lo, hi = res.interval("a_w")
     >>> res.n_samples, bool(lo < res.mean("a_w") < hi)
     (16, True)
     """
-    method = check_method(method)
+    method = check_domain(domain, method, "monte_carlo")  # the evaluation domain, "time" or "spectral"
     batch_size = check_batch_size(batch_size)
     progress = boolean(progress, "progress")
     seed = check_seed(seed)

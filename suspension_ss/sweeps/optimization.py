@@ -38,7 +38,7 @@ from .._quantity import is_quantity
 from .._xarray import ResultMixin
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, UnitError, describe
 from ..units import unit_registry
-from .core import check_batch_size, check_method, check_seed, collect, failure_error, make_job, probe
+from .core import check_batch_size, check_domain, check_seed, collect, failure_error, make_job, probe
 from .errors import ModalRatioWarning
 from .executors import as_model, make_batches, reissue_warnings, run
 from .grid import EncodedQuantity, check_names, decode_params
@@ -466,9 +466,9 @@ def _modal_check(builder, params) -> None:
             "with zeta=None), or narrow the bounds", ModalRatioWarning, stacklevel=3)
 
 
-def optimize(builder, bounds, *, objective, constraints=None, road, speed, method: str = "time", t=None,
+def optimize(builder, bounds, *, objective, constraints=None, road, speed, domain: str | None = None, t=None,
              optimizer: str = "SLSQP", x0=None, maximize: bool = False, options=None, polish: bool = True,
-             seed=0, batch_size: int = 256) -> OptimizationResult:
+             seed=0, batch_size: int = 256, method: str | None = None) -> OptimizationResult:
     """The design within *bounds* that minimises a metric, subject to bounds on other metrics.
 
     Parameters
@@ -487,10 +487,10 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
         As for :func:`~suspension_ss.sweep`.
     speed : float, quantity or str
         As for :func:`~suspension_ss.sweep`.
-    method : {"time", "spectral"}
-        How designs are evaluated, as for :func:`~suspension_ss.sweep`.
+    domain : {"time", "spectral"}
+        How designs are evaluated, as for :func:`~suspension_ss.sweep` (default ``"time"``).
     t : array_like, optional
-        Time grid for ``method="time"``.
+        Time grid for ``domain="time"``.
     optimizer : str
         One of :data:`OPTIMIZERS`: a :func:`scipy.optimize.minimize` method
         (default ``"SLSQP"``) or ``"differential_evolution"``.
@@ -507,6 +507,9 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
         Seed of differential evolution (checked whatever the optimiser).
     batch_size : int
         Largest stack, at least 1.
+    method : str, optional
+        Deprecated name of *domain* (a FutureWarning): ``method`` names a solver
+        of :func:`~suspension_ss.simulate` everywhere else.
 
     Returns
     -------
@@ -540,11 +543,11 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
     >>> import suspension_ss as ss
     >>> car = ss.QuarterCar.mini_baja().replace(linkage=None, zeta=None)
     >>> res = optimize(car.replace, {"suspension_damping": (200.0, 3000.0)}, objective="a_w",
-    ...                road=ss.ISO8608Road("C", seed=1), speed=10.0, method="spectral")
+    ...                road=ss.ISO8608Road("C", seed=1), speed=10.0, domain="spectral")
     >>> res.success, 400 < res.parameters["suspension_damping"] < 1500
     (True, True)
     """
-    method = check_method(method)
+    method = check_domain(domain, method, "optimize")  # the evaluation domain, "time" or "spectral"
     batch_size = check_batch_size(batch_size)
     seed = check_seed(seed)
     maximize = boolean(maximize, "maximize")

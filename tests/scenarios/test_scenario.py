@@ -67,7 +67,7 @@ def test_damping_sweep_scenario_equals_sweep():
     car = ss.QuarterCar(300, 40, 2e4, 2e5, 1500.0)
     values = [500.0, 1000.0, 1500.0, 2000.0, 3000.0, 4000.0]
     ds = ss.sweep(car.replace, {"suspension_damping": values}, road=ISO8608Road("C", seed=2), speed=20.0,
-                  metrics=["a_w", "tire_load_rms", "travel_rms"], method="spectral", progress=False)
+                  metrics=["a_w", "tire_load_rms", "travel_rms"], domain="spectral", progress=False)
     np.testing.assert_array_equal(result.tables["sweep"].column("a_w"), ds["a_w"].values)
     assert result.scalars["sweep_a_w_min"].value == ds["a_w"].values.min()
 

@@ -40,7 +40,7 @@ def test_time_samples_equal_each_design_alone_and_the_statistics_are_right(t):
 
 def test_draws_are_reproducible_and_scatter_as_asked(base):
     kwargs = dict(tolerances={"suspension_damping": 70.0}, seeds=[0], speed=10.0, metrics=["a_w"],
-                  method="spectral", n=200, progress=False)
+                  domain="spectral", n=200, progress=False)
     a = monte_carlo(base.replace, {"suspension_damping": 700.0}, seed=5, **kwargs)
     b = monte_carlo(base.replace, {"suspension_damping": 700.0}, seed=5, **kwargs)
     np.testing.assert_array_equal(a.samples["a_w"].values, b.samples["a_w"].values)
@@ -55,7 +55,7 @@ def test_road_variability_only(base, t_modal, modal_car):
 
 
 def test_bad_inputs(base):
-    kwargs = dict(speed=10.0, metrics=["a_w"], method="spectral", progress=False)
+    kwargs = dict(speed=10.0, metrics=["a_w"], domain="spectral", progress=False)
     with pytest.raises(InvalidParameterError, match="tolerances names \\['tire_damping'\\]"):
         monte_carlo(base.replace, {"suspension_damping": 700.0}, tolerances={"tire_damping": 1.0}, **kwargs)
     with pytest.raises(InvalidParameterError, match="seeds is empty"):
@@ -71,7 +71,7 @@ def test_bad_inputs(base):
 def test_failing_draw_keeps_the_completed_samples(flaky):
     with pytest.raises(SweepError, match="no damper that stiff") as info:
         monte_carlo(flaky, {"suspension_damping": 1000.0}, tolerances={"suspension_damping": "30%"}, seeds=[0],
-                    speed=10.0, metrics=["a_w"], method="spectral", n=40, batch_size=5, seed=4, progress=False)
+                    speed=10.0, metrics=["a_w"], domain="spectral", n=40, batch_size=5, seed=4, progress=False)
     partial = info.value.partial
     done = partial["completed"].values.ravel()
     assert done[:15].all() and not done[15:].any()  # draw 15 is the first above 1500 N s/m (seed 4)
@@ -89,5 +89,5 @@ def test_plain_string_nominals_reach_the_builder_as_strings(base):
         return base.replace(suspension_damping=suspension_damping)
 
     monte_carlo(build, {"suspension_damping": "700 N s/m", "label": "C"}, seeds=[0], speed=10.0,
-                metrics=["a_w"], method="spectral", progress=False)
+                metrics=["a_w"], domain="spectral", progress=False)
     assert seen and all(label == "C" and isinstance(label, str) for label in seen)

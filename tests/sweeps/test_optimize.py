@@ -22,7 +22,7 @@ def _best_feasible_cell(ds, objective, constraint, limit):
 def spectral_grid(base, road):
     return sweep(base.replace, {"suspension_damping": np.linspace(200.0, 3000.0, 15),
                                 "suspension_stiffness": np.linspace(6e3, 20e3, 15)},
-                 road=road, speed=10.0, metrics=["a_w", "travel_rms"], method="spectral", progress=False)
+                 road=road, speed=10.0, metrics=["a_w", "travel_rms"], domain="spectral", progress=False)
 
 
 @pytest.mark.parametrize("optimizer", ["SLSQP", "COBYLA", pytest.param("differential_evolution",
@@ -31,7 +31,7 @@ def test_converges_to_the_best_grid_cell_and_meets_the_constraint(spectral_grid,
     best, best_value = _best_feasible_cell(spectral_grid, "a_w", "travel_rms", LIMIT)
     options = {"maxiter": 15, "popsize": 6} if optimizer == "differential_evolution" else None
     res = optimize(base.replace, BOUNDS, objective="a_w", constraints={"travel_rms": LIMIT}, road=road,
-                   speed=10.0, method="spectral", optimizer=optimizer, options=options)
+                   speed=10.0, domain="spectral", optimizer=optimizer, options=options)
     assert res.success and res.feasible, res.message
     for name, (lo, hi) in BOUNDS.items():
         spacing = (hi - lo) / 14
@@ -70,7 +70,7 @@ def test_bounds_with_units_give_quantities_to_the_builder(base, road, ureg):
         return base.replace(suspension_damping=suspension_damping)
 
     res = optimize(build, {"suspension_damping": ("1 lbf s/in", "15 lbf s/in")}, objective="a_w", road=road,
-                   speed=10.0, method="spectral")
+                   speed=10.0, domain="spectral")
     assert all(hasattr(v, "units") for v in seen)
     assert res.units == {"suspension_damping": f"{ureg('lbf s/in').units:~}"}
     assert res.parameters["suspension_damping"].m_as("lbf s/in") == pytest.approx(res.x[0])
@@ -82,13 +82,13 @@ def test_warns_when_the_optimum_modal_ratios_cannot_be_built(modal_car, road):
 
     with pytest.warns(ModalRatioWarning, match="cannot be built with the car's damper"):
         res = optimize(build, {"zeta_body": (0.2, 0.9)}, objective="travel_rms", road=road, speed=10.0,
-                       method="spectral")
+                       domain="spectral")
     assert 0.3 < res.parameters["zeta_body"] < 0.9  # above the 0.25 or so the damper can give the body mode
 
 
 def test_maximize(base, road):
     res = optimize(base.replace, {"suspension_damping": (200.0, 3000.0)}, objective="travel_rms", maximize=True,
-                   road=road, speed=10.0, method="spectral")
+                   road=road, speed=10.0, domain="spectral")
     assert res.parameters["suspension_damping"] == pytest.approx(200.0)
 
 
@@ -105,7 +105,7 @@ def test_maximize(base, road):
 ])
 def test_bad_inputs(base, road, kwargs, error, match):
     args = dict(bounds={"suspension_damping": (200.0, 3000.0)}, objective="a_w", road=road, speed=10.0,
-                method="spectral")
+                domain="spectral")
     args.update(kwargs)
     with pytest.raises(error, match=match):
         optimize(base.replace, args.pop("bounds"), **args)
@@ -114,7 +114,7 @@ def test_bad_inputs(base, road, kwargs, error, match):
 def test_builder_failing_at_an_evaluated_point(flaky, road):
     with pytest.raises(SweepError, match="no damper that stiff") as info:
         optimize(flaky, {"suspension_damping": (200.0, 3000.0)}, objective="travel_rms", road=road, speed=10.0,
-                 method="spectral", x0={"suspension_damping": 1000.0})
+                 domain="spectral", x0={"suspension_damping": 1000.0})
     assert info.value.partial.sizes["evaluation"] >= 1
 
 
@@ -122,7 +122,7 @@ def test_failed_optimisation_partial_has_the_completed_mask(flaky, road):
     # fixed: SweepError.completed reads partial["completed"], which the optimisation history lacked (a raw KeyError)
     with pytest.raises(SweepError) as info:
         optimize(flaky, {"suspension_damping": (200.0, 3000.0)}, objective="travel_rms", road=road, speed=10.0,
-                 method="spectral", x0={"suspension_damping": 1000.0})
+                 domain="spectral", x0={"suspension_damping": 1000.0})
     err = info.value
     done = err.completed.values
     assert done.dtype == bool and done.shape == (err.partial.sizes["evaluation"],)

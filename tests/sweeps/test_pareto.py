@@ -61,7 +61,7 @@ def test_nan_cells_are_left_out(synthetic):
 def test_front_of_a_sweep_is_non_dominated(base, road):
     ds = sweep(base.replace, {"suspension_damping": np.linspace(200, 3000, 8),
                               "suspension_stiffness": np.linspace(6e3, 20e3, 6)},
-               road=road, speed=10.0, metrics=["a_w", "tire_load_rms", "travel_rms"], method="spectral",
+               road=road, speed=10.0, metrics=["a_w", "tire_load_rms", "travel_rms"], domain="spectral",
                progress=False)
     front = pareto_front(ds, minimize=["a_w", "tire_load_rms"])
     pts = np.stack([ds["a_w"].values.ravel(), ds["tire_load_rms"].values.ravel()], axis=1)

@@ -13,7 +13,7 @@ from suspension_ss.sweeps import optimize, pareto_front, sweep
 def ds(base, road):
     return sweep(base.replace, {"suspension_damping": np.linspace(200, 2000, 5),
                                 "suspension_stiffness": np.linspace(8e3, 16e3, 4)},
-                 road=road, speed=10.0, metrics=["a_w", "tire_load_rms", "travel_rms"], method="spectral",
+                 road=road, speed=10.0, metrics=["a_w", "tire_load_rms", "travel_rms"], domain="spectral",
                  progress=False)
 
 
@@ -26,7 +26,7 @@ def test_carpet_in_the_metric_plane(ds):
 
 def test_carpet_in_the_parameter_plane_with_the_chosen_design(ds, base, road):
     res = optimize(base.replace, {"suspension_damping": (200.0, 2000.0), "suspension_stiffness": (8e3, 16e3)},
-                   objective="a_w", road=road, speed=10.0, method="spectral")
+                   objective="a_w", road=road, speed=10.0, domain="spectral")
     fig, ax = plt.subplots()
     out = carpet(ds, x="suspension_damping", y="suspension_stiffness", metric="a_w", ax=ax, chosen=res)
     assert out is ax

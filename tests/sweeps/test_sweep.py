@@ -78,8 +78,8 @@ def test_dask_local_cluster_equals_serial_bit_for_bit(serial, base, grid, road, 
 def test_spectral_cells_equal_the_spectral_response_alone(base, road):
     grid = {"suspension_damping": [300.0, 900.0], "suspension_stiffness": [8e3, 11e3, 15e3]}
     ds = sweep(base.replace, grid, road=road, speed=10.0, metrics=["a_w", "tire_load_rms", "travel_rms"],
-               method="spectral", batch_size=4, progress=False)
-    assert ds.attrs["method"] == "spectral" and "t" not in ds.attrs
+               domain="spectral", batch_size=4, progress=False)
+    assert ds.attrs["domain"] == "spectral" and "t" not in ds.attrs
     for cs in grid["suspension_damping"]:
         for ks in grid["suspension_stiffness"]:
             car = base.replace(suspension_damping=cs, suspension_stiffness=ks)
@@ -96,7 +96,7 @@ def test_dataset_layout(serial, ureg, t):
     assert serial["suspension_damping"].attrs["units"] == f"{ureg('N s/m').units:~}"
     assert serial["a_w"].attrs["units"] == "m/s^2" and serial["travel_peak"].attrs["units"] == "m"
     assert serial["tire_load_rms"].attrs["units"] == ""
-    assert serial.attrs["method"] == "time" and serial.attrs["speed"] == 10.0
+    assert serial.attrs["domain"] == "time" and serial.attrs["speed"] == 10.0
     assert "ISO8608Road" in serial.attrs["road"]
     np.testing.assert_array_equal(serial.attrs["t"], t)
     assert "completed" not in serial
@@ -168,7 +168,7 @@ class FakeTerminal(io.StringIO):
 def test_progress_bar_over_batches_on_a_terminal(base, road, monkeypatch):
     fake = FakeTerminal()
     monkeypatch.setattr(sys, "stderr", fake)
-    kwargs = dict(road=road, speed=10.0, metrics=["a_w"], method="spectral", batch_size=1)
+    kwargs = dict(road=road, speed=10.0, metrics=["a_w"], domain="spectral", batch_size=1)
     sweep(base.replace, {"suspension_damping": [400.0, 800.0, 1200.0]}, **kwargs)
     assert "sweep" in fake.getvalue() and "3/3" in fake.getvalue()
     quiet = FakeTerminal()
@@ -179,7 +179,7 @@ def test_progress_bar_over_batches_on_a_terminal(base, road, monkeypatch):
 
 def test_no_progress_bar_when_stderr_is_not_a_terminal(base, road, capsys):
     sweep(base.replace, {"suspension_damping": [400.0, 800.0]}, road=road, speed=10.0, metrics=["a_w"],
-          method="spectral", batch_size=1, progress=True)
+          domain="spectral", batch_size=1, progress=True)
     assert capsys.readouterr().err == ""
 
 
@@ -195,7 +195,7 @@ def test_no_progress_bar_when_stderr_is_not_a_terminal(base, road, capsys):
 ])
 def test_bad_grids(base, road, grid, error, match):
     with pytest.raises(error, match=match):
-        sweep(base.replace, grid, road=road, speed=10.0, metrics=["a_w"], method="spectral", progress=False)
+        sweep(base.replace, grid, road=road, speed=10.0, metrics=["a_w"], domain="spectral", progress=False)
 
 
 def test_unknown_parameter_of_a_plain_function_builder(road):
@@ -203,10 +203,10 @@ def test_unknown_parameter_of_a_plain_function_builder(road):
         return ss.QuarterCar(80, 4, 11e3, 130e3, suspension_damping)
 
     with pytest.raises(InvalidParameterError, match="'tire_damping', which is not a parameter of the builder"):
-        sweep(build, {"tire_damping": [1.0]}, road=road, speed=10.0, metrics="a_w", method="spectral")
+        sweep(build, {"tire_damping": [1.0]}, road=road, speed=10.0, metrics="a_w", domain="spectral")
     with pytest.raises(InvalidParameterError, match="needs the parameter 'suspension_damping'"):
         sweep(lambda suspension_damping, k: build(suspension_damping), {"k": [1.0]}, road=road, speed=10.0,
-              metrics="a_w", method="spectral")
+              metrics="a_w", domain="spectral")
 
 
 @pytest.mark.parametrize("metrics, match", [
@@ -218,39 +218,39 @@ def test_unknown_parameter_of_a_plain_function_builder(road):
 def test_bad_metrics(base, road, metrics, match):
     with pytest.raises(InvalidParameterError, match=match):
         sweep(base.replace, {"suspension_damping": [700.0]}, road=road, speed=10.0, metrics=metrics,
-              method="spectral")
+              domain="spectral")
 
 
 def test_time_history_metrics_are_refused_by_the_spectral_method(base, road):
     with pytest.raises(InvalidParameterError, match="'vdv' needs a time history"):
         sweep(base.replace, {"suspension_damping": [700.0]}, road=road, speed=10.0, metrics=["vdv"],
-              method="spectral")
+              domain="spectral")
 
 
 def test_bad_time_grids_and_methods(base, road):
     grid = {"suspension_damping": [700.0]}
-    with pytest.raises(InvalidParameterError, match="method='time' simulates the designs and needs a time grid"):
+    with pytest.raises(InvalidParameterError, match="domain='time' simulates the designs and needs a time grid"):
         sweep(base.replace, grid, road=road, speed=10.0, metrics="a_w")
     with pytest.raises(InvalidParameterError, match="needs at least settle"):  # iso2631's own error, at once
         sweep(base.replace, grid, road=road, speed=10.0, metrics="a_w", t=np.linspace(0, 2, 2001))
-    with pytest.raises(InvalidParameterError, match="method='fast'"):
-        sweep(base.replace, grid, road=road, speed=10.0, metrics="a_w", method="fast")
+    with pytest.raises(InvalidParameterError, match="domain='fast'"):
+        sweep(base.replace, grid, road=road, speed=10.0, metrics="a_w", domain="fast")
     with pytest.raises(InvalidParameterError, match="batch_size=0"):
-        sweep(base.replace, grid, road=road, speed=10.0, metrics="a_w", method="spectral", batch_size=0)
+        sweep(base.replace, grid, road=road, speed=10.0, metrics="a_w", domain="spectral", batch_size=0)
 
 
 def test_bad_executors(base, road, t):
     grid = {"suspension_damping": [700.0]}
     with pytest.raises(InvalidParameterError, match="executor='threads'"):
-        sweep(base.replace, grid, road=road, speed=10.0, metrics="a_w", method="spectral", executor="threads")
+        sweep(base.replace, grid, road=road, speed=10.0, metrics="a_w", domain="spectral", executor="threads")
     with pytest.raises(ParameterTypeError, match="cannot be pickled.*module level"):
         sweep(lambda suspension_damping: base.replace(suspension_damping=suspension_damping), grid, road=road,
-              speed=10.0, metrics="a_w", method="spectral", executor="processes")
+              speed=10.0, metrics="a_w", domain="spectral", executor="processes")
 
 
 def test_builder_returning_no_model(road):
     with pytest.raises(ParameterTypeError, match=r"builder returned 3\.0.*expected a car"):
-        sweep(lambda c: 3.0, {"c": [1.0]}, road=road, speed=10.0, metrics="a_w", method="spectral")
+        sweep(lambda c: 3.0, {"c": [1.0]}, road=road, speed=10.0, metrics="a_w", domain="spectral")
 
 
 def test_missing_output(road):
@@ -259,14 +259,14 @@ def test_missing_output(road):
                                    road_inputs={"road": {"stiffness": {"body": k}}})
 
     with pytest.raises(InvalidParameterError, match="'tire_load_rms' reads output 'tire_force'"):
-        sweep(build, {"k": [100.0]}, road=road, speed=10.0, metrics=["tire_load_rms"], method="spectral")
+        sweep(build, {"k": [100.0]}, road=road, speed=10.0, metrics=["tire_load_rms"], domain="spectral")
 
 
 # ---------------------------------------------------------------- failures part-way
 @pytest.mark.parametrize("executor", [None, "processes"])
 def test_builder_raising_part_way_keeps_the_completed_cells(flaky, base, road, executor):
     grid = {"suspension_damping": [300.0, 600.0, 900.0, 1200.0, 1800.0, 2000.0]}
-    kwargs = dict(road=road, speed=10.0, metrics=["a_w", "travel_rms"], method="spectral", batch_size=2,
+    kwargs = dict(road=road, speed=10.0, metrics=["a_w", "travel_rms"], domain="spectral", batch_size=2,
                   progress=False)
     with pytest.raises(SweepError, match=r"raised RuntimeError: no damper that stiff.*suspension_damping=1800\.0") as info:
         sweep(flaky, grid, executor=executor, **kwargs)
@@ -288,7 +288,7 @@ def test_metric_returning_nan_names_the_metric_and_the_design(base, road):
 
     grid = {"suspension_damping": [300.0, 600.0, 900.0]}
     with pytest.raises(MetricError, match=r"metric 'shaky' returned nan for design 2 \(suspension_damping=900\.0\)") as info:
-        sweep(base.replace, grid, road=road, speed=10.0, metrics=["a_w", shaky], method="spectral", progress=False)
+        sweep(base.replace, grid, road=road, speed=10.0, metrics=["a_w", shaky], domain="spectral", progress=False)
     err = info.value
     assert err.metric == "shaky"
     assert err.completed.values.tolist() == [True, True, False]
@@ -299,7 +299,7 @@ def test_dask_executor_without_dask_is_a_clear_error(base, road, monkeypatch):
     monkeypatch.setattr(executors_module, "_distributed", lambda: None)  # as if the extra were missing
     with pytest.raises(InvalidParameterError, match=r"needs dask.distributed, which is not installed.*pip install"):
         sweep(base.replace, {"suspension_damping": [700.0]}, road=road, speed=10.0, metrics="a_w",
-              method="spectral", executor="dask")
+              domain="spectral", executor="dask")
 
 
 def test_warnings_of_the_batches_are_issued_once(base, road):
@@ -313,7 +313,7 @@ def test_warnings_of_the_batches_are_issued_once(base, road):
 def test_failure_in_the_first_batch_cancels_the_rest_on_a_process_pool(flaky, road):
     grid = {"suspension_damping": [1800.0, 300.0, 400.0, 500.0, 600.0, 700.0, 800.0, 900.0]}
     with pytest.raises(SweepError, match="design 0") as info:
-        sweep(flaky, grid, road=road, speed=10.0, metrics=["a_w"], method="spectral", batch_size=1,
+        sweep(flaky, grid, road=road, speed=10.0, metrics=["a_w"], domain="spectral", batch_size=1,
               executor="processes", progress=False)
     done = info.value.completed.values
     assert not done[0]
