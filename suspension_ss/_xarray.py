@@ -149,7 +149,8 @@ class ResultMixin:
             return pd.DataFrame({k: [v.values.item()] for k, v in ds.data_vars.items()})
         main = set(next(iter(ds.data_vars.values())).dims)
         keep = [k for k, v in ds.data_vars.items() if set(v.dims) <= main]
-        return ds[keep].drop_vars([c for c in ds.coords if not set(ds[c].dims) <= main]).to_dataframe()
+        sub = ds[keep]
+        return sub.drop_vars([c for c in sub.coords if not set(sub[c].dims) <= main]).to_dataframe()
 
 
 def scalars(fields: Mapping, *, attrs: Mapping | None = None) -> xr.Dataset:
