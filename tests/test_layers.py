@@ -113,3 +113,11 @@ def test_no_import_cycles():
     for module in sorted(edges):
         if module not in state:
             visit(module, [])
+
+
+def test_the_xarray_helper_sits_below_every_result():
+    """``_xarray`` (layer 3) builds every result's Dataset: it imports nothing of the package, so each
+    result module (layers 3-6) can use it."""
+    path = PACKAGE / "_xarray.py"
+    assert _layer("suspension_ss._xarray") == LAYERS["results"]
+    assert not [t for t, _, _ in _imports(path) if t.startswith("suspension_ss")]

@@ -66,4 +66,13 @@ ax.set_ylabel("body acceleration [m/s^2]")
 ax.set_title(f"Response to {err.road}", fontsize=10)
 ax.legend()
 ax.grid(True, alpha=0.3)
+
+# %%
+# As a dataset
+# ------------
+# Every result converts to an :class:`xarray.Dataset` with named dimensions and
+# the unit of each variable in its attributes (and to pandas with ``to_pandas()``):
+ds = err.to_xarray()
+print(ds["frf_max_db"].to_series().round(3))
+print(ds["output_units"].sel(output="body_accel").item())
 plt.show()
