@@ -13,7 +13,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "suspension_ss"
 
 LAYERS = {
-    "errors": 0, "units": 0, "_checks": 0, "_quantity": 0,
+    "errors": 0, "units": 0, "_checks": 0, "_quantity": 0, "_xarray": 3,
     "core": 1, "models": 2, "roads": 2, "results": 3, "vehicles": 4, "solvers": 4,
     "analysis": 5, "paper": 6, "sweeps": 6, "scenarios": 6, "plots": 7, "cli": 8, "__init__": 9, "__main__": 9,
 }
@@ -127,3 +127,9 @@ def test_pint_imported_only_at_the_units_boundary():
     assert not offenders, "pint imported outside units.py/_quantity.py: " + "; ".join(offenders)
     # the rule sees what it checks: the two boundary modules do import pint
     assert {_module_name(p) for p in _files() for t, _, _ in _imports(p) if t.split(".")[0] == "pint"} == PINT_MODULES
+def test_the_xarray_helper_sits_below_every_result():
+    """``_xarray`` (layer 3) builds every result's Dataset: it imports nothing of the package, so each
+    result module (layers 3-6) can use it."""
+    path = PACKAGE / "_xarray.py"
+    assert _layer("suspension_ss._xarray") == LAYERS["results"]
+    assert not [t for t, _, _ in _imports(path) if t.startswith("suspension_ss")]

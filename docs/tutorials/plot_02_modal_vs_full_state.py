@@ -44,12 +44,12 @@ print(f"coupling ratio {err.coupling_ratio:.3f}, damping left out {err.damping_m
 # and their ratio in dB below.
 out = err.outputs.index("body_accel")
 fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True, layout="constrained")
-top.loglog(err.frequencies_hz, np.abs(err.frf_full[out, 0]), label="full state (physical dampers)")
-top.loglog(err.frequencies_hz, np.abs(err.frf_modal[out, 0]), "--", label="modal (projected damping)")
+top.loglog(err.f, np.abs(err.frf_full[out, 0]), label="full state (physical dampers)")
+top.loglog(err.f, np.abs(err.frf_modal[out, 0]), "--", label="modal (projected damping)")
 top.set_ylabel("body acceleration / road displacement [1/s^2]")
 top.legend()
 top.grid(True, which="both", alpha=0.3)
-bottom.semilogx(err.frequencies_hz, err.frf_error_db[out, 0])
+bottom.semilogx(err.f, err.frf_error_db[out, 0])
 bottom.set_xlabel("frequency [Hz]")
 bottom.set_ylabel("modal / full-state [dB]")
 bottom.grid(True, which="both", alpha=0.3)
@@ -66,4 +66,13 @@ ax.set_ylabel("body acceleration [m/s^2]")
 ax.set_title(f"Response to {err.road}", fontsize=10)
 ax.legend()
 ax.grid(True, alpha=0.3)
+
+# %%
+# As a dataset
+# ------------
+# Every result converts to an :class:`xarray.Dataset` with named dimensions and
+# the unit of each variable in its attributes (and to pandas with ``to_pandas()``):
+ds = err.to_xarray()
+print(ds["frf_max_db"].to_series().round(3))
+print(ds["output_units"].sel(output="body_accel").item())
 plt.show()

@@ -52,8 +52,10 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 import scipy.signal
+import xarray as xr
 
 from .._checks import UNIFORM_RTOL, boolean, grid_step, time_grid
+from .._xarray import ResultMixin, scalars
 from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
 from ..units import frequency_values
 
@@ -211,7 +213,7 @@ ADDITIONAL_EVALUATION_LIMITS = EvaluationRatios(crest_factor=9.0, mtvv=1.5, vdv=
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
-class ComfortResult:
+class ComfortResult(ResultMixin):
     """ISO 2631-1 evaluation of one acceleration record, or one per design.
 
     For a record of shape ``(n_t,)`` the attributes are floats (``comfort`` a
@@ -254,6 +256,30 @@ class ComfortResult:
     weighting: str
     settle: float
     duration: float
+
+    def to_xarray(self) -> xr.Dataset:
+        """The evaluation as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``a_w``, ``mtvv`` (m/s^2; rad/s^2 for ``"We"``), ``vdv`` (m/s^1.75),
+            ``crest_factor``, ``mtvv_ratio``, ``vdv_ratio`` (-), ``comfort`` (the
+            label) and ``additional_evaluation``; over ``design`` for a stack.
+            attrs ``weighting``, ``settle`` and ``duration`` (s).
+        """
+        base = "rad" if self.weighting.lower() == "we" else "m"
+        return scalars({
+            "a_w": (self.a_w, f"{base}/s^2", "weighted rms acceleration"),
+            "vdv": (self.vdv, f"{base}/s^1.75", "vibration dose value"),
+            "mtvv": (self.mtvv, f"{base}/s^2", "maximum transient vibration value"),
+            "crest_factor": (self.crest_factor, "", "peak |a_w(t)| / a_w"),
+            "mtvv_ratio": (self.ratios.mtvv, "", "MTVV / a_w"),
+            "vdv_ratio": (self.ratios.vdv, "", "VDV / (a_w T^(1/4))"),
+            "comfort": (self.comfort, "", "ISO 2631-1 Annex C comfort label"),
+            "additional_evaluation": (self.additional_evaluation, "", "whether the standard asks for MTVV or VDV"),
+        }, attrs={"result": "ComfortResult", "weighting": self.weighting, "settle": self.settle,
+                  "settle_units": "s", "duration": self.duration, "duration_units": "s"})
 
 
 # ------------------------------------------------------------------ weightings
@@ -326,44 +352,57 @@ def weighting(name: str, *, band_limiting: bool = True) -> control.TransferFunct
     return control.tf(num / den[0], den / den[0], inputs="a", outputs="a_w", name=p.name)
 
 
-def weighting_factor(name: str, f_hz, *, band_limiting: bool = True):
+def weighting_factor(name: str, f=None, *, band_limiting: bool = True, f_hz=None):
     """Magnitude ``|W(j 2 pi f)|`` of weighting *name* (the standard's "weighting factor").
 
     Parameters
     ----------
     name : str
         One of :data:`WEIGHTINGS`.
-    f_hz : float, array_like, pint.Quantity or str
+    f : float, array_like, pint.Quantity or str
         Frequencies (Hz), finite and non-negative; a quantity or a string such as
         ``"8 Hz"`` or ``"480 rpm"`` is converted by the frequency rule of
         :mod:`suspension_ss.units`.
     band_limiting : bool, optional
         Include the band-limiting filters (default, as in the standard's tables).
+    f_hz : float or array_like, optional
+        Deprecated name of *f* (a FutureWarning): ``f`` is in Hz everywhere.
 
     Returns
     -------
     float or numpy.ndarray
-        The factor at each frequency, same shape as *f_hz* (a float for a scalar).
+        The factor at each frequency, same shape as *f* (a float for a scalar).
 
     Raises
     ------
     InvalidParameterError
         For an unknown weighting name, or frequencies that are negative or not finite.
     ParameterTypeError
-        For a name that is not a str, non-numeric frequencies, or a
-        *band_limiting* that is not ``True`` or ``False``.
+        For a name that is not a str, non-numeric or missing frequencies (or
+        both *f* and *f_hz*), or a *band_limiting* that is not ``True`` or ``False``.
 
     Examples
     --------
     >>> round(weighting_factor("Wk", 1.0), 3), round(weighting_factor("Wd", 1.0), 3)
     (0.482, 1.011)
     """
+    if f_hz is not None:
+        if f is not None:
+            raise ParameterTypeError(
+                f"f={describe(f)} and f_hz={describe(f_hz)} were both given: f_hz is the old name of f (Hz); pass f"
+            )
+        warnings.warn("weighting_factor(f_hz=) is renamed f= (Hz); f_hz= will be removed", FutureWarning,
+                      stacklevel=2)
+        f = f_hz
+    if f is None:
+        raise ParameterTypeError("weighting_factor needs the frequencies f (Hz), e.g. weighting_factor('Wk', 1.0)")
+    given = f
     p = _parameters(name)
     band_limiting = boolean(band_limiting, "band_limiting")
-    f = _real_array(frequency_values(f_hz, "f_hz", "Hz"), "f_hz")  # "8 Hz", "50 rad/s": the units.py rule
+    f = _real_array(frequency_values(given, "f", "Hz"), "f")  # "8 Hz", "50 rad/s": the units.py rule
     if not np.all(np.isfinite(f)) or np.any(f < 0):
         raise InvalidParameterError(
-            f"f_hz must be finite and non-negative (Hz), got {describe(f_hz)}; pass frequencies >= 0"
+            f"f must be finite and non-negative (Hz), got {describe(given)}; pass frequencies >= 0"
         )
     s = 2j * math.pi * f
     h = np.ones_like(s)

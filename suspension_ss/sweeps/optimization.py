@@ -35,9 +35,10 @@ import xarray as xr
 
 from .._checks import boolean
 from .._quantity import is_quantity
+from .._xarray import ResultMixin
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, UnitError, describe
 from ..units import parse_quantity, unit_registry
-from .core import check_batch_size, check_method, check_seed, collect, failure_error, make_job, probe
+from .core import check_batch_size, check_domain, check_seed, collect, failure_error, make_job, probe
 from .errors import ModalRatioWarning
 from .executors import as_model, make_batches, reissue_warnings, run
 from .grid import EncodedQuantity, check_names, decode_params
@@ -64,7 +65,7 @@ FEASIBILITY_RTOL = 1e-6
 
 
 @dataclass(frozen=True, eq=False)
-class OptimizationResult:
+class OptimizationResult(ResultMixin):
     """The outcome of :func:`optimize`.
 
     Attributes
@@ -115,6 +116,32 @@ class OptimizationResult:
     history: xr.Dataset = field(repr=False)
     optimizer: str = "SLSQP"
     raw: object = field(default=None, repr=False)
+
+    def to_xarray(self) -> xr.Dataset:
+        """The optimum and the history as one :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            :attr:`history` along ``evaluation`` (numbered from 0), plus
+            ``optimum_<parameter>`` and ``optimum_<metric>`` scalars; every
+            variable and coordinate with ``attrs["units"]``.  attrs
+            ``objective``, ``value``, ``feasible``, ``success``, ``message``,
+            ``optimizer`` and ``n_evaluations``.
+        """
+        ds = self.history.copy()
+        ds = ds.assign_coords(evaluation=np.arange(ds.sizes.get("evaluation", 0)))
+        for name in ds.variables:
+            ds[name].attrs.setdefault("units", self.units.get(name, ""))
+        for name, value in zip(self.units, np.asarray(self.x, float)):
+            ds[f"optimum_{name}"] = xr.DataArray(value, attrs={"units": self.units[name], "long_name": f"optimal {name}"})
+        for name, value in self.metrics.items():
+            unit = ds[name].attrs.get("units", "") if name in ds else ""
+            ds[f"optimum_{name}"] = xr.DataArray(float(value), attrs={"units": unit, "long_name": f"{name} at the optimum"})
+        ds.attrs.update(result="OptimizationResult", objective=self.objective, value=float(self.value),
+                        feasible=int(self.feasible), success=int(self.success), message=str(self.message),
+                        optimizer=self.optimizer, n_evaluations=int(self.n_evaluations))
+        return ds
 
 
 @dataclass(frozen=True)
@@ -434,9 +461,9 @@ def _modal_check(builder, params) -> None:
             "with zeta=None), or narrow the bounds", ModalRatioWarning, stacklevel=3)
 
 
-def optimize(builder, bounds, *, objective, constraints=None, road, speed, method: str = "time", t=None,
+def optimize(builder, bounds, *, objective, constraints=None, road, speed, domain: str | None = None, t=None,
              optimizer: str = "SLSQP", x0=None, maximize: bool = False, options=None, polish: bool = True,
-             seed=0, batch_size: int = 256) -> OptimizationResult:
+             seed=0, batch_size: int = 256, method: str | None = None) -> OptimizationResult:
     """The design within *bounds* that minimises a metric, subject to bounds on other metrics.
 
     Parameters
@@ -455,10 +482,10 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
         As for :func:`~suspension_ss.sweep`.
     speed : float, quantity or str
         As for :func:`~suspension_ss.sweep`.
-    method : {"time", "spectral"}
-        How designs are evaluated, as for :func:`~suspension_ss.sweep`.
+    domain : {"time", "spectral"}
+        How designs are evaluated, as for :func:`~suspension_ss.sweep` (default ``"time"``).
     t : array_like, optional
-        Time grid for ``method="time"``.
+        Time grid for ``domain="time"``.
     optimizer : str
         One of :data:`OPTIMIZERS`: a :func:`scipy.optimize.minimize` method
         (default ``"SLSQP"``) or ``"differential_evolution"``.
@@ -475,6 +502,9 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
         Seed of differential evolution (checked whatever the optimiser).
     batch_size : int
         Largest stack, at least 1.
+    method : str, optional
+        Deprecated name of *domain* (a FutureWarning): ``method`` names a solver
+        of :func:`~suspension_ss.simulate` everywhere else.
 
     Returns
     -------
@@ -508,11 +538,11 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
     >>> import suspension_ss as ss
     >>> car = ss.QuarterCar.mini_baja().replace(linkage=None, zeta=None)
     >>> res = optimize(car.replace, {"suspension_damping": (200.0, 3000.0)}, objective="a_w",
-    ...                road=ss.ISO8608Road("C", seed=1), speed=10.0, method="spectral")
+    ...                road=ss.ISO8608Road("C", seed=1), speed=10.0, domain="spectral")
     >>> res.success, 400 < res.parameters["suspension_damping"] < 1500
     (True, True)
     """
-    method = check_method(method)
+    method = check_domain(domain, method, "optimize")  # the evaluation domain, "time" or "spectral"
     batch_size = check_batch_size(batch_size)
     seed = check_seed(seed)
     maximize = boolean(maximize, "maximize")
