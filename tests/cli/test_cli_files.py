@@ -25,7 +25,7 @@ from suspension_ss.cli import demo as demo_module
 from suspension_ss.cli import output
 from suspension_ss.cli.demo import DEFAULT_OUTPUT, DEMO_FIGURES
 
-EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "scenarios"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "scenarios"
 PAPER = str(EXAMPLES / "mini_baja_paper.toml")
 SWEEP = str(EXAMPLES / "damping_sweep.toml")
 CAR = ["--sprung-mass", "250 kg", "--unsprung-mass", "30 kg", "--tire-stiffness", "100 kN/m"]

@@ -14,7 +14,7 @@ import pytest
 import suspension_ss as ss
 from suspension_ss.cli import EXIT_FILESYSTEM, EXIT_INPUT, main, run_demo
 
-EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "scenarios"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "scenarios"
 SCENARIOS = sorted(EXAMPLES.glob("*.toml"))
 
 

@@ -5,7 +5,7 @@ import pytest
 
 import suspension_ss as ss
 
-from tests.test_half_car_system import J, a, b, cf, cr, half_car, ktf, ktr, kf, kr, m, muf, mur
+from tests.vehicles.test_half_car_system import J, a, b, cf, cr, half_car, ktf, ktr, kf, kr, m, muf, mur
 
 
 def test_decoupled_heave_and_pitch_closed_form():
