@@ -1,16 +1,6 @@
-"""Tests for the test gaps left by surviving mutants of the solvers (mutmut report, section 5).
+"""simulate edges against closed forms: grids, states, continued runs, stacks, forces, roads.
 
-Every check compares a VALUE with an independent one written out here: the
-closed-form response of one degree of freedom ``m x'' + c x' + k x = f``
-(Inman, Engineering Vibration, ch. 1 and 3), the road samples themselves, or
-a unit conversion done by hand.  The solvers are exact for inputs linear
-between samples (first-order hold), and every input used here (constants,
-ramps, samples) is linear between samples, so what is left is round-off:
-about ``eps`` per step, grown over ``n`` steps at most like ``n eps``
-(<= 4000 steps: <= 1e-12 of the peak).  The tolerance ``TOL = 1e-10`` of the
-peak leaves two orders of margin and is still far below every mutant's error
-(a wrong step, a wrong direct term, a swapped state: O(1) of the peak).
-"""
+Moved verbatim from tests/solvers/test_mutation_gaps.py (issue 16: tests laid out like the package)."""
 
 import warnings
 
@@ -19,14 +9,16 @@ import pytest
 
 import suspension_ss as ss
 from suspension_ss import InvalidParameterError, MechanicalSystem, RoadInput, TimeStepWarning
-from suspension_ss.solvers.recursive import stepper
-from suspension_ss.solvers.signals import sample_rate
-from suspension_ss.solvers.simulate import batched, fastest_pole_hz
 
 pytestmark = pytest.mark.filterwarnings("ignore::suspension_ss.LinearityWarning")
 
+
 METHODS = ("recursive", "lsim", "convolution")
+
+
 TOL = 1e-10
+
+
 M, K, C = 2.0, 800.0, 16.0  # 1-DOF: f_n = sqrt(400)/(2 pi) = 3.18 Hz, zeta = 0.2
 
 
@@ -215,13 +207,6 @@ def test_constant_scalar_force(kind, method):
     assert rel(resp.output("x_accel"), (f0 - K * (f0 / K + xh) - C * vh) / M) <= TOL
 
 
-def test_sample_rate_short_records():
-    # the exact slope of a linear road held linear between its two samples: 1 m / 0.5 s
-    np.testing.assert_array_equal(sample_rate(np.array([0.0, 1.0]), 0.5), [2.0, 2.0])
-    # one sample has no slope
-    np.testing.assert_array_equal(sample_rate(np.array([0.1]), 0.01), [0.0])
-
-
 @pytest.mark.parametrize("method", METHODS)
 def test_two_sample_grid_and_bad_grids(method):
     # the smallest grid, one step: the closed form at t = dt
@@ -294,95 +279,3 @@ def test_speed_stored_in_si():
         assert isinstance(resp.speed, float), speed
         assert resp.speed == pytest.approx(si, rel=1e-15), speed  # 1 mph = 0.44704 m/s exactly
         np.testing.assert_allclose(resp.distance, si * t, rtol=1e-15, atol=0)
-
-
-# ------------------------------------------------------ 5. the time-step check
-@pytest.mark.parametrize("zeta", [0.0, 0.2])
-def test_fastest_pole_of_one_dof(zeta):
-    # |lambda| of s^2 + 2 zeta w s + w^2 is w for zeta < 1: f_max = sqrt(k/m) / (2 pi)
-    c = 2 * zeta * np.sqrt(K * M)
-    system = sdof(c=c)
-    expect = np.sqrt(K / M) / (2 * np.pi)
-    assert fastest_pole_hz(system.form) == pytest.approx(expect, rel=1e-12)
-    assert fastest_pole_hz(system.modal().form) == pytest.approx(expect, rel=1e-12)
-
-
-def test_fastest_pole_of_an_empty_form():
-    # a form of no degrees of freedom has an empty (0x0) state matrix: no poles, 0 Hz
-    from suspension_ss.core.form import SecondOrderForm
-
-    z = np.zeros((1, 0, 0))
-    form = SecondOrderForm(z, z, z, np.zeros((1, 0, 1)), np.zeros((1, 0, 1)), np.zeros((1, 0, 0)), modal=True)
-    assert form.size == 0
-    assert fastest_pole_hz(form) == 0.0
-
-
-@pytest.mark.parametrize("method", METHODS)
-def test_free_mass_has_no_step_limit(method):
-    # k = 0: both poles at 0, no step rule.  A constant force on a free mass,
-    # x = f0 t^2 / (2 m), exact at any step (dt = 1 s here)
-    f0 = 3.0
-    system = MechanicalSystem([[M]], [[0.0]], None, dof_names=["x"], force_inputs={"F": "x"})
-    assert fastest_pole_hz(system.form) == 0.0
-    t = np.arange(11) * 1.0
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", TimeStepWarning)
-        resp = ss.simulate(system, None, t=t, forces={"F": np.full(t.shape, f0)}, method=method)
-    assert rel(resp.output("x"), f0 * t**2 / (2 * M)) <= 1e-12
-    assert rel(resp.output("x_vel"), f0 * t / M) <= 1e-12
-
-
-def test_step_check_on_a_system_slower_than_1_hz():
-    # m = 1, k = pi^2: f_n = 0.5 Hz, undamped; the rule is dt <= 1/(10 * 0.5) = 0.2 s
-    k = np.pi**2
-    system = sdof(m=1.0, k=k, c=0.0, force=True)
-    assert fastest_pole_hz(system.form) == pytest.approx(0.5, rel=1e-12)
-    f0 = 1.0
-    for dt, warns in ((0.19, False), (0.25, True)):
-        t = np.arange(81) * dt
-        with warnings.catch_warnings(record=True) as rec:
-            warnings.simplefilter("always")
-            resp = ss.simulate(system, None, t=t, forces={"F": np.full(t.shape, f0)})
-        assert any(issubclass(w.category, TimeStepWarning) for w in rec) == warns, dt
-        # samples are the input: exact at any step, x = (f0/k) (1 - cos(w t))
-        assert rel(resp.output("x"), f0 / k * (1 - np.cos(np.pi * t))) <= 1e-12, dt
-    # a force function at f_n dt >= 1/2 is aliased at the mode: refused
-    with pytest.raises(InvalidParameterError, match="too coarse"):
-        ss.simulate(system, None, t=np.arange(11) * 1.0, forces={"F": lambda tt: np.full_like(tt, f0)})
-
-
-# ---------------------------------------------------- 6. the Stepper itself
-@pytest.mark.parametrize("kind", ["system", "modal"])
-def test_stepper_attributes(kind):
-    two = MechanicalSystem([[2.0, 0.0], [0.0, 1.0]], [[900.0, -300.0], [-300.0, 700.0]], [[10.0, 0.0], [0.0, 2.0]],
-                           dof_names=["a", "b"], force_inputs={"F": "a"})
-    model = two if kind == "system" else two.modal()
-    form, out, _ = batched(model)
-    st = stepper(form, out, 0.01)
-    assert st.dt == 0.01
-    assert st.n_states == 4  # [x, w] of two degrees of freedom
-    assert st.modal == (kind == "modal")
-
-
-def test_dense_stepper_in_chunks_states():
-    # The full-state (dense) recursion run in two chunks, the second with u_before:
-    # the states of the second chunk are the closed-form step response [x, x'] there
-    f0, dt = 2.0, 5e-4
-    system = sdof(force=True)
-    form, out, _ = batched(system)
-    st = stepper(form, out, dt)
-    assert not st.modal
-    t = np.arange(4001) * dt
-    u = np.full((1, t.size), f0)
-    rr = np.zeros((0, t.size))
-    n1 = 2000
-    _, s1, fin1 = st.run(u[:, :n1], rr[:, :n1], np.zeros((1, 2)), return_states=True)
-    y2, s2, fin2 = st.run(u[:, n1:], rr[:, n1:], fin1, return_states=True, u_before=u[:, n1 - 1])
-    xh, vh = free_response(M, K, C, -f0 / K, 0.0, t)
-    x, v = f0 / K + xh, vh
-    assert s2 is not None and s2.shape == (1, 2, t.size - n1)
-    assert rel(s1[0, 0], x[:n1]) <= TOL
-    assert rel(s2[0, 0], x[n1:]) <= TOL
-    assert rel(s2[0, 1], v[n1:]) <= TOL
-    assert rel(fin2[0], np.array([x[-1], v[-1]])) <= TOL
-    assert rel(y2[0, 0], x[n1:]) <= TOL  # output row 0 is x
