@@ -30,13 +30,22 @@ import scipy.linalg
 import suspension_ss as ss
 from suspension_ss import InvalidParameterError, MechanicalSystem, ParameterTypeError, RoadInput, TimeStepWarning
 from suspension_ss.roads import CosineBump, SineWave
+from tests.references import MPH
+from tests.tolerances import (
+    SAME_ARITHMETIC,
+    SOLVER_AGREEMENT,
+    lsim_expm_error,
+    memory_steps,
+    mode_poles,
+    solver_round_off,
+)
 
 # The paper's road lifts the Mini-Baja's tire off the ground (a LinearityWarning
 # about the physics, not the numerics tested here).
 pytestmark = pytest.mark.filterwarnings("ignore::suspension_ss.LinearityWarning")
 
 EPS = np.finfo(float).eps
-MPH10 = 10 * 0.44704  # 10 mph in m/s (exact: 1 mph = 0.44704 m/s)
+MPH10 = 10 * MPH  # 10 mph in m/s
 METHODS = ("recursive", "lsim", "convolution")
 
 
@@ -46,6 +55,19 @@ def rel(a, ref):
     a, ref = np.asarray(a), np.asarray(ref)
     scale = np.max(np.abs(ref))
     return float(np.max(np.abs(a - ref)) / (scale if scale > 0 else 1.0))
+
+
+def engine_budget(model, dt, n_steps, kappa):
+    """:func:`~tests.tolerances.solver_round_off` of a modal model: the fast mode's memory from its poles."""
+    fast = memory_steps(mode_poles(model.natural_frequencies[-1], model.damping_ratios[-1]), dt, n_steps)
+    return solver_round_off(n_steps, kappa, fast)
+
+
+def lsim_budget(model, dt, n_steps, kappa):
+    """:func:`~tests.tolerances.lsim_expm_error` of python-control on a modal model (memory: slowest pole)."""
+    sys = model.state_space(road_rate_inputs=True)
+    poles = np.concatenate([mode_poles(w, z) for w, z in zip(model.natural_frequencies, model.damping_ratios)])
+    return lsim_expm_error(sys.A, sys.B, dt, memory_steps(poles, dt, n_steps), kappa)
 
 
 def f_max_hz(model):
@@ -197,14 +219,16 @@ def test_three_solvers_agree_on_the_paper_road(dt_kind):
     if dt_kind == "rule":  # and just past it, the warning
         with pytest.warns(TimeStepWarning, match="coarse"):
             ss.simulate(model, None, t=grid(dt * 1.001, 0.1))
-    # all three are exact for the FOH input: round-off only, measured <= 3e-14
-    # (wheel_accel); 1e-9 is the agreement asked for
+    # all three are exact for the FOH input: round-off only.  Budget (tests/tolerances.py):
+    # solver_round_off(4000, kappa <= 10) = 1.4e-11 for the engine plus lsim_expm_error = 1.2e-12
+    # for python-control (||M||_1 ~ 1e2, memory 230 steps) -- the agreement asked for,
+    # SOLVER_AGREEMENT = 1e-9, holds with a margin of 65 on any CPU/BLAS (measured <= 3e-14)
     for name in model.output_names:
         ref = res["lsim"].output(name)
-        assert rel(res["recursive"].output(name), ref) <= 1e-9, name
-        assert rel(res["convolution"].output(name), ref) <= 1e-9, name
+        assert rel(res["recursive"].output(name), ref) <= SOLVER_AGREEMENT, name
+        assert rel(res["convolution"].output(name), ref) <= SOLVER_AGREEMENT, name
     np.testing.assert_allclose(res["recursive"].states, res["lsim"].states, rtol=0,
-                               atol=1e-9 * np.max(np.abs(res["lsim"].states)))
+                               atol=SOLVER_AGREEMENT * np.max(np.abs(res["lsim"].states)))
 
 
 STIFF = ss.QuarterCar.mini_baja().replace(tire_stiffness=1e9)  # wheel hop at 2405 Hz
@@ -225,28 +249,24 @@ def test_stiff_tire_against_extended_precision(zeta, dt):
     for name in model.output_names:
         ref, kappa = truth[name]
         # recursive and convolution (independent code) against the 80-bit FOH
-        # reference.  An output summed from terms kappa times its peak (wheel_accel of
-        # the stiff tire: kappa ~ 2e6, k_t x / m_u against the road's acceleration)
-        # cannot be formed better than ~eps kappa in double: 16 eps kappa covers the
-        # few roundings per term (measured <= 3.8 eps kappa).  1e-11 covers the states'
-        # round-off: a few eps per step, times the omega h <= 150 conditioning of the
-        # stiff step, over 1e3-1e4 steps (measured <= 7e-13, wheel_vel)
-        tol = 1e-11 + 16 * EPS * kappa
+        # reference, within solver_round_off (tests/tolerances.py): 16 n eps for the
+        # states of the slow modes, plus 16 eps kappa times the fast mode's memory
+        # (>= 1 step) for an output summed from terms kappa times its peak (wheel_accel
+        # of the stiff tire: kappa ~ 2e6, k_t x / m_u against the road's acceleration).
+        # (Measured on an AMD EPYC: 4x to 1e4x below the budget; the tightest, 4x, is
+        # wheel_accel at zeta=5, dt=1e-3.)
+        tol = engine_budget(model, dt, t.size, kappa)
         assert rel(res["recursive"].output(name), ref) <= tol, name
         assert rel(res["convolution"].output(name), ref) <= tol, name
-        if name == "wheel_accel":
-            # python-control steps with the matrix exponential of the unbalanced
-            # [[A h, B h], ...] (B h ~ 5e4 against entries ~1): its error in the small
-            # entries of Phi reaches wheel_accel times kappa; measured against the
-            # 80-bit truth 1.4e-9 (dt=1e-4) to 2.0e-5 (zeta=5, dt=1e-3) of the peak,
-            # while recursive and convolution stay <= 1.3e-9 and 3.8e-9 (the eps kappa
-            # floor).  The reference, not the engine, misses 1e-9 here.
-            continue
-        # every other output: the three solvers agree to the 1e-9 asked for (measured
-        # <= 7.5e-10: wheel_vel, zeta=5, dt=1e-3 -- lsim's own error; recursive is
-        # 6e-13 from the 80-bit truth there)
-        assert rel(res["recursive"].output(name), res["lsim"].output(name)) <= 1e-9, name
-        assert rel(res["convolution"].output(name), res["lsim"].output(name)) <= 1e-9, name
+        # python-control (lsim) against the same truth, within its own budget: it steps with
+        # the matrix exponential of the unbalanced [[A h, B h], ...] (B h ~ 5e4 against
+        # entries ~1), whose error eps ||M||_1 in the small entries of Phi is made at
+        # every step and carried over the filter's memory (lsim_expm_error).  lsim, the
+        # less accurate side, is not the reference of the engine here: its error reaches
+        # 1.2e-9 of wheel_vel's peak at zeta=5, dt=1e-3 (on one machine, 7.5e-10 on
+        # another) and 3e-5 of wheel_accel's, where the engine is 6e-13 and 3.8e-9 from
+        # the truth.  (Old check: engine against lsim within 1e-9, failed on 2 machines.)
+        assert rel(res["lsim"].output(name), ref) <= lsim_budget(model, dt, t.size, kappa), name
 
 
 @pytest.mark.parametrize("zeta", [5.0])
@@ -261,11 +281,13 @@ def test_heavy_modal_damping_paper_car(zeta, dt):
     truth = foh_truth(model, paper_inputs(model, t), dt)
     for name in model.output_names:
         ref, kappa = truth[name]
-        # measured <= 4e-13 for every solver against the 80-bit reference (tolerance as
-        # in the stiff test above)
-        for m in METHODS:
-            assert rel(res[m].output(name), ref) <= 1e-11 + 16 * EPS * kappa, (m, name)
-        assert rel(res["recursive"].output(name), res["lsim"].output(name)) <= 1e-9, name
+        # every solver against the 80-bit reference, within its budget as in the stiff
+        # test above (measured <= 4e-13)
+        for m in ("recursive", "convolution"):
+            assert rel(res[m].output(name), ref) <= engine_budget(model, dt, t.size, kappa), (m, name)
+        assert rel(res["lsim"].output(name), ref) <= lsim_budget(model, dt, t.size, kappa), name
+        # and the agreement asked for: the two budgets' sum (<= 1e-10 here) is below it
+        assert rel(res["recursive"].output(name), res["lsim"].output(name)) <= SOLVER_AGREEMENT, name
 
 
 @pytest.mark.parametrize("dt_kind", ["1ms", "rule"])
@@ -278,10 +300,11 @@ def test_full_state_dense_recursion_matches_lsim(dt_kind):
         warnings.simplefilter("error", TimeStepWarning)  # within the rule
         rec = ss.simulate(system, ss.paper_road(), speed="10 mph", t=t)
         ref = ss.simulate(system, ss.paper_road(), speed="10 mph", t=t, method="lsim")
-    # both exact FOH of the same realisation; measured <= 5e-14 (wheel_accel)
+    # both exact FOH of the same realisation: the budget of the paper-road test above
+    # (4000 steps, ||M||_1 ~ 1e2) is below SOLVER_AGREEMENT by 65 (measured <= 5e-14)
     for name in system.output_names:
-        assert rel(rec.output(name), ref.output(name)) <= 1e-9, name
-    assert rel(rec.states, ref.states) <= 1e-9
+        assert rel(rec.output(name), ref.output(name)) <= SOLVER_AGREEMENT, name
+    assert rel(rec.states, ref.states) <= SOLVER_AGREEMENT
     assert rec.state_labels == ref.state_labels == ["x_body", "x_wheel", "w_body", "w_wheel"]
     with pytest.raises(InvalidParameterError, match="not proportionally damped"):
         ss.simulate(system, ss.paper_road(), speed="10 mph", t=t, method="convolution")
@@ -548,13 +571,14 @@ def _check_stack_designs(models, stack, t, **kw):
         ref = ss.simulate(model, ss.paper_road(), speed="10 mph", t=t, method="lsim", **kw)
         for name in model.output_names:
             assert res.output(name).shape == (len(models), t.size)
-            # the same arithmetic with a design axis of D or 1: 1e-12 (measured 0)
-            assert rel(res.output(name)[i], alone.output(name)) <= 1e-12, (i, name)
-            # python-control, one design at a time: round-off (measured <= 5e-14)
+            # the same arithmetic with a design axis of D or 1 (measured 0)
+            assert rel(res.output(name)[i], alone.output(name)) <= SAME_ARITHMETIC, (i, name)
+            # python-control, one design at a time: the paper-road budget, below
+            # SOLVER_AGREEMENT (measured <= 5e-14)
             err = rel(res.output(name)[i], ref.output(name))
-            assert err <= 1e-9, (i, name)
+            assert err <= SOLVER_AGREEMENT, (i, name)
             worst = max(worst, err)
-        assert rel(res.states[:, i], alone.states) <= 1e-12
+        assert rel(res.states[:, i], alone.states) <= SAME_ARITHMETIC
     return worst
 
 
