@@ -38,6 +38,7 @@ from tests.tolerances import (
     memory_steps,
     mode_poles,
     solver_round_off,
+    state_round_off,
 )
 
 # The paper's road lifts the Mini-Baja's tire off the ground (a LinearityWarning
@@ -344,12 +345,14 @@ def test_free_vibration_closed_form(zeta, kind, method):
     t = grid(5e-4, 2.0)
     resp = ss.simulate(model, None, t=t, x0=[x0], v0=[v0], method=method)
     x, v = free_response(m, k, c, x0, v0, t)
-    # exact discrete propagation: round-off grows at most ~n eps (4000 steps);
-    # measured <= 6e-14 (undamped, 6.4 periods)
-    assert rel(resp.output("x"), x) <= 1e-12
-    assert rel(resp.output("x_vel"), v) <= 1e-12
+    # exact discrete propagation: round-off only, solver_round_off(4001 steps) = 1.4e-11 (and
+    # lsim's expm error 4 eps ||M||_1 n = 4e-12 for ||M||_1 ~ 1); measured <= 6e-14 (undamped,
+    # 6.4 periods).  (Was 1e-12, below the 16 n eps budget.)
+    tol = solver_round_off(t.size)
+    assert rel(resp.output("x"), x) <= tol
+    assert rel(resp.output("x_vel"), v) <= tol
     # the acceleration output is -(k x + c x')/m
-    assert rel(resp.output("x_accel"), -(k * x + c * v) / m) <= 1e-12
+    assert rel(resp.output("x_accel"), -(k * x + c * v) / m) <= tol
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -363,8 +366,9 @@ def test_force_step_closed_form(kind, method):
     # step from rest: x = f0/k + (free response from x0 = -f0/k, v0 = 0); a constant
     # force is linear between samples, so the FOH solution is exact
     xh, vh = free_response(m, k, c, -f0 / k, 0.0, t)
-    assert rel(resp.output("x"), f0 / k + xh) <= 1e-12
-    assert rel(resp.output("x_vel"), vh) <= 1e-12
+    tol = solver_round_off(t.size)  # as in the free vibration above (was 1e-12)
+    assert rel(resp.output("x"), f0 / k + xh) <= tol
+    assert rel(resp.output("x_vel"), vh) <= tol
     # forces given as samples equal the callable
     again = ss.simulate(model, None, t=t, forces={"F": np.full(t.shape, f0)}, method=method)
     assert rel(again.output("x"), resp.output("x")) <= 1e-15
@@ -387,9 +391,10 @@ def test_ramp_road_samples_closed_form(kind, method):
     on = t >= t1
     x = np.where(on, a * (tau - c / k) + xh, 0.0)
     v = np.where(on, a + vh, 0.0)
-    assert rel(resp.output("x"), x) <= 1e-12
-    assert rel(resp.output("x_vel"), v) <= 1e-12
-    assert rel(resp.output("x_accel"), (k * (y - x) - c * v) / m) <= 1e-12
+    tol = solver_round_off(t.size)  # as in the free vibration above (was 1e-12)
+    assert rel(resp.output("x"), x) <= tol
+    assert rel(resp.output("x_vel"), v) <= tol
+    assert rel(resp.output("x_accel"), (k * (y - x) - c * v) / m) <= tol
     np.testing.assert_array_equal(resp.output("road_elevation"), y)
 
 
@@ -417,11 +422,13 @@ def test_harmonic_steady_state_matches_transmissibility(f_hz):
         sampled = np.sum(hk * np.sinc(wk * dt / (2 * np.pi)) ** 2)
         exact = amp * np.imag(sampled * np.exp(1j * w * t))
         peak = amp * abs(h0)
-        # round-off over 1e4 steps; measured <= 2.4e-13 (body, 11 Hz)
-        assert np.max(np.abs(resp.output(name)[late] - exact[late])) <= 1e-11 * peak, name
+        # round-off over 1e4 steps: state_round_off = 3.6e-11 (was 1e-11); measured <= 2.4e-13
+        # (body, 11 Hz)
+        assert np.max(np.abs(resp.output(name)[late] - exact[late])) <= state_round_off(t.size) * peak, name
         # and the plain transmissibility to the FOH attenuation 1 - sinc^2 ~ (w dt)^2 / 12
         plain = amp * np.imag(h0 * np.exp(1j * w * t))
-        assert np.max(np.abs(resp.output(name)[late] - plain[late])) <= 1.01 * (w * dt) ** 2 / 12 * peak + 1e-11 * peak
+        assert (np.max(np.abs(resp.output(name)[late] - plain[late]))
+                <= 1.01 * (w * dt) ** 2 / 12 * peak + state_round_off(t.size) * peak)
 
 
 # ---------------------------------------------------------- 3. road samples
@@ -438,11 +445,11 @@ def test_road_samples_equal_the_profile():
         exact_rate = road.slope(MPH10 * t) * MPH10
         prof = ss.simulate(model, road, speed="10 mph", t=t)
         samp = ss.simulate(model, y, t=t)
-        # the states see only y: identical inputs, identical states (measured 0)
-        assert rel(samp.states, prof.states) <= 1e-12
+        # the states see only y: identical inputs, identical states (measured 0; SAME_ARITHMETIC)
+        assert rel(samp.states, prof.states) <= SAME_ARITHMETIC
         for name in model.output_names:
             if name not in model.rate_dependent_outputs:
-                assert rel(samp.output(name), prof.output(name)) <= 1e-12, name
+                assert rel(samp.output(name), prof.output(name)) <= SAME_ARITHMETIC, name
         # the rate outputs differ by their road-rate coefficient times (rate of the
         # samples - exact rate); the samples' rate is the central difference
         # (y[n+1] - y[n-1]) / 2dt inside and one-sided at the two ends
@@ -481,15 +488,15 @@ def test_half_car_mapping_of_samples(kind):
     samp = ss.simulate(model, {"road_front": road.elevation(v * t), "road_rear": rear.elevation(v * t)}, t=t)
     rate = set(model.rate_dependent_outputs)
     assert rate == {"tire_force_front", "tire_force_rear", "wheel_front_accel", "wheel_rear_accel"}
-    assert rel(samp.states, prof.states) <= 1e-12
+    assert rel(samp.states, prof.states) <= SAME_ARITHMETIC
     for name in model.output_names:
         if name not in rate:
-            assert rel(samp.output(name), prof.output(name)) <= 1e-12, name
+            assert rel(samp.output(name), prof.output(name)) <= SAME_ARITHMETIC, name
     np.testing.assert_array_equal(samp.output("road_rear_elevation"), rear.elevation(v * t))
     # one input given, the other flat: equal to the profile mapping with the same gap
     only = ss.simulate(model, {"road_front": road.elevation(v * t)}, t=t)
     only_p = ss.simulate(model, {"road_front": road}, speed=v, t=t)
-    assert rel(only.output("heave"), only_p.output("heave")) <= 1e-12
+    assert rel(only.output("heave"), only_p.output("heave")) <= SAME_ARITHMETIC
     assert np.all(only.output("road_rear_elevation") == 0)
 
 
@@ -601,11 +608,11 @@ def test_batched_modal_analysis_of_a_stack(zeta):
     assert isinstance(batched, ss.ModelStack) and batched.is_modal
     for i, (system, model) in enumerate(zip(systems, batched)):
         alone = system.modal(rows[i] if zeta == "rows" else zeta)
-        # the per-system analysis (one design at a time): 1e-12 (measured 0)
-        np.testing.assert_allclose(model.natural_frequencies, alone.natural_frequencies, rtol=1e-12, atol=0)
+        # the per-system analysis (one design at a time): SAME_ARITHMETIC (measured 0)
+        np.testing.assert_allclose(model.natural_frequencies, alone.natural_frequencies, rtol=SAME_ARITHMETIC, atol=0)
         np.testing.assert_allclose(model.mode_shapes, alone.mode_shapes, rtol=0,
-                                   atol=1e-12 * np.max(np.abs(alone.mode_shapes)))
-        np.testing.assert_allclose(model.modal_damping, alone.modal_damping, rtol=1e-12, atol=0)
+                                   atol=SAME_ARITHMETIC * np.max(np.abs(alone.mode_shapes)))
+        np.testing.assert_allclose(model.modal_damping, alone.modal_damping, rtol=SAME_ARITHMETIC, atol=0)
         # independent truth: scipy's generalised eigensolver K v = w^2 M v, whose
         # vectors are mass-normalised (v^T M v = I), signed as the package's
         # convention (largest entry of each column positive); backward stable,
