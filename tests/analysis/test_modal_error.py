@@ -10,6 +10,7 @@ import pytest
 import suspension_ss as ss
 from suspension_ss.analysis.modal_error import ModalError, modal_error
 from suspension_ss.errors import InvalidParameterError, LinearityWarning, ParameterTypeError
+from tests.references import INMAN_MASS, INMAN_STIFFNESS
 
 MINI = ss.QuarterCar.mini_baja()
 
@@ -180,7 +181,7 @@ def test_bad_system_type():
 
 
 def test_system_without_road_inputs_compares_frequency_responses_only():
-    sysm = ss.MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]], [[1, 0], [0, 0.1]], force_inputs={"F": "x2"})
+    sysm = ss.MechanicalSystem(INMAN_MASS, INMAN_STIFFNESS, [[1, 0], [0, 0.1]], force_inputs={"F": "x2"})
     err = modal_error(sysm)
     assert err.inputs == ("F",) and err.road.startswith("no road input")
     assert all(v == 0.0 for v in err.rms_error.values())

@@ -8,9 +8,10 @@ import pytest
 
 import suspension_ss as ss
 from suspension_ss.models.complex_modes import ComplexModes, complex_modes, mac, quadratic_eigen, zero_root_count
+from tests.references import INMAN_STIFFNESS
 
 INMAN_M = np.diag([9.0, 1.0])
-INMAN_K = np.array([[27.0, -3.0], [-3.0, 3.0]])
+INMAN_K = np.array(INMAN_STIFFNESS)
 
 
 def _sdof(m, k, c):

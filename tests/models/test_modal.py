@@ -5,12 +5,13 @@ import pytest
 import scipy.linalg
 
 import suspension_ss as ss
+from tests.references import INMAN_MASS, INMAN_STIFFNESS, MINI_BAJA_OMEGA
 from tests.conftest import mac
 
 
 def test_inman_textbook_frequencies():
     # Inman, Engineering Vibration: M = diag(9, 1), K = [[27, -3], [-3, 3]] -> w = sqrt(2), 2 rad/s
-    model = ss.MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]]).modal()
+    model = ss.MechanicalSystem(INMAN_MASS, INMAN_STIFFNESS).modal()
     np.testing.assert_allclose(model.natural_frequencies, [np.sqrt(2), 2.0], rtol=1e-14)
     # Inman's normalised eigenvectors of Y are (1, 1)/sqrt(2) and (-1, 1)/sqrt(2)
     assert mac(model.modal_matrix[:, 0], [1, 1]) == pytest.approx(1, abs=1e-14)
@@ -23,7 +24,7 @@ def test_paper_quarter_car_frequencies_and_mode_shapes():
     model = ss.QuarterCar.mini_baja().modal()
     w, f = model.natural_frequencies, model.natural_frequencies_hz
     # each value to the digits printed: half a unit in the last place
-    assert abs(w[0] - 8.705) <= 5e-4 and abs(w[1] - 74.98) <= 5e-3
+    assert abs(w[0] - MINI_BAJA_OMEGA[0]) <= 5e-4 and abs(w[1] - MINI_BAJA_OMEGA[1]) <= 5e-3
     assert abs(f[0] - 1.385) <= 5e-4 and abs(f[1] - 11.93) <= 5e-3
     # second way: the 2-DOF characteristic equation m_s m_u w^4 - (m_s (k_s + k_t) + m_u k_s) w^2 + k_s k_t = 0
     car = ss.QuarterCar.mini_baja()
@@ -96,7 +97,7 @@ def test_rigid_body_mode_is_exactly_zero():
 
 
 def test_rayleigh_damping_ratios_and_projection_agree():
-    m, k = np.diag([9.0, 1.0]), np.array([[27.0, -3.0], [-3.0, 3.0]])
+    m, k = np.array(INMAN_MASS), np.array(INMAN_STIFFNESS)
     ray = ss.Rayleigh(alpha=0.2, beta=0.05)
     model = ss.MechanicalSystem(m, k).modal(ray)
     w = np.array([np.sqrt(2), 2.0])
@@ -127,16 +128,16 @@ def test_projection_reports_coupling_of_physical_dampers():
 
 
 def test_over_and_critically_damped_modes_are_valid():
-    model = ss.MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]]).modal([1.0, 2.5])
+    model = ss.MechanicalSystem(INMAN_MASS, INMAN_STIFFNESS).modal([1.0, 2.5])
     np.testing.assert_allclose(model.damping_ratios, [1.0, 2.5])
     assert np.all(np.isnan(model.damped_frequencies))
-    under = ss.MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]]).modal(0.6)
+    under = ss.MechanicalSystem(INMAN_MASS, INMAN_STIFFNESS).modal(0.6)
     # errata note 1: w_d = w sqrt(1 - zeta^2), not w sqrt(1 - zeta)
     np.testing.assert_allclose(under.damped_frequencies, [np.sqrt(2) * 0.8, 1.6], rtol=1e-14)
 
 
 def test_undamped_system_without_zeta():
-    model = ss.MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]]).modal()
+    model = ss.MechanicalSystem(INMAN_MASS, INMAN_STIFFNESS).modal()
     assert model.damping_source == "undamped"
     np.testing.assert_array_equal(model.modal_damping, 0.0)
 
@@ -160,7 +161,7 @@ def test_equivalent_damping_matrix_reproduces_modal_damping():
 
 
 def test_rayleigh_keyword_is_the_same_damping():
-    sys_ = ss.MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]])
+    sys_ = ss.MechanicalSystem(INMAN_MASS, INMAN_STIFFNESS)
     a = sys_.modal(rayleigh=(0.1, 0.02))
     b = sys_.modal(ss.Rayleigh(0.1, 0.02))
     np.testing.assert_array_equal(a.modal_damping, b.modal_damping)

@@ -11,6 +11,7 @@ import pytest
 import suspension_ss as ss
 from suspension_ss.errors import InvalidParameterError
 from suspension_ss.models.modal import Rayleigh
+from tests.references import INMAN_MASS, INMAN_STIFFNESS
 
 # ---------------------------------------------------------------------------------------------
 # models.modal
@@ -18,7 +19,7 @@ from suspension_ss.models.modal import Rayleigh
 
 def _inman(**kw):
     # Inman: M = diag(9, 1), K = [[27, -3], [-3, 3]] -> w = sqrt(2), 2 rad/s
-    return ss.MechanicalSystem([[9.0, 0.0], [0.0, 1.0]], [[27.0, -3.0], [-3.0, 3.0]], name="inman", **kw)
+    return ss.MechanicalSystem(INMAN_MASS, INMAN_STIFFNESS, name="inman", **kw)
 
 
 @pytest.mark.parametrize("w1, w2", [(0.0, 5.0), (5.0, 0.0), (-1.0, 5.0), (5.0, -1.0), (2.0, 2.0)])

@@ -12,9 +12,7 @@ from suspension_ss.errors import InvalidParameterError, ParameterTypeError, Susp
 from suspension_ss.vehicles.base import GRAVITY, DampingCheck
 
 # exact unit definitions
-SLUG = 14.593902937206364  # kg (1 lbf s^2 / ft)
-LBF = 4.4482216152605  # N
-INCH = 0.0254  # m
+from tests.references import INCH, LBF, SLUG  # exact unit factors (kg, N, m)
 G_FT = GRAVITY / 0.3048  # 32.174 ft/s^2
 
 

@@ -16,7 +16,7 @@ from suspension_ss.errors import ParameterTypeError, UnitError  # noqa: E402
 T = np.linspace(0.0, 2.0, 2001)
 
 
-INCH = 0.0254
+from tests.references import INCH  # noqa: E402 (exact, m)
 
 
 @pytest.fixture(autouse=True)

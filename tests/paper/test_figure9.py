@@ -11,7 +11,7 @@ from suspension_ss.paper.figure9 import paper_figure9
 from suspension_ss.plots.time import plot_figure9, plot_response
 from suspension_ss.vehicles.quarter_car import QuarterCar
 
-FT, INCH = 0.3048, 0.0254
+from tests.references import FT, INCH  # exact unit factors
 
 
 @pytest.fixture(scope="module")

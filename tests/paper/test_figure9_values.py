@@ -8,10 +8,8 @@ import pytest
 import suspension_ss as ss
 from suspension_ss.paper.figure9 import paper_figure9
 
-G0 = 9.80665  # standard gravity (m/s^2), the package's g
-
-
-LBF = 4.4482216152605  # N per pound-force (exact by definition)
+from tests.references import LBF  # N per pound-force (exact by definition)
+from tests.references import STANDARD_GRAVITY as G0  # standard gravity (m/s^2), the package's g
 
 
 # the bump and sine roads here lift the tires off (the linear model carries on): not what is checked

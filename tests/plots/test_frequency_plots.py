@@ -22,6 +22,7 @@ from suspension_ss.plots.frequency import (
     plot_transmissibility,
 )
 from suspension_ss.vehicles.quarter_car import QuarterCar
+from tests.references import MINI_BAJA_F_HZ
 
 
 @pytest.fixture(autouse=True)
@@ -62,7 +63,7 @@ def test_transmissibility_plot_draws_the_numbers(car):
     assert ax.get_xlabel() == "frequency [Hz]"
     assert ax.get_ylabel() == "body acceleration / road displacement [1/s^2]"
     # the paper's natural frequencies, 1.385 and 11.93 Hz (reference README), are marked
-    np.testing.assert_allclose(vline_positions(ax), [1.385, 11.93], rtol=2e-3)
+    np.testing.assert_allclose(vline_positions(ax), MINI_BAJA_F_HZ, rtol=2e-3)
     assert ax.get_legend() is not None
 
 

@@ -22,8 +22,7 @@ from suspension_ss.roads import (
     sequence,
 )
 
-FT = 0.3048
-MPH = 0.44704
+from tests.references import FT, MPH  # exact unit factors
 
 
 def central_difference(profile, s, h=1e-6):

@@ -20,6 +20,7 @@ from suspension_ss.solvers.frequency import (
     transmissibility,
 )
 from suspension_ss.vehicles.quarter_car import QuarterCar
+from tests.references import INMAN_MASS, INMAN_STIFFNESS
 
 # 0.1 Hz to 100 Hz covers the ride band (ISO 2631 weights 0.5-80 Hz) and both modes (1.39, 11.9 Hz).
 OMEGA = 2 * np.pi * np.logspace(-1, 2, 301)
@@ -77,7 +78,7 @@ def test_modal_sum_agrees_with_control_and_full_state(car_modal):
 def test_force_inputs_and_rayleigh_damping_three_ways():
     # Inman's 2-DOF textbook system (w = sqrt(2), 2 rad/s) with a force on each mass and a
     # non-diagonal-mass 3-DOF variant: covers the force path and a full (non-diagonal) S.
-    inman = MechanicalSystem([[9, 0], [0, 1]], [[27, -3], [-3, 3]], force_inputs={"F1": "x1", "F2": "x2"})
+    inman = MechanicalSystem(INMAN_MASS, INMAN_STIFFNESS, force_inputs={"F1": "x1", "F2": "x2"})
     mass3 = [[4.0, 0.5, 0.0], [0.5, 3.0, 0.2], [0.0, 0.2, 2.0]]
     k3 = [[300.0, -100.0, 0.0], [-100.0, 250.0, -150.0], [0.0, -150.0, 150.0]]
     three = MechanicalSystem(mass3, k3, force_inputs={"push": [1.0, 0.0, -1.0]},

@@ -20,7 +20,7 @@ from suspension_ss.models.mechanical import Output
 from suspension_ss.vehicles.quarter_car import QuarterCar
 from suspension_ss.roads import CallableProfile, CosineBump, SineWave, Step, paper_road
 
-MPH = 0.44704
+from tests.references import MPH  # 1 mph in m/s (exact)
 BOTH = ("lsim", "convolution")
 
 
