@@ -130,6 +130,26 @@ def lsim_expm_error(a, b, dt: float, n_memory: float, kappa: float = 1.0) -> flo
     return float(ROUNDINGS_PER_OP * EPS * np.linalg.norm(big, 1) * n_memory * max(1.0, kappa))
 
 
+def lsim_expm_cond_error(a, b, dt: float, n_memory: float, kappa: float = 1.0) -> float:
+    """As :func:`lsim_expm_error`, with the matrix exponential's own relative condition number.
+
+    ``expm``'s forward error is at most its backward error times ``cond_exp(M)``
+    (``scipy.linalg.expm_cond``, Frobenius norm; Higham, *Functions of Matrices*, 2008, 3.1 and
+    10.2): ``4 eps cond_exp(M)`` per step, carried over ``n_memory`` steps, times ``kappa``.
+    Tighter than :func:`lsim_expm_error` for a well-scaled ``M`` (``cond_exp`` ~ ``||M||``), as
+    loose for a stiff one (``cond_exp`` >> 1).
+    """
+    import scipy.linalg
+
+    a, b = np.atleast_2d(np.asarray(a, float)), np.atleast_2d(np.asarray(b, float))
+    n, m = a.shape[0], b.shape[1]
+    big = np.zeros((n + 2 * m, n + 2 * m))
+    big[:n, :n] = a * dt
+    big[:n, n:n + m] = b * dt
+    big[n:n + m, n + m:] = np.eye(m)
+    return float(ROUNDINGS_PER_OP * EPS * scipy.linalg.expm_cond(big) * n_memory * max(1.0, kappa))
+
+
 def memory_steps(poles, dt: float, n_steps: int) -> float:
     """``min(n_steps, 1 / (dt |Re p|_min))``: the steps over which a stable filter remembers an error."""
     slowest = float(np.min(np.abs(np.real(np.asarray(poles)))))

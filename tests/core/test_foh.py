@@ -15,6 +15,7 @@ import scipy.linalg
 
 from suspension_ss.core.foh import FOHCoefficients, FOHResult, foh_coefficients, foh_recursion
 from suspension_ss.errors import InvalidParameterError, ParameterTypeError
+from tests.tolerances import lsim_expm_cond_error, memory_steps, mode_poles, solver_round_off
 
 OMEGA = 2 * np.pi * 1.5  # rad/s, a body-bounce frequency
 
@@ -210,9 +211,15 @@ def random_designs(rng, n_designs=3, n_modes=4, n_inputs=2, n_outputs=3):
 @pytest.mark.parametrize("h", [1e-5, 1e-3, 1e-1])
 def test_agrees_with_python_control(h):
     # control.forced_response simulates the same block-diagonal dense system under the same
-    # FOH assumption by its own matrix exponential; both are exact up to round-off, which
-    # accumulated over 1500 steps stays below 1e-11 (measured <= 6e-12 at h = 0.1 with an
-    # undamped omega h = 10 mode).  Tolerance 1e-10 of each output's peak.
+    # FOH assumption by its own matrix exponential; both are exact up to round-off.  Budget
+    # (tests/tolerances.py), per design: the recursion's solver_round_off over 1500 steps
+    # (5.3e-12 times kappa, the output's terms over its peak) plus python-control's
+    # lsim_expm_cond_error (4 eps cond_exp(M) per step over the slowest mode's memory).
+    # The old 1e-10 was one machine's 6e-12 (4e-13 on another) times 16; the budget is tighter
+    # where M is well scaled (h <= 1e-3, designs 1 and 2: ~3e-11) and looser where python-control's
+    # expm is ill-conditioned (the stiff design 0, h = 0.1 with omega h = 10).  The recursion is held
+    # to round-off there by the extended-precision tests (tests/core/test_kernels_edges.py,
+    # tests/core/test_foh_edges.py, tests/solvers/test_engine.py).
     rng = np.random.default_rng(20240611)
     k, c, b, cm, x0 = random_designs(rng)
     n = 1500
@@ -221,11 +228,18 @@ def test_agrees_with_python_control(h):
     res = foh_recursion(foh_coefficients(k, c, h), b, u, x0, output_matrix=cm)
     assert isinstance(res, FOHResult) and res.states is None
     assert res.outputs.shape == (3, 3, n) and res.outputs.flags.c_contiguous and res.outputs.dtype == np.float64
+    states = foh_recursion(foh_coefficients(k, c, h), b, u, x0, return_states=True).states
     for d in range(k.shape[0]):
         a = scipy.linalg.block_diag(*[[[0.0, 1.0], [-k[d, i], -c[d, i]]] for i in range(k.shape[1])])
-        sys = control.ss(a, b[d].reshape(-1, b.shape[-1]), cm[d].reshape(cm.shape[1], -1), 0.0)
+        bd = b[d].reshape(-1, b.shape[-1])
+        sys = control.ss(a, bd, cm[d].reshape(cm.shape[1], -1), 0.0)
         y = control.forced_response(sys, T=t, U=u, X0=x0[d].reshape(-1)).outputs
-        assert_peak_close(res.outputs[d], y, 1e-10)
+        terms = np.einsum("oia,iat->ot", np.abs(cm[d]), np.abs(states[d]))
+        kappa = float(np.max(np.max(terms, axis=1) / np.max(np.abs(y), axis=1)))
+        poles = np.concatenate([mode_poles(np.sqrt(k[d, i]), c[d, i] / (2 * np.sqrt(k[d, i])))
+                                if k[d, i] > 0 else np.array([0.0, -c[d, i]]) for i in range(k.shape[1])])
+        budget = solver_round_off(n, kappa) + lsim_expm_cond_error(a, bd, h, memory_steps(poles, h, n), kappa)
+        assert_peak_close(res.outputs[d], y, budget)
 
 
 # --- streaming ------------------------------------------------------------------------------
