@@ -7,11 +7,11 @@ import math
 import mpmath
 import numpy as np
 import pytest
-import scipy.linalg
 
 from suspension_ss.core import kernels
 from suspension_ss.core.kernels import foh_convolution, foh_weights, impulse_response
 from suspension_ss.errors import InvalidParameterError
+from tests.tolerances import round_off
 
 # ---------------------------------------------------------------------------------------------
 # references
@@ -40,11 +40,17 @@ def _van_loan(k, c, dt):
     """``e^{A dt}``, ``F1 = int_0^dt e^{As} ds`` and ``F2 = int_0^dt e^{As} (dt - s) ds`` by one expm.
 
     ``exp([[A, I, 0], [0, 0, I], [0, 0, 0]] dt) = [[e^{A dt}, F1, F2], [0, I, dt I], [0, 0, I]]``.
+    (In mpmath at 40 digits, from the exact binary values of k, c and dt, so the reference carries no
+    round-off of a double-precision, BLAS-dependent expm.)
     """
-    aug = np.zeros((6, 6))
-    aug[0:2, 0:2] = [[0.0, 1.0], [-k, -c]]
-    aug[0:2, 2:4] = aug[2:4, 4:6] = np.eye(2)
-    ex = scipy.linalg.expm(aug * dt)
+    with mpmath.workdps(40):
+        aug = mpmath.zeros(6, 6)
+        aug[0, 1] = 1
+        aug[1, 0], aug[1, 1] = -mpmath.mpf(float(k)), -mpmath.mpf(float(c))
+        for i in range(2):
+            aug[i, 2 + i] = aug[2 + i, 4 + i] = 1
+        ex = mpmath.expm(aug * mpmath.mpf(float(dt)))
+        ex = np.array([[float(ex[i, j]) for j in range(6)] for i in range(6)])
     return ex[0:2, 0:2], ex[0:2, 2:4], ex[0:2, 4:6]
 
 
@@ -129,9 +135,11 @@ def test_impulse_response_nearly_critical_stiff_mode_uses_cancellation_free_bran
 
 def test_foh_weights_chunked_quadrature_matches_van_loan(monkeypatch):
     # _CHUNK = 3 with n_sub = ceil(rate dt / SPAN) = 7 sub-intervals: batches of 3, 3 and 1.
-    # Reference: Van Loan expm (see _foh_weights_truth).  Both are exact to round-off of
-    # ~ |Q| (expm of a 6x6 matrix of norm ~ 25, the k entry): atol 1e-13 x max|Q| (measured
-    # 4e-14 x max|Q| on Q[1, 0] of the k = 4 mode); a missing or repeated batch is off by O(|Q|).
+    # Reference: Van Loan's expm in mpmath (see _van_loan), exact to double.  The package's
+    # quadrature sums 7 sub-intervals of a GAUSS_POINTS-point rule, each term a few roundings:
+    # round_off(7 * GAUSS_POINTS) of max|Q| (tests/tolerances.py).  (Was atol 1e-13 against
+    # scipy's double expm, measured 4e-14 = 180 eps -- the reference's error; against mpmath
+    # the package is within 2 eps.)  A missing or repeated batch is off by O(|Q|).
     monkeypatch.setattr(kernels, "_CHUNK", 3)
     k = np.array([49.0, 4.0])
     c = np.array([0.7, 0.0])
@@ -142,7 +150,8 @@ def test_foh_weights_chunked_quadrature_matches_van_loan(monkeypatch):
     for i in range(2):
         ref = _foh_weights_truth(k[i], c[i], dt)
         for g, r in zip(got, ref):
-            np.testing.assert_allclose(g[i], r, rtol=0.0, atol=1e-13 * np.max(np.abs(r)))
+            np.testing.assert_allclose(g[i], r, rtol=0.0,
+                                       atol=round_off(7 * kernels.GAUSS_POINTS) * np.max(np.abs(r)))
 
 
 def test_foh_convolution_last_lag_not_aliased():
