@@ -45,8 +45,8 @@ OUTPUT_ROUNDINGS = 16
 #: The agreement the package promises between its three exact time-domain solvers on an
 #: FOH input (README "Solvers"): 1e-9 of each output's peak.  Budget on the paper's car,
 #: 4000 steps: :func:`solver_round_off` ``(4000, kappa=10)`` = 1.4e-11, and python-control's
-#: :func:`lsim_expm_error` below 1e-12 (``||M||_1`` ~ 1e2, memory ~ 250 steps); 1e-9 holds with a
-#: margin of 70 or more on any machine.
+#: :func:`lsim_expm_error` 1.2e-12 (memory 230 steps); 1e-9 holds with a margin of 65 on any
+#: machine (tests/solvers/test_engine.py computes the budgets where they are tighter or looser).
 SOLVER_AGREEMENT = 1e-9
 
 #: Two evaluations of one closed form or one rational function (e.g. the modal FRF against the

@@ -27,6 +27,7 @@ from hypothesis import strategies as st
 
 import suspension_ss as ss
 from suspension_ss.errors import TimeStepWarning
+from tests.tolerances import SOLVER_AGREEMENT
 
 EPS = np.finfo(float).eps
 SETTINGS = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
@@ -152,8 +153,10 @@ def test_solvers_agree(case):
         dense = ss.simulate(model.full_state_system(), t=t, forces={"f": f}, outputs=outs, return_states=False)
     a, b, c = (np.asarray(r.outputs).reshape(len(outs), -1) for r in (rec, conv, dense))
     scale = max(np.max(np.abs(a)), np.finfo(float).tiny)
-    assert np.max(np.abs(a - b)) <= 1e-9 * scale
-    assert np.max(np.abs(a - c)) <= (1e-9 + 1e3 * case.n * EPS * case.cond_m) * scale
+    # the agreement asked of the exact solvers (tests/tolerances.py: 200 steps, solver_round_off
+    # 7e-13 times kappa), plus the dense path's cond(M) eps from forming M^-1 K and M^-1 C
+    assert np.max(np.abs(a - b)) <= SOLVER_AGREEMENT * scale
+    assert np.max(np.abs(a - c)) <= (SOLVER_AGREEMENT + 1e3 * case.n * EPS * case.cond_m) * scale
 
 
 def test_slow_mode_is_not_rigid():
