@@ -21,6 +21,8 @@ from suspension_ss.vehicles.quarter_car import QuarterCar
 from suspension_ss.roads import CallableProfile, CosineBump, SineWave, Step, paper_road
 
 from tests.references import MPH  # 1 mph in m/s (exact)
+from tests.tolerances import SOLVER_AGREEMENT  # the exact solvers' agreement, budget in tests/tolerances.py
+
 BOTH = ("lsim", "convolution")
 
 
@@ -122,7 +124,7 @@ def test_modal_blocks_match_full_state_with_equivalent_damping():
     for name in a.output_labels:
         ya, yb = a.output(name), b.output(name)
         # the same linear system in two realisations: only round-off differs
-        assert np.max(np.abs(ya - yb)) <= 1e-9 * np.max(np.abs(ya)), name
+        assert np.max(np.abs(ya - yb)) <= SOLVER_AGREEMENT * np.max(np.abs(ya)), name
 
 
 def test_outputs_named_and_pandas():
@@ -168,7 +170,7 @@ def test_step_kerb_starts_consistently():
     # both settle at the road height (static gain 1); the road is constant under FOH from t = 0, so the
     # recursion and the exact convolution agree to round-off
     assert a.output("body")[-1] == pytest.approx(0.05, rel=1e-3)
-    np.testing.assert_allclose(a.output("wheel"), b.output("wheel"), atol=1e-9 * 0.05)
+    np.testing.assert_allclose(a.output("wheel"), b.output("wheel"), atol=SOLVER_AGREEMENT * 0.05)
 
 
 def test_exceedance_intervals():
@@ -296,7 +298,8 @@ def test_speed_profile():
     np.testing.assert_allclose(a.output("road_elevation"), road.elevation(s), atol=1e-12)
     np.testing.assert_allclose(a.inputs[1], road.slope(s) * (2 + 3 * t), atol=1e-12)  # road_rate = slope * v
     # the same sampled road through two exact FOH solvers: round-off apart
-    np.testing.assert_allclose(a.output("body"), b.output("body"), atol=1e-9 * np.max(np.abs(a.output("body"))))
+    np.testing.assert_allclose(a.output("body"), b.output("body"),
+                               atol=SOLVER_AGREEMENT * np.max(np.abs(a.output("body"))))
 
 
 def test_exceedance_limits_take_the_outputs_unit():
@@ -365,7 +368,7 @@ def test_half_car_two_roads_with_wheelbase_delay():
     for name in ("heave", "pitch", "tire_force_front", "tire_force_rear"):
         ya, yb = a.output(name), b.output(name)
         # recursion and exact FOH convolution make the same single assumption: equal to round-off
-        assert np.max(np.abs(ya - yb)) < 1e-9 * np.max(np.abs(ya)), name
+        assert np.max(np.abs(ya - yb)) < SOLVER_AGREEMENT * np.max(np.abs(ya)), name
     # a road left out of the mapping is flat
     with pytest.warns(LinearityWarning):
         only_front = simulate(modal, {front: bump}, speed=10.0, t=t)
