@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import control as ct
 import numpy as np
+import pandas
+import xarray as xr
 
 from .errors import InvalidParameterError
 
@@ -26,27 +28,60 @@ class SimulationResponse(ct.TimeResponseData):
     ``tire_force``, ...) plus ``<road>_elevation`` for each road input
     (``road_elevation`` for the quarter car).  For one model the inputs are the
     road displacements, their rates ``<road>_rate`` and the forces; for a stack
-    the inputs, shared by every design, are in :attr:`input_signals`.  Index
-    signals by name: ``resp.output("body")``.
+    they are in :attr:`input_signals`.  Index signals by name:
+    ``resp.output("body")``.
 
-    Extra attributes: ``model``, ``method``, ``roads`` (profile per road input,
-    ``None`` for road samples), ``speed`` (m/s, the callable, or ``None``),
-    ``distance`` (m travelled at each time, or ``None``), ``dt`` (s),
-    ``n_designs`` (``None`` for a single model), ``input_signals``
-    (``(names, array)`` of the inputs) and ``final_state`` (the state at the
-    last time, shape ``(n_states,)`` or ``(n_designs, n_states)``).
-
-    Built by :func:`~suspension_ss.simulate`, not by hand.
+    Built by :func:`~suspension_ss.simulate`, with its context as constructor
+    fields (keyword-only, below).  With *single* given, *outputs*, *states* and
+    *final_state* carry a leading design axis -- ``(n_designs, n_outputs, n_t)``,
+    ``(n_designs, n_states, n_t)``, ``(n_designs, n_states)`` -- and the
+    constructor is the one place the design axis is squeezed: ``single=True``
+    (a single model) gives outputs ``(n_outputs, n_t)`` and states
+    ``(n_states, n_t)``; ``single=False`` (a stack) gives python-control's
+    multi-trace form, outputs ``(n_outputs, n_designs, n_t)``, one trace per
+    design.  Without *single* the arrays are taken as
+    :class:`control.TimeResponseData` takes them.
 
     Parameters
     ----------
     time, outputs, states, inputs : array_like
-        As for :class:`control.TimeResponseData` (outputs ``(n_outputs, n_t)``, or
-        ``(n_outputs, n_designs, n_t)`` with *multi_trace*).
+        The time grid (s) and the arrays (see above); *inputs* ``(n_inputs, n_t)``
+        is kept for a single model only.
+    single : bool, optional
+        Whether the arrays come from a single model (see above).
+    model : Model, optional
+        The model simulated.
+    method : str, optional
+        The solver (``"recursive"``, ``"lsim"``, ``"convolution"``).
+    roads : dict, optional
+        The profile per road input (``None`` for road samples); for a stack of
+        designs with different road offsets, those of design 0.
+    speed : float, callable or None
+        Speed (m/s) or the callable ``v(t)``.
+    distance : numpy.ndarray, optional
+        Distance travelled (m) at each time.
+    dt : float, optional
+        The step (s).
+    input_signals : (list of str, numpy.ndarray), optional
+        Names and values of the inputs: shape ``(n_inputs, n_t)`` when every design
+        shares its inputs (always for a single model), ``(n_inputs, n_designs, n_t)``
+        for a stack whose designs meet the road at different offsets.
+    final_state : numpy.ndarray, optional
+        The state at the last time, batched like *states* when *single* is given.
+    output_units : sequence of str, optional
+        The SI unit of each output label.
     issiso, output_labels, state_labels, input_labels, title, transpose, return_x, squeeze : optional
         As for :class:`control.TimeResponseData`.
     multi_trace, trace_labels, trace_types, plot_inputs, sysname, params, success, message : optional
-        As for :class:`control.TimeResponseData`.
+        As for :class:`control.TimeResponseData` (*multi_trace* is set by *single* when given).
+
+    Attributes
+    ----------
+    model, method, roads, speed, distance, dt, input_signals, final_state, output_units
+        The constructor fields: ``final_state`` has shape ``(n_states,)`` for one
+        model, ``(n_designs, n_states)`` for a stack.
+    n_designs : int or None
+        ``None`` for a single model, the number of designs for a stack.
     """
 
     model = None
@@ -58,6 +93,36 @@ class SimulationResponse(ct.TimeResponseData):
     n_designs = None
     input_signals = None
     final_state = None
+    output_units = None
+
+    def __init__(self, time, outputs, states=None, inputs=None, *, single=None, model=None, method=None,
+                 roads=None, speed=None, distance=None, dt=None, input_signals=None, final_state=None,
+                 output_units=None, **kwargs):
+        n_designs = None
+        if single is not None:
+            outputs = np.asarray(outputs)
+            if single:
+                outputs = outputs[0]
+                states = None if states is None else states[0]
+                final_state = None if final_state is None else final_state[0]
+            else:
+                n_designs = outputs.shape[0]
+                outputs = np.swapaxes(outputs, 0, 1)
+                states = None if states is None else np.swapaxes(states, 0, 1)
+                inputs = None
+                kwargs.pop("input_labels", None)
+            kwargs["multi_trace"] = not single
+        super().__init__(time, outputs, states, inputs, **kwargs)
+        self.model = model
+        self.method = method
+        self.roads = roads
+        self.speed = speed
+        self.distance = distance
+        self.dt = dt
+        self.n_designs = n_designs
+        self.input_signals = input_signals
+        self.final_state = final_state
+        self.output_units = None if output_units is None else tuple(output_units)
 
     @property
     def states(self):
@@ -104,3 +169,61 @@ class SimulationResponse(ct.TimeResponseData):
         if y.ndim == 1:
             return float(value), float(self.time[int(i)])
         return value, self.time[i]
+
+    def _units(self) -> dict:
+        labels = list(self.output_labels)
+        if self.output_units is not None and len(self.output_units) == len(labels):
+            return dict(zip(labels, self.output_units))
+        return {}
+
+    def to_pandas(self):
+        """The response as a :class:`pandas.DataFrame`, one row per time (and design).
+
+        For a single model, python-control's frame (``time``, the inputs, the
+        outputs and the states when kept).  For a stack, a long frame with the
+        columns ``design`` (0 .. n_designs-1), ``time`` and one column per output,
+        ``n_designs * n_t`` rows, design-major (the inputs are in
+        :attr:`input_signals`, the states in :attr:`states`).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        if self.n_designs is None and not self.issiso and self.ntraces == 0:
+            return super().to_pandas()
+        y = np.asarray(self.y)  # (O, D, T)
+        n_o, n_d, n_t = y.shape
+        data = {"design": np.repeat(np.arange(n_d), n_t), "time": np.tile(np.asarray(self.time), n_d)}
+        data.update({name: y[i].reshape(-1) for i, name in enumerate(self.output_labels)})
+        return pandas.DataFrame(data)
+
+    def to_xarray(self):
+        """The outputs as an :class:`xarray.DataArray` with named dims and units.
+
+        Dims ``("time", "output")`` for a single model and
+        ``("design", "time", "output")`` for a stack: the design axis is there
+        exactly when :attr:`n_designs` is not ``None`` (a stack, even of one
+        design), as everywhere in the results.  Coordinates: ``time`` (s),
+        ``output`` (the output labels), ``design`` (0 .. n_designs-1), and the
+        non-index coordinate ``unit`` along ``output``; ``attrs["units"]`` maps
+        each output to its SI unit, and ``attrs`` also holds ``method``, ``dt``
+        and ``system``.
+
+        Returns
+        -------
+        xarray.DataArray
+        """
+        y = np.asarray(self.y)
+        labels = list(self.output_labels)
+        units = self._units()
+        coords = {"time": ("time", np.asarray(self.time, float)), "output": ("output", labels)}
+        if units:
+            coords["unit"] = ("output", [units[n] for n in labels])
+        if y.ndim == 3:  # (O, D, T) -> (D, T, O)
+            data, dims = np.transpose(y, (1, 2, 0)), ("design", "time", "output")
+            coords["design"] = ("design", np.arange(y.shape[1]))
+        else:
+            data, dims = np.swapaxes(y, 0, 1), ("time", "output")
+        attrs = {"units": units, "method": self.method, "dt": self.dt, "system": self.sysname}
+        return xr.DataArray(data, dims=dims, coords=coords, name="outputs",
+                            attrs={k: v for k, v in attrs.items() if v is not None})

@@ -30,7 +30,7 @@ from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
 from ..roads import ShiftedProfile
-from ..solvers.frequency import _evaluate, _single_road, single_road_speed
+from ..solvers.frequency import _evaluate, _single_road, design_speeds, single_road_speed
 from . import fourier as _fourier
 from .fourier import FourierSeries, fourier_series
 
@@ -262,7 +262,8 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
         periods.append(series.period)
         phase = np.exp(1j * np.multiply.outer(time, series.harmonics))  # (n_t, n_harm)
         if name == SINGLE_ROAD and name not in inputs:  # one road, each input a delay d_k / v later
-            h = _single_road(model, _evaluate(model, series.harmonics), series.harmonics, speed)
+            h = _single_road(model.batch, _evaluate(model, series.harmonics)[None], series.harmonics,
+                             design_speeds(model.batch, speed))[0]
             v = single_road_speed(system, speed)
             for road in system.road_names:
                 applied[inputs.index(road)] += delayed(series, system.road_offsets[road] / v)(time)

@@ -54,7 +54,6 @@ from .._checks import boolean, positive
 from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.protocol import resolve_model
-from ..models.stack import ModelStack
 from ..roads.base import RoadProfile
 from ..roads.iso8608 import ISO8608Road, iso8608_psd
 from ..solvers.frequency import form_frf, frequency_array
@@ -343,30 +342,29 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
             "pass one of them (drop n_points=, or drop f= for a log-spaced grid over the band)"
         )
     hz = _frequencies(f, DEFAULT_POINTS if n_points is None else n_points, v * n_lo, v * n_hi)
-    stacked = isinstance(model, ModelStack)
-    n_designs = model.n_designs if stacked else None
+    batch = model.batch
+    stacked = not batch.single
+    n_designs = batch.n_designs if stacked else None
     if stacked and delays is None and wheelbase is None and len(system.road_names) > 1 \
             and getattr(system, "road_offsets", None):
         # each design meets the road at its own offsets (half cars of different wheelbases)
-        delays = {n: np.array([m.system.road_offsets[n] for m in model.models]) for n in system.road_names}
+        delays = {n: np.array(batch.road_offsets[:, k]) for k, n in enumerate(system.road_names)}
     offsets = _offsets(system, delays, wheelbase, n_designs)
     names = list(model.output_names)
     index = _output_index(outputs, names, system.name)
-    out = select_outputs(model.output_matrices, index)
-    _refuse_undamped(model.form, out, len(system.road_names), hz[0], hz[-1], system.name, n_designs)
+    out = select_outputs(batch.output_matrices, index)
+    _refuse_undamped(batch.form, out, len(system.road_names), hz[0], hz[-1], system.name, n_designs)
 
     g_road = _road_density(psd_fn, road, hz, v)
     road_names = system.road_names
     tau = np.stack([np.broadcast_to(np.asarray(offsets[r], float), (n_designs or 1,)) for r in road_names],
                    axis=-1) / v  # (D, R)
     density = np.empty((n_designs or 1, len(index), hz.size))
-    form = model.form
+    form = batch.form
     for start in range(0, hz.size, _BLOCK):
         sl = slice(start, start + _BLOCK)
         w = 2 * np.pi * hz[sl]
-        h = form_frf(form, out, w)[..., :len(road_names), :]  # (..., O, R, W)
-        if not stacked:
-            h = h[None]
+        h = form_frf(form, out, w)[..., :len(road_names), :]  # (D, O, R, W)
         phase = np.exp(-1j * w[None, None, :] * tau[:, :, None])  # (D, R, W)
         hc = np.einsum("dorw,drw->dow", h, phase)
         density[..., sl] = (hc.real**2 + hc.imag**2) * g_road[sl]

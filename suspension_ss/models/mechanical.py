@@ -24,6 +24,7 @@ from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .complex_modes import ComplexModes, complex_modes
 from .modal import modal_analysis, rayleigh_damping
+from .protocol import DesignBatch
 from .realisation import build_state_space, physical_initial_state
 
 __all__ = ["MechanicalSystem", "RoadInput", "Output", "SINGLE_ROAD"]
@@ -705,6 +706,22 @@ class MechanicalSystem:
             raise InvalidParameterError(f"replace() got unknown arguments {sorted(unknown)}; valid: {sorted(args)}")
         args.update(changes)
         return MechanicalSystem(**args)
+
+    # ------------------------------------------------------- design axis
+    @property
+    def designs(self) -> tuple:
+        """The designs of this model: ``(self,)`` (a single model is a stack of one)."""
+        return (self,)
+
+    @property
+    def n_designs(self) -> int:
+        """Number of designs: 1."""
+        return 1
+
+    @functools.cached_property
+    def batch(self) -> DesignBatch:
+        """This model as a :class:`~suspension_ss.models.protocol.DesignBatch` of one (``single=True``)."""
+        return DesignBatch.of_single(self)
 
 
 def _rebuild(kwargs: dict) -> MechanicalSystem:

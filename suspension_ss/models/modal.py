@@ -22,6 +22,7 @@ import numpy as np
 from .._checks import MAX_DAMPING_RATIO, _finite_number, real_array
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
+from .protocol import DesignBatch
 from .realisation import build_state_space, physical_initial_state
 
 __all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis", "batched_modal_analysis", "decompose",
@@ -396,6 +397,22 @@ class ModalModel:
             The state ``[r1, w1, r2, w2, ...]``.
         """
         return physical_initial_state(self.system, self.form, x0, v0, road0, interleave=True)
+
+    # ------------------------------------------------------- design axis
+    @property
+    def designs(self) -> tuple:
+        """The designs of this model: ``(self,)`` (a single model is a stack of one)."""
+        return (self,)
+
+    @property
+    def n_designs(self) -> int:
+        """Number of designs: 1."""
+        return 1
+
+    @functools.cached_property
+    def batch(self) -> DesignBatch:
+        """This model as a :class:`~suspension_ss.models.protocol.DesignBatch` of one (``single=True``)."""
+        return DesignBatch.of_single(self)
 
 
 # -------------------------------------------------------------------- analysis

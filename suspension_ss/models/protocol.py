@@ -1,4 +1,4 @@
-"""What every model provides to the solvers: the :class:`Model` protocol.
+"""What every model provides to the solvers: the :class:`Model` protocol and its :class:`DesignBatch`.
 
 A solver never asks *which* model it was given.  It reads what every model
 exposes -- its :class:`~suspension_ss.core.form.SecondOrderForm` (``form``),
@@ -7,15 +7,215 @@ system that names the signals (``system``) and ``initial_state()`` -- so a
 :class:`~suspension_ss.MechanicalSystem` (full state), a
 :class:`~suspension_ss.ModalModel` (decoupled modes) and a
 :class:`~suspension_ss.ModelStack` (many designs) all run through the same code.
+
+**The design axis.**  Every model also provides ``model.batch``, a
+:class:`DesignBatch`: its designs (``designs``, ``n_designs``), the batched
+form and output matrices (a leading design axis, length 1 for a single
+model), the per-design signal data (road offsets, reference speeds, static
+outputs), the batched initial state, and ``single`` -- whether the model is
+one design, whose results are squeezed once, in the result's constructor.
+A single model is a stack of one: solvers and analyses work on the batch only.
+Per-design data travels with each design: :meth:`DesignBatch.signal_groups`
+groups the designs whose input signals are identical (same road offsets), so
+that a solver fed one road per group gives each row of a stack exactly the
+response of its design alone.
 """
 
 from __future__ import annotations
 
+import functools
+from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
+import numpy as np
+
+from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import ParameterTypeError
 
-__all__ = ["Model", "resolve_model"]
+__all__ = ["Model", "DesignBatch", "resolve_model"]
+
+_FORM_FIELDS = ("transform", "stiffness", "damping", "road_gain", "road_rate_gain", "force_gain")
+_OUTPUT_FIELDS = ("position", "velocity", "road", "road_rate", "force")
+
+
+def _index_form(form: SecondOrderForm, index) -> SecondOrderForm:
+    return SecondOrderForm(**{f: getattr(form, f)[index] for f in _FORM_FIELDS}, modal=form.modal)
+
+
+def _index_outputs(out: OutputMatrices, index) -> OutputMatrices:
+    return OutputMatrices(names=out.names, units=out.units, **{f: getattr(out, f)[index] for f in _OUTPUT_FIELDS})
+
+
+@dataclass(frozen=True, eq=False)
+class DesignBatch:
+    """A model's designs on a leading axis: what solvers and analyses read.
+
+    Built by ``model.batch`` (a :class:`~suspension_ss.ModalModel`,
+    :class:`~suspension_ss.MechanicalSystem` or
+    :class:`~suspension_ss.ModelStack`), not by hand.
+
+    Attributes
+    ----------
+    designs : tuple
+        The individual designs (single models: ModalModel or MechanicalSystem),
+        ``n_designs`` of them.
+    form : SecondOrderForm
+        The designs' second-order forms with a leading design axis ``(n_designs, ...)``.
+    output_matrices : OutputMatrices
+        Every output of the system in the form's coordinates, batched like *form*.
+    single : bool
+        True for a single model (a stack of one, squeezed by the result's
+        constructor); False for a :class:`~suspension_ss.ModelStack`, even of one design.
+    """
+
+    designs: tuple
+    form: SecondOrderForm
+    output_matrices: OutputMatrices
+    single: bool
+
+    @classmethod
+    def of_single(cls, model) -> DesignBatch:
+        """The batch of one model: its form and output matrices with a leading axis of length 1.
+
+        Parameters
+        ----------
+        model : ModalModel or MechanicalSystem
+
+        Returns
+        -------
+        DesignBatch
+        """
+        return cls((model,), _index_form(model.form, None), _index_outputs(model.output_matrices, None), True)
+
+    @property
+    def n_designs(self) -> int:
+        """Number of designs (1 for a single model)."""
+        return len(self.designs)
+
+    @property
+    def system(self):
+        """The first design's system: it names the signals shared by every design."""
+        return self.designs[0].system
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """Names of the states of :meth:`initial_state` (those of each design's ``state_space()``)."""
+        first = self.designs[0]
+        if self.form.modal:
+            return tuple(first.state_names)
+        dofs = first.system.dof_names
+        return tuple([f"x_{d}" for d in dofs] + [f"w_{d}" for d in dofs])
+
+    @functools.cached_property
+    def road_offsets(self) -> np.ndarray:
+        """Distance (m) of each road input behind the first, per design: shape ``(n_designs, n_roads)``.
+
+        Zero for a system without ``road_offsets`` (independent road inputs).
+        """
+        names = self.system.road_names
+        arr = np.array([[float(d.system.road_offsets.get(n, 0.0)) for n in names] for d in self.designs],
+                       dtype=float).reshape(self.n_designs, len(names))
+        arr.setflags(write=False)
+        return arr
+
+    @functools.cached_property
+    def reference_speeds(self) -> np.ndarray:
+        """Each design's ``system.reference_speed`` (m/s), ``nan`` where it has none: shape ``(n_designs,)``."""
+        arr = np.array([np.nan if getattr(d.system, "reference_speed", None) is None
+                        else float(d.system.reference_speed) for d in self.designs])
+        arr.setflags(write=False)
+        return arr
+
+    def static_output(self, name: str) -> np.ndarray | None:
+        """Each design's static value of output *name* under gravity (``system.static_outputs``).
+
+        Parameters
+        ----------
+        name : str
+            An output name.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_designs,), or None
+            ``None`` when some design gives no static value for *name*.
+        """
+        values = [getattr(d.system, "static_outputs", {}).get(name) for d in self.designs]
+        if any(v is None for v in values):
+            return None
+        return np.array(values, dtype=float)
+
+    def signal_groups(self) -> tuple[np.ndarray, ...]:
+        """The designs grouped by identical per-design signal data (their road offsets).
+
+        Designs of one group see exactly the same input signals; designs of
+        different groups (half cars of different wheelbases) meet one road at
+        different times and need their own signals.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            Index arrays into :attr:`designs`, in order of first appearance; one
+            group holding every design when they all agree.
+        """
+        offsets = self.road_offsets
+        if offsets.shape[1] == 0 or self.n_designs == 1 or np.all(offsets == offsets[:1]):
+            return (np.arange(self.n_designs),)
+        _, first, inverse = np.unique(offsets, axis=0, return_index=True, return_inverse=True)
+        inverse = np.asarray(inverse).ravel()
+        return tuple(np.flatnonzero(inverse == g) for g in np.argsort(first))
+
+    def take(self, index) -> DesignBatch:
+        """The sub-batch of the designs *index* (a stack's rows: ``single`` is kept).
+
+        Parameters
+        ----------
+        index : sequence of int
+
+        Returns
+        -------
+        DesignBatch
+        """
+        idx = np.asarray(index, dtype=int).ravel()
+        if idx.size == self.n_designs and np.array_equal(idx, np.arange(self.n_designs)):
+            return self
+        return DesignBatch(tuple(self.designs[i] for i in idx), _index_form(self.form, idx),
+                           _index_outputs(self.output_matrices, idx), self.single)
+
+    @functools.cached_property
+    def _mass(self) -> np.ndarray:
+        return np.stack([d.system.mass for d in self.designs])
+
+    def initial_state(self, x0=None, v0=None, road0=None) -> np.ndarray:
+        """States of every design for physical initial conditions, shape ``(n_designs, n_states)``.
+
+        Parameters
+        ----------
+        x0, v0 : array_like, shape (n_dof,), optional
+            Initial displacements (m) and velocities (m/s), the same for every design.
+        road0 : array_like, optional
+            Road displacements at the first time.
+
+        Returns
+        -------
+        numpy.ndarray
+            Row ``i`` equals ``designs[i].initial_state(x0, v0, road0)``.
+        """
+        first = self.designs[0]
+        one = np.asarray(first.initial_state(x0, v0, road0))  # validates, with the messages of one model
+        if self.n_designs == 1:
+            return one[None]
+        n = first.system.n_dof
+        x = np.zeros(n) if x0 is None else np.asarray(x0, float).reshape(n)
+        v = np.zeros(n) if v0 is None else np.asarray(v0, float).reshape(n)
+        y = np.zeros(len(first.system.road_names)) if road0 is None else np.asarray(road0, float).reshape(-1)
+        state = self.form.state_from_physical(x, v, y, self._mass)  # (n_designs, 2n): [z, w]
+        if self.form.modal:  # the modal state order interleaves [r1, w1, r2, w2, ...]
+            state = state.reshape(-1, 2, n).transpose(0, 2, 1).reshape(-1, 2 * n)
+        return np.ascontiguousarray(state)
+
+    def __repr__(self) -> str:
+        return (f"DesignBatch(n_designs={self.n_designs}, single={self.single}, "
+                f"kind={type(self.designs[0]).__name__}, system={self.system.name!r})")
 
 
 @runtime_checkable
@@ -30,6 +230,13 @@ class Model(Protocol):
         ``z'' = -K_z z - C_z z' + G_k y + G_c y' + G_f f`` with ``x = T z``.
     output_matrices : OutputMatrices
         The physical outputs in the form's coordinates.
+    designs : tuple
+        The individual designs (``(model,)`` for a single model).
+    n_designs : int
+        Their number (1 for a single model).
+    batch : DesignBatch
+        The designs on a leading axis: batched form and output matrices,
+        per-design signal data, and whether the model is a single one.
     """
 
     @property
@@ -40,6 +247,15 @@ class Model(Protocol):
 
     @property
     def output_matrices(self): ...  # pragma: no cover - protocol
+
+    @property
+    def designs(self): ...  # pragma: no cover - protocol
+
+    @property
+    def n_designs(self): ...  # pragma: no cover - protocol
+
+    @property
+    def batch(self): ...  # pragma: no cover - protocol
 
     def initial_state(self, x0=None, v0=None, road0=None):  # pragma: no cover - protocol
         """The state for physical initial conditions.

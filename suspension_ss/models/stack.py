@@ -21,6 +21,7 @@ from ..core.form import OutputMatrices, SecondOrderForm, stack_forms, stack_outp
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from .mechanical import MechanicalSystem
 from .modal import ModalModel, batched_modal_analysis
+from .protocol import DesignBatch
 
 __all__ = ["ModelStack", "stack"]
 
@@ -132,10 +133,6 @@ class ModelStack:
         """The designs' output matrices with a leading design axis."""
         return stack_outputs([m.output_matrices for m in self.models])
 
-    @functools.cached_property
-    def _mass(self) -> np.ndarray:
-        return np.stack([m.system.mass for m in self.models])
-
     def initial_state(self, x0=None, v0=None, road0=None) -> np.ndarray:
         """States of every design for physical initial conditions (as each model's ``initial_state``).
 
@@ -150,16 +147,7 @@ class ModelStack:
         -------
         numpy.ndarray, shape (n_designs, n_states)
         """
-        first = self.models[0]
-        first.initial_state(x0, v0, road0)  # validates the shapes, with the messages of one model
-        n = first.system.n_dof
-        x = np.zeros(n) if x0 is None else np.asarray(x0, float).reshape(n)
-        v = np.zeros(n) if v0 is None else np.asarray(v0, float).reshape(n)
-        y = np.zeros(len(first.system.road_names)) if road0 is None else np.asarray(road0, float).reshape(-1)
-        state = self.form.state_from_physical(x, v, y, self._mass)  # (n_designs, 2n): [z, w]
-        if self.is_modal:  # the modal state order interleaves [r1, w1, r2, w2, ...]
-            state = state.reshape(-1, 2, n).transpose(0, 2, 1).reshape(-1, 2 * n)
-        return np.ascontiguousarray(state)
+        return self.batch.initial_state(x0, v0, road0)
 
     def modal(self, zeta=None, *, rayleigh=None) -> ModelStack:
         """Modal analysis of every design of a stack of MechanicalSystems, batched.
@@ -193,6 +181,17 @@ class ModelStack:
             # zeta passed through so that giving both raises, as MechanicalSystem.modal does
             return ModelStack(tuple(s.modal(z, rayleigh=rayleigh) for s, z in zip(systems, per_design)))
         return ModelStack(batched_modal_analysis(systems, per_design))
+
+    # ------------------------------------------------------- design axis
+    @property
+    def designs(self) -> tuple:
+        """The designs of the stack (the same as :attr:`models`)."""
+        return self.models
+
+    @functools.cached_property
+    def batch(self) -> DesignBatch:
+        """The stack as a :class:`~suspension_ss.models.protocol.DesignBatch` (``single=False``)."""
+        return DesignBatch(self.models, self.form, self.output_matrices, False)
 
 
 def stack(models) -> ModelStack:

@@ -35,13 +35,14 @@ def _modal_of(model):
     return model.modal()
 
 
-def run(models, t: np.ndarray, signals, state0: np.ndarray, rows, *, return_states: bool = False):
-    """Outputs *rows* of each model by exact FOH impulse convolution, mode by mode.
+def run(batch, t: np.ndarray, signals, state0: np.ndarray, rows, *, return_states: bool = False):
+    """Outputs *rows* of each design by exact FOH impulse convolution, mode by mode (the solver
+    contract of :func:`suspension_ss.solvers.recursive.run`).
 
     Parameters
     ----------
-    models : sequence of ModalModel or MechanicalSystem
-        Designs with decoupled modes.
+    batch : DesignBatch
+        The designs (``model.batch``), with decoupled modes, all fed the same *signals*.
     t : numpy.ndarray
         Uniform time grid (s).
     signals : InputSignals
@@ -61,7 +62,7 @@ def run(models, t: np.ndarray, signals, state0: np.ndarray, rows, *, return_stat
     dt = (t[-1] - t[0]) / (t.size - 1)
     u = signals.stacked
     outs, states = [], []
-    for model, s0 in zip(models, state0):
+    for model, s0 in zip(batch.designs, state0):
         modal = _modal_of(model)
         n = modal.n_modes
         if modal is model:

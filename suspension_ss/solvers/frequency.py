@@ -51,10 +51,10 @@ from ..core.frf import dense_frf_sum, modal_frf_sum
 from ..errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
-from ..models.stack import ModelStack
 from ..units import to_si, unit_registry
 
-__all__ = ["frequency_array", "frequency_response", "modal_frf", "transmissibility", "road_delays", "SINGLE_ROAD", "default_signals", "single_road_speed"]
+__all__ = ["frequency_array", "frequency_response", "modal_frf", "transmissibility", "road_delays", "SINGLE_ROAD", "default_signals", "single_road_speed",
+           "design_speeds"]
 
 
 def frequency_array(value, name: str, unit: str, *, positive: bool = False) -> np.ndarray:
@@ -268,11 +268,12 @@ def frequency_response(model, omega, *, speed=None):
     if speed is not None:  # validated even where it is not used: a bad speed is never ignored silently
         single_road_speed(system, speed)
     single = speed is not None and bool(system.road_offsets) and SINGLE_ROAD not in system.input_names
-    if isinstance(model, ModelStack):  # singular frequencies come out of the compiled sum as inf
-        h = form_frf(model.form, model.output_matrices, w)
+    batch = model.batch
+    if not batch.single:  # singular frequencies come out of the compiled sum as inf
+        h = form_frf(batch.form, batch.output_matrices, w)
         _check_finite(h, w, model)
         if single:
-            h = np.concatenate([h, _single_road(model, h, w, speed)[..., None, :]], axis=-2)
+            h = np.concatenate([h, _single_road(batch, h, w, design_speeds(batch, speed))[..., None, :]], axis=-2)
         return h
     _check_singular(model, w)
     sys_aug = model.state_space(road_rate_inputs=True)
@@ -284,7 +285,8 @@ def frequency_response(model, omega, *, speed=None):
     _check_finite(h, w, model)
     inputs = list(system.input_names)
     if single:
-        h = np.concatenate([h, _single_road(model, h, w, speed)[:, None, :]], axis=1)
+        h = np.concatenate([h, _single_road(batch, h[None], w, design_speeds(batch, speed))[0][:, None, :]],
+                           axis=1)
         inputs.append(SINGLE_ROAD)
     return ct.FrequencyResponseData(
         h, np.asarray(resp.omega), inputs=inputs, outputs=list(sys_aug.output_labels),
@@ -320,7 +322,7 @@ def modal_frf(model, omega) -> np.ndarray:
         For bad frequencies or a frequency on an undamped resonance.
     """
     model = resolve_model(model)
-    if not model.form.modal or isinstance(model, ModelStack):
+    if not model.form.modal or not model.batch.single:
         raise ParameterTypeError(
             f"model={type(model).__name__}: modal_frf needs a ModalModel; call model.modal(zeta) first"
         )
@@ -398,7 +400,8 @@ def transmissibility(model, f, output: str | None = None, input: str | None = No
         Default the system's ``default_input``, else its first input.
     speed : float, quantity or str, optional
         Vehicle speed (m/s, or e.g. ``"10 mph"``) for the single road; default
-        the system's ``reference_speed``.  Not used for the other inputs.
+        the system's ``reference_speed`` (for a stack, each design's own).  Not
+        used for the other inputs.
 
     Returns
     -------
@@ -448,16 +451,17 @@ def transmissibility(model, f, output: str | None = None, input: str | None = No
     scalar = np.ndim(getattr(f, "magnitude", f)) == 0
     hz = frequency_array(f, "f", "Hz")
     w = 2 * np.pi * hz
-    if single or speed is not None:  # validated even where it is not used
-        speed = single_road_speed(system, speed)
-    if isinstance(model, ModelStack):  # one output, one input, every design in one pass
-        form = model.form  # a singular frequency comes out of the compiled sum as inf: _check_finite says so
-        h = form_frf(form, select_outputs(model.output_matrices, [names.index(output)]), w)
+    batch = model.batch
+    if single or speed is not None:  # validated even where it is not used; each design's own speed
+        speeds = design_speeds(batch, speed)
+    if not batch.single:  # one output, one input, every design in one pass
+        form = batch.form  # a singular frequency comes out of the compiled sum as inf: _check_finite says so
+        h = form_frf(form, select_outputs(batch.output_matrices, [names.index(output)]), w)
         _check_finite(h, w, model)
-        h = _single_road(model, h, w, speed)[:, 0] if single else h[:, 0, inputs.index(input)]
+        h = _single_road(batch, h, w, speeds)[:, 0] if single else h[:, 0, inputs.index(input)]
         return h[:, 0] if scalar else h
     h = _evaluate(model, w)[[names.index(output)]]
-    h = _single_road(model, h, w, speed)[0] if single else h[0, inputs.index(input)]
+    h = _single_road(batch, h[None], w, speeds)[0, 0] if single else h[0, inputs.index(input)]
     return complex(h[0]) if scalar else h
 
 
@@ -561,17 +565,44 @@ def road_delays(system, speed) -> Mapping[str, float]:
     return {n: system.road_offsets[n] / v for n in system.road_names}
 
 
-def _single_road(model, h: np.ndarray, omega: np.ndarray, speed) -> np.ndarray:
-    """``sum_k h[..., k, :] exp(-j w d_k / v)`` over the road columns of *h* (..., O, J, W) -> (..., O, W)."""
-    designs = model.models if isinstance(model, ModelStack) else (model,)
-    system = designs[0].system
-    v = single_road_speed(system, speed)
-    d = np.array([[m.system.road_offsets[n] for n in system.road_names] for m in designs])  # (D, R)
-    phase = np.exp(-1j * omega * (d[..., None] / v))  # (D, R, W)
+def design_speeds(batch, speed) -> np.ndarray:
+    """The speed (m/s) of each design for the single road: *speed* for all, or each one's ``reference_speed``.
+
+    Parameters
+    ----------
+    batch : DesignBatch
+        ``model.batch``.
+    speed : float, quantity, str or None
+        A constant speed, or ``None`` for each design's own ``reference_speed``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_designs,)
+
+    Raises
+    ------
+    InvalidParameterError
+        As :func:`single_road_speed`, naming the first design without a speed.
+    ParameterTypeError
+        For a speed profile ``v(t)``.
+    """
+    if speed is not None or batch.n_designs == 1:
+        return np.full(batch.n_designs, single_road_speed(batch.system, speed))
+    missing = np.flatnonzero(np.isnan(batch.reference_speeds))
+    if missing.size:
+        i = int(missing[0])
+        single_road_speed(batch.designs[i].system, None)  # raises, naming that design's system
+    return np.asarray(batch.reference_speeds, float)
+
+
+def _single_road(batch, h: np.ndarray, omega: np.ndarray, speeds: np.ndarray) -> np.ndarray:
+    """``sum_k h[d, ..., k, :] exp(-j w d_k / v_d)`` over the road columns of *h* (D, O, J, W) -> (D, O, W).
+
+    Each design meets the road at its own offsets ``d_k`` and speed ``v_d``.
+    """
+    d = batch.road_offsets  # (D, R)
+    phase = np.exp(-1j * omega * (d[..., None] / np.asarray(speeds, float)[:, None, None]))  # (D, R, W)
     n_road = d.shape[1]
-    if not isinstance(model, ModelStack):
-        phase = phase[0]
-        return np.einsum("orw,rw->ow", h[:, :n_road, :], phase)
     return np.einsum("dorw,drw->dow", h[:, :, :n_road, :], phase)
 
 

@@ -37,7 +37,6 @@ import numpy as np
 import pint
 
 from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, UnitError, describe
-from ..models.stack import ModelStack
 from ..units import to_si, unit_registry
 
 __all__ = [
@@ -182,7 +181,7 @@ def designs_of(response) -> tuple:
     model = getattr(response, "model", None)
     if model is None:
         return ()
-    return tuple(model.models) if isinstance(model, ModelStack) else (model,)
+    return tuple(model.batch.designs)
 
 
 def static_outputs_of(response, output: str) -> np.ndarray | None:
@@ -200,13 +199,10 @@ def static_outputs_of(response, output: str) -> np.ndarray | None:
         ``None`` when the response has no model or some design's system gives no
         static value for *output*.
     """
-    designs = designs_of(response)
-    if not designs:
+    model = getattr(response, "model", None)
+    if model is None:
         return None
-    values = [getattr(m.system, "static_outputs", {}).get(output) for m in designs]
-    if any(v is None for v in values):
-        return None
-    return np.array(values, dtype=float)
+    return model.batch.static_output(output)
 
 
 def force_si(value, name: str) -> float:

@@ -14,13 +14,14 @@ import numpy as np
 __all__ = ["run"]
 
 
-def run(models, t: np.ndarray, signals, state0: np.ndarray, rows, *, return_states: bool = False):
-    """Outputs *rows* of each model by :func:`control.forced_response`.
+def run(batch, t: np.ndarray, signals, state0: np.ndarray, rows, *, return_states: bool = False):
+    """Outputs *rows* of each design by :func:`control.forced_response` (the solver contract of
+    :func:`suspension_ss.solvers.recursive.run`).
 
     Parameters
     ----------
-    models : sequence of ModalModel or MechanicalSystem
-        One or more designs with the same signals.
+    batch : DesignBatch
+        The designs (``model.batch``), all fed the same *signals*.
     t : numpy.ndarray
         Uniform time grid (s).
     signals : InputSignals
@@ -40,7 +41,7 @@ def run(models, t: np.ndarray, signals, state0: np.ndarray, rows, *, return_stat
     has_roads = signals.road.shape[0] > 0
     u = np.vstack([signals.road, signals.road_rate, signals.force]) if has_roads else signals.force
     outs, states = [], []
-    for model, x0 in zip(models, state0):
+    for model, x0 in zip(batch.designs, state0):
         sys = model.state_space(road_rate_inputs=has_roads)
         uu = u if u.shape[0] else np.zeros((sys.ninputs, t.size))
         res = ct.forced_response(sys, t, uu, x0, return_states=True, squeeze=False)

@@ -20,7 +20,6 @@ import numpy as np
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
-from ..models.stack import ModelStack
 from ..units import to_si
 from .frequency import frequency_array, single_road_speed
 
@@ -173,7 +172,7 @@ def pade_road_model(model, speed=None, *, band=None, order: int = 4, sections: i
     (['road', 'heave_force', 'pitch_moment'], 30, True)
     """
     model = resolve_model(model)
-    if isinstance(model, ModelStack):
+    if not model.batch.single:
         raise ParameterTypeError("model=ModelStack: build one PadeRoadModel per design (for design in stack)")
     system = model.system
     if not system.road_offsets:

@@ -1,8 +1,16 @@
 """The exact recursive solver: first-order hold, one 2x2 recursion per mode (or the dense state).
 
-Every solver here is a function of what a model provides (its second-order
-form and output matrices, with a leading design axis for a stack) and of the
-inputs sampled on a uniform grid.  This one discretises each decoupled mode
+Every solver here is a function of what a model provides (its
+:class:`~suspension_ss.models.protocol.DesignBatch`: second-order form and
+output matrices with a leading design axis) and of the inputs sampled on a
+uniform grid, with one signature for the three solvers
+(:func:`run` here, :func:`suspension_ss.solvers.lsim.run`,
+:func:`suspension_ss.solvers.convolution.run`)::
+
+    outputs, states, final_state = run(batch, t, signals, state0, rows, return_states=False)
+
+with outputs ``(D, O, T)``, states ``(D, n_states, T)`` or ``None`` and the final
+state ``(D, n_states)``, ``D = batch.n_designs``.  This one discretises each decoupled mode
 exactly under first-order hold -- the input linear between samples, the
 assumption of :func:`control.forced_response` -- and runs the two-state
 recursion compiled (:mod:`suspension_ss.core.foh`), over every mode and design
@@ -19,9 +27,9 @@ import numpy as np
 
 from ..core.dense import dense_foh_coefficients, dense_foh_recursion
 from ..core.foh import foh_coefficients, foh_recursion
-from ..core.form import dense_realisation, modal_blocks
+from ..core.form import dense_realisation, modal_blocks, select_outputs
 
-__all__ = ["Stepper", "stepper"]
+__all__ = ["Stepper", "stepper", "run"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -128,3 +136,31 @@ def stepper(form, out, dt: float) -> Stepper:
     real = dense_realisation(form, out)
     coeffs = dense_foh_coefficients(real.a, real.b, dt)
     return Stepper(dt, False, 2 * form.size, coeffs, real.c, real.d, real.d_rate)
+
+
+def run(batch, t: np.ndarray, signals, state0: np.ndarray, rows, *, return_states: bool = False):
+    """Outputs *rows* of every design of *batch* by the exact FOH recursion, all designs at once.
+
+    Parameters
+    ----------
+    batch : DesignBatch
+        The designs (``model.batch``), all fed the same *signals*.
+    t : numpy.ndarray
+        Uniform time grid (s).
+    signals : InputSignals
+        Roads, road rates and forces on *t*.
+    state0 : numpy.ndarray, shape (D, n_states)
+        Initial states in each design's own state order.
+    rows : sequence of int
+        Indices of the outputs wanted (in the system's output order).
+    return_states : bool
+        Also return the states.
+
+    Returns
+    -------
+    outputs, states, final_state : numpy.ndarray
+        Shapes (D, O, T), (D, n_states, T) or None, (D, n_states).
+    """
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    step = stepper(batch.form, select_outputs(batch.output_matrices, rows), dt)
+    return step.run(signals.stacked, signals.road_rate, state0, return_states=return_states)

@@ -40,14 +40,11 @@ from typing import Any
 import numpy as np
 
 from .._checks import boolean, positive
-from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
 from ..models.protocol import resolve_model
-from ..models.stack import ModelStack
 from ..results import SimulationResponse
 from ..units import to_si
-from . import convolution, lsim
-from .recursive import stepper
+from . import convolution, lsim, recursive
 from .limits import check_linearity
 from .signals import InputSignals, force_signals, road_signals, time_grid
 
@@ -66,7 +63,7 @@ NYQUIST_FRACTION = 0.5
 
 
 def batched(model):
-    """``(form, output_matrices, models)`` with a leading design axis, for one model or a stack.
+    """``(form, output_matrices, designs)`` with a leading design axis: ``model.batch`` unpacked.
 
     Parameters
     ----------
@@ -79,15 +76,8 @@ def batched(model):
     models : tuple
         The individual designs.
     """
-    if isinstance(model, ModelStack):
-        return model.form, model.output_matrices, model.models
-    form, out = model.form, model.output_matrices
-    lead = lambda obj, fields: {f: getattr(obj, f)[None] for f in fields}  # noqa: E731
-    form_b = type(form)(**lead(form, ("transform", "stiffness", "damping", "road_gain", "road_rate_gain",
-                                      "force_gain")), modal=form.modal)
-    out_b = type(out)(names=out.names, units=out.units,
-                      **lead(out, ("position", "velocity", "road", "road_rate", "force")))
-    return form_b, out_b, (model,)
+    batch = resolve_model(model).batch
+    return batch.form, batch.output_matrices, batch.designs
 
 
 def fastest_pole_hz(form) -> float:
@@ -238,24 +228,23 @@ def output_rows(system, outputs) -> list[int]:
     return rows
 
 
-def _recursive(model, t, signals: InputSignals, state0, rows, *, return_states=False):
-    form, out, _ = batched(model)
-    dt = (t[-1] - t[0]) / (t.size - 1)
-    step = stepper(form, select_outputs(out, rows), dt)
-    return step.run(signals.stacked, signals.road_rate, state0, return_states=return_states)
+#: The solvers, one contract: ``run(batch, t, signals, state0, rows, *, return_states)``.
+_SOLVERS = {"recursive": recursive.run, "lsim": lsim.run, "convolution": convolution.run}
 
 
-_SOLVERS = {"recursive": _recursive,
-            "lsim": lambda model, *a, **k: lsim.run(batched(model)[2], *a, **k),
-            "convolution": lambda model, *a, **k: convolution.run(batched(model)[2], *a, **k)}
+def _design_signals(batch, road, speed, t, forces):
+    """``[(index, sub_batch, signals)]``: each group of designs with identical signal data, and its signals.
 
-
-def _state_names(model) -> list[str]:
-    first = model.models[0] if isinstance(model, ModelStack) else model
-    if first.form.modal:
-        return list(first.state_names)
-    dofs = first.system.dof_names
-    return [f"x_{d}" for d in dofs] + [f"w_{d}" for d in dofs]
+    Designs that meet the road at different offsets (half cars of different
+    wheelbases) get their own road signals, so that each row of a stack is its
+    design's response alone; designs that agree share one evaluation.
+    """
+    out = []
+    for index in batch.signal_groups():
+        sub = batch.take(index)
+        sig = road_signals(sub.system, road, speed, t)
+        out.append((index, sub, InputSignals(sig.road, sig.road_rate, forces, sig.profiles, sig.distance)))
+    return out
 
 
 def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=None, v0=None,
@@ -364,44 +353,48 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
         positive(speed, "speed", "speed")  # validated even for road samples, which do not use it
     t = time_grid(t)
     dt = (t[-1] - t[0]) / (t.size - 1)
-    system = model.system
+    batch = model.batch
+    system = batch.system
     rows = output_rows(system, outputs)
-    sig = road_signals(system, road, speed, t)
-    sig = InputSignals(sig.road, sig.road_rate, force_signals(system, forces, t), sig.profiles, sig.distance)
+    groups = _design_signals(batch, road, speed, t, force_signals(system, forces, t))
+    sig = groups[0][2]
     functions = (any(p is not None for p in sig.profiles.values())
                  or any(callable(f) for f in dict(forces or {}).values()))
-    _check_step(model.form, dt, functions=functions)
+    _check_step(batch.form, dt, functions=functions)
     _check_road_spacing(sig.profiles.values(), sig.distance, dt)
-    state0 = np.asarray(model.initial_state(x0, v0, road0=sig.road[:, 0] if sig.road.shape[0] else None))
-    stacked = isinstance(model, ModelStack)
-    state0 = state0 if stacked else state0[None]
-    y, states, final = _SOLVERS[method](model, t, sig, state0, rows, return_states=return_states)
+    solver = _SOLVERS[method]
+    parts = []
+    for index, sub, sig_g in groups:
+        state0 = sub.initial_state(x0, v0, road0=sig_g.road[:, 0] if sig_g.road.shape[0] else None)
+        parts.append(solver(sub, t, sig_g, state0, rows, return_states=return_states))
+    n_d = batch.n_designs
+    inputs = [np.vstack([g.road, g.road_rate, g.force]) for _, _, g in groups]
+    if len(groups) == 1:
+        y, states, final = parts[0]
+        road_y = np.broadcast_to(sig.road[None], (n_d,) + sig.road.shape)
+        shared_inputs = inputs[0]
+    else:  # scatter each group's rows back to the design order
+        y = np.empty((n_d,) + parts[0][0].shape[1:])
+        final = np.empty((n_d,) + parts[0][2].shape[1:])
+        states = None if parts[0][1] is None else np.empty((n_d,) + parts[0][1].shape[1:])
+        road_y = np.empty((n_d,) + sig.road.shape)
+        shared_inputs = np.empty((inputs[0].shape[0], n_d, t.size))
+        for (index, _, g), (yg, sg, fg), ug in zip(groups, parts, inputs):
+            y[index], final[index], road_y[index], shared_inputs[:, index] = yg, fg, g.road, ug[:, None]
+            if states is not None:
+                states[index] = sg
     names = [system.output_names[i] for i in rows] + [f"{r}_elevation" for r in system.road_names]
+    units = [system.output_unit(system.output_names[i]) for i in rows] + ["m"] * len(system.road_names)
     input_names = list(system.road_names) + [f"{r}_rate" for r in system.road_names] + list(system.force_names)
-    inputs = np.vstack([sig.road, sig.road_rate, sig.force])
-    n_d = y.shape[0]
-    if stacked:
-        out = np.concatenate([np.swapaxes(y, 0, 1), np.broadcast_to(sig.road[:, None], (sig.road.shape[0], n_d, t.size))])
-        st = None if states is None else np.swapaxes(states, 0, 1)
-        resp_inputs = None
-    else:
-        out = np.concatenate([y[0], sig.road])
-        st = None if states is None else states[0]
-        resp_inputs = inputs
-    resp = SimulationResponse(t, out, st, resp_inputs, issiso=False, output_labels=names,
-                              state_labels=_state_names(model) if st is not None else None,
-                              input_labels=input_names if resp_inputs is not None else None,
-                              title=f"{system.name}: {method}", sysname=system.name, plot_inputs=False,
-                              multi_trace=stacked)
-    resp.model = model
-    resp.method = method
-    resp.roads = sig.profiles
-    resp.speed = speed if callable(speed) and not isinstance(speed, str) else (
-        None if speed is None else to_si(speed, "speed", "speed"))
-    resp.distance = sig.distance
-    resp.dt = dt
-    resp.n_designs = n_d if stacked else None
-    resp.input_signals = (input_names, inputs)
-    resp.final_state = final if stacked else final[0]
+    out = np.concatenate([y, road_y], axis=1)
+    resp = SimulationResponse(
+        t, out, states, inputs[0], single=batch.single, issiso=False, output_labels=names,
+        state_labels=list(batch.state_names) if states is not None else None, input_labels=input_names,
+        title=f"{system.name}: {method}", sysname=system.name, plot_inputs=False,
+        model=model, method=method, roads=sig.profiles,
+        speed=speed if callable(speed) and not isinstance(speed, str) else (
+            None if speed is None else to_si(speed, "speed", "speed")),
+        distance=sig.distance, dt=dt, input_signals=(input_names, shared_inputs), final_state=final,
+        output_units=units)
     check_linearity(resp, limits, stacklevel=3)
     return resp

@@ -24,11 +24,10 @@ from .._quantity import magnitude
 from ..core.form import select_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.protocol import resolve_model
-from ..models.stack import ModelStack
 from ..units import to_si
 from .recursive import stepper
 from .signals import UNIFORM_RTOL
-from .simulate import _check_step, batched, output_rows
+from .simulate import _check_step, output_rows
 
 __all__ = ["OutputChunk", "stream"]
 
@@ -169,17 +168,17 @@ def stream(model, chunks: Iterable, *, dt, outputs=None, x0=None, v0=None, t0: f
     if isinstance(chunks, (str, bytes)) or not isinstance(chunks, Iterable):
         raise ParameterTypeError(f"chunks={describe(chunks)}: expected an iterable of road-sample arrays")
     rows = output_rows(system, outputs)
-    form, out, _ = batched(model)
+    batch = model.batch
+    form, out = batch.form, batch.output_matrices
     _check_step(form, dt)
     step = stepper(form, select_outputs(out, rows), dt)
     rate_d = out.road_rate[..., rows, :]
     out_names = tuple(system.output_names[i] for i in rows)
-    stacked = isinstance(model, ModelStack)
     n_force = len(system.force_names)
-    return _generate(model, chunks, step, rate_d, out_names, stacked, n_force, names, dt, t0, x0, v0)
+    return _generate(batch, chunks, step, rate_d, out_names, batch.single, n_force, names, dt, t0, x0, v0)
 
 
-def _generate(model, chunks, step, rate_d, out_names, stacked, n_force, names, dt, t0, x0, v0):
+def _generate(batch, chunks, step, rate_d, out_names, single, n_force, names, dt, t0, x0, v0):
     state = None
     u_last = None
     prev2 = prev1 = None  # road samples two and one before the current chunk
@@ -195,8 +194,7 @@ def _generate(model, chunks, step, rate_d, out_names, stacked, n_force, names, d
         u = np.vstack([y, np.zeros((n_force, n))])
         zero_rate = np.zeros_like(y)
         if state is None:
-            s0 = np.asarray(model.initial_state(x0, v0, road0=y[:, 0]))
-            s0 = s0 if stacked else s0[None]
+            s0 = batch.initial_state(x0, v0, road0=y[:, 0])
             vals, _, state = step.run(u, zero_rate, s0)
         else:
             vals, _, state = step.run(u, zero_rate, state, u_before=u_last)
@@ -217,7 +215,7 @@ def _generate(model, chunks, step, rate_d, out_names, stacked, n_force, names, d
         values = np.concatenate(emit, axis=-1) + rate_d @ np.concatenate(emit_rate, axis=-1)
         held = vals[..., -1:]
         if values.shape[-1]:
-            yield _chunk(start, values, out_names, stacked, dt, t0)
+            yield _chunk(start, values, out_names, single, dt, t0)
             start += values.shape[-1]
         prev1 = y[:, -1]
         prev2 = y[:, -2] if n > 1 else seq[:, -2] if seq.shape[1] > 1 else None
@@ -226,10 +224,10 @@ def _generate(model, chunks, step, rate_d, out_names, stacked, n_force, names, d
     last_rate = np.zeros((len(names), 1))
     if prev2 is not None:
         last_rate[:, 0] = (prev1 - prev2) / dt
-    yield _chunk(start, held + rate_d @ last_rate, out_names, stacked, dt, t0)
+    yield _chunk(start, held + rate_d @ last_rate, out_names, single, dt, t0)
 
 
-def _chunk(start, values, names, stacked, dt, t0) -> OutputChunk:
+def _chunk(start, values, names, single, dt, t0) -> OutputChunk:
     n = values.shape[-1]
     time = t0 + (start + np.arange(n)) * dt
-    return OutputChunk(start, time, names, values if stacked else values[0])
+    return OutputChunk(start, time, names, values[0] if single else values)
