@@ -6,6 +6,7 @@ solvers (which never import each other), 5 analysis, 6 paper and sweeps, 7 plots
 """
 
 import ast
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -113,3 +114,52 @@ def test_no_import_cycles():
     for module in sorted(edges):
         if module not in state:
             visit(module, [])
+
+
+#: The package's own model classes: outside ``models/`` code reads the model contract
+#: (``model.batch``: designs, batched form, per-design data, ``single``), never the class.
+MODEL_CLASSES = {"ModalModel", "MechanicalSystem", "ModelStack"}
+
+
+def _type_checks(path: Path):
+    """(line, class name) of every isinstance/issubclass/type() test of a model class in *path*."""
+    tree = ast.parse(path.read_text())
+
+    def names(node):
+        if isinstance(node, ast.Tuple):
+            for elt in node.elts:
+                yield from names(elt)
+        elif isinstance(node, ast.Name):
+            yield node.id
+        elif isinstance(node, ast.Attribute):
+            yield node.attr
+
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) \
+                and node.func.id in ("isinstance", "issubclass") and len(node.args) == 2:
+            for name in names(node.args[1]):
+                if name in MODEL_CLASSES:
+                    yield node.lineno, name
+        elif isinstance(node, ast.Compare) and isinstance(node.left, ast.Call) \
+                and isinstance(node.left.func, ast.Name) and node.left.func.id == "type":
+            for comp in node.comparators:
+                for name in names(comp):
+                    if name in MODEL_CLASSES:
+                        yield node.lineno, name
+
+
+def test_type_check_rule_sees_every_form():
+    # the rule's own check: each form of type test below is found, the contract's reading is not
+    text = ("isinstance(m, ModelStack)\nisinstance(m, (ss.ModalModel, int))\nissubclass(k, MechanicalSystem)\n"
+            "type(m) is ModelStack\nm.batch.single\nisinstance(m, Model)\n")
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "probe.py"
+        path.write_text(text)
+        assert [line for line, _ in _type_checks(path)] == [1, 2, 3, 4]
+
+
+def test_no_type_checks_on_model_classes_outside_models():
+    found = [f"{path.relative_to(PACKAGE)}:{line} tests {name}"
+             for path in _files() if path.relative_to(PACKAGE).parts[0] != "models"
+             for line, name in _type_checks(path)]
+    assert not found, "read the model contract (model.batch, is_single_model) instead: " + "; ".join(found)

@@ -37,6 +37,7 @@ import numpy as np
 
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem
+from ..models.protocol import is_single_model
 from ..roads import paper_road
 from ..solvers.frequency import frequency_array, frequency_response, modal_frf
 from ..solvers.simulate import simulate
@@ -191,7 +192,7 @@ class ModalError:
 def _system_of(system):
     if isinstance(system, CarModel):
         return system.system()
-    if isinstance(system, MechanicalSystem):
+    if is_single_model(system, modal=False):
         return system
     raise ParameterTypeError(
         f"system={describe(system)}: expected a MechanicalSystem (car.system()) or a car; "

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterTypeError, describe
-from ..models import ModalModel
+from ..models.protocol import is_single_model
 from ..vehicles import HalfCar
 
 __all__ = ["Worksheet", "WorksheetStep", "modal_worksheet", "half_car_worksheet"]
@@ -182,7 +182,7 @@ def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet
 
 
 def _check_model(model) -> None:
-    if isinstance(model, ModalModel):
+    if is_single_model(model, modal=True):
         return
     hint = "pass its modal model, model=car.modal() (or system.modal())"
     if isinstance(model, HalfCar):

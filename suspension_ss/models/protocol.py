@@ -32,7 +32,7 @@ import numpy as np
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import ParameterTypeError
 
-__all__ = ["Model", "DesignBatch", "resolve_model"]
+__all__ = ["Model", "DesignBatch", "resolve_model", "is_single_model"]
 
 _FORM_FIELDS = ("transform", "stiffness", "damping", "road_gain", "road_rate_gain", "force_gain")
 _OUTPUT_FIELDS = ("position", "velocity", "road", "road_rate", "force")
@@ -298,3 +298,22 @@ def resolve_model(model, name: str = "model"):
     raise ParameterTypeError(
         f"{name}={type(model).__name__}: expected a ModalModel, a MechanicalSystem or a ModelStack"
     )
+
+
+def is_single_model(obj, *, modal: bool | None = None) -> bool:
+    """Whether *obj* provides the :class:`Model` contract as one design (not a stack), by the contract.
+
+    Parameters
+    ----------
+    obj : object
+    modal : bool, optional
+        Also require decoupled modes (True: a modal model) or a full state
+        (False: a physical system); ``None`` accepts either.
+
+    Returns
+    -------
+    bool
+    """
+    if not isinstance(obj, Model) or not obj.batch.single:
+        return False
+    return modal is None or bool(obj.form.modal) == modal

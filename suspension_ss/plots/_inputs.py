@@ -6,8 +6,7 @@ import numpy as np
 from matplotlib.axes import Axes
 
 from ..errors import ParameterTypeError, describe
-from ..models.modal import ModalModel
-from ..models.protocol import resolve_model
+from ..models.protocol import is_single_model, resolve_model
 from ..paper.figure9 import check_response
 
 __all__ = ["check_ax", "check_axes", "check_modal", "check_response"]
@@ -72,7 +71,7 @@ def check_axes(axes, name: str = "axes") -> np.ndarray | None:
     return flat
 
 
-def check_modal(model, name: str = "model") -> ModalModel:
+def check_modal(model, name: str = "model"):
     """Return *model* if it is a :class:`~suspension_ss.ModalModel`, else raise naming *name*.
 
     Parameters
@@ -93,7 +92,7 @@ def check_modal(model, name: str = "model") -> ModalModel:
         (pass ``.modal()`` or one design), or anything else.
     """
     model = resolve_model(model, name)  # a car gets the "pass car.modal()" message
-    if not isinstance(model, ModalModel):
+    if not is_single_model(model, modal=True):
         raise ParameterTypeError(
             f"{name}={type(model).__name__}: mode shapes are a ModalModel's; pass {name}.modal() "
             "(for a ModelStack, one design: stack[i].modal())"

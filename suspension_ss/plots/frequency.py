@@ -19,8 +19,7 @@ from matplotlib.ticker import NullLocator
 from .._checks import boolean
 from ..analysis.fourier import FourierSeries, sample
 from ..errors import InvalidParameterError, ParameterTypeError, describe
-from ..models.modal import ModalModel
-from ..models.protocol import resolve_model
+from ..models.protocol import is_single_model, resolve_model
 from ._inputs import check_ax, check_axes
 from ._labels import ratio_label, words
 from ..solvers.frequency import (
@@ -87,7 +86,7 @@ def _ride_panels(system, outputs):
 
 
 def _natural_hz(model) -> np.ndarray:
-    modal = model if isinstance(model, ModalModel) else model.modal()
+    modal = model if model.form.modal else model.modal()
     f = np.asarray(modal.natural_frequencies_hz)
     return f[f > 0]
 
@@ -344,7 +343,7 @@ def plot_damping_family(model, zetas, f=None, output: str | None = None, input: 
         For a model that cannot be rebuilt with damping ratios, *ax* not a
         matplotlib Axes, or *ratio* not a bool.
     """
-    if isinstance(model, ModalModel):
+    if is_single_model(model, modal=True):
         build = model.system.modal
     elif callable(getattr(model, "modal", None)):
         build = model.modal

@@ -41,7 +41,7 @@ from tqdm.auto import tqdm
 from .._checks import boolean
 from ..analysis.spectral import spectral_response
 from ..errors import InvalidParameterError, ParameterTypeError, describe
-from ..models import MechanicalSystem, ModalModel
+from ..models.protocol import is_single_model
 from ..models.stack import ModelStack
 from ..solvers import simulate
 from .grid import decode_params
@@ -217,7 +217,7 @@ def as_model(obj):
     ParameterTypeError
         For anything else.
     """
-    if isinstance(obj, (ModalModel, MechanicalSystem)):
+    if is_single_model(obj):
         return obj
     if callable(getattr(obj, "modal", None)) and callable(getattr(obj, "system", None)) and hasattr(obj, "zeta"):
         return obj.modal() if obj.zeta is not None else obj.system()
