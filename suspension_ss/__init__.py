@@ -29,6 +29,7 @@ from .analysis.spectral import SpectralResponse, spectral_response
 from .analysis.worksheet import Worksheet, half_car_worksheet, modal_worksheet
 from .models.complex_modes import ComplexModes
 from .models import MechanicalSystem, ModalInput, ModalModel, Output, Rayleigh, RoadInput
+from .models.protocol import DesignBatch
 from .models.stack import ModelStack, stack
 from .paper.figure9 import Exceedance, exceedance
 from .results import SimulationResponse
@@ -81,6 +82,7 @@ __all__ = [
     "OutputChunk",
     "stack",
     "ModelStack",
+    "DesignBatch",
     "SimulationResponse",
     "exceedance",
     "Exceedance",

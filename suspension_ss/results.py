@@ -70,10 +70,12 @@ class SimulationResponse(ct.TimeResponseData):
         The state at the last time, batched like *states* when *single* is given.
     output_units : sequence of str, optional
         The SI unit of each output label.
-    issiso, output_labels, state_labels, input_labels, title, transpose, return_x, squeeze : optional
-        As for :class:`control.TimeResponseData`.
-    multi_trace, trace_labels, trace_types, plot_inputs, sysname, params, success, message : optional
-        As for :class:`control.TimeResponseData` (*multi_trace* is set by *single* when given).
+    **kwargs
+        The other arguments of :class:`control.TimeResponseData`: ``issiso``,
+        ``output_labels``, ``state_labels``, ``input_labels``, ``title``,
+        ``transpose``, ``return_x``, ``squeeze``, ``multi_trace`` (set by *single*
+        when given), ``trace_labels``, ``trace_types``, ``plot_inputs``,
+        ``sysname``, ``params``, ``success``, ``message``.
 
     Attributes
     ----------

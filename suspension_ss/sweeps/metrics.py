@@ -185,7 +185,7 @@ def static_loads(stack, output: str) -> np.ndarray:
         If a design has no static value for *output* and none follows from gravity (a singular stiffness).
     """
     values = []
-    for i, model in enumerate(stack.models):
+    for i, model in enumerate(stack.batch.designs):
         system = model.system
         value = dict(getattr(system, "static_outputs", {}) or {}).get(output)
         if value is None:
