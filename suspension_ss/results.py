@@ -191,7 +191,7 @@ class SimulationResponse(ct.TimeResponseData):
         -------
         pandas.DataFrame
         """
-        if self.n_designs is None and not self.issiso and self.ntraces == 0:
+        if self.ntraces == 0:
             return super().to_pandas()
         y = np.asarray(self.y)  # (O, D, T)
         n_o, n_d, n_t = y.shape

@@ -305,7 +305,10 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
         ``(n_designs, n_t)``.  Outputs with a direct road-velocity term (the tire
         damper's share of ``tire_force``, ``wheel_accel``) use the **exact** road
         rate ``y'(t) = (dy/ds)(s(t)) v(t)`` of a profile.  ``<road>_elevation`` is
-        the road under the tire.
+        the road under the tire.  Each design of a stack meets the road at its
+        own ``road_offsets`` (half cars of different wheelbases): the designs are
+        grouped by their offsets and each group is run on its own road signals,
+        so that a stack's row equals the simulation of its design alone.
 
     Raises
     ------
@@ -386,7 +389,12 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     names = [system.output_names[i] for i in rows] + [f"{r}_elevation" for r in system.road_names]
     units = [system.output_unit(system.output_names[i]) for i in rows] + ["m"] * len(system.road_names)
     input_names = list(system.road_names) + [f"{r}_rate" for r in system.road_names] + list(system.force_names)
-    out = np.concatenate([y, road_y], axis=1)
+    # filled in python-control's trace-major layout (outputs, designs, time) and handed over as the batched
+    # (designs, outputs, time) view: the constructor's squeeze then costs no copy
+    out = np.empty((y.shape[1] + road_y.shape[1], n_d, t.size))
+    out[:y.shape[1]] = np.swapaxes(y, 0, 1)
+    out[y.shape[1]:] = np.swapaxes(road_y, 0, 1)
+    out = np.swapaxes(out, 0, 1)
     resp = SimulationResponse(
         t, out, states, inputs[0], single=batch.single, issiso=False, output_labels=names,
         state_labels=list(batch.state_names) if states is not None else None, input_labels=input_names,
