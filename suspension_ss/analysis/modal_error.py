@@ -40,6 +40,7 @@ import xarray as xr
 from .._xarray import FREQUENCY, OUTPUT, TIME, ResultMixin, dataset, output_coords
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem
+from ..models.protocol import is_single_model
 from ..roads import paper_road
 from ..solvers.frequency import frequency_array, frequency_response, modal_frf, ratio_unit
 from ..solvers.simulate import simulate
@@ -250,7 +251,7 @@ class ModalError(ResultMixin):
 def _system_of(system):
     if isinstance(system, CarModel):
         return system.system()
-    if isinstance(system, MechanicalSystem):
+    if is_single_model(system, modal=False):
         return system
     raise ParameterTypeError(
         f"system={describe(system)}: expected a MechanicalSystem (car.system()) or a car; "

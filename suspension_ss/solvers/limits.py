@@ -38,7 +38,6 @@ import xarray as xr
 
 from .._xarray import ResultMixin, scalars
 from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, describe
-from ..models.stack import ModelStack
 from ..units import force_si, to_si
 
 __all__ = [
@@ -205,7 +204,7 @@ def designs_of(response) -> tuple:
     model = getattr(response, "model", None)
     if model is None:
         return ()
-    return tuple(model.models) if isinstance(model, ModelStack) else (model,)
+    return tuple(model.batch.designs)
 
 
 def static_outputs_of(response, output: str) -> np.ndarray | None:
@@ -223,13 +222,10 @@ def static_outputs_of(response, output: str) -> np.ndarray | None:
         ``None`` when the response has no model or some design's system gives no
         static value for *output*.
     """
-    designs = designs_of(response)
-    if not designs:
+    model = getattr(response, "model", None)
+    if model is None:
         return None
-    values = [getattr(m.system, "static_outputs", {}).get(output) for m in designs]
-    if any(v is None for v in values):
-        return None
-    return np.array(values, dtype=float)
+    return model.batch.static_output(output)
 
 
 def travel_limits(value, name: str = "limits") -> tuple[float | None, float | None]:
