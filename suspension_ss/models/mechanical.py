@@ -9,10 +9,10 @@ named physical outputs.  It is validated once, at construction, and frozen.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -30,6 +30,39 @@ __all__ = ["MechanicalSystem", "RoadInput", "Output", "SINGLE_ROAD"]
 
 #: The name of the single road that drives every road input of a system with ``road_offsets``.
 SINGLE_ROAD = "road"
+
+
+class FrozenMapping(Mapping):
+    """A read-only mapping that pickles and deep-copies (a :class:`types.MappingProxyType` does neither).
+
+    Parameters
+    ----------
+    data : Mapping, optional
+        Copied on construction.
+    """
+
+    __slots__ = ("_data",)
+
+    def __init__(self, data=()) -> None:
+        object.__setattr__(self, "_data", dict(data))
+
+    def __getitem__(self, key):
+        return self._data[key]
+
+    def __iter__(self):
+        return iter(self._data)
+
+    def __len__(self) -> int:
+        return len(self._data)
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"{type(self).__name__} is read-only")
+
+    def __reduce__(self):
+        return (type(self), (self._data,))
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self._data!r})"
 
 
 @dataclass(frozen=True, eq=False)
@@ -138,7 +171,7 @@ def _columns(vectors: list[np.ndarray], n: int) -> np.ndarray:
     return out
 
 
-@dataclass(frozen=True, eq=False, init=False)
+@dataclass(frozen=True, eq=False)
 class MechanicalSystem:
     """A linear mechanical system with named road and force inputs.
 
@@ -216,70 +249,55 @@ class MechanicalSystem:
 
     mass: np.ndarray
     stiffness: np.ndarray
-    damping: np.ndarray
-    dof_names: tuple[str, ...]
-    road_inputs: Mapping[str, RoadInput]
-    force_inputs: Mapping[str, np.ndarray]
-    outputs: Mapping[str, Output]
+    damping: np.ndarray | None = None
+    dof_names: Sequence[str] | None = None
+    road_inputs: Mapping[str, Any] | None = None
+    force_inputs: Mapping[str, Any] | None = None
+    outputs: Mapping[str, Output] | None = None
     name: str = "system"
-    dof_units: tuple[str, ...] = ()
-    static_outputs: Mapping[str, float] = field(default_factory=dict)
-    road_offsets: Mapping[str, float] = field(default_factory=dict)
+    dof_units: Sequence[str] | None = None
+    static_outputs: Mapping[str, float] | None = None
+    road_offsets: Mapping[str, Any] | None = None
     default_output: str | None = None
     default_input: str | None = None
-    reference_speed: float | None = None
-    _road_k: np.ndarray = field(repr=False, default=None)
-    _road_c: np.ndarray = field(repr=False, default=None)
-    _force: np.ndarray = field(repr=False, default=None)
-    _spec: _OutputSpec = field(repr=False, default=None)
+    reference_speed: Any = None
+    # derived in __post_init__ (not constructor arguments: dataclasses.replace rebuilds them)
+    _road_k: np.ndarray = field(init=False, repr=False, default=None)
+    _road_c: np.ndarray = field(init=False, repr=False, default=None)
+    _force: np.ndarray = field(init=False, repr=False, default=None)
+    _spec: _OutputSpec = field(init=False, repr=False, default=None)
 
-    def __init__(
-        self,
-        mass,
-        stiffness,
-        damping=None,
-        dof_names: Sequence[str] | None = None,
-        road_inputs: Mapping[str, Any] | None = None,
-        force_inputs: Mapping[str, Any] | None = None,
-        outputs: Mapping[str, Output] | None = None,
-        name: str = "system",
-        dof_units: Sequence[str] | None = None,
-        static_outputs: Mapping[str, float] | None = None,
-        road_offsets: Mapping[str, Any] | None = None,
-        default_output: str | None = None,
-        default_input: str | None = None,
-        reference_speed=None,
-    ) -> None:
+    def __post_init__(self) -> None:
+        # every field is converted once here and stored in its checked form (arrays read-only, mappings
+        # read-only, names tuples), which the constructor accepts again: dataclasses.replace and pickle
+        # need no code of their own
         set_ = functools.partial(object.__setattr__, self)
-        m = _checks.square_matrix(mass, "mass")
+        m = _checks.square_matrix(self.mass, "mass")
         n = m.shape[0]
         _checks.check_definite(m, "mass", strict=True)
-        k = _checks.square_matrix(stiffness, "stiffness", n)
+        k = _checks.square_matrix(self.stiffness, "stiffness", n)
         _checks.check_definite(k, "stiffness", strict=False)
-        if damping is None:
+        if self.damping is None:
             c = np.zeros((n, n))
             c.setflags(write=False)
         else:
-            c = _checks.square_matrix(damping, "damping", n)
+            c = _checks.square_matrix(self.damping, "damping", n)
             _checks.check_definite(c, "damping", strict=False)
+        dof_names, dof_units = self.dof_names, self.dof_units
         _sequence_or_none(dof_names, "dof_names", "a sequence of names, one per degree of freedom")
         _sequence_or_none(dof_units, "dof_units", "a sequence of 'm' or 'rad', one per degree of freedom")
-        for label, value in (("road_inputs", road_inputs), ("force_inputs", force_inputs), ("outputs", outputs),
-                             ("static_outputs", static_outputs), ("road_offsets", road_offsets)):
+        for label in ("road_inputs", "force_inputs", "outputs", "static_outputs", "road_offsets"):
+            value = getattr(self, label)
             if value is not None and not isinstance(value, Mapping):
                 raise ParameterTypeError(
                     f"{label}={describe(value)}: expected a mapping of signal name to its definition "
                     f"(a dict), or None"
                 )
-        if not isinstance(name, str):
-            raise ParameterTypeError(f"name={describe(name)}: expected a string label for reports and plots")
+        if not isinstance(self.name, str):
+            raise ParameterTypeError(f"name={describe(self.name)}: expected a string label for reports and plots")
         if dof_names is None:
             dofs = tuple(f"x{i + 1}" for i in range(n))
         else:
-            if isinstance(dof_names, str):
-                raise ParameterTypeError(
-                    f"dof_names={dof_names!r}: expected a sequence of names, one per degree of freedom"
-                )
             dofs = tuple(_checks.signal_name(d, "dof_names") for d in dof_names)
             if len(dofs) != n:
                 raise InvalidParameterError(
@@ -292,7 +310,6 @@ class MechanicalSystem:
         set_("stiffness", k)
         set_("damping", c)
         set_("dof_names", dofs)
-        set_("name", name)
         units = tuple(dof_units) if dof_units is not None else ("m",) * n
         if len(units) != n or any(not isinstance(u, str) or u not in ("m", "rad") for u in units):
             raise InvalidParameterError(
@@ -301,7 +318,7 @@ class MechanicalSystem:
         set_("dof_units", units)
 
         roads, kcols, ccols = {}, [], []
-        for rname, spec in dict(road_inputs or {}).items():
+        for rname, spec in dict(self.road_inputs or {}).items():
             _checks.signal_name(rname, "road_inputs")
             if isinstance(spec, Mapping):
                 unknown = set(spec) - {"stiffness", "damping"}
@@ -322,26 +339,27 @@ class MechanicalSystem:
             kcols.append(kv)
             ccols.append(cv)
         forces, fcols = {}, []
-        for fname, spec in dict(force_inputs or {}).items():
+        for fname, spec in dict(self.force_inputs or {}).items():
             _checks.signal_name(fname, "force_inputs")
             vec = _vector(spec, f"force_inputs[{fname!r}]", dofs, "degree of freedom")
             forces[fname] = vec
             fcols.append(vec)
-        set_("road_inputs", MappingProxyType(roads))
-        set_("force_inputs", MappingProxyType(forces))
+        set_("road_inputs", FrozenMapping(roads))
+        set_("force_inputs", FrozenMapping(forces))
         set_("_road_k", _columns(kcols, n))
         set_("_road_c", _columns(ccols, n))
         set_("_force", _columns(fcols, n))
-        set_("outputs", MappingProxyType(dict(outputs or {})))
+        set_("outputs", FrozenMapping(self.outputs or {}))
         set_("_spec", self._build_spec())
-        set_("static_outputs", MappingProxyType(self._check_static(static_outputs)))
-        set_("road_offsets", MappingProxyType(self._check_offsets(road_offsets)))
-        set_("default_output", self._check_default(default_output, "default_output", self._spec.names, "outputs"))
+        set_("static_outputs", FrozenMapping(self._check_static(self.static_outputs)))
+        set_("road_offsets", FrozenMapping(self._check_offsets(self.road_offsets)))
+        set_("default_output", self._check_default(self.default_output, "default_output", self._spec.names,
+                                                   "outputs"))
         choices = self.input_names + ((SINGLE_ROAD,) if self.road_offsets and SINGLE_ROAD not in self.input_names
                                       else ())
-        set_("default_input", self._check_default(default_input, "default_input", choices, "inputs"))
-        set_("reference_speed", None if reference_speed is None
-             else _checks.positive(reference_speed, "speed", "reference_speed"))
+        set_("default_input", self._check_default(self.default_input, "default_input", choices, "inputs"))
+        set_("reference_speed", None if self.reference_speed is None
+             else _checks.positive(self.reference_speed, "speed", "reference_speed"))
 
     def _check_offsets(self, road_offsets) -> dict:
         if road_offsets is None:
@@ -399,20 +417,6 @@ class MechanicalSystem:
             out[oname] = _checks._finite_number(value.item() if isinstance(value, np.generic) else value,
                                                 f"static_outputs[{oname!r}]")
         return out
-
-    def _constructor_args(self) -> dict:
-        return {
-            "mass": self.mass, "stiffness": self.stiffness, "damping": self.damping, "dof_names": self.dof_names,
-            "road_inputs": {k: RoadInput(v.stiffness, v.damping) for k, v in self.road_inputs.items()},
-            "force_inputs": dict(self.force_inputs), "outputs": dict(self.outputs), "name": self.name,
-            "dof_units": self.dof_units, "static_outputs": dict(self.static_outputs),
-            "road_offsets": dict(self.road_offsets), "default_output": self.default_output,
-            "default_input": self.default_input, "reference_speed": self.reference_speed,
-        }
-
-    def __reduce__(self):
-        # rebuilt through the constructor, so a pickled system is validated again on loading
-        return (_rebuild, (self._constructor_args(),))
 
     def __repr__(self) -> str:
         return (f"MechanicalSystem(name={self.name!r}, dof_names={self.dof_names}, "
@@ -699,14 +703,8 @@ class MechanicalSystem:
         MechanicalSystem
             The new system, validated afresh.
         """
-        args = self._constructor_args()
-        unknown = set(changes) - set(args)
+        valid = [f.name for f in dataclasses.fields(self) if f.init]
+        unknown = set(changes) - set(valid)
         if unknown:
-            raise InvalidParameterError(f"replace() got unknown arguments {sorted(unknown)}; valid: {sorted(args)}")
-        args.update(changes)
-        return MechanicalSystem(**args)
-
-
-def _rebuild(kwargs: dict) -> MechanicalSystem:
-    """Unpickle a :class:`MechanicalSystem` from its constructor arguments."""
-    return MechanicalSystem(**kwargs)
+            raise InvalidParameterError(f"replace() got unknown arguments {sorted(unknown)}; valid: {sorted(valid)}")
+        return dataclasses.replace(self, **changes)
