@@ -19,9 +19,9 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
-from .._checks import MAX_DAMPING_RATIO, _finite_number
+from .._checks import _finite_number
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
-from ..models import Rayleigh
+from .fields import Field, _car_zeta, _ratio_value, convert_fields, dict_value, table
 
 __all__ = ["CarModel", "DampingCheck", "DamperFamily", "GRAVITY"]
 
@@ -162,61 +162,6 @@ def _mode_index(mode, n_modes: int) -> int:
     return int(mode)
 
 
-def _ratio_value(zeta, name: str = "zeta") -> float:
-    if isinstance(zeta, np.generic) and not isinstance(zeta, np.complexfloating):
-        zeta = zeta.item()
-    value = _finite_number(zeta, name)
-    if value < 0:
-        raise InvalidParameterError(f"{name}={value:g}: a damping ratio must be non-negative")
-    return value
-
-
-def _car_zeta(zeta):
-    """A car's ``zeta`` field checked *before* any conversion: None, a Rayleigh, a float or a tuple of floats.
-
-    Raises
-    ------
-    ParameterTypeError
-        For anything but None, a real number, a 1-D sequence of real numbers or a
-        :class:`Rayleigh` (complex ratios included).
-    InvalidParameterError
-        For a negative, non-finite or larger than ``MAX_DAMPING_RATIO`` ratio,
-        or a multi-dimensional array.
-    """
-    if zeta is None or isinstance(zeta, Rayleigh):
-        return zeta
-    if isinstance(zeta, np.ndarray) and zeta.ndim != 1:
-        if zeta.ndim == 0:
-            zeta = zeta.item()
-        else:
-            raise InvalidParameterError(
-                f"zeta has shape {zeta.shape}: expected one damping ratio, or a 1-D sequence with one per mode"
-            )
-    if isinstance(zeta, (list, tuple, np.ndarray)):
-        return tuple(_bounded_ratio(z, f"zeta[{i}]") for i, z in enumerate(zeta))
-    if isinstance(zeta, (numbers.Number, np.generic)) and not isinstance(zeta, (bool, np.bool_)):
-        return _bounded_ratio(zeta, "zeta")
-    raise ParameterTypeError(
-        f"zeta={describe(zeta)}: expected None, a damping ratio, one ratio per mode, or Rayleigh(alpha, beta)"
-    )
-
-
-def _bounded_ratio(zeta, name: str) -> float:
-    value = _ratio_value(zeta, name)
-    if value > MAX_DAMPING_RATIO:
-        raise InvalidParameterError(
-            f"{name}={value:g}: a modal damping ratio must be at most {MAX_DAMPING_RATIO:g} (zeta = 1 is critical "
-            "damping); a larger one is a typing or unit mistake"
-        )
-    return value
-
-
-def _car_name(name) -> str:
-    if not isinstance(name, str):
-        raise ParameterTypeError(f"name={describe(name)}: expected a string label for reports and plots")
-    return name
-
-
 def _solve(family: DamperFamily, zeta: float, mode: int, scan=None) -> float:
     """The smallest damper value that gives *mode* the full-state ratio *zeta* (raises when none does)."""
     x, values = family.scan() if scan is None else scan
@@ -326,6 +271,120 @@ class CarModel:
         control.StateSpace
         """
         return self._system.state_space(**kwargs)
+
+    # ------------------------------------------------------- the field table
+    #: The ``"model"`` key of :meth:`to_dict` and of a scenario's ``[vehicle]`` table.
+    model_key = None
+
+    @classmethod
+    def parameter_fields(cls) -> tuple[Field, ...]:
+        """The car's parameters, declared once: what :meth:`to_dict` writes, the scenario keys, the CLI options.
+
+        Returns
+        -------
+        tuple of Field
+            Name, kind, dimension (and SI unit), default, description and whether
+            ``None`` is allowed, in declaration order; component objects (a
+            quarter car's ``linkage``) are replaced by their own parameters.
+        """
+        return tuple(f for f in table(cls) if f.kind != "component")
+
+    def _convert(self) -> None:
+        """Convert and check every field of the table (``__post_init__``'s first step)."""
+        convert_fields(self)
+
+    def _check_zeta_count(self) -> None:
+        """One ratio, or one per mode: the check :meth:`modal` would make, without its eigen-solve."""
+        n = self._system.n_dof
+        if isinstance(self.zeta, tuple) and len(self.zeta) != n:
+            raise InvalidParameterError(
+                f"zeta has {len(self.zeta)} values for {n} modes: give one damping ratio, or one per mode"
+            )
+
+    def _dict_items(self) -> list[tuple[Field, object]]:
+        """The fields :meth:`to_dict` writes, with their stored values (None: left out)."""
+        return [(f, getattr(self, f.name)) for f in table(self) if f.kind != "component"]
+
+    def to_dict(self) -> dict:
+        """Every parameter as a plain mapping, quantities as strings with SI units.
+
+        The mapping is what a scenario file's ``[vehicle]`` table holds (and what
+        :meth:`from_dict` reads): ``"model"`` (``"quarter_car"`` or
+        ``"half_car"``), ``"name"``, every quantity of :meth:`parameter_fields`
+        as ``"<float> <unit>"`` in SI units (``repr`` of the stored float, so the
+        round trip is exact), numbers (motion ratios) as floats, ``"zeta"`` when
+        set, and the optional parameters (wheel radius, tire data,
+        ``force_position``) when given.  A quarter car built
+        :meth:`~suspension_ss.QuarterCar.from_linkage` writes the shock's rates,
+        ``mount_distance``, ``arm_length``, ``shock_angle`` and ``convention`` in
+        place of the wheel rates they give; a half car's wheelbase is ``a + b``
+        and left out.
+
+        Returns
+        -------
+        dict
+            JSON- and TOML-serialisable.
+
+        Examples
+        --------
+        >>> from suspension_ss import HalfCar, QuarterCar
+        >>> data = QuarterCar(300, 40, 2e4, 2e5).to_dict()
+        >>> data["sprung_mass"], data["suspension_stiffness"]
+        ('300.0 kg', '20000.0 N/m')
+        >>> QuarterCar.from_dict(data) == QuarterCar(300, 40, 2e4, 2e5)
+        True
+        >>> HalfCar.from_dict(HalfCar.mini_baja().to_dict()) == HalfCar.mini_baja()
+        True
+        """
+        out = {"model": self.model_key, "name": self.name}
+        for spec, value in self._dict_items():
+            if value is not None:
+                out[spec.name] = dict_value(spec, value)
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping):
+        """The car a mapping describes, as written by :meth:`to_dict`.
+
+        Parameters
+        ----------
+        data : Mapping
+            Parameter names (those of :meth:`parameter_fields`) to values (SI
+            floats, quantities or strings with units); ``"model"``, if given, must
+            be the car's (``"quarter_car"``, ``"half_car"``).  For a quarter car,
+            any of the linkage keys (``shock_stiffness``, ``mount_distance``, ...)
+            builds it :meth:`~suspension_ss.QuarterCar.from_linkage`, and the
+            wheel rates must then be left out.
+
+        Returns
+        -------
+        same type as the class
+
+        Raises
+        ------
+        InvalidParameterError
+            For an unknown or missing key, or another model.
+        ParameterTypeError
+            For a *data* that is not a mapping.
+        """
+        data = cls._fields_of(data, cls.model_key)
+        names = [f.name for f in cls.parameter_fields()]
+        unknown = sorted(set(data) - set(names))
+        if unknown:
+            raise InvalidParameterError(
+                f"{unknown[0]}={describe(data[unknown[0]])}: not a {cls.__name__} parameter; "
+                f"expected one of {sorted(names)}"
+            )
+        return cls._from_parameters(data)
+
+    @classmethod
+    def _from_parameters(cls, data: dict):
+        """The car from checked keys (a class with several ways to build overrides this)."""
+        required = [f.name for f in table(cls) if f.required]
+        missing = [k for k in required if k not in data]
+        if missing:
+            raise InvalidParameterError(f"{missing[0]} is missing: {cls.__name__}.from_dict needs {required}")
+        return cls(**data)
 
     @classmethod
     def _fields_of(cls, data, model: str) -> dict:

@@ -47,7 +47,8 @@ from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem, Output, RoadInput
 from ..units import to_si
-from .base import GRAVITY, CarModel, DampingCheck, DamperFamily, _car_name, _car_zeta
+from .base import GRAVITY, CarModel, DampingCheck, DamperFamily
+from .fields import label, number, quantity, ratios
 
 __all__ = ["HalfCar", "OlleyReport", "FLAT_RIDE_MAX_HZ", "BOUNCE_PITCH_MAX_RATIO"]
 
@@ -128,8 +129,8 @@ class OlleyReport:
         return "\n".join(lines) + "\n"
 
 
-def _on_body(value, name: str, a: float, b: float) -> float:
-    x = to_si(value, "length", name)
+def _on_body(x: float, name: str, a: float, b: float) -> float:
+    """*x* (m ahead of the centre of mass, SI) checked to lie on the body, between the axles."""
     if not -b <= x <= a:
         raise InvalidParameterError(
             f"{name}={x:g} m is outside the body: a point on it lies from the rear axle "
@@ -219,40 +220,41 @@ class HalfCar(CarModel):
     #: The input plots and transmissibility use when none is named: the single road.
     default_input: ClassVar[str] = "road"
 
-    body_mass: float
-    pitch_inertia: float
-    front_distance: float
-    rear_distance: float
-    front_stiffness: float
-    rear_stiffness: float
-    front_damping: float = 0.0
-    rear_damping: float = 0.0
-    front_unsprung_mass: float | None = None
-    rear_unsprung_mass: float | None = None
-    front_tire_stiffness: float | None = None
-    rear_tire_stiffness: float | None = None
-    front_tire_damping: float = 0.0
-    rear_tire_damping: float = 0.0
-    zeta: tuple[float, ...] | float | None = None
-    name: str = "half car"
-    wheelbase: float | None = None
-    seat_position: float = 0.0
-    force_position: float | None = None
-    front_motion_ratio: float = 1.0
-    rear_motion_ratio: float = 1.0
-    reference_speed: float = "10 mph"
+    #: The ``"model"`` key of :meth:`to_dict` and of a scenario's ``[vehicle]`` table.
+    model_key: ClassVar[str] = "half_car"
+
+    # the field table: each parameter's dimension, default and description, declared once
+    body_mass: float = quantity("mass", "sprung mass m")
+    pitch_inertia: float = quantity("inertia", "pitch moment of inertia J about the centre of mass")
+    front_distance: float = quantity("length", "a, centre of mass to the front axle")
+    rear_distance: float = quantity("length", "b, centre of mass to the rear axle")
+    front_stiffness: float = quantity("stiffness", "vertical wheel rate of the front suspension")
+    rear_stiffness: float = quantity("stiffness", "vertical wheel rate of the rear suspension")
+    front_damping: float = quantity("damping", "vertical wheel damping rate, front", 0.0, sign="non_negative")
+    rear_damping: float = quantity("damping", "vertical wheel damping rate, rear", 0.0, sign="non_negative")
+    front_unsprung_mass: float | None = quantity("mass", "unsprung mass of the front axle (with tires)", None)
+    rear_unsprung_mass: float | None = quantity("mass", "unsprung mass of the rear axle (with tires)", None)
+    front_tire_stiffness: float | None = quantity("stiffness", "front tire rate (with tires)", None)
+    rear_tire_stiffness: float | None = quantity("stiffness", "rear tire rate (with tires)", None)
+    front_tire_damping: float = quantity("damping", "front tire damping (with tires)", 0.0, sign="non_negative")
+    rear_tire_damping: float = quantity("damping", "rear tire damping (with tires)", 0.0, sign="non_negative")
+    zeta: tuple[float, ...] | float | None = ratios("modal damping ratios, one per mode (None: the dampers)")
+    name: str = label("label for reports and plots", "half car")
+    wheelbase: float | None = quantity("length", "L, checked against a + b (default a + b)", None)
+    seat_position: float = quantity("length", "where body_seat is taken, ahead of the centre of mass", 0.0,
+                                    sign="any")
+    force_position: float | None = quantity("length", "where point_force acts, ahead of the centre of mass",
+                                            None, sign="any")
+    front_motion_ratio: float = number("front shock travel per unit of wheel travel", 1.0)
+    rear_motion_ratio: float = number("rear shock travel per unit of wheel travel", 1.0)
+    reference_speed: float = quantity("speed", "speed of the single-road frequency response without speed=",
+                                      "10 mph")
     _system: MechanicalSystem = field(init=False, repr=False, compare=False, default=None)
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
-        dims = {"body_mass": "mass", "pitch_inertia": "inertia", "front_distance": "length",
-                "rear_distance": "length", "front_stiffness": "stiffness", "rear_stiffness": "stiffness"}
-        for key, dim in dims.items():
-            set_(self, key, positive(getattr(self, key), dim, key))
-        for key in ("front_damping", "rear_damping", "front_tire_damping", "rear_tire_damping"):
-            set_(self, key, positive(getattr(self, key), "damping", key, allow_zero=True))
-        optional = {"front_unsprung_mass": "mass", "rear_unsprung_mass": "mass",
-                    "front_tire_stiffness": "stiffness", "rear_tire_stiffness": "stiffness"}
+        self._convert()
+        optional = ("front_unsprung_mass", "rear_unsprung_mass", "front_tire_stiffness", "rear_tire_stiffness")
         given = [k for k in optional if getattr(self, k) is not None]
         if given and len(given) != len(optional):
             missing = sorted(set(optional) - set(given))
@@ -262,35 +264,23 @@ class HalfCar(CarModel):
                 f"tires given {where}: the tire model needs all of {sorted(optional)}; missing {missing} "
                 "(give none of them for the body on its springs alone)"
             )
-        for key in given:
-            set_(self, key, positive(getattr(self, key), optional[key], key))
         if not self.with_tires and (self.front_tire_damping or self.rear_tire_damping):
             raise InvalidParameterError(
                 "front_tire_damping/rear_tire_damping given without tires: add the unsprung masses "
                 "and tire stiffnesses, or drop the tire damping"
             )
         a, b = self.front_distance, self.rear_distance
-        if self.wheelbase is None:
-            set_(self, "wheelbase", a + b)
-        else:
-            length = positive(self.wheelbase, "length", "wheelbase")
-            if abs(length - (a + b)) > WHEELBASE_RTOL * (a + b):
-                raise InvalidParameterError(
-                    f"wheelbase={length:g} m disagrees with front_distance + rear_distance = {a:g} + {b:g} "
-                    f"= {a + b:g} m: correct one of them, or leave wheelbase out"
-                )
-            set_(self, "wheelbase", a + b)
-        set_(self, "seat_position", _on_body(self.seat_position, "seat_position", a, b))
+        if self.wheelbase is not None and abs(self.wheelbase - (a + b)) > WHEELBASE_RTOL * (a + b):
+            raise InvalidParameterError(
+                f"wheelbase={self.wheelbase:g} m disagrees with front_distance + rear_distance = {a:g} + {b:g} "
+                f"= {a + b:g} m: correct one of them, or leave wheelbase out"
+            )
+        set_(self, "wheelbase", a + b)
+        _on_body(self.seat_position, "seat_position", a, b)
         if self.force_position is not None:
-            set_(self, "force_position", _on_body(self.force_position, "force_position", a, b))
-        for key in ("front_motion_ratio", "rear_motion_ratio"):
-            set_(self, key, positive(getattr(self, key), "dimensionless", key))
-        set_(self, "reference_speed", positive(self.reference_speed, "speed", "reference_speed"))
-        set_(self, "zeta", _car_zeta(self.zeta))  # its type first: no numpy conversion errors
-        set_(self, "name", _car_name(self.name))
+            _on_body(self.force_position, "force_position", a, b)
         set_(self, "_system", self._build_system())
-        if self.zeta is not None:
-            self._system.modal(self.zeta)  # validate now
+        self._check_zeta_count()  # the ratios' values are checked by their field; no eigen-solve needed
 
     # ------------------------------------------------------------ builders
     @classmethod
@@ -390,81 +380,8 @@ class HalfCar(CarModel):
         return super().replace(**changes)  # checks the names: a raw TypeError from dataclasses otherwise
 
     # ------------------------------------------------------- save and load
-    def to_dict(self) -> dict:
-        """Every parameter as a plain mapping, quantities as strings with SI units.
-
-        The mapping is what a scenario file's ``[vehicle]`` table holds (and what
-        :meth:`from_dict` reads): ``"model": "half_car"``, ``"name"``, every
-        mass, inertia, distance, rate and damper as ``"<float> <unit>"`` in SI
-        units (``repr`` of the stored float: the round trip is exact), the motion
-        ratios as numbers, ``"zeta"`` when set, and the tire data and
-        ``force_position`` when given.  The wheelbase is ``a + b`` and left out.
-
-        Returns
-        -------
-        dict
-            JSON- and TOML-serialisable.
-
-        Examples
-        --------
-        >>> car = HalfCar.mini_baja()
-        >>> HalfCar.from_dict(car.to_dict()) == car
-        True
-        """
-        def q(value, unit):
-            return f"{float(value)!r} {unit}"
-
-        units = {"body_mass": "kg", "pitch_inertia": "kg*m**2", "front_distance": "m", "rear_distance": "m",
-                 "front_stiffness": "N/m", "rear_stiffness": "N/m", "front_damping": "N*s/m",
-                 "rear_damping": "N*s/m", "front_unsprung_mass": "kg", "rear_unsprung_mass": "kg",
-                 "front_tire_stiffness": "N/m", "rear_tire_stiffness": "N/m", "front_tire_damping": "N*s/m",
-                 "rear_tire_damping": "N*s/m", "seat_position": "m", "force_position": "m",
-                 "reference_speed": "m/s"}
-        out = {"model": "half_car", "name": self.name}
-        for key, unit in units.items():
-            value = getattr(self, key)
-            if value is not None:
-                out[key] = q(value, unit)
-        out["front_motion_ratio"] = float(self.front_motion_ratio)
-        out["rear_motion_ratio"] = float(self.rear_motion_ratio)
-        if self.zeta is not None:
-            out["zeta"] = [float(z) for z in np.atleast_1d(self.zeta)] if np.ndim(self.zeta) else float(self.zeta)
-        return out
-
-    @classmethod
-    def from_dict(cls, data: Mapping) -> HalfCar:
-        """The half car a mapping describes, as written by :meth:`to_dict`.
-
-        Parameters
-        ----------
-        data : Mapping
-            Parameter names to values (SI floats, quantities or strings with
-            units); ``"model"``, if given, must be ``"half_car"``.
-
-        Returns
-        -------
-        HalfCar
-
-        Raises
-        ------
-        InvalidParameterError
-            For an unknown or missing key, or another model.
-        ParameterTypeError
-            For a *data* that is not a mapping.
-        """
-        data = cls._fields_of(data, "half_car")
-        fields = [f for f in dataclasses.fields(cls) if f.init]
-        names = {f.name for f in fields}
-        unknown = sorted(set(data) - names)
-        if unknown:
-            raise InvalidParameterError(
-                f"{unknown[0]}={describe(data[unknown[0]])}: not a HalfCar parameter; expected one of {sorted(names)}"
-            )
-        missing = [f.name for f in fields if f.default is dataclasses.MISSING and f.name not in data]
-        if missing:
-            raise InvalidParameterError(f"{missing[0]} is missing: HalfCar.from_dict needs "
-                                        f"{[f.name for f in fields if f.default is dataclasses.MISSING]}")
-        return cls(**data)
+    def _dict_items(self):
+        return [(f, v) for f, v in super()._dict_items() if f.name != "wheelbase"]  # a + b: not a parameter
 
     # ------------------------------------------------------------ geometry
     @property

@@ -26,7 +26,8 @@ from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError
 from ..models import MechanicalSystem, Output, RoadInput
 from ..units import to_si
-from .base import GRAVITY, CarModel, DampingCheck, DamperFamily, _car_name, _car_zeta
+from .base import GRAVITY, CarModel, DampingCheck, DamperFamily
+from .fields import Field, choice, component, convert_fields, label, quantity, ratios, table
 
 __all__ = ["QuarterCar", "Linkage", "wheel_rate_factor", "CONVENTIONS"]
 
@@ -75,6 +76,12 @@ def _geometry(mount_distance, arm_length, angle, angle_name: str) -> tuple[float
     l1 = positive(mount_distance, "length", "mount_distance")
     l2 = positive(arm_length, "length", "arm_length")
     theta = to_si(angle, "angle", angle_name)
+    _check_geometry(l1, l2, theta, angle_name)
+    return l1, l2, theta
+
+
+def _check_geometry(l1: float, l2: float, theta: float, angle_name: str) -> None:
+    """``0 < l1 <= l2`` and ``|theta| < 90 deg`` (SI values)."""
     if l1 > l2:
         raise InvalidParameterError(
             f"mount_distance={l1:g} m exceeds arm_length={l2:g} m: "
@@ -85,7 +92,6 @@ def _geometry(mount_distance, arm_length, angle, angle_name: str) -> tuple[float
             f"{angle_name}={theta:g} rad: expected an angle from vertical within "
             "(-90 deg, 90 deg); give degrees with units, e.g. '56 deg'"
         )
-    return l1, l2, theta
 
 
 def _convention(convention) -> str:
@@ -131,22 +137,17 @@ class Linkage:
         For a value that is not a real number or a quantity of the right dimension.
     """
 
-    shock_stiffness: float
-    shock_damping: float
-    mount_distance: float
-    arm_length: float
-    shock_angle: float
-    convention: str = "virtual_work"
+    shock_stiffness: float = quantity("stiffness", "shock rate on the lower A-arm, along its axis")
+    shock_damping: float = quantity("damping", "shock damping along its axis", sign="non_negative")
+    mount_distance: float = quantity("length", "l1, pivot to shock mount along the arm")
+    arm_length: float = quantity("length", "l2, pivot to wheel")
+    shock_angle: float = quantity("angle", "shock angle from vertical, e.g. '56 deg' (a bare number is radians)",
+                                  sign="any")
+    convention: str = choice(CONVENTIONS, "wheel-rate convention, see wheel_rate_factor", "virtual_work")
 
     def __post_init__(self) -> None:
-        set_ = object.__setattr__
-        set_(self, "convention", _convention(self.convention))
-        set_(self, "shock_stiffness", positive(self.shock_stiffness, "stiffness", "shock_stiffness"))
-        set_(self, "shock_damping", positive(self.shock_damping, "damping", "shock_damping", allow_zero=True))
-        l1, l2, theta = _geometry(self.mount_distance, self.arm_length, self.shock_angle, "shock_angle")
-        set_(self, "mount_distance", l1)
-        set_(self, "arm_length", l2)
-        set_(self, "shock_angle", theta)
+        convert_fields(self)
+        _check_geometry(self.mount_distance, self.arm_length, self.shock_angle, "shock_angle")
 
     @property
     def motion_ratio(self) -> float:
@@ -219,29 +220,25 @@ class QuarterCar(CarModel):
     #: The input plots and transmissibility use when none is named.
     default_input: ClassVar[str] = "road"
 
-    sprung_mass: float
-    unsprung_mass: float
-    suspension_stiffness: float
-    tire_stiffness: float
-    suspension_damping: float = 0.0
-    tire_damping: float = 0.0
-    zeta: tuple[float, ...] | float | None = None
-    linkage: Linkage | None = None
-    wheel_radius: float | None = None
-    name: str = "quarter car"
+    #: The ``"model"`` key of :meth:`to_dict` and of a scenario's ``[vehicle]`` table.
+    model_key: ClassVar[str] = "quarter_car"
+
+    # the field table: each parameter's dimension, default and description, declared once
+    sprung_mass: float = quantity("mass", "m_s, the body's share carried by this corner")
+    unsprung_mass: float = quantity("mass", "m_u, wheel, hub and arm")
+    suspension_stiffness: float = quantity("stiffness", "vertical wheel rate k_s")
+    tire_stiffness: float = quantity("stiffness", "tire rate k_t")
+    suspension_damping: float = quantity("damping", "vertical wheel damping rate c_s", 0.0, sign="non_negative")
+    tire_damping: float = quantity("damping", "tire damping rate c_t", 0.0, sign="non_negative")
+    zeta: tuple[float, ...] | float | None = ratios("modal damping ratios, one per mode (None: the dampers)")
+    linkage: Linkage | None = component("the shock linkage the rates came from (from_linkage)")
+    wheel_radius: float | None = quantity("length", "wheel radius, for plots of the wheel centre", None)
+    name: str = label("label for reports and plots", "quarter car")
     _system: MechanicalSystem = field(init=False, repr=False, compare=False, default=None)
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
-        set_(self, "sprung_mass", positive(self.sprung_mass, "mass", "sprung_mass"))
-        set_(self, "unsprung_mass", positive(self.unsprung_mass, "mass", "unsprung_mass"))
-        set_(self, "suspension_stiffness", positive(self.suspension_stiffness, "stiffness", "suspension_stiffness"))
-        set_(self, "tire_stiffness", positive(self.tire_stiffness, "stiffness", "tire_stiffness"))
-        set_(self, "suspension_damping",
-             positive(self.suspension_damping, "damping", "suspension_damping", allow_zero=True))
-        set_(self, "tire_damping", positive(self.tire_damping, "damping", "tire_damping", allow_zero=True))
-        if self.wheel_radius is not None:
-            set_(self, "wheel_radius", positive(self.wheel_radius, "length", "wheel_radius"))
+        self._convert()
         if self.linkage is not None:
             if not isinstance(self.linkage, Linkage):
                 raise ParameterTypeError(f"linkage={self.linkage!r}: expected a suspension_ss.Linkage or None")
@@ -253,11 +250,8 @@ class QuarterCar(CarModel):
                         f"{rate}={getattr(self, rate):g} disagrees with the linkage, which gives {expected:g}; "
                         "rebuild with QuarterCar.from_linkage(...), or pass linkage=None as well"
                     )
-        set_(self, "zeta", _car_zeta(self.zeta))  # its type first: no numpy conversion errors
-        set_(self, "name", _car_name(self.name))
         set_(self, "_system", self._build_system())
-        if self.zeta is not None:
-            self._system.modal(self.zeta)  # validate the ratios now, not at first use
+        self._check_zeta_count()  # the ratios' values are checked by their field; no eigen-solve needed
 
     # ------------------------------------------------------------ builders
     @classmethod
@@ -287,14 +281,7 @@ class QuarterCar(CarModel):
         -------
         QuarterCar
         """
-        link = Linkage(
-            shock_stiffness=positive(shock_stiffness, "stiffness", "shock_stiffness"),
-            shock_damping=positive(shock_damping, "damping", "shock_damping", allow_zero=True),
-            mount_distance=positive(mount_distance, "length", "mount_distance"),
-            arm_length=positive(arm_length, "length", "arm_length"),
-            shock_angle=to_si(shock_angle, "angle", "shock_angle"),
-            convention=convention,
-        )
+        link = Linkage(shock_stiffness, shock_damping, mount_distance, arm_length, shock_angle, convention)
         factor = link.rate_factor
         return cls(sprung_mass, unsprung_mass, factor * link.shock_stiffness, tire_stiffness,
                    factor * link.shock_damping, tire_damping, linkage=link, **kwargs)
@@ -316,84 +303,29 @@ class QuarterCar(CarModel):
         )
 
     # ------------------------------------------------------- save and load
-    def to_dict(self) -> dict:
-        """Every parameter as a plain mapping, quantities as strings with SI units.
-
-        The mapping is what a scenario file's ``[vehicle]`` table holds (and what
-        :meth:`from_dict` reads): ``"model": "quarter_car"``, ``"name"``, the
-        masses, rates and dampers as ``"<float> <unit>"`` strings in SI units
-        (``repr`` of the stored float, so the round trip is exact), ``"zeta"``
-        when set, ``"wheel_radius"`` when set, and, for a car built
-        :meth:`from_linkage`, the shock's rates, ``mount_distance``,
-        ``arm_length``, ``shock_angle`` and ``convention`` in place of the wheel
-        rates they give.
+    @classmethod
+    def parameter_fields(cls) -> tuple[Field, ...]:
+        """The car's parameters (:meth:`CarModel.parameter_fields`), the linkage's in place of ``linkage``.
 
         Returns
         -------
-        dict
-            JSON- and TOML-serialisable.
-
-        Examples
-        --------
-        >>> data = QuarterCar(300, 40, 2e4, 2e5).to_dict()
-        >>> data["sprung_mass"], data["suspension_stiffness"]
-        ('300.0 kg', '20000.0 N/m')
-        >>> QuarterCar.from_dict(data) == QuarterCar(300, 40, 2e4, 2e5)
-        True
+        tuple of Field
         """
-        def q(value, unit):
-            return f"{float(value)!r} {unit}"
+        return super().parameter_fields() + table(Linkage)
 
-        out = {"model": "quarter_car", "name": self.name,
-               "sprung_mass": q(self.sprung_mass, "kg"), "unsprung_mass": q(self.unsprung_mass, "kg"),
-               "tire_stiffness": q(self.tire_stiffness, "N/m"), "tire_damping": q(self.tire_damping, "N*s/m")}
-        link = self.linkage
-        if link is None:
-            out["suspension_stiffness"] = q(self.suspension_stiffness, "N/m")
-            out["suspension_damping"] = q(self.suspension_damping, "N*s/m")
-        else:
-            out.update(shock_stiffness=q(link.shock_stiffness, "N/m"), shock_damping=q(link.shock_damping, "N*s/m"),
-                       mount_distance=q(link.mount_distance, "m"), arm_length=q(link.arm_length, "m"),
-                       shock_angle=q(link.shock_angle, "rad"), convention=link.convention)
-        if self.zeta is not None:
-            out["zeta"] = [float(z) for z in np.atleast_1d(self.zeta)] if np.ndim(self.zeta) else float(self.zeta)
-        if self.wheel_radius is not None:
-            out["wheel_radius"] = q(self.wheel_radius, "m")
-        return out
+    def _dict_items(self):
+        items = super()._dict_items()
+        if self.linkage is None:
+            return items
+        # the linkage's parameters in place of the wheel rates they give
+        wheel_rates = ("suspension_stiffness", "suspension_damping")
+        return ([(f, v) for f, v in items if f.name not in wheel_rates]
+                + [(f, getattr(self.linkage, f.name)) for f in table(Linkage)])
 
     @classmethod
-    def from_dict(cls, data: Mapping) -> QuarterCar:
-        """The quarter car a mapping describes, as written by :meth:`to_dict`.
-
-        Parameters
-        ----------
-        data : Mapping
-            Parameter names to values (SI floats, quantities or strings with
-            units); ``"model"``, if given, must be ``"quarter_car"``.  With any of
-            the linkage keys (``shock_stiffness``, ``mount_distance``, ...) the car
-            is built :meth:`from_linkage` and the wheel rates must be left out.
-
-        Returns
-        -------
-        QuarterCar
-
-        Raises
-        ------
-        InvalidParameterError
-            For an unknown key, another model, or wheel rates given with a linkage.
-        ParameterTypeError
-            For a *data* that is not a mapping.
-        """
-        data = cls._fields_of(data, "quarter_car")
-        common = {"sprung_mass", "unsprung_mass", "tire_stiffness", "tire_damping", "zeta", "wheel_radius", "name"}
-        linkage = {"shock_stiffness", "shock_damping", "mount_distance", "arm_length", "shock_angle", "convention"}
+    def _from_parameters(cls, data: dict) -> QuarterCar:
+        linkage = {f.name for f in table(Linkage)}
         direct = {"suspension_stiffness", "suspension_damping"}
-        unknown = sorted(set(data) - common - linkage - direct)
-        if unknown:
-            raise InvalidParameterError(
-                f"{unknown[0]}={data[unknown[0]]!r}: not a QuarterCar parameter; expected one of "
-                f"{sorted(common | linkage | direct)}"
-            )
         if set(data) & linkage:
             both = sorted(set(data) & direct)
             if both:
