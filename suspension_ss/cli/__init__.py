@@ -22,6 +22,8 @@ from pathlib import Path
 
 from ..errors import SuspensionError
 from ..scenarios import Scenario, ScenarioError
+from ..vehicles.fields import table
+from ..vehicles.quarter_car import Linkage, QuarterCar
 from .demo import DEFAULT_OUTPUT, print_worksheet, run_demo, run_half
 from .figures import figures
 from .output import OutputError, check_target, write_folder
@@ -58,14 +60,15 @@ folder, then a rename), so a failure leaves the output folder as it was.
 ONE_OFF = {"modes": ("modes",), "simulate": ("simulate",), "transmissibility": ("transmissibility",),
            "sweep": ("sweep",)}
 
-#: Options of the ``modes`` command that describe a quarter car without a file (the old interface).
-CAR_OPTIONS = ("sprung_mass", "unsprung_mass", "tire_stiffness", "tire_damping", "suspension_stiffness",
-               "suspension_damping", "shock_stiffness", "shock_damping", "mount_distance", "arm_length",
-               "shock_angle", "convention")
+#: The quarter car's parameters (its field table), the ``modes`` command's options without a file.
+CAR_FIELDS = tuple(f for f in QuarterCar.parameter_fields() if f.kind != "ratios")
+#: Options of the ``modes`` command that describe a quarter car without a file: the table's fields but
+#: ``zeta`` (``--zeta`` is the modes' damping, not the car's).
+CAR_OPTIONS = tuple(f.name for f in CAR_FIELDS)
 #: The options that describe the shock's linkage: they need ``--shock-stiffness``.
-LINKAGE_OPTIONS = ("shock_damping", "mount_distance", "arm_length", "shock_angle", "convention")
+LINKAGE_OPTIONS = tuple(f.name for f in table(Linkage) if f.name != "shock_stiffness")
 #: The physical dampers, which ``--zeta`` replaces in the modal model.
-DAMPER_OPTIONS = ("suspension_damping", "tire_damping", "shock_damping")
+DAMPER_OPTIONS = tuple(f.name for f in CAR_FIELDS if f.dimension == "damping")
 
 
 def _version() -> str:
@@ -146,23 +149,8 @@ def _parser() -> argparse.ArgumentParser:
                     "the linkage, not both; --zeta replaces the dampers, so not both either.", **kw)
     modes.add_argument("file", metavar="FILE", nargs="?", help="scenario file (TOML)")
     _outputs(modes, scenario_required=False)
-    si = dict(type=_bare_si, metavar="Q")
-    modes.add_argument("--sprung-mass", **si, help="kg, or with units")
-    modes.add_argument("--unsprung-mass", **si, help="kg, or with units")
-    modes.add_argument("--tire-stiffness", **si, help="N/m, or with units")
-    modes.add_argument("--tire-damping", **si, help="N s/m, or with units")
-    modes.add_argument("--suspension-stiffness", **si, help="vertical wheel rate, N/m")
-    modes.add_argument("--suspension-damping", **si, help="vertical wheel damping, N s/m")
-    modes.add_argument("--shock-stiffness", **si,
-                       help="shock rate on the lower A-arm, N/m (needs --mount-distance and --arm-length)")
-    modes.add_argument("--shock-damping", **si, help="shock damping, N s/m (needs --shock-stiffness)")
-    modes.add_argument("--mount-distance", **si, help="l1, pivot to shock mount, m (needs --shock-stiffness)")
-    modes.add_argument("--arm-length", **si, help="l2, pivot to wheel, m (needs --shock-stiffness)")
-    modes.add_argument("--shock-angle", **si,
-                       help="from vertical, e.g. '56 deg'; a bare number is radians; default 0 "
-                            "(needs --shock-stiffness)")
-    modes.add_argument("--convention", choices=["virtual_work", "paper"], help="(needs --shock-stiffness)")
-    modes.add_argument("--zeta", type=float, nargs="+", help="modal damping ratio(s), one per mode")
+    for spec in QuarterCar.parameter_fields():
+        _car_option(modes, spec)
     demo = sub.add_parser("demo", help="the paper's Mini-Baja quarter car, end to end (writes its figures)", **kw)
     _figure_folder(demo)
     half = sub.add_parser("half", help="the Mini-Baja half car (heave and pitch) on one road, with Olley's report",
@@ -172,6 +160,24 @@ def _parser() -> argparse.ArgumentParser:
     half.add_argument("--no-tires", action="store_true", help="rigid tires: the body alone on its wheel rates")
     _figure_folder(half)
     return parser
+
+
+def _car_option(parser: argparse.ArgumentParser, spec) -> None:
+    """The ``modes`` option of one field of the quarter car's table."""
+    needs = " (needs --shock-stiffness)" if spec.name in LINKAGE_OPTIONS else ""
+    if spec.name == "shock_stiffness":
+        needs = " (needs --mount-distance and --arm-length)"
+    if spec.kind == "ratios":
+        parser.add_argument(spec.option, type=float, nargs="+", help=f"{spec.description}")
+    elif spec.kind == "choice":
+        parser.add_argument(spec.option, choices=list(spec.choices), help=f"{spec.description}{needs}")
+    elif spec.kind == "label":
+        parser.add_argument(spec.option, metavar="TEXT", help=spec.description)
+    else:
+        default = "; default 0" if spec.name == "shock_angle" else ""  # _car_scenario's, for a linkage
+        unit = spec.unit or "a number"
+        parser.add_argument(spec.option, type=_bare_si, metavar="Q",
+                            help=f"{spec.description}: {unit}, or with units{default}{needs}")
 
 
 def _flag(key: str) -> str:

@@ -9,9 +9,12 @@ from __future__ import annotations
 from ..analysis.iso2631 import WEIGHTINGS
 from ..roads.iso8608 import CLASSES
 from ..sweeps.metrics import METRICS
+from ..vehicles.fields import Field
+from ..vehicles.half_car import HalfCar
+from ..vehicles.quarter_car import QuarterCar
 from .schema import Key, Table
 
-__all__ = ["TOP_LEVEL", "VEHICLES", "DAMPING", "ROADS", "ROAD_TYPES", "RUN", "OUTPUTS", "SWEEP", "ANALYSES"]
+__all__ = ["TOP_LEVEL", "VEHICLES", "vehicle_key", "DAMPING", "ROADS", "ROAD_TYPES", "RUN", "OUTPUTS", "SWEEP", "ANALYSES"]
 
 #: The analyses a scenario may run, in the order they run.
 ANALYSES = ("modes", "simulate", "comfort", "road_holding", "working_space", "transmissibility", "sweep")
@@ -35,34 +38,43 @@ MAX_HARMONICS = 200_000
 _ZETA = Key("numbers", minimum=0.0, max_items=64, help="modal damping ratios, one per mode")
 _PRESET = Key("str", choices=("mini_baja",), help="start from the paper's car and change what is given")
 
-_QUARTER = {
-    "model": Key("str", choices=("quarter_car", "half_car"), required=True, help="quarter_car or half_car"),
-    "preset": _PRESET,
-    "name": Key("str", help="label for reports"),
-    "sprung_mass": _q("mass", **_POS), "unsprung_mass": _q("mass", **_POS),
-    "suspension_stiffness": _q("stiffness", **_POS), "tire_stiffness": _q("stiffness", **_POS),
-    "suspension_damping": _q("damping", **_POS), "tire_damping": _q("damping", **_POS),
-    "shock_stiffness": _q("stiffness", **_POS), "shock_damping": _q("damping", **_POS),
-    "mount_distance": _q("length", **_POS), "arm_length": _q("length", **_POS),
-    "shock_angle": _q("angle"), "convention": Key("str", choices=("virtual_work", "paper")),
-    "wheel_radius": _q("length", **_POS), "zeta": _ZETA,
-}
 
-_HALF = {
-    "model": _QUARTER["model"], "preset": _PRESET,
-    "tires": Key("bool", help="with preset: the car with tires (true, default) or rigid tires"),
-    "name": Key("str"),
-    "body_mass": _q("mass", **_POS), "pitch_inertia": _q("inertia", **_POS),
-    "front_distance": _q("length", **_POS), "rear_distance": _q("length", **_POS),
-    "front_stiffness": _q("stiffness", **_POS), "rear_stiffness": _q("stiffness", **_POS),
-    "front_damping": _q("damping", **_POS), "rear_damping": _q("damping", **_POS),
-    "front_unsprung_mass": _q("mass", **_POS), "rear_unsprung_mass": _q("mass", **_POS),
-    "front_tire_stiffness": _q("stiffness", **_POS), "rear_tire_stiffness": _q("stiffness", **_POS),
-    "front_tire_damping": _q("damping", **_POS), "rear_tire_damping": _q("damping", **_POS),
-    "seat_position": _q("length"), "force_position": _q("length"),
-    "front_motion_ratio": Key("number", minimum=0.0), "rear_motion_ratio": Key("number", minimum=0.0),
-    "reference_speed": _q("speed", **_POS), "zeta": _ZETA,
-}
+
+def vehicle_key(field: Field) -> Key:
+    """The scenario key of a vehicle parameter, from its field table entry.
+
+    Parameters
+    ----------
+    field : Field
+        From :meth:`CarModel.parameter_fields`.
+
+    Returns
+    -------
+    Key
+        A quantity of the field's dimension (a positive or non-negative one
+        within ``[0, 1e9]`` SI; a position or angle unbounded), a non-negative
+        number, the modal damping ratios, a label, or a choice.
+    """
+    if field.kind == "quantity":
+        return _q(field.dimension, field.description, **({} if field.sign == "any" else _POS))
+    if field.kind == "number":
+        return Key("number", minimum=0.0, help=field.description)
+    if field.kind == "ratios":
+        return _ZETA
+    if field.kind == "choice":
+        return Key("str", choices=field.choices, help=field.description)
+    return Key("str", help=field.description)
+
+
+def _vehicle_keys(cls) -> dict:
+    return {f.name: vehicle_key(f) for f in cls.parameter_fields()}
+
+
+_MODEL = Key("str", choices=("quarter_car", "half_car"), required=True, help="quarter_car or half_car")
+_QUARTER = {"model": _MODEL, "preset": _PRESET, **_vehicle_keys(QuarterCar)}
+_HALF = {"model": _MODEL, "preset": _PRESET,
+         "tires": Key("bool", help="with preset: the car with tires (true, default) or rigid tires"),
+         **_vehicle_keys(HalfCar)}
 
 #: The ``[vehicle]`` table, by model.
 VEHICLES = {"quarter_car": Table("vehicle", _QUARTER, "the car"), "half_car": Table("vehicle", _HALF, "the car")}

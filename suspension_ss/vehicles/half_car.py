@@ -238,7 +238,8 @@ class HalfCar(CarModel):
     rear_tire_stiffness: float | None = quantity("stiffness", "rear tire rate (with tires)", None)
     front_tire_damping: float = quantity("damping", "front tire damping (with tires)", 0.0, sign="non_negative")
     rear_tire_damping: float = quantity("damping", "rear tire damping (with tires)", 0.0, sign="non_negative")
-    zeta: tuple[float, ...] | float | None = ratios("modal damping ratios, one per mode (None: the dampers)")
+    zeta: tuple[float, ...] | float | None = ratios(
+        "modal damping ratios, one per mode (none: the physical dampers)")
     name: str = label("label for reports and plots", "half car")
     wheelbase: float | None = quantity("length", "L, checked against a + b (default a + b)", None)
     seat_position: float = quantity("length", "where body_seat is taken, ahead of the centre of mass", 0.0,

@@ -230,7 +230,8 @@ class QuarterCar(CarModel):
     tire_stiffness: float = quantity("stiffness", "tire rate k_t")
     suspension_damping: float = quantity("damping", "vertical wheel damping rate c_s", 0.0, sign="non_negative")
     tire_damping: float = quantity("damping", "tire damping rate c_t", 0.0, sign="non_negative")
-    zeta: tuple[float, ...] | float | None = ratios("modal damping ratios, one per mode (None: the dampers)")
+    zeta: tuple[float, ...] | float | None = ratios(
+        "modal damping ratios, one per mode (none: the physical dampers)")
     linkage: Linkage | None = component("the shock linkage the rates came from (from_linkage)")
     wheel_radius: float | None = quantity("length", "wheel radius, for plots of the wheel centre", None)
     name: str = label("label for reports and plots", "quarter car")
