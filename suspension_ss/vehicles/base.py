@@ -21,7 +21,7 @@ import scipy.optimize
 
 from .._checks import _finite_number
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
-from .fields import Field, _car_zeta, _ratio_value, convert_fields, dict_value, table
+from .fields import Field, _ratio_value, convert_fields, dict_value, table
 
 __all__ = ["CarModel", "DampingCheck", "DamperFamily", "GRAVITY"]
 

@@ -43,7 +43,6 @@ from typing import ClassVar
 
 import numpy as np
 
-from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem, Output, RoadInput
 from ..units import to_si
