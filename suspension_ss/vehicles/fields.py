@@ -35,6 +35,7 @@ from ..units import DIMENSIONS, to_si
 __all__ = ["Field", "table", "quantity", "number", "ratios", "label", "choice", "component", "convert_fields",
            "dict_value", "REQUIRED", "KINDS", "SIGNS"]
 
+
 class _Required:
     """The type of :data:`REQUIRED`."""
 
@@ -201,9 +202,10 @@ def _bounded_ratio(zeta, name: str) -> float:
 def _declare(default=REQUIRED, *, optional: bool = False, **kw) -> dataclasses.Field:
     spec = Field(name="", default=default, optional=optional or default is None, **kw)
     if spec.kind not in KINDS:
-        raise ValueError(f"kind={spec.kind!r}: expected one of {KINDS}")  # a programming error in a table
+        raise InvalidParameterError(f"kind={spec.kind!r}: expected one of {KINDS}")  # an error in a table
     if spec.kind in ("quantity", "number") and (spec.dimension not in DIMENSIONS or spec.sign not in SIGNS):
-        raise ValueError(f"dimension={spec.dimension!r}, sign={spec.sign!r}: not a known dimension and sign")
+        raise InvalidParameterError(f"dimension={spec.dimension!r}, sign={spec.sign!r}: expected a key of "
+                                    f"units.DIMENSIONS and one of {SIGNS}")
     if default is REQUIRED:
         return dataclasses.field(metadata={_META: spec})
     return dataclasses.field(default=default, metadata={_META: spec})

@@ -269,3 +269,12 @@ def test_zeta_is_checked_without_an_eigen_solve(monkeypatch):
         ss.QuarterCar(**QUARTER, zeta=(0.3, 0.1, 0.1))
     with pytest.raises(InvalidParameterError, match=r"^zeta has 2 values for 4 modes"):
         ss.HalfCar(**HALF, **TIRES, zeta=(0.3, 0.1))
+
+
+def test_a_table_entry_of_unknown_dimension_or_sign_is_refused():
+    with pytest.raises(InvalidParameterError, match="dimension='mas'"):
+        fields_module.quantity("mas", "a typing mistake in a table")
+    with pytest.raises(InvalidParameterError, match="sign='negative'"):
+        fields_module.quantity("mass", "a sign that does not exist", sign="negative")
+    spec = next(f for f in ss.HalfCar.parameter_fields() if f.name == "pitch_inertia")
+    assert (spec.unit, spec.option, spec.required, spec.optional) == ("kg*m**2", "--pitch-inertia", True, False)
