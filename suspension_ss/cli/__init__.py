@@ -239,8 +239,8 @@ def _text_summary(result) -> str:
 
 def _files(result, with_figures: bool) -> dict:
     files = {"summary.json": result.to_json().encode()}
-    for name, table in result.tables.items():
-        files[f"{name}.csv"] = table.to_csv().encode()
+    for name, result_table in result.tables.items():
+        files[f"{name}.csv"] = result_table.to_csv().encode()
     if with_figures:
         files.update(figures(result))
     return files
