@@ -28,7 +28,7 @@ from .analysis.ride import RoadHolding, WorkingSpace, road_holding, working_spac
 from .analysis.spectral import SpectralResponse, spectral_response
 from .analysis.worksheet import Worksheet, half_car_worksheet, modal_worksheet
 from .models.complex_modes import ComplexModes
-from .models import MechanicalSystem, ModalInput, ModalModel, Output, Rayleigh, RoadInput
+from .models import MechanicalSystem, ModalInput, ModalModel, Output, Rayleigh, RoadInput, Role, SignalRole
 from .models.stack import ModelStack, stack
 from .paper.figure9 import Exceedance, exceedance
 from .results import SimulationResponse
@@ -100,6 +100,8 @@ __all__ = [
     "MechanicalSystem",
     "RoadInput",
     "Output",
+    "Role",
+    "SignalRole",
     "ModalModel",
     "ModalInput",
     "Rayleigh",

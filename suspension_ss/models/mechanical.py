@@ -25,6 +25,7 @@ from ..units import to_si
 from .complex_modes import ComplexModes, complex_modes
 from .modal import modal_analysis, rayleigh_damping
 from .realisation import build_state_space, physical_initial_state
+from .roles import TRAVEL_ROLES, Role, SignalRole, as_role, signal_role
 
 __all__ = ["MechanicalSystem", "RoadInput", "Output", "SINGLE_ROAD"]
 
@@ -45,6 +46,10 @@ class RoadInput:
         spring from a body point ``z + a theta`` it is ``k * [1, a]`` (N/m, N m/m).
     damping : sequence of float or mapping, optional
         ``B_c`` column: the damper rate (N s/m) likewise.  Default zero.
+    role : Role, optional
+        The input's role (default :attr:`Role.ROAD`).
+    location : str, optional
+        The axle or corner the input drives (``"front"``, ``"rear"``, ...), or ``None``.
 
     Notes
     -----
@@ -55,6 +60,8 @@ class RoadInput:
 
     stiffness: Any
     damping: Any = None
+    role: Role = Role.ROAD
+    location: str | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -78,6 +85,18 @@ class Output:
         SI unit of the output, for labels and reports.
     description : str
         One line saying what the output is.
+    role : Role or str, optional
+        What the output is (:class:`~suspension_ss.models.roles.Role`), read by the
+        consumers in place of its name: e.g. ``Role.COMFORT`` for the acceleration
+        ISO 2631 weights, ``Role.CONTACT_FORCE`` for a tire force.  Default ``None``.
+    location : str, optional
+        The axle or corner of a per-axle output (``"front"``, ``"rear"``,
+        ``"front_left"`` ...); ``None`` (default) for one that exists once.
+    limits : (float or None, float or None), optional
+        For a travel (``Role.TRAVEL`` or ``Role.STROKE``): its ``(bump, rebound)``
+        limits, positive distances (m, or length quantities) from static
+        equilibrium, checked by :func:`~suspension_ss.simulate`; ``None`` (default)
+        for none.
     """
 
     displacement: Any = None
@@ -88,6 +107,9 @@ class Output:
     force: Any = None
     unit: str = "m"
     description: str = ""
+    role: Role | None = None
+    location: str | None = None
+    limits: Any = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -194,6 +216,11 @@ class MechanicalSystem:
         A speed (m/s) for the single-road frequency response of a system with
         *road_offsets* when no ``speed=`` is given (plots with their defaults).
         Default ``None``: a speed must then be given.
+    signal_roles : mapping of str to Role, SignalRole or (Role, location), optional
+        Roles of the signals that are not declared through an :class:`Output` or
+        a :class:`RoadInput`: the per-DOF outputs (``{"body": Role.BODY_DISPLACEMENT}``)
+        and the force inputs (``{"u": Role.ACTUATOR}``; default :attr:`Role.FORCE`).
+        Read with :meth:`role_of`, :meth:`outputs_with_role`, :meth:`inputs_with_role`.
 
     Raises
     ------
@@ -228,6 +255,7 @@ class MechanicalSystem:
     default_output: str | None = None
     default_input: str | None = None
     reference_speed: float | None = None
+    signal_roles: Mapping[str, SignalRole] = field(default_factory=dict)
     _road_k: np.ndarray = field(repr=False, default=None)
     _road_c: np.ndarray = field(repr=False, default=None)
     _force: np.ndarray = field(repr=False, default=None)
@@ -249,6 +277,7 @@ class MechanicalSystem:
         default_output: str | None = None,
         default_input: str | None = None,
         reference_speed=None,
+        signal_roles: Mapping[str, Any] | None = None,
     ) -> None:
         set_ = functools.partial(object.__setattr__, self)
         m = _checks.square_matrix(mass, "mass")
@@ -318,7 +347,7 @@ class MechanicalSystem:
                 )
             kv = _vector(spec.stiffness, f"road_inputs[{rname!r}].stiffness", dofs, "degree of freedom")
             cv = _vector(spec.damping, f"road_inputs[{rname!r}].damping", dofs, "degree of freedom")
-            roads[rname] = RoadInput(kv, cv)
+            roads[rname] = RoadInput(kv, cv, spec.role, spec.location)
             kcols.append(kv)
             ccols.append(cv)
         forces, fcols = {}, []
@@ -342,6 +371,7 @@ class MechanicalSystem:
         set_("default_input", self._check_default(default_input, "default_input", choices, "inputs"))
         set_("reference_speed", None if reference_speed is None
              else _checks.positive(reference_speed, "speed", "reference_speed"))
+        set_("signal_roles", MappingProxyType(self._check_roles(signal_roles)))
 
     def _check_offsets(self, road_offsets) -> dict:
         if road_offsets is None:
@@ -400,14 +430,224 @@ class MechanicalSystem:
                                                 f"static_outputs[{oname!r}]")
         return out
 
+    def _check_roles(self, signal_roles) -> dict:
+        """The explicit roles, normalised; every declared role and travel limit checked."""
+        if signal_roles is None:
+            signal_roles = {}
+        if not isinstance(signal_roles, Mapping):
+            raise ParameterTypeError(
+                f"signal_roles={describe(signal_roles)}: expected a mapping {{signal name: Role}}, "
+                "e.g. {'body': Role.BODY_DISPLACEMENT}"
+            )
+        out = {}
+        declared = {**{k: "outputs" for k in self.outputs}, **{k: "road_inputs" for k in self.road_inputs}}
+        for sname, value in signal_roles.items():
+            if sname not in self._spec.names and sname not in self.input_names:
+                raise InvalidParameterError(
+                    f"signal_roles names {sname!r}, which is not a signal of {self.name}; its outputs are "
+                    f"{list(self._spec.names)} and its inputs {list(self.input_names)}"
+                )
+            if sname in declared:
+                raise InvalidParameterError(
+                    f"signal_roles names {sname!r}, whose role its {declared[sname]} entry declares: "
+                    f"give role= (and location=) on that {declared[sname][:-1].replace('_', ' ')} instead"
+                )
+            out[sname] = signal_role(value, f"signal_roles[{sname!r}]")
+        for oname, spec in self.outputs.items():
+            self._output_role(oname, spec)
+            if spec.limits is not None:
+                self._limits(oname, spec)
+        for rname, spec in self.road_inputs.items():
+            SignalRole(as_role(spec.role, f"road_inputs[{rname!r}].role"), spec.location)
+        return out
+
+    def _output_role(self, oname: str, spec: Output) -> SignalRole | None:
+        if spec.role is None:
+            if spec.location is not None:
+                raise InvalidParameterError(
+                    f"outputs[{oname!r}] has location={spec.location!r} but no role: give role= as well"
+                )
+            return None
+        return SignalRole(as_role(spec.role, f"outputs[{oname!r}].role"), spec.location)
+
+    def _limits(self, oname: str, spec: Output) -> tuple[float | None, float | None]:
+        if spec.role not in TRAVEL_ROLES:
+            raise InvalidParameterError(
+                f"outputs[{oname!r}] has limits={spec.limits!r} but role={spec.role!r}: limits apply to a "
+                f"travel, role= one of {[r.value for r in TRAVEL_ROLES]}"
+            )
+        pair = spec.limits
+        if isinstance(pair, (str, bytes)) or not isinstance(pair, Sequence) or len(pair) != 2:
+            raise ParameterTypeError(
+                f"outputs[{oname!r}].limits={describe(pair)}: expected (bump, rebound), e.g. (0.05, 0.05) or "
+                "('2 in', None)"
+            )
+        values = []
+        for side, v in zip(("bump", "rebound"), pair):
+            if v is None:
+                values.append(None)
+                continue
+            values.append(_checks.positive(v, "length", f"outputs[{oname!r}].limits ({side})"))
+        return tuple(values)
+
+    @functools.cached_property
+    def _roles(self) -> Mapping[str, SignalRole]:
+        """Every signal with a role: outputs, road and force inputs, in the order of the names."""
+        table = {}
+        for oname in self._spec.names:
+            spec = self.outputs.get(oname)
+            role = self._output_role(oname, spec) if spec is not None else self.signal_roles.get(oname)
+            if role is not None:
+                table[oname] = role
+        for rname, spec in self.road_inputs.items():
+            table[rname] = SignalRole(spec.role, spec.location)
+        for fname in self.force_names:
+            table[fname] = self.signal_roles.get(fname, SignalRole(Role.FORCE))
+        return MappingProxyType(table)
+
+    # ------------------------------------------------------------------ roles
+    def role_of(self, name: str) -> SignalRole | None:
+        """The role and location of a signal, or ``None`` for a signal without one.
+
+        Parameters
+        ----------
+        name : str
+            An output or an input.
+
+        Returns
+        -------
+        SignalRole or None
+            ``.role`` (a :class:`~suspension_ss.models.roles.Role`) and ``.location``.
+        """
+        if name not in self._spec.names and name not in self.input_names:
+            raise InvalidParameterError(
+                f"{name!r} is not a signal of {self.name}; its outputs are {list(self._spec.names)} and its "
+                f"inputs {list(self.input_names)}"
+            )
+        return self._roles.get(name)
+
+    def location_of(self, name: str) -> str | None:
+        """The axle or corner of a signal (``"front"``, ``"rear"``, ...), or ``None``."""
+        role = self.role_of(name)
+        return None if role is None else role.location
+
+    def outputs_with_role(self, role) -> tuple[str, ...]:
+        """The outputs that have *role*, in the order of :attr:`output_names`.
+
+        Parameters
+        ----------
+        role : Role or str
+            E.g. ``Role.CONTACT_FORCE``.
+
+        Returns
+        -------
+        tuple of str
+            Empty when none has it; :meth:`location_of` gives each one's location.
+
+        Examples
+        --------
+        >>> import suspension_ss as ss
+        >>> car = ss.HalfCar.mini_baja().system()
+        >>> names = car.outputs_with_role(ss.Role.CONTACT_FORCE)
+        >>> [car.location_of(n) for n in names]
+        ['front', 'rear']
+        """
+        role = as_role(role)
+        return tuple(n for n in self._spec.names if n in self._roles and self._roles[n].role is role)
+
+    def inputs_with_role(self, role) -> tuple[str, ...]:
+        """The inputs that have *role* (road inputs first, then force inputs).
+
+        Parameters
+        ----------
+        role : Role or str
+            E.g. ``Role.ROAD`` or ``Role.ACTUATOR``.
+
+        Returns
+        -------
+        tuple of str
+        """
+        role = as_role(role)
+        return tuple(n for n in self.input_names if self._roles[n].role is role)
+
+    def output_with_role(self, role) -> str:
+        """The one output with *role* that exists once (no location), e.g. the comfort acceleration.
+
+        Parameters
+        ----------
+        role : Role or str
+
+        Returns
+        -------
+        str
+
+        Raises
+        ------
+        InvalidParameterError
+            When the system declares no such output, or several: name the output instead.
+        """
+        role = as_role(role)
+        names = self.outputs_with_role(role)
+        single = [n for n in names if self._roles[n].location is None]
+        if len(single) == 1:
+            return single[0]
+        if len(names) == 1:
+            return names[0]
+        if not names:
+            raise InvalidParameterError(
+                f"{self.name} declares no output with role {role.value!r}: name the output, or declare "
+                f"Output(..., role=Role.{role.name}) when building the system"
+            )
+        raise InvalidParameterError(
+            f"{self.name} has {len(names)} outputs with role {role.value!r} ({list(names)}): name one of them"
+        )
+
+    def static_load(self, name: str) -> float | None:
+        """The static value of an output at the equilibrium under gravity, as declared, or ``None``.
+
+        For a ``Role.CONTACT_FORCE`` output it is the tire's static load (N): the
+        entry of :attr:`static_outputs`.
+
+        Parameters
+        ----------
+        name : str
+            One of :attr:`output_names`.
+
+        Returns
+        -------
+        float or None
+        """
+        self._output_index(name)
+        return self.static_outputs.get(name)
+
+    def travel_limits(self, name: str) -> tuple[float | None, float | None]:
+        """The ``(bump, rebound)`` limits (m) declared on a travel output; ``(None, None)`` for none.
+
+        Parameters
+        ----------
+        name : str
+            One of :attr:`output_names`.
+
+        Returns
+        -------
+        (float or None, float or None)
+        """
+        self._output_index(name)
+        spec = self.outputs.get(name)
+        if spec is None or spec.limits is None:
+            return (None, None)
+        return self._limits(name, spec)
+
     def _constructor_args(self) -> dict:
         return {
             "mass": self.mass, "stiffness": self.stiffness, "damping": self.damping, "dof_names": self.dof_names,
-            "road_inputs": {k: RoadInput(v.stiffness, v.damping) for k, v in self.road_inputs.items()},
+            "road_inputs": {k: RoadInput(v.stiffness, v.damping, v.role, v.location)
+                            for k, v in self.road_inputs.items()},
             "force_inputs": dict(self.force_inputs), "outputs": dict(self.outputs), "name": self.name,
             "dof_units": self.dof_units, "static_outputs": dict(self.static_outputs),
             "road_offsets": dict(self.road_offsets), "default_output": self.default_output,
             "default_input": self.default_input, "reference_speed": self.reference_speed,
+            "signal_roles": dict(self.signal_roles),
         }
 
     def __reduce__(self):

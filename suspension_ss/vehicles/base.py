@@ -21,12 +21,12 @@ import scipy.optimize
 
 from .._checks import MAX_DAMPING_RATIO, _finite_number
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
-from ..models import Rayleigh
+from ..models import STANDARD_GRAVITY, Rayleigh
 
 __all__ = ["CarModel", "DampingCheck", "DamperFamily", "GRAVITY"]
 
-#: Standard gravity (m/s^2) used for the static loads.
-GRAVITY = 9.80665
+#: Standard gravity (m/s^2) used for the static loads (:data:`suspension_ss.models.STANDARD_GRAVITY`).
+GRAVITY = STANDARD_GRAVITY
 
 #: The damper search spans this many decades either side of a family's reference value.
 SEARCH_DECADES = 4

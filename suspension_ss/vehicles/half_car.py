@@ -45,7 +45,7 @@ import numpy as np
 
 from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError, describe
-from ..models import MechanicalSystem, Output, RoadInput
+from ..models import MechanicalSystem, Output, Role, RoadInput
 from ..units import to_si
 from .base import GRAVITY, CarModel, DampingCheck, DamperFamily, _car_name, _car_zeta
 
@@ -501,15 +501,19 @@ class HalfCar(CarModel):
         outputs["body_seat"] = Output(displacement={"heave": 1.0, "pitch": x_seat},
                                       description=f"body displacement at the seat, {x_seat:g} m ahead of the centre of mass")
         outputs["body_accel_seat"] = Output(acceleration={"heave": 1.0, "pitch": x_seat}, unit="m/s^2",
-                                            description="body acceleration at the seat (comfort)")
+                                            description="body acceleration at the seat (comfort)",
+                                            role=Role.COMFORT)
+        roles = {"heave": Role.BODY_DISPLACEMENT, "pitch": Role.PITCH}
         for i, axle in enumerate(_AXLES):
             body_point = np.zeros(n)
             body_point[:2] = [1.0, lever[axle]]
             road = f"road_{axle}"
             outputs[f"body_{axle}"] = Output(displacement=body_point,
-                                             description=f"body displacement over the {axle} axle")
+                                             description=f"body displacement over the {axle} axle",
+                                             role=Role.BODY_DISPLACEMENT, location=axle)
             outputs[f"body_accel_{axle}"] = Output(acceleration=body_point, unit="m/s^2",
-                                                   description=f"body acceleration over the {axle} axle")
+                                                   description=f"body acceleration over the {axle} axle",
+                                                   role=Role.BODY_ACCELERATION, location=axle)
             if tires:
                 wheel = f"wheel_{axle}"
                 deflect = body_point.copy()
@@ -520,25 +524,32 @@ class HalfCar(CarModel):
                 ct = self.front_tire_damping if axle == "front" else self.rear_tire_damping
                 kk[2 + i, 2 + i] += kt
                 cc[2 + i, 2 + i] += ct
-                roads[road] = RoadInput({wheel: kt}, {wheel: ct})
+                roads[road] = RoadInput({wheel: kt}, {wheel: ct}, location=axle)
+                roles[wheel] = (Role.WHEEL_DISPLACEMENT, axle)
                 outputs[f"stroke_{axle}"] = Output(
-                    displacement=stroke, description=f"{axle} shock extension, body - {ratio[axle]:.4g} wheel")
+                    displacement=stroke, description=f"{axle} shock extension, body - {ratio[axle]:.4g} wheel",
+                    role=Role.STROKE, location=axle)
                 outputs[f"suspension_travel_{axle}"] = Output(
-                    displacement=deflect, description=f"{axle} suspension travel, body minus wheel")
+                    displacement=deflect, description=f"{axle} suspension travel, body minus wheel",
+                    role=Role.TRAVEL, location=axle)
                 outputs[f"tire_deflection_{axle}"] = Output(displacement={wheel: -1.0}, road={road: 1.0},
-                                                            description=f"{axle} tire compression, road - wheel")
+                                                            description=f"{axle} tire compression, road - wheel",
+                                                            role=Role.CONTACT_DEFLECTION, location=axle)
                 outputs[f"tire_force_{axle}"] = Output(
                     displacement={wheel: -kt}, velocity={wheel: -ct}, road={road: kt}, road_rate={road: ct},
-                    unit="N", description=f"dynamic {axle} tire force, compression positive")
+                    unit="N", description=f"dynamic {axle} tire force, compression positive",
+                    role=Role.CONTACT_FORCE, location=axle)
             else:
                 deflect = body_point
-                roads[road] = RoadInput(k[axle] * body_point, c[axle] * body_point)
+                roads[road] = RoadInput(k[axle] * body_point, c[axle] * body_point, location=axle)
                 outputs[f"stroke_{axle}"] = Output(
                     displacement=body_point, road={road: -ratio[axle]},
-                    description=f"{axle} shock extension, body - {ratio[axle]:.4g} road (rigid tire)")
+                    description=f"{axle} shock extension, body - {ratio[axle]:.4g} road (rigid tire)",
+                    role=Role.STROKE, location=axle)
                 outputs[f"suspension_travel_{axle}"] = Output(
                     displacement=body_point, road={road: -1.0},
-                    description=f"{axle} suspension travel, body minus road (rigid tire)")
+                    description=f"{axle} suspension travel, body minus road (rigid tire)",
+                    role=Role.TRAVEL, location=axle)
             kk += k[axle] * np.outer(deflect, deflect)
             cc += c[axle] * np.outer(deflect, deflect)
         masses = [self.body_mass, self.pitch_inertia]
@@ -557,7 +568,7 @@ class HalfCar(CarModel):
                                 outputs=outputs, name=self.name, dof_units=["m", "rad"] + ["m"] * (n - 2),
                                 static_outputs=static, road_offsets={"road_front": 0.0, "road_rear": self.wheelbase},
                                 default_output=self.default_output, default_input=self.default_input,
-                                reference_speed=self.reference_speed)
+                                reference_speed=self.reference_speed, signal_roles=roles)
 
     # -------------------------------------------------------- static loads
     @property

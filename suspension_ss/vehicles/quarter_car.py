@@ -24,7 +24,7 @@ import numpy as np
 
 from .._checks import positive
 from ..errors import InvalidParameterError, ParameterTypeError
-from ..models import MechanicalSystem, Output, RoadInput
+from ..models import MechanicalSystem, Output, Role, RoadInput
 from ..units import to_si
 from .base import GRAVITY, CarModel, DampingCheck, DamperFamily, _car_name, _car_zeta
 
@@ -430,16 +430,17 @@ class QuarterCar(CarModel):
         ratio = self.motion_ratio
         outputs = {
             "stroke": Output(
-                displacement={"body": 1.0, "wheel": -ratio},
+                displacement={"body": 1.0, "wheel": -ratio}, role=Role.STROKE,
                 description="shock extension b - a, a = (l1/l2) x_wheel (the paper's); body - wheel without a linkage",
             ),
-            "suspension_travel": Output(displacement={"body": 1.0, "wheel": -1.0},
+            "suspension_travel": Output(displacement={"body": 1.0, "wheel": -1.0}, role=Role.TRAVEL,
                                         description="body minus wheel displacement (rattle space used)"),
-            "tire_deflection": Output(displacement={"wheel": -1.0}, road={"road": 1.0},
+            "tire_deflection": Output(displacement={"wheel": -1.0}, road={"road": 1.0}, role=Role.CONTACT_DEFLECTION,
                                       description="tire compression, road - wheel"),
             "tire_force": Output(
                 displacement={"wheel": -kt}, velocity={"wheel": -ct}, road={"road": kt}, road_rate={"road": ct},
                 unit="N", description="dynamic tire force k_t (y - x_w) + c_t (y' - x_w'), compression positive",
+                role=Role.CONTACT_FORCE,
             ),
         }
         return MechanicalSystem(
@@ -454,6 +455,8 @@ class QuarterCar(CarModel):
                             "tire_deflection": self.static_tire_load / kt},
             default_output=self.default_output,
             default_input=self.default_input,
+            signal_roles={"body": Role.BODY_DISPLACEMENT, "wheel": Role.WHEEL_DISPLACEMENT,
+                          "body_accel": Role.COMFORT},
         )
 
     # -------------------------------------------------------- static loads
