@@ -42,6 +42,7 @@ __all__ = [
     "prepare_road",
     "make_job",
     "probe",
+    "metric_locations",
     "collect",
     "failure_error",
     "format_params",
@@ -304,6 +305,12 @@ def probe(job: Job, params: dict) -> None:
         The run's inputs.
     params : dict
         The first design's encoded parameters.
+
+    Returns
+    -------
+    dict or None
+        :func:`metric_locations` of the first design's system; ``None`` when it
+        could not be built (the run reports why).
     """
     label = builder_name(job.builder)
     try:
@@ -327,9 +334,26 @@ def probe(job: Job, params: dict) -> None:
         err = failure.error
         if isinstance(err, SuspensionError) and not isinstance(err, SweepError):
             raise err
+    return metric_locations(job.metrics, model.system)
 
 
-def collect(results, n: int, metrics):
+def metric_locations(metrics, system) -> dict:
+    """``{metric name: (dimension, locations)}`` for the metrics with a value per location on *system*.
+
+    Parameters
+    ----------
+    metrics : sequence of Metric
+    system : MechanicalSystem
+
+    Returns
+    -------
+    dict
+        E.g. ``{"tire_load_rms": ("axle", ("front", "rear"))}`` for a half car; empty for a quarter car.
+    """
+    return {m.name: where for m in metrics if (where := m.locations(system)) is not None}
+
+
+def collect(results, n: int, metrics, locations=None):
     """Gather batch results into flat arrays.
 
     Parameters
@@ -340,17 +364,21 @@ def collect(results, n: int, metrics):
         Number of designs of the run.
     metrics : sequence of Metric
         The metrics.
+    locations : dict, optional
+        :func:`metric_locations`: a metric named there has a column per location.
 
     Returns
     -------
     values : dict
-        Metric name to an array of shape (n,), NaN where not computed.
+        Metric name to an array of shape (n,) (or (n, n_locations)), NaN where not computed.
     completed : numpy.ndarray of bool
         Designs with every metric computed and finite.
     failure : Failure or None
         The failure of the earliest failing batch.
     """
-    values = {m.name: np.full(n, np.nan) for m in metrics}
+    locations = locations or {}
+    values = {m.name: np.full((n, len(locations[m.name][1])) if m.name in locations else n, np.nan)
+              for m in metrics}
     completed = np.zeros(n, dtype=bool)
     failure = None
     for result in sorted(results, key=lambda r: r.batch.number):
@@ -359,7 +387,7 @@ def collect(results, n: int, metrics):
             ok = np.ones(index.size, dtype=bool)
             for name, arr in result.values.items():
                 values[name][index] = arr
-                ok &= np.isfinite(arr)
+                ok &= np.all(np.isfinite(arr.reshape(index.size, -1)), axis=1)
             completed[index] = ok
         if result.failure is not None and failure is None:
             failure = result.failure
@@ -444,15 +472,26 @@ def run_attrs(road, speed, method: str, job: Job, builder, batch_size: int) -> d
     return attrs
 
 
-def _dataset(axes, metrics, values, attrs, completed=None) -> xr.Dataset:
-    """The gridded dataset of a run: one dimension per axis, one variable per metric (and ``completed``)."""
+def _dataset(axes, metrics, values, attrs, completed=None, locations=None) -> xr.Dataset:
+    """The gridded dataset of a run: one dimension per axis, one variable per metric (and ``completed``).
+
+    A metric with a value per location (:func:`metric_locations`) gets the location dimension last.
+    """
+    locations = locations or {}
     shape = tuple(len(a) for a in axes)
     dims = tuple(a.name for a in axes)
     coords = {}
     for a in axes:
         coords.update(a.coordinates())
-    data = {m.name: (dims, values[m.name].reshape(shape),
-                     {"units": m.units, "long_name": m.description or m.name}) for m in metrics}
+    data = {}
+    for m in metrics:
+        attrs_m = {"units": m.units, "long_name": m.description or m.name}
+        if m.name in locations:
+            dim, places = locations[m.name]
+            coords[dim] = list(places)
+            data[m.name] = (dims + (dim,), values[m.name].reshape(shape + (len(places),)), attrs_m)
+        else:
+            data[m.name] = (dims, values[m.name].reshape(shape), attrs_m)
     if completed is not None:
         data["completed"] = (dims, completed.reshape(shape), {"long_name": "design evaluated"})
     return xr.Dataset(data, coords=coords, attrs=attrs)
@@ -524,7 +563,10 @@ def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, 
         One dimension per grid axis (its values as the coordinate, with a
         ``units`` attribute for a quantity axis; a tuple axis has an integer
         dimension and a ``<name>_value`` coordinate holding the tuples), one
-        variable per metric with ``units`` and ``long_name`` attributes, and
+        variable per metric with ``units`` and ``long_name`` attributes (a
+        metric on an output the vehicle has per axle, such as the half car's
+        ``tire_load_rms``, has a last dimension ``axle`` with coordinates
+        ``"front"``, ``"rear"``), and
         the attributes ``road``, ``speed`` (m/s), ``method``, ``t`` (the time
         grid, ``method="time"`` only), ``builder`` and ``batch_size``.
 
@@ -573,13 +615,13 @@ def sweep(builder, grid, *, road, speed, metrics, method: str = "time", t=None, 
     _check_names(axes, resolved)
     designs = grid_designs(axes)
     job = make_job(builder, [road], speed, t, method, resolved)
-    probe(job, designs[0])
+    locations = probe(job, designs[0])
     attrs = run_attrs(road, speed, method, job, builder, batch_size)
     results = run(job, make_batches(designs, batch_size), executor, progress=progress, desc="sweep")
     reissue_warnings(results)
-    values, completed, failure = collect(results, len(designs), resolved)
+    values, completed, failure = collect(results, len(designs), resolved, locations)
     if failure is not None:
-        partial = _dataset(axes, resolved, values, attrs, completed)
+        partial = _dataset(axes, resolved, values, attrs, completed, locations)
         raise failure_error(failure, partial=partial, builder=builder, n=len(designs),
                             completed=int(completed.sum())) from failure.error
-    return _dataset(axes, resolved, values, attrs)
+    return _dataset(axes, resolved, values, attrs, locations=locations)

@@ -45,6 +45,7 @@ from ..models import MechanicalSystem, ModalModel
 from ..models.stack import ModelStack
 from ..solvers import simulate
 from .grid import decode_params
+from .metrics import needed_outputs
 
 
 
@@ -334,10 +335,11 @@ def _run_batch(job: Job, batch: Batch) -> BatchResult:
     try:
         stack = ModelStack(tuple(models))
         road = job.roads[batch.group]
+        outputs = job.outputs if job.outputs is not None else needed_outputs(job.metrics, stack.system)
         if job.method == "time":
-            response = simulate(stack, road, speed=job.speed, t=job.t, outputs=job.outputs, return_states=False)
+            response = simulate(stack, road, speed=job.speed, t=job.t, outputs=outputs, return_states=False)
         else:
-            response = spectral_response(stack, road, speed=job.speed, outputs=job.outputs)
+            response = spectral_response(stack, road, speed=job.speed, outputs=outputs)
     except Exception as err:  # noqa: BLE001
         return _fail("evaluate", batch, err)
     n = len(models)
@@ -350,15 +352,19 @@ def _run_batch(job: Job, batch: Batch) -> BatchResult:
             return _fail("metric", batch, err, metric=metric.name)
         if arr.shape == () and n == 1:
             arr = arr.reshape(1)
-        if arr.shape != (n,):
+        where = metric.locations(stack.system)
+        expected = (n,) if where is None else (n, len(where[1]))
+        if arr.shape != expected:
             return _fail("metric", batch, None, metric=metric.name,
                          message=f"returned shape {arr.shape} for a stack of {n} designs; a metric must return "
-                                 f"one value per design, shape ({n},)")
-        bad = np.flatnonzero(~np.isfinite(arr))
+                                 f"one value per design, shape {expected}")
+        rows = arr.reshape(n, -1)
+        bad = np.flatnonzero(~np.all(np.isfinite(rows), axis=1))
         if bad.size and failure is None:
             i = int(bad[0])
+            value = rows[i][~np.isfinite(rows[i])][0]
             failure = Failure("metric", batch.number, batch.designs[i], batch.params[i], metric.name,
-                              f"returned {float(arr[i])!r}")
+                              f"returned {float(value)!r}")
         values[metric.name] = arr
     return BatchResult(batch, values, failure)
 

@@ -1,21 +1,31 @@
 """Named ride metrics of a stack of designs, and user metrics.
 
-Every metric maps a response of a stack of designs to one number per design.
-The named metrics, on the quarter car's outputs:
+Every metric maps a response of a stack of designs to one number per design,
+or, for a metric on a signal the vehicle has once per axle or corner, one per
+design and location.  The named metrics read the outputs by their **role**
+(:class:`~suspension_ss.models.roles.Role`), which the vehicle declares:
 
-=================  =====================  ========  ===============================================================
-name               output                 unit      value
-=================  =====================  ========  ===============================================================
-``a_w``            ``body_accel``         m/s^2     ISO 2631-1 ``Wk``-weighted r.m.s. (:func:`~suspension_ss.iso2631.evaluate`)
-``vdv``            ``body_accel``         m/s^1.75  vibration dose value (``Wk``)
-``mtvv``           ``body_accel``         m/s^2     maximum transient vibration value (``Wk``, 1 s)
-``crest_factor``   ``body_accel``         1         peak over r.m.s. of the weighted acceleration
-``tire_load_rms``  ``tire_force``         1         r.m.s. dynamic tire load over the static load
-``tire_load_min``  ``tire_force``         1         most negative dynamic load over the static load (< -1: lift-off)
-``lift_off_time``  ``tire_force``         s         total time off the ground
-``travel_peak``    ``suspension_travel``  m         largest magnitude of the suspension travel
-``travel_rms``     ``suspension_travel``  m         r.m.s. suspension travel
-=================  =====================  ========  ===============================================================
+=================  ======================  ========  ===============================================================
+name               output role             unit      value
+=================  ======================  ========  ===============================================================
+``a_w``            ``Role.COMFORT``        m/s^2     ISO 2631-1 ``Wk``-weighted r.m.s. (:func:`~suspension_ss.iso2631.evaluate`)
+``vdv``            ``Role.COMFORT``        m/s^1.75  vibration dose value (``Wk``)
+``mtvv``           ``Role.COMFORT``        m/s^2     maximum transient vibration value (``Wk``, 1 s)
+``crest_factor``   ``Role.COMFORT``        1         peak over r.m.s. of the weighted acceleration
+``tire_load_rms``  ``Role.CONTACT_FORCE``  1         r.m.s. dynamic tire load over the static load
+``tire_load_min``  ``Role.CONTACT_FORCE``  1         most negative dynamic load over the static load (< -1: lift-off)
+``lift_off_time``  ``Role.CONTACT_FORCE``  s         total time off the ground
+``travel_peak``    ``Role.TRAVEL``         m         largest magnitude of the suspension travel
+``travel_rms``     ``Role.TRAVEL``         m         r.m.s. suspension travel
+=================  ======================  ========  ===============================================================
+
+The comfort output is the one the vehicle declares (the quarter car's body
+acceleration, the half car's acceleration at the seat).  Where a vehicle
+declares a role on several outputs with locations -- the half car's tire forces
+and travels at ``"front"`` and ``"rear"`` -- the metric has a value per location:
+:func:`~suspension_ss.sweep` gives it a dimension ``axle`` (coordinates
+``"front"``, ``"rear"``; ``corner`` for a four-corner vehicle,
+:func:`~suspension_ss.models.roles.location_dimension`).
 
 With ``method="time"`` they come from a simulated response (the ISO 2631
 values after the weighting's settling time, :func:`~suspension_ss.iso2631.settling_time`;
@@ -27,7 +37,7 @@ r.m.s. of the acceleration PSD), ``tire_load_rms`` and ``travel_rms`` -- from
 :func:`~suspension_ss.analysis.spectral.spectral_response`; peaks, doses and
 times need a time history.
 
-The static tire load is ``system.static_outputs["tire_force"]`` of each design;
+The static tire load is the contact-force output's ``system.static_load(name)`` of each design;
 for a system without one it is computed from gravity: the static deflection
 ``x_s = -K^-1 M g e`` (``e`` = 1 on translational degrees of freedom, 0 on
 rotations) read through the output's displacement row.  For the quarter car
@@ -42,6 +52,7 @@ outputs it needs.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -50,7 +61,8 @@ import numpy as np
 from ..analysis import iso2631
 from ..analysis.ride import road_holding, working_space
 from ..errors import InvalidParameterError, ParameterTypeError, describe
-from ..models.modal import rigid_body_tolerance
+from ..models.gravity import STANDARD_GRAVITY, gravity_static_value
+from ..models.roles import Role, location_dimension
 
 __all__ = [
     "Metric",
@@ -61,9 +73,6 @@ __all__ = [
     "check_outputs",
     "static_loads",
 ]
-
-#: Standard gravity (m/s^2), for static loads computed from the masses.
-STANDARD_GRAVITY = 9.80665
 
 #: Designs weighted together by the ISO 2631 filter (small blocks stay in cache; the values do not change).
 COMFORT_BLOCK = 16
@@ -88,12 +97,16 @@ class Metric:
         The outputs the function reads (only these are simulated); ``None``: all.
     description : str
         One line for the variable's ``long_name`` attribute.
+    role : Role, optional
+        For the named metrics: the role of the outputs read (in place of *outputs*);
+        with several outputs of that role at locations, the values have one column
+        per location.
 
     Examples
     --------
     >>> import numpy as np
-    >>> peak_accel = Metric("peak_accel", lambda r: np.abs(r.output("body_accel")).max(axis=-1),
-    ...                     units="m/s^2", outputs=("body_accel",))
+    >>> peak_accel = Metric("peak_accel", lambda r: np.abs(r.output("heave_accel")).max(axis=-1),
+    ...                     units="m/s^2", outputs=("heave_accel",))
     >>> peak_accel.units
     'm/s^2'
     """
@@ -105,6 +118,7 @@ class Metric:
     description: str = ""
     _time: Callable | None = field(default=None, repr=False)
     _spectral: Callable | None = field(default=None, repr=False)
+    role: Role | None = None
 
     def __post_init__(self) -> None:
         """Validate the name and the function; store the outputs as a tuple."""
@@ -120,6 +134,42 @@ class Metric:
         if self.outputs is not None:
             outs = (self.outputs,) if isinstance(self.outputs, str) else tuple(self.outputs)
             object.__setattr__(self, "outputs", outs)
+
+    def output_names(self, system) -> tuple[str, ...] | None:
+        """The outputs of *system* this metric reads (``None``: any).
+
+        Parameters
+        ----------
+        system : MechanicalSystem
+            The system naming the signals.
+
+        Returns
+        -------
+        tuple of str or None
+        """
+        if self.role is None:
+            return self.outputs
+        return _role_outputs(system, self.role)
+
+    def locations(self, system) -> tuple[str, tuple] | None:
+        """``(dimension, locations)`` of a per-location metric on *system*, else None.
+
+        Parameters
+        ----------
+        system : MechanicalSystem
+
+        Returns
+        -------
+        (str, tuple of str) or None
+            E.g. ``("axle", ("front", "rear"))`` for the half car's ``tire_load_rms``.
+        """
+        if self.role is None:
+            return None
+        names = _role_outputs(system, self.role)
+        if len(names) == 1:
+            return None
+        places = tuple(system.location_of(n) for n in names)
+        return location_dimension(places), places
 
     @property
     def spectral(self) -> bool:
@@ -153,27 +203,19 @@ class Metric:
 
 # ------------------------------------------------------------------ static loads
 def _gravity_static(system, output: str):
-    """Static value of *output* under gravity, ``row . (-K^-1 M g e)``, or None."""
-    spec = system.output_spec
-    if output not in spec.names:
-        return None
-    e = np.array([1.0 if u == "m" else 0.0 for u in system.dof_units])
-    tol, mu = rigid_body_tolerance(system.stiffness)
-    if np.any(mu <= tol):  # a rigid-body mode has no static equilibrium under gravity
-        return None
-    x_static = np.linalg.solve(system.stiffness, -system.mass @ (STANDARD_GRAVITY * e))
-    return float(spec.displacement[spec.names.index(output)] @ x_static)
+    """Static value of *output* under gravity (:func:`~suspension_ss.models.gravity_static_value`)."""
+    return gravity_static_value(system, output)
 
 
 def static_loads(stack, output: str) -> np.ndarray:
-    """Static value of *output* of every design (``system.static_outputs``, else from gravity).
+    """Static value of *output* of every design (``system.static_load``, else from gravity).
 
     Parameters
     ----------
     stack : ModelStack
         The designs.
     output : str
-        A force output, e.g. ``"tire_force"``.
+        A force output: one of ``system.outputs_with_role(Role.CONTACT_FORCE)``.
 
     Returns
     -------
@@ -200,115 +242,136 @@ def static_loads(stack, output: str) -> np.ndarray:
     return np.array(values)
 
 
+def _role_outputs(system, role: Role) -> tuple[str, ...]:
+    """The outputs of *system* with *role*: the single one without location if there is one, else all."""
+    names = system.outputs_with_role(role)
+    single = [n for n in names if system.location_of(n) is None]
+    return (single[0],) if len(single) == 1 else names
+
+
+def _columns(values) -> np.ndarray:
+    """One value per design (a single output) or a column per location, shape (n_designs, n_locations)."""
+    arrays = [np.asarray(v, dtype=float) for v in values]
+    return arrays[0] if len(arrays) == 1 else np.stack(arrays, axis=-1)
+
+
 # ------------------------------------------------------------------ named metrics
-def _comfort(response, cache):
-    """The ISO 2631 values of the body acceleration (``Wk``), computed once per batch.
+def _comfort(response, stack, cache):
+    """The ISO 2631 values of the comfort acceleration (``Wk``), computed once per batch.
 
     The weighting runs on blocks of :data:`COMFORT_BLOCK` designs: each row is
     filtered independently, so the values are those of the whole stack, to the
     bit, but the blocks stay in cache (about 40 % faster for 20 000 samples).
     """
     if "comfort" not in cache:
-        acc = np.atleast_2d(response.output("body_accel"))
-        parts = [iso2631.evaluate((response.time, acc[i:i + COMFORT_BLOCK]), weighting="Wk")
-                 for i in range(0, acc.shape[0], COMFORT_BLOCK)]
-        cache["comfort"] = {f: np.concatenate([getattr(p, f) for p in parts])
-                            for f in ("a_w", "vdv", "mtvv", "crest_factor")}
+        per_output = []
+        for name in _role_outputs(stack.system, Role.COMFORT):
+            acc = np.atleast_2d(response.output(name))
+            parts = [iso2631.evaluate((response.time, acc[i:i + COMFORT_BLOCK]), weighting="Wk")
+                     for i in range(0, acc.shape[0], COMFORT_BLOCK)]
+            per_output.append({f: np.concatenate([getattr(p, f) for p in parts])
+                               for f in ("a_w", "vdv", "mtvv", "crest_factor")})
+        cache["comfort"] = {f: _columns([v[f] for v in per_output]) for f in ("a_w", "vdv", "mtvv", "crest_factor")}
     return cache["comfort"]
 
 
 def _holding(response, stack, cache):
-    """The road holding of the tire force against the static loads, computed once per batch."""
+    """The road holding of each contact force against its static loads, computed once per batch."""
     if "holding" not in cache:
-        cache["holding"] = road_holding(response, "tire_force", static_load=static_loads(stack, "tire_force"))
+        cache["holding"] = [road_holding(response, name, static_load=static_loads(stack, name))
+                            for name in _role_outputs(stack.system, Role.CONTACT_FORCE)]
     return cache["holding"]
 
 
-def _space(response, cache):
-    """The working space of the suspension travel, computed once per batch."""
+def _space(response, stack, cache):
+    """The working space of each suspension travel, computed once per batch."""
     if "space" not in cache:
-        cache["space"] = working_space(response, "suspension_travel")
+        cache["space"] = [working_space(response, name) for name in _role_outputs(stack.system, Role.TRAVEL)]
     return cache["space"]
 
 
 def _a_w(response, stack, cache):
     """``a_w`` of every design of the stack."""
-    return _comfort(response, cache)["a_w"]
+    return _comfort(response, stack, cache)["a_w"]
 
 
 def _vdv(response, stack, cache):
     """``vdv`` of every design of the stack."""
-    return _comfort(response, cache)["vdv"]
+    return _comfort(response, stack, cache)["vdv"]
 
 
 def _mtvv(response, stack, cache):
     """``mtvv`` of every design of the stack."""
-    return _comfort(response, cache)["mtvv"]
+    return _comfort(response, stack, cache)["mtvv"]
 
 
 def _crest_factor(response, stack, cache):
     """``crest_factor`` of every design of the stack."""
-    return _comfort(response, cache)["crest_factor"]
+    return _comfort(response, stack, cache)["crest_factor"]
 
 
 def _tire_load_rms(response, stack, cache):
     """``tire_load_rms`` of every design of the stack."""
-    return _holding(response, stack, cache).rms_ratio
+    return _columns([h.rms_ratio for h in _holding(response, stack, cache)])
 
 
 def _tire_load_min(response, stack, cache):
     """``tire_load_min`` of every design of the stack."""
-    return _holding(response, stack, cache).minimum_ratio
+    return _columns([h.minimum_ratio for h in _holding(response, stack, cache)])
 
 
 def _lift_off_time(response, stack, cache):
     """``lift_off_time`` of every design of the stack."""
-    return _holding(response, stack, cache).lift_off_time
+    return _columns([h.lift_off_time for h in _holding(response, stack, cache)])
 
 
 def _travel_peak(response, stack, cache):
     """``travel_peak`` of every design of the stack."""
-    return np.abs(_space(response, cache).peak)
+    return _columns([np.abs(w.peak) for w in _space(response, stack, cache)])
 
 
 def _travel_rms(response, stack, cache):
     """``travel_rms`` of every design of the stack."""
-    return _space(response, cache).rms
+    return _columns([w.rms for w in _space(response, stack, cache)])
 
 
 def _a_w_spectral(response, stack, cache):
     """``a_w`` of every design from the spectral response."""
-    return response.weighted_rms("body_accel", "Wk")
+    return _columns([response.weighted_rms(n, "Wk") for n in _role_outputs(stack.system, Role.COMFORT)])
 
 
 def _tire_load_rms_spectral(response, stack, cache):
     """``tire_load_rms`` of every design from the spectral response."""
-    return response.rms("tire_force") / static_loads(stack, "tire_force")
+    return _columns([response.rms(n) / static_loads(stack, n)
+                     for n in _role_outputs(stack.system, Role.CONTACT_FORCE)])
 
 
 def _travel_rms_spectral(response, stack, cache):
     """``travel_rms`` of every design from the spectral response."""
-    return response.rms("suspension_travel")
+    return _columns([response.rms(n) for n in _role_outputs(stack.system, Role.TRAVEL)])
 
 
-_ACC, _TIRE, _TRAVEL = ("body_accel",), ("tire_force",), ("suspension_travel",)
+def _named(name, units, role, description, time, spectral=None) -> Metric:
+    return Metric(name, None, units, None, description, time, spectral, role)
+
 
 #: The named metrics.
 METRICS: dict[str, Metric] = {
     m.name: m
     for m in (
-        Metric("a_w", None, "m/s^2", _ACC, "ISO 2631-1 Wk-weighted r.m.s. body acceleration", _a_w, _a_w_spectral),
-        Metric("vdv", None, "m/s^1.75", _ACC, "ISO 2631-1 vibration dose value (Wk)", _vdv),
-        Metric("mtvv", None, "m/s^2", _ACC, "ISO 2631-1 maximum transient vibration value (Wk, 1 s)", _mtvv),
-        Metric("crest_factor", None, "", _ACC, "crest factor of the Wk-weighted body acceleration",
+        _named("a_w", "m/s^2", Role.COMFORT, "ISO 2631-1 Wk-weighted r.m.s. body acceleration", _a_w,
+               _a_w_spectral),
+        _named("vdv", "m/s^1.75", Role.COMFORT, "ISO 2631-1 vibration dose value (Wk)", _vdv),
+        _named("mtvv", "m/s^2", Role.COMFORT, "ISO 2631-1 maximum transient vibration value (Wk, 1 s)", _mtvv),
+        _named("crest_factor", "", Role.COMFORT, "crest factor of the Wk-weighted body acceleration",
                _crest_factor),
-        Metric("tire_load_rms", None, "", _TIRE, "r.m.s. dynamic tire load / static load", _tire_load_rms,
+        _named("tire_load_rms", "", Role.CONTACT_FORCE, "r.m.s. dynamic tire load / static load", _tire_load_rms,
                _tire_load_rms_spectral),
-        Metric("tire_load_min", None, "", _TIRE, "minimum dynamic tire load / static load (< -1: lift-off)",
+        _named("tire_load_min", "", Role.CONTACT_FORCE, "minimum dynamic tire load / static load (< -1: lift-off)",
                _tire_load_min),
-        Metric("lift_off_time", None, "s", _TIRE, "total time with the tire off the ground", _lift_off_time),
-        Metric("travel_peak", None, "m", _TRAVEL, "largest |suspension travel|", _travel_peak),
-        Metric("travel_rms", None, "m", _TRAVEL, "r.m.s. suspension travel", _travel_rms, _travel_rms_spectral),
+        _named("lift_off_time", "s", Role.CONTACT_FORCE, "total time with the tire off the ground", _lift_off_time),
+        _named("travel_peak", "m", Role.TRAVEL, "largest |suspension travel|", _travel_peak),
+        _named("travel_rms", "m", Role.TRAVEL, "r.m.s. suspension travel", _travel_rms, _travel_rms_spectral),
     )
 }
 
@@ -316,8 +379,7 @@ METRICS: dict[str, Metric] = {
 def _one(item, key=None) -> Metric:
     """One entry of ``metrics`` as a :class:`Metric` (renamed to *key* when given)."""
     if isinstance(item, Metric):
-        return item if key is None or key == item.name else Metric(
-            key, item.function, item.units, item.outputs, item.description, item._time, item._spectral)
+        return item if key is None or key == item.name else dataclasses.replace(item, name=key)
     if isinstance(item, str):
         if item not in METRICS:
             raise InvalidParameterError(
@@ -388,12 +450,15 @@ def resolve_metrics(metrics, method: str) -> tuple[Metric, ...]:
     return tuple(resolved)
 
 
-def needed_outputs(metrics) -> list[str] | None:
+def needed_outputs(metrics, system=None) -> list[str] | None:
     """The outputs the metrics read, or ``None`` if one may read any.
 
     Parameters
     ----------
     metrics : sequence of Metric
+    system : MechanicalSystem, optional
+        The system whose roles name the outputs of the named metrics; without
+        it a metric that reads by role gives ``None``.
 
     Returns
     -------
@@ -401,9 +466,10 @@ def needed_outputs(metrics) -> list[str] | None:
     """
     out: list[str] = []
     for m in metrics:
-        if m.outputs is None:
+        names = m.outputs if m.role is None or system is None else m.output_names(system)
+        if names is None:
             return None
-        out.extend(o for o in m.outputs if o not in out)
+        out.extend(o for o in names if o not in out)
     return out
 
 
@@ -418,10 +484,18 @@ def check_outputs(metrics, system) -> None:
     Raises
     ------
     InvalidParameterError
-        Naming the metric, the missing output and the system's outputs.
+        Naming the metric, the missing output (or role) and the system's outputs.
     """
     names = list(system.output_names)
     for m in metrics:
+        if m.role is not None:
+            if not m.output_names(system):
+                raise InvalidParameterError(
+                    f"metric {m.name!r} reads the output with role {m.role.value!r}, which {system.name!r} does "
+                    f"not declare (its outputs are {names}): declare Output(..., role=Role.{m.role.name}) on the "
+                    "system, or pass a callable metric (a Metric with outputs=) for this model"
+                )
+            continue
         for o in m.outputs or ():
             if o not in names:
                 raise InvalidParameterError(

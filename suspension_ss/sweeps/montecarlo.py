@@ -263,17 +263,21 @@ def _seeds(seeds) -> list:
 
 def _summary(samples: xr.Dataset, metrics, confidence: float) -> xr.Dataset:
     """Mean, std, confidence interval of the mean and quantiles of every metric over the samples."""
-    data = {}
+    data, coords = {}, {"statistic": list(STATISTICS)}
     for m in metrics:
-        v = np.asarray(samples[m.name].values, float).ravel()
-        n = v.size
-        mean = float(np.mean(v))
-        std = float(np.std(v, ddof=1)) if n > 1 else np.nan
-        half = float(scipy.stats.t.ppf(0.5 + confidence / 2, n - 1) * std / np.sqrt(n)) if n > 1 else np.nan
-        q = np.quantile(v, [0.5 - confidence / 2, 0.5 + confidence / 2])
-        data[m.name] = ("statistic", np.array([mean, std, mean - half, mean + half, q[0], q[1]]),
+        var = samples[m.name]
+        extra = [d for d in var.dims if d not in ("seed", "draw")]  # a per-axle metric keeps its axle
+        v = np.asarray(var.transpose("seed", "draw", *extra).values, float).reshape(-1, *var.shape[2:])
+        n = v.shape[0]
+        mean = np.mean(v, axis=0)
+        std = np.std(v, axis=0, ddof=1) if n > 1 else np.full_like(mean, np.nan)
+        half = scipy.stats.t.ppf(0.5 + confidence / 2, n - 1) * std / np.sqrt(n) if n > 1 else np.full_like(mean, np.nan)
+        q = np.quantile(v, [0.5 - confidence / 2, 0.5 + confidence / 2], axis=0)
+        for d in extra:
+            coords[d] = samples[d].values
+        data[m.name] = (("statistic", *extra), np.array([mean, std, mean - half, mean + half, q[0], q[1]]),
                         {"units": m.units, "long_name": m.description or m.name})
-    return xr.Dataset(data, coords={"statistic": list(STATISTICS)},
+    return xr.Dataset(data, coords=coords,
                       attrs=dict(samples.attrs, confidence=confidence, n_samples=int(samples.sizes["seed"]
                                                                                       * samples.sizes["draw"])))
 
@@ -373,14 +377,14 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
     resolved = resolve_metrics(metrics, method)
     designs, scattered = _draws(params, tolerances, int(n), seed)
     job = make_job(builder, roads, speed, t, method, resolved)
-    probe(job, designs[0])
+    locations = probe(job, designs[0]) or {}
     batches = []
     for g in range(len(roads)):
         batches += make_batches(designs, batch_size, group=g, first=len(batches), start=g * len(designs))
     results = run(job, batches, executor, progress=progress, desc="monte carlo")
     reissue_warnings(results)
     total = len(roads) * len(designs)
-    values, completed, failure = collect(results, total, resolved)
+    values, completed, failure = collect(results, total, resolved, locations)
 
     attrs = run_attrs(roads[0], speed, method, job, builder, batch_size)
     attrs["road"] = repr(factory)
@@ -392,8 +396,15 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
         unit = {"units": f"{unit_registry().Unit(nom.units):~}"} if isinstance(nom, EncodedQuantity) else {}
         coords[name] = ("draw", x, unit)
     shape = (len(roads), len(designs))
-    data = {m.name: (("seed", "draw"), values[m.name].reshape(shape),
-                     {"units": m.units, "long_name": m.description or m.name}) for m in resolved}
+    data = {}
+    for m in resolved:
+        attrs_m = {"units": m.units, "long_name": m.description or m.name}
+        if m.name in locations:  # a value per axle (or corner): that dimension last
+            dim, places = locations[m.name]
+            coords[dim] = (dim, list(places))
+            data[m.name] = (("seed", "draw", dim), values[m.name].reshape(shape + (len(places),)), attrs_m)
+        else:
+            data[m.name] = (("seed", "draw"), values[m.name].reshape(shape), attrs_m)
     if failure is not None:
         data["completed"] = (("seed", "draw"), completed.reshape(shape), {"long_name": "sample evaluated"})
         partial = xr.Dataset(data, coords=coords, attrs=attrs)

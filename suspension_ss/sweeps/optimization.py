@@ -550,7 +550,14 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, metho
         u0 = np.array([v.scaled(x0[v.name], f"x0[{v.name!r}]") if v.name in x0 else 0.5 for v in variables])
         if np.any((u0 < 0) | (u0 > 1)):
             raise InvalidParameterError(f"x0={x0}: the start point must lie within the bounds {dict(bounds)}")
-    probe(job, ev.params(u0))
+    per_location = probe(job, ev.params(u0)) or {}
+    if per_location:
+        name, (dim, places) = next(iter(per_location.items()))
+        raise InvalidParameterError(
+            f"metric {name!r} has one value per {dim} ({list(places)}) on this model, but an objective or a "
+            f"constraint must be one number per design: pass a callable metric for one {dim}, e.g. "
+            f"Metric('{name}_{places[0]}', f, outputs=[...])"
+        )
     start = ev.evaluate(u0, "point")[0]
     ev.f_scale = abs(start[ev.objective]) or 1.0
 
