@@ -258,7 +258,7 @@ def test_missing_output(road):
         return ss.MechanicalSystem([[1.0]], [[k]], [[1.0]], dof_names=["body"],
                                    road_inputs={"road": {"stiffness": {"body": k}}})
 
-    with pytest.raises(InvalidParameterError, match="'tire_load_rms' reads output 'tire_force'"):
+    with pytest.raises(InvalidParameterError, match="'tire_load_rms' reads the output with role 'contact_force'"):
         sweep(build, {"k": [100.0]}, road=road, speed=10.0, metrics=["tire_load_rms"], method="spectral")
 
 
