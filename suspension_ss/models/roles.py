@@ -38,7 +38,7 @@ from enum import Enum
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 
 __all__ = ["Role", "SignalRole", "AXLES", "CORNERS", "TRAVEL_ROLES", "location_dimension", "as_role",
-           "signal_role"]
+           "signal_role", "role_outputs", "resolve_outputs"]
 
 
 class Role(str, Enum):
@@ -174,3 +174,46 @@ def location_dimension(locations) -> str:
     if locations and all(loc in CORNERS for loc in locations):
         return "corner"
     return "location"
+
+
+def role_outputs(system, role) -> tuple[str, ...]:
+    """The outputs a consumer reads for *role*: the single one without a location, else every one.
+
+    The half car's ``Role.BODY_DISPLACEMENT`` gives its heave (not the body over
+    each axle), its ``Role.CONTACT_FORCE`` both tire forces, front then rear.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        Anything with ``outputs_with_role`` and ``location_of``.
+    role : Role or str
+
+    Returns
+    -------
+    tuple of str
+        Empty when the system declares no output with *role*.
+    """
+    names = system.outputs_with_role(role)
+    single = [n for n in names if system.location_of(n) is None]
+    return (single[0],) if len(single) == 1 else tuple(names)
+
+
+def resolve_outputs(system, items) -> list[str]:
+    """Output names for a list of names and roles: each :class:`Role` replaced by :func:`role_outputs`.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+    items : iterable of str or Role
+        Output names (kept as they are) and roles (a role no output has gives nothing).
+
+    Returns
+    -------
+    list of str
+        Without repeats, in order.
+    """
+    out: list[str] = []
+    for item in items:
+        names = role_outputs(system, item) if isinstance(item, Role) else (item,)
+        out.extend(n for n in names if n not in out)
+    return out

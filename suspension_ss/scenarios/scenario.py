@@ -33,6 +33,7 @@ import numpy as np
 from ..analysis import iso2631
 from ..analysis.ride import road_holding, working_space
 from ..errors import ParameterTypeError, SuspensionError
+from ..models.roles import Role, resolve_outputs, role_outputs
 from ..roads import CosineBump, Flat, HalfSineBump, ISO8608Road, Pothole, SampledProfile, SineWave, Step, paper_road
 from ..solvers.frequency import ratio_unit, transmissibility
 from ..solvers.simulate import simulate
@@ -58,15 +59,30 @@ __all__ = ["Scenario", "ScenarioResult", "ResultTable", "Scalar"]
 
 _CARS = {"quarter_car": QuarterCar, "half_car": HalfCar}
 
-#: Outputs tabulated against time and frequency when ``[outputs]`` names none.
+#: Outputs tabulated against time and frequency when ``[outputs]`` names none, by role (each role gives
+#: the one output the vehicle declares with it, or, for a per-axle role, every axle's; the single-output
+#: keys take the first).
 DEFAULT_OUTPUTS = {
-    "quarter_car": {"time": ["body", "wheel", "body_accel", "stroke", "tire_force"],
-                    "transmissibility": ["body", "body_accel", "suspension_travel", "tire_deflection"],
-                    "comfort": "body_accel", "tire_force": "tire_force", "travel": "stroke"},
-    "half_car": {"time": ["heave", "pitch", "body_accel_seat", "stroke_front", "stroke_rear"],
-                 "transmissibility": ["heave", "pitch", "body_accel_seat"],
-                 "comfort": "body_accel_seat", "tire_force": "tire_force_front", "travel": "stroke_front"},
+    "quarter_car": {"time": [Role.BODY_DISPLACEMENT, Role.WHEEL_DISPLACEMENT, Role.COMFORT, Role.STROKE,
+                             Role.CONTACT_FORCE],
+                    "transmissibility": [Role.BODY_DISPLACEMENT, Role.COMFORT, Role.TRAVEL, Role.CONTACT_DEFLECTION],
+                    "comfort": Role.COMFORT, "tire_force": Role.CONTACT_FORCE, "travel": Role.STROKE},
+    "half_car": {"time": [Role.BODY_DISPLACEMENT, Role.PITCH, Role.COMFORT, Role.STROKE],
+                 "transmissibility": [Role.BODY_DISPLACEMENT, Role.PITCH, Role.COMFORT],
+                 "comfort": Role.COMFORT, "tire_force": Role.CONTACT_FORCE, "travel": Role.STROKE},
 }
+
+
+def _default_outputs(system, model: str) -> dict:
+    """:data:`DEFAULT_OUTPUTS` of *model* as the output names of *system*."""
+    out = {}
+    for key, value in DEFAULT_OUTPUTS[model].items():
+        if isinstance(value, list):
+            out[key] = resolve_outputs(system, value)
+        else:
+            names = role_outputs(system, value)
+            out[key] = names[0] if names else None
+    return out
 
 
 def _version() -> str:
@@ -406,8 +422,8 @@ class Scenario:
         t.setflags(write=False)
         road = _road(data["road"], where, speed, base_dir)
         model = data["vehicle"].get("model")
-        outputs = {**DEFAULT_OUTPUTS[model], "input": "road", "f_min": 0.1, "f_max": 100.0, "n_f": 500,
-                   "weighting": "Wk"}
+        outputs = {**_default_outputs(car.system(), model), "input": "road", "f_min": 0.1, "f_max": 100.0,
+                   "n_f": 500, "weighting": "Wk"}
         outputs.update(check_table(spec.OUTPUTS, data.get("outputs"), where))
         if not outputs["f_min"] < outputs["f_max"]:
             raise where.error(ScenarioValueError, "f_max must exceed f_min", "outputs", "f_max")
@@ -420,8 +436,10 @@ class Scenario:
                                   f"outputs are {sorted(names)}", "outputs", key)
         comfort_unit = car.modal().system.output_unit(outputs["comfort"])
         if comfort_unit != "m/s^2":
+            example = role_outputs(car.system(), Role.COMFORT)
             raise where.error(ScenarioValueError, f"{outputs['comfort']!r} is in {comfort_unit}: ISO 2631 comfort "
-                              "needs a translational acceleration in m/s^2, e.g. 'body_accel'", "outputs", "comfort")
+                              "needs a translational acceleration in m/s^2"
+                              + (f", e.g. {example[0]!r}" if example else ""), "outputs", "comfort")
         analyses = tuple(run.get("analyses", ["modes", "simulate", "transmissibility"]))
         sweep_table = None
         if "sweep" in data:
@@ -525,7 +543,7 @@ class Scenario:
     def _simulate(self, model, response, scalars, labels, tables):
         system = model.system
         names = list(self.outputs["time"])
-        road = "road_elevation" if "road_elevation" in response.output_labels else "road_front_elevation"
+        road = f"{system.inputs_with_role(Role.ROAD)[0]}_elevation"  # the (first axle's) road under the tire
         cols = [response.time] + [response.output(n) for n in names] + [response.output(road)]
         units = ["s"] + [system.output_unit(n) for n in names] + ["m"]
         tables["time"] = _table("time", "time", ["t"] + names + [road], units, cols)
@@ -578,16 +596,24 @@ class Scenario:
                    metrics=list(s["metrics"]), method=method, t=self.t if method == "time" else None,
                    progress=False)
         x = np.asarray(s["values"], float)
-        cols, units = [x], [s["unit"]]
+        cols, units, columns = [x], [s["unit"]], [s["parameter"]]
         for m in s["metrics"]:
-            y = np.asarray(ds[m].values, float)
-            unit = ds[m].attrs.get("units", "")
-            cols.append(y)
-            units.append(unit)
-            k = int(np.nanargmin(y))
-            scalars[f"sweep_{m}_min"] = Scalar(float(y[k]), unit, f"smallest {m} over {s['parameter']}")
-            scalars[f"sweep_{m}_argmin"] = Scalar(float(x[k]), s["unit"], f"{s['parameter']} at the smallest {m}")
-        tables["sweep"] = _table("sweep", "sweep", [s["parameter"]] + list(s["metrics"]), units, cols)
+            var = ds[m]
+            unit = var.attrs.get("units", "")
+            extra = [d for d in var.dims if d != s["parameter"]]
+            # a per-axle metric (the half car's tire loads and travels): one column per axle, "<metric>_<axle>"
+            parts = ([(m, var)] if not extra
+                     else [(f"{m}_{loc}", var.sel({extra[0]: loc})) for loc in var[extra[0]].values.tolist()])
+            for name, part in parts:
+                y = np.asarray(part.values, float)
+                cols.append(y)
+                units.append(unit)
+                columns.append(name)
+                k = int(np.nanargmin(y))
+                scalars[f"sweep_{name}_min"] = Scalar(float(y[k]), unit, f"smallest {name} over {s['parameter']}")
+                scalars[f"sweep_{name}_argmin"] = Scalar(float(x[k]), s["unit"],
+                                                         f"{s['parameter']} at the smallest {name}")
+        tables["sweep"] = _table("sweep", "sweep", columns, units, cols)
 
 
 def _table(name, kind, columns, units, cols) -> ResultTable:

@@ -62,7 +62,7 @@ from ..analysis import iso2631
 from ..analysis.ride import road_holding, working_space
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.gravity import STANDARD_GRAVITY, gravity_static_value
-from ..models.roles import Role, location_dimension
+from ..models.roles import Role, location_dimension, role_outputs
 
 __all__ = [
     "Metric",
@@ -149,7 +149,7 @@ class Metric:
         """
         if self.role is None:
             return self.outputs
-        return _role_outputs(system, self.role)
+        return role_outputs(system, self.role)
 
     def locations(self, system) -> tuple[str, tuple] | None:
         """``(dimension, locations)`` of a per-location metric on *system*, else None.
@@ -165,7 +165,7 @@ class Metric:
         """
         if self.role is None:
             return None
-        names = _role_outputs(system, self.role)
+        names = role_outputs(system, self.role)
         if len(names) == 1:
             return None
         places = tuple(system.location_of(n) for n in names)
@@ -242,13 +242,6 @@ def static_loads(stack, output: str) -> np.ndarray:
     return np.array(values)
 
 
-def _role_outputs(system, role: Role) -> tuple[str, ...]:
-    """The outputs of *system* with *role*: the single one without location if there is one, else all."""
-    names = system.outputs_with_role(role)
-    single = [n for n in names if system.location_of(n) is None]
-    return (single[0],) if len(single) == 1 else names
-
-
 def _columns(values) -> np.ndarray:
     """One value per design (a single output) or a column per location, shape (n_designs, n_locations)."""
     arrays = [np.asarray(v, dtype=float) for v in values]
@@ -265,7 +258,7 @@ def _comfort(response, stack, cache):
     """
     if "comfort" not in cache:
         per_output = []
-        for name in _role_outputs(stack.system, Role.COMFORT):
+        for name in role_outputs(stack.system, Role.COMFORT):
             acc = np.atleast_2d(response.output(name))
             parts = [iso2631.evaluate((response.time, acc[i:i + COMFORT_BLOCK]), weighting="Wk")
                      for i in range(0, acc.shape[0], COMFORT_BLOCK)]
@@ -279,14 +272,14 @@ def _holding(response, stack, cache):
     """The road holding of each contact force against its static loads, computed once per batch."""
     if "holding" not in cache:
         cache["holding"] = [road_holding(response, name, static_load=static_loads(stack, name))
-                            for name in _role_outputs(stack.system, Role.CONTACT_FORCE)]
+                            for name in role_outputs(stack.system, Role.CONTACT_FORCE)]
     return cache["holding"]
 
 
 def _space(response, stack, cache):
     """The working space of each suspension travel, computed once per batch."""
     if "space" not in cache:
-        cache["space"] = [working_space(response, name) for name in _role_outputs(stack.system, Role.TRAVEL)]
+        cache["space"] = [working_space(response, name) for name in role_outputs(stack.system, Role.TRAVEL)]
     return cache["space"]
 
 
@@ -337,18 +330,18 @@ def _travel_rms(response, stack, cache):
 
 def _a_w_spectral(response, stack, cache):
     """``a_w`` of every design from the spectral response."""
-    return _columns([response.weighted_rms(n, "Wk") for n in _role_outputs(stack.system, Role.COMFORT)])
+    return _columns([response.weighted_rms(n, "Wk") for n in role_outputs(stack.system, Role.COMFORT)])
 
 
 def _tire_load_rms_spectral(response, stack, cache):
     """``tire_load_rms`` of every design from the spectral response."""
     return _columns([response.rms(n) / static_loads(stack, n)
-                     for n in _role_outputs(stack.system, Role.CONTACT_FORCE)])
+                     for n in role_outputs(stack.system, Role.CONTACT_FORCE)])
 
 
 def _travel_rms_spectral(response, stack, cache):
     """``travel_rms`` of every design from the spectral response."""
-    return _columns([response.rms(n) for n in _role_outputs(stack.system, Role.TRAVEL)])
+    return _columns([response.rms(n) for n in role_outputs(stack.system, Role.TRAVEL)])
 
 
 def _named(name, units, role, description, time, spectral=None) -> Metric:
