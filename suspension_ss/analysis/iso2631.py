@@ -55,6 +55,8 @@ import scipy.signal
 
 from .._checks import boolean
 from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
+from ..models.roles import Role, role_outputs
+from ..vehicles import HalfCar, QuarterCar
 
 __all__ = [
     "WeightingParameters",
@@ -72,12 +74,63 @@ __all__ = [
     "settling_time",
     "weighted_signal",
     "comfort_label",
+    "comfort_output",
     "evaluate",
 ]
 
-#: The outputs :func:`evaluate` uses when none is named, the first present: the quarter car's body
-#: acceleration, the half car's acceleration at the seat.
-COMFORT_OUTPUTS = ("body_accel", "body_accel_seat")
+
+
+@functools.cache
+def _vehicle_comfort_outputs() -> tuple[str, ...]:
+    """The outputs the package's vehicles declare with ``Role.COMFORT``: the quarter car's, then the half car's."""
+    out: list[str] = []
+    for car in (QuarterCar.mini_baja(), HalfCar.mini_baja()):
+        out.extend(n for n in role_outputs(car.system(), Role.COMFORT) if n not in out)
+    return tuple(out)
+
+
+def __getattr__(name: str):
+    # COMFORT_OUTPUTS, derived from the vehicles' roles on first use (building them at import would be slow)
+    if name == "COMFORT_OUTPUTS":
+        return _vehicle_comfort_outputs()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def comfort_output(system=None, labels=()) -> str:
+    """The output :func:`evaluate` weights when none is named: the one the system declares ``Role.COMFORT``.
+
+    The quarter car's body acceleration, the half car's acceleration at the seat,
+    any :class:`~suspension_ss.MechanicalSystem`'s output built with
+    ``Output(..., role=Role.COMFORT)``.  A response without a model that declares
+    roles falls back on the vehicles' comfort outputs (``COMFORT_OUTPUTS``, derived
+    from their roles), the first of *labels* among them.
+
+    Parameters
+    ----------
+    system : MechanicalSystem, optional
+        The system that names the signals.
+    labels : sequence of str, optional
+        The outputs present (a response's ``output_labels``).
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InvalidParameterError
+        When the system declares several comfort outputs (name one with ``output=``).
+    """
+    if system is not None and callable(getattr(system, "outputs_with_role", None)):
+        names = role_outputs(system, Role.COMFORT)
+        if len(names) == 1:
+            return names[0]
+        if names:
+            raise InvalidParameterError(
+                f"{system.name} declares {len(names)} comfort outputs {list(names)}: name one with output="
+            )
+    known = _vehicle_comfort_outputs()
+    return next((name for name in known if name in labels), known[0])
 
 Q1 = 1.0 / math.sqrt(2.0)
 """Quality factor of the Butterworth band-limiting filters (ISO 8041: 1/sqrt 2)."""
@@ -620,10 +673,10 @@ def check_acceleration_unit(output: str, unit: str | None, weighting: str) -> No
     expected = _ACCELERATION_UNITS.get(name, "m/s^2")
     if unit is None or unit == expected:
         return
-    example = COMFORT_OUTPUTS[0] if expected == "m/s^2" else "pitch_accel"
+    example = "the comfort output (Role.COMFORT)" if expected == "m/s^2" else "a pitch acceleration"
     raise InvalidParameterError(
         f"output={output!r} is in {unit}, not {expected}: frequency weighting {name} applies to "
-        f"accelerations, e.g. {example!r}"
+        f"accelerations, e.g. {example}"
     )
 
 
@@ -652,9 +705,10 @@ def _record(response, output, weighting: str = "Wk") -> tuple[np.ndarray, np.nda
             f"response must have .time and .output(name) (e.g. a SimulationResponse) or be a pair (t, a), "
             f"got {describe(response)}"
         )
-    if output is None:  # the vertical acceleration a rider feels: the body's, or the seat's on a half car
+    if output is None or isinstance(output, Role):  # the vertical acceleration a rider feels, as declared
+        system = getattr(getattr(response, "model", None), "system", None)
         labels = list(getattr(response, "output_labels", ()) or ())
-        output = next((name for name in COMFORT_OUTPUTS if name in labels), COMFORT_OUTPUTS[0])
+        output = comfort_output(system, labels) if output in (None, Role.COMFORT) else _by_role(system, output)
     if not isinstance(output, str):
         raise ParameterTypeError(f"output must be a str naming an output, got {describe(output)}")
     try:
@@ -667,6 +721,17 @@ def _record(response, output, weighting: str = "Wk") -> tuple[np.ndarray, np.nda
         ) from err
     check_acceleration_unit(output, _output_unit(response, output), weighting)
     return response.time, a
+
+
+def _by_role(system, role: Role) -> str:
+    """The one output of *system* with *role* (``output=Role.BODY_ACCELERATION`` ...)."""
+    names = role_outputs(system, role) if callable(getattr(system, "outputs_with_role", None)) else ()
+    if len(names) != 1:
+        raise InvalidParameterError(
+            f"output={role!r}: the response's model declares {len(names)} outputs with that role "
+            f"{list(names)}; name the output"
+        )
+    return names[0]
 
 
 def _acceleration(a, n_t: int) -> np.ndarray:
@@ -790,10 +855,10 @@ def evaluate(response, output: str | None = None, weighting: str = "Wk", *, sett
         Anything with ``.time`` (1-D, s) and ``.output(name)`` returning shape
         ``(n_t,)`` or ``(n_designs, n_t)`` (e.g. a ``SimulationResponse``), or a
         pair ``(t, a)`` with ``a`` of one of those shapes (m/s^2).
-    output : str, optional
-        The output of *response* to evaluate; default the first of
-        :data:`COMFORT_OUTPUTS` the response has (``"body_accel"`` of a quarter car,
-        ``"body_accel_seat"`` of a half car);
+    output : str or Role, optional
+        The output of *response* to evaluate (or a role its model declares on one
+        output); default the comfort output the model declares (:func:`comfort_output`:
+        the quarter car's body acceleration, the half car's acceleration at the seat);
         ignored for a ``(t, a)`` pair.
     weighting : str, optional
         One of :data:`WEIGHTINGS` (default ``"Wk"``, vertical).

@@ -59,7 +59,7 @@ from ..roads.base import RoadProfile
 from ..roads.iso8608 import ISO8608Road, iso8608_psd
 from ..solvers.frequency import form_frf, frequency_array
 from ..units import to_si
-from .iso2631 import COMFORT_OUTPUTS, check_acceleration_unit, weighting_factor
+from .iso2631 import check_acceleration_unit, comfort_output, weighting_factor
 
 __all__ = ["DEFAULT_POINTS", "SpectralResponse", "spectral_response"]
 
@@ -116,6 +116,8 @@ class SpectralResponse:
         over designs); the time delay is ``distance / speed``.
     n_designs : int or None
         Number of designs of a stack; ``None`` for a single model.
+    model : Model or None
+        The model (its ``system`` declares the signal roles), or ``None``.
     """
 
     frequency: np.ndarray = field(repr=False)
@@ -130,6 +132,7 @@ class SpectralResponse:
     band: tuple
     delays: Mapping
     n_designs: int | None = None
+    model: Any = field(default=None, repr=False)
 
     def _index(self, output) -> int:
         if not isinstance(output, str):
@@ -222,9 +225,9 @@ class SpectralResponse:
         Parameters
         ----------
         output : str, optional
-            An acceleration output; default the first of
-            :data:`suspension_ss.analysis.iso2631.COMFORT_OUTPUTS` present (the quarter
-            car's ``"body_accel"``, the half car's ``"body_accel_seat"``).
+            An acceleration output; default the comfort output the model declares
+            (:func:`suspension_ss.analysis.iso2631.comfort_output`: the quarter car's
+            body acceleration, the half car's acceleration at the seat).
         weighting : str
             One of :data:`suspension_ss.analysis.iso2631.WEIGHTINGS` (default ``"Wk"``, vertical).
         band_limiting : bool
@@ -246,7 +249,7 @@ class SpectralResponse:
         """
         band_limiting = boolean(band_limiting, "band_limiting")
         if output is None:
-            output = next((name for name in COMFORT_OUTPUTS if name in self.output_names), COMFORT_OUTPUTS[0])
+            output = comfort_output(getattr(self.model, "system", None), self.output_names)
         i = self._index(output)
         check_acceleration_unit(output, self.output_units[i], weighting)
         g = self.density[..., i, :]
@@ -384,7 +387,7 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
     return SpectralResponse(
         frequency=hz, road_psd=g_road, density=density, variance=variance, variance_errors=error,
         output_names=tuple(names[i] for i in index), output_units=tuple(out.units), speed=v, road=road,
-        band=(n_lo, n_hi), delays=MappingProxyType(dict(offsets)), n_designs=n_designs,
+        band=(n_lo, n_hi), delays=MappingProxyType(dict(offsets)), n_designs=n_designs, model=model,
     )
 
 
