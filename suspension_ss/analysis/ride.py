@@ -2,13 +2,13 @@
 
 Sign conventions (those of the vehicle builders):
 
-* ``tire_force`` (``tire_force_<axle>`` on the half car) is the **dynamic**
+* the contact force (``Role.CONTACT_FORCE``; one per axle on the half car) is the **dynamic**
   tire force ``k_t (y - x_w) + c_t (y' - x_w')``, **compression positive**,
   about the static load ``F0`` the tire carries under gravity
   (``(m_s + m_u) g`` for the quarter car, ``system.static_outputs``).  The
   total contact force is ``F0 + F_dyn``; the tire leaves the ground where
   ``F_dyn < -F0``;
-* ``stroke``, ``suspension_travel`` and ``travel_<axle>`` are **extensions**
+* the travels (``Role.STROKE``, ``Role.TRAVEL``) are **extensions**
   (body minus wheel): positive in rebound, negative in bump.  Travel limits
   ``(bump, rebound)`` are two positive distances from static equilibrium, the
   allowed range ``-bump <= travel <= rebound``.
@@ -27,11 +27,13 @@ linear interpolation between samples (:func:`~suspension_ss.solvers.limits.find_
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..models.roles import Role, role_outputs
 from ..solvers.limits import (
     Excursion,
     designs_of,
@@ -41,6 +43,7 @@ from ..solvers.limits import (
     static_outputs_of,
     travel_limits,
 )
+from ..vehicles import QuarterCar
 
 __all__ = ["Excursion", "RoadHolding", "LimitExceedance", "WorkingSpace", "road_holding", "working_space"]
 
@@ -222,17 +225,40 @@ def _total(events) -> float:
 
 
 # ------------------------------------------------------------------ metrics
-def road_holding(response, output: str = "tire_force", *, static_load=None) -> RoadHolding:
+@functools.cache
+def _quarter_car_output(role: Role) -> str:
+    """The output the quarter car declares with *role* (the default name for a response without a model)."""
+    return role_outputs(QuarterCar.mini_baja().system(), role)[0]
+
+
+def _output_with_role(response, output, role: Role, what: str) -> str:
+    """*output*, or the one output with *role* the response's model declares."""
+    if output is not None:
+        return output
+    designs = designs_of(response)
+    if not designs:  # a record without a model: the quarter car's output of that role
+        return _quarter_car_output(role)
+    names = role_outputs(designs[0].system, role)
+    if len(names) != 1:
+        raise InvalidParameterError(
+            f"output=None: name the {what} output"
+            + (f", one of {list(names)}" if names else
+               f" (the response's model declares no output with Role.{role.name})")
+        )
+    return names[0]
+
+
+def road_holding(response, output: str | None = None, *, static_load=None) -> RoadHolding:
     """Road holding of a response: the dynamic tire load against the static load, and every lift-off.
 
     Parameters
     ----------
     response : SimulationResponse
         From :func:`~suspension_ss.simulate`, of one model or a stack of designs.
-    output : str
-        A tire-force output: the dynamic force, compression positive
-        (``"tire_force"``, default; ``"tire_force_front"`` / ``"tire_force_rear"``
-        for the half car).
+    output : str, optional
+        A tire-force output: the dynamic force, compression positive.  Default
+        the one the model declares ``Role.CONTACT_FORCE`` (the quarter car's tire
+        force; the half car has one per axle: name it).
     static_load : float, quantity, str or sequence, optional
         The static load the tire carries (N, or e.g. ``"180 lbf"``; one per
         design for a stack).  Default: the model's ``system.static_outputs``
@@ -262,6 +288,7 @@ def road_holding(response, output: str = "tire_force", *, static_load=None) -> R
     >>> bool(rh.lifts_off), rh.lift_offs
     (False, ())
     """
+    output = _output_with_role(response, output, Role.CONTACT_FORCE, "tire-force")
     t, y, single = _record(response, output)
     designs = designs_of(response)
     if designs:
@@ -269,7 +296,7 @@ def road_holding(response, output: str = "tire_force", *, static_load=None) -> R
         if unit != "N":
             raise InvalidParameterError(
                 f"output={output!r} is in {unit}: road holding needs a tire-force output in N "
-                "(the dynamic force, compression positive), e.g. 'tire_force'"
+                "(the dynamic force, compression positive), e.g. one with Role.CONTACT_FORCE"
             )
     if static_load is not None:
         static = load_array(static_load, "static_load", None if single else y.shape[0])
@@ -298,22 +325,23 @@ def road_holding(response, output: str = "tire_force", *, static_load=None) -> R
     )
 
 
-def working_space(response, output: str = "stroke", *, limits=None) -> WorkingSpace:
+def working_space(response, output: str | None = None, *, limits=None) -> WorkingSpace:
     """Suspension working space of a response: r.m.s., peak and range of a travel, and its limits.
 
     Parameters
     ----------
     response : SimulationResponse
         From :func:`~suspension_ss.simulate`, of one model or a stack of designs.
-    output : str
-        A travel output, an extension (positive in rebound, negative in bump):
-        ``"stroke"`` (default; the shock's extension), ``"suspension_travel"``
-        (body minus wheel); for the half car ``"stroke_front"``/``"stroke_rear"`` and
-        ``"suspension_travel_front"``/``"suspension_travel_rear"``.
+    output : str, optional
+        A travel output, an extension (positive in rebound, negative in bump).
+        Default the shock stroke the model declares (``Role.STROKE``; the half car
+        has one per axle: name it); the suspension travel, body minus wheel, has
+        ``Role.TRAVEL``.
     limits : (bump, rebound), optional
         Positive distances from static equilibrium (m, or quantities / strings
         such as ``"2 in"``): the travel may reach ``-bump`` and ``+rebound``.
-        Either may be ``None`` for no limit on that side.
+        Either may be ``None`` for no limit on that side.  Default the limits the
+        model declares on the output (``system.travel_limits(output)``), if any.
 
     Returns
     -------
@@ -338,9 +366,16 @@ def working_space(response, output: str = "stroke", *, limits=None) -> WorkingSp
     >>> bool(ws.margin > 0)
     True
     """
+    output = _output_with_role(response, output, Role.STROKE, "travel")
     t, y, single = _record(response, output)
     length_output(response, output, "output")
-    bump_limit, rebound_limit = (None, None) if limits is None else travel_limits(limits)
+    if limits is None:
+        designs = designs_of(response)
+        declared = designs[0].system.travel_limits(output) if designs and output in designs[0].system.output_names \
+            else (None, None)
+        bump_limit, rebound_limit = declared
+    else:
+        bump_limit, rebound_limit = travel_limits(limits)
     distance = getattr(response, "distance", None)
     rows = np.arange(y.shape[0])
     i_peak = np.argmax(np.abs(y), axis=-1)

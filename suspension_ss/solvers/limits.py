@@ -4,17 +4,19 @@ The model is linear: the tire pulls on the road as readily as it pushes, and
 the suspension travels without end stops.  Two checks say when a response has
 gone past that:
 
-* **lift-off** -- a tire-force output (``tire_force``, ``tire_force_<axle>``)
-  is the *dynamic* contact force, compression positive, about the static load
-  ``F0`` the tire carries under gravity (``system.static_outputs``).  The tire
+* **lift-off** -- a contact-force output (declared ``Role.CONTACT_FORCE`` by the
+  vehicle: the quarter car's tire force, the half car's per axle) is the
+  *dynamic* contact force, compression positive, about the static load ``F0``
+  the tire carries under gravity (``system.static_load(name)``).  The tire
   leaves the ground where ``F_dyn < -F0``: the total force ``F0 + F_dyn`` would
   be a pull;
-* **travel limits** -- a travel output (``stroke``, ``suspension_travel``,
-  ``travel_<axle>``, in m) is an *extension*, body minus wheel: positive in
+* **travel limits** -- a travel output (``Role.TRAVEL`` or ``Role.STROKE``, in
+  m) is an *extension*, body minus wheel: positive in
   rebound, negative in bump (compression).  Limits ``(bump, rebound)`` are two
   positive distances from static equilibrium, the allowed range being
   ``-bump <= travel <= rebound``; past them the real suspension meets its bump
-  or rebound stop.
+  or rebound stop.  Limits declared on the output (``Output(limits=...)``,
+  ``system.travel_limits(name)``) are checked on every response.
 
 :func:`check_linearity` runs both on a response and warns
 :class:`~suspension_ss.errors.LinearityWarning`, saying when (first time, and
@@ -37,14 +39,14 @@ import numpy as np
 import pint
 
 from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, UnitError, describe
+from ..models.roles import TRAVEL_ROLES, Role
 from ..models.stack import ModelStack
 from ..units import to_si, unit_registry
 
 __all__ = [
-    "TIRE_FORCE",
     "Excursion",
     "find_excursions",
-    "is_tire_force",
+    "contact_force_outputs",
     "designs_of",
     "static_outputs_of",
     "load_array",
@@ -53,9 +55,6 @@ __all__ = [
     "length_output",
     "check_linearity",
 ]
-
-#: Name (or ``<name>_<axle>`` prefix) of the compression-positive dynamic tire-force outputs.
-TIRE_FORCE = "tire_force"
 
 
 @dataclass(frozen=True)
@@ -152,19 +151,23 @@ def find_excursions(time, signal, level: float, *, below: bool = False, distance
     return tuple(events)
 
 
-def is_tire_force(name: str) -> bool:
-    """True for ``tire_force`` and ``tire_force_<axle>``: the compression-positive contact forces.
+def contact_force_outputs(response) -> tuple[str, ...]:
+    """The outputs of *response* its model declares ``Role.CONTACT_FORCE``: the compression-positive tire forces.
 
     Parameters
     ----------
-    name : str
-        An output name.
+    response : SimulationResponse
 
     Returns
     -------
-    bool
+    tuple of str
+        Empty for a response without a model.
     """
-    return name == TIRE_FORCE or name.startswith(TIRE_FORCE + "_")
+    designs = designs_of(response)
+    if not designs:
+        return ()
+    labels = list(getattr(response, "output_labels", []))
+    return tuple(n for n in designs[0].system.outputs_with_role(Role.CONTACT_FORCE) if n in labels)
 
 
 def designs_of(response) -> tuple:
@@ -203,7 +206,7 @@ def static_outputs_of(response, output: str) -> np.ndarray | None:
     designs = designs_of(response)
     if not designs:
         return None
-    values = [getattr(m.system, "static_outputs", {}).get(output) for m in designs]
+    values = [m.system.static_load(output) if output in m.system.output_names else None for m in designs]
     if any(v is None for v in values):
         return None
     return np.array(values, dtype=float)
@@ -327,7 +330,7 @@ def length_output(response, output: str, name: str) -> None:
         if unit != "m":
             raise InvalidParameterError(
                 f"{name} names {output!r}, which is in {unit}: working space and travel limits apply to "
-                "travel outputs in m (stroke, suspension_travel, travel_<axle>)"
+                "travel outputs in m (the outputs with Role.TRAVEL or Role.STROKE)"
             )
 
 
@@ -405,12 +408,13 @@ def _travel_message(response, output, y, side, limit, n_designs) -> str | None:
 def check_linearity(response, limits=None, *, static_loads=None, stacklevel: int = 2) -> tuple[str, ...]:
     """Warn where a response leaves the range of the linear model: tire lift-off and travel limits.
 
-    **Lift-off** is checked on every tire-force output of the response
-    (``tire_force``, ``tire_force_<axle>``: the dynamic force, compression
-    positive) that has a static load -- from *static_loads* or from the model's
-    ``system.static_outputs`` (``(m_s + m_u) g`` for the quarter car).  Without
+    **Lift-off** is checked on every contact-force output of the response
+    (:func:`contact_force_outputs`: the dynamic force, compression positive)
+    that has a static load -- from *static_loads* or from the model's
+    ``system.static_load(name)`` (``(m_s + m_u) g`` for the quarter car).  Without
     one nothing is checked for that output.  **Travel limits** are checked for
-    the outputs named in *limits*.
+    the outputs named in *limits*, and for the travels whose limits the model
+    declares (``system.travel_limits(name)``).
 
     Parameters
     ----------
@@ -467,20 +471,27 @@ def check_linearity(response, limits=None, *, static_loads=None, stacklevel: int
         raise ParameterTypeError(f"static_loads={describe(static_loads)}: expected a mapping {{output: load}}")
     n_designs = getattr(response, "n_designs", None)
     labels = list(getattr(response, "output_labels", []))
+    designs = designs_of(response)
+    contact = list(contact_force_outputs(response))
     for output in static_loads or {}:
-        if output not in labels or not is_tire_force(output):
+        if output not in labels or (designs and output not in contact):
             raise InvalidParameterError(
-                f"static_loads names {output!r}: expected tire-force outputs of this response, among "
-                f"{[n for n in labels if is_tire_force(n)]}"
+                f"static_loads names {output!r}: expected tire-force outputs of this response, among {contact}"
             )
+        if output not in contact:  # a response without a model: the loads name its tire forces
+            contact.append(output)
     checks = []
     for output, pair in (limits or {}).items():
         length_output(response, output, "limits")
         checks.append((output, travel_limits(pair, f"limits[{output!r}]")))
+    if designs:  # the limits the model declares on its travels, where none are given
+        system = designs[0].system
+        for role in TRAVEL_ROLES:
+            for output in system.outputs_with_role(role):
+                if output in labels and output not in (limits or {}) and system.travel_limits(output) != (None, None):
+                    checks.append((output, system.travel_limits(output)))
     messages = []
-    for output in labels:
-        if not is_tire_force(output):
-            continue
+    for output in contact:
         if static_loads is not None and output in static_loads:
             static = load_array(static_loads[output], f"static_loads[{output!r}]", n_designs)
         else:
