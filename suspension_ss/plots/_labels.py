@@ -4,29 +4,10 @@ from __future__ import annotations
 
 import re
 
-#: Words for the signal names of the cars (a position, ``front``, ``rear`` or ``seat``, is added).
-WORDS = {
-    "body": "body displacement",
-    "body_vel": "body velocity",
-    "body_accel": "body acceleration",
-    "wheel": "wheel displacement",
-    "wheel_vel": "wheel velocity",
-    "wheel_accel": "wheel acceleration",
-    "heave": "heave displacement",
-    "heave_vel": "heave velocity",
-    "heave_accel": "heave acceleration",
-    "pitch": "pitch angle",
-    "pitch_vel": "pitch rate",
-    "pitch_accel": "pitch acceleration",
-    "stroke": "shock stroke",
-    "suspension_travel": "suspension travel",
-    "tire_deflection": "tire deflection",
-    "tire_force": "dynamic tire force",
-    "road": "road displacement",
-    "road_elevation": "road elevation",
-    "heave_force": "heave force",
-    "pitch_moment": "pitch moment",
-}
+from ..vehicles.words import SIGNAL_WORDS
+
+#: Words for the signal names of the cars, declared by the vehicles (a position is added).
+WORDS = SIGNAL_WORDS
 _POSITIONS = ("front", "rear", "seat")
 
 

@@ -21,8 +21,9 @@ from ..analysis.fourier import FourierSeries, sample
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.modal import ModalModel
 from ..models.protocol import resolve_model
+from ..models.roles import Role, role_outputs
 from ._inputs import check_ax, check_axes
-from ._labels import ratio_label, words
+from ._labels import ratio_label, simplify_unit, words
 from ..solvers.frequency import (
     SINGLE_ROAD,
     default_signals,
@@ -42,22 +43,19 @@ __all__ = [
     "plot_transmissibility",
 ]
 
-#: The three ride outputs of a quarter car: comfort, rattle space, road holding.
-RIDE_OUTPUTS = ("body_accel", "suspension_travel", "tire_deflection")
-
-#: Where a car has no output of a ride name, its variants in this order (the half car's per corner).
-RIDE_VARIANTS = ("_seat", "_front", "_rear")
+#: The three ride outputs, by role: comfort, rattle space, road holding (each the output the vehicle
+#: declares with that role, or its outputs at every axle together in one panel).
+RIDE_OUTPUTS = (Role.COMFORT, Role.TRAVEL, Role.CONTACT_DEFLECTION)
 
 _TITLES = {
-    "body_accel": "Body acceleration (comfort)",
-    "suspension_travel": "Suspension travel (rattle space)",
-    "tire_deflection": "Tire deflection (road holding)",
-    "body": "Body displacement",
-    "wheel": "Wheel displacement",
-    "stroke": "Shock stroke",
-    "tire_force": "Dynamic tire force",
-    "heave": "Heave",
-    "pitch": "Pitch",
+    Role.COMFORT: "Body acceleration (comfort)",
+    Role.TRAVEL: "Suspension travel (rattle space)",
+    Role.CONTACT_DEFLECTION: "Tire deflection (road holding)",
+    Role.BODY_DISPLACEMENT: "Body displacement",
+    Role.WHEEL_DISPLACEMENT: "Wheel displacement",
+    Role.STROKE: "Shock stroke",
+    Role.CONTACT_FORCE: "Dynamic tire force",
+    Role.PITCH: "Pitch",
 }
 
 
@@ -66,24 +64,22 @@ def _single(system, input) -> bool:
 
 
 def _ride_panels(system, outputs):
-    """One list of output names per panel: each ride name, or its seat/front/rear variants."""
+    """One list of output names per panel: each name, or every output of a role (the half car's per axle)."""
     if outputs is not None:
-        names = [outputs] if isinstance(outputs, str) else list(outputs)
-        return [[n] for n in names]
-    have = set(system.output_names)
-    panels = []
-    for base in RIDE_OUTPUTS:
-        if base in have:
-            panels.append([base])
-            continue
-        variants = [base + v for v in RIDE_VARIANTS if base + v in have]
-        if base + "_seat" in have:
-            variants = [base + "_seat"]  # comfort is felt at the seat
-        if variants:
-            panels.append(variants)
+        items = [outputs] if isinstance(outputs, str) else list(outputs)
+        return [role_outputs(system, i) if isinstance(i, Role) else [i] for i in items]
+    panels = [list(names) for names in (role_outputs(system, role) for role in RIDE_OUTPUTS) if names]
     if not panels:
         panels = [[default_signals(system)[0]]]
     return panels
+
+
+def _title(system, name: str) -> str:
+    """The panel title of *name*: its role's (with its location), else the name in words."""
+    role = system.role_of(name) if name in system.output_names else None
+    if role is None or role.role not in _TITLES:
+        return words(name)[:1].upper() + words(name)[1:]
+    return _TITLES[role.role] + (f" ({role.location})" if role.location else "")
 
 
 def _natural_hz(model) -> np.ndarray:
@@ -383,11 +379,12 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=None, input:
         Frequencies (Hz), positive.
     axes : sequence of matplotlib.axes.Axes, optional
         One axes per panel; pass the same axes again to overlay another model.
-    outputs : sequence of str, optional
-        One output per panel.  Default :data:`RIDE_OUTPUTS`, each name or, where
-        the car has none of that name, its ``_seat`` variant or its ``_front`` and
-        ``_rear`` variants together in one panel (the half car: seat acceleration,
-        front and rear suspension travel, front and rear tire deflection).
+    outputs : sequence of str or Role, optional
+        One output per panel, or a role: every output of it in one panel.
+        Default :data:`RIDE_OUTPUTS`, the roles comfort, travel and tire
+        deflection: the output the car declares with each, or its outputs at
+        every axle together (the half car: seat acceleration, front and rear
+        suspension travel, front and rear tire deflection).
     input : str, optional
         The input; default the system's ``default_input``.
     label : str, optional
@@ -426,14 +423,15 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=None, input:
             tag = words(name) if len(names) > 1 else None
             text = label if tag is None else (tag if label is None else f"{label}, {tag}")
             plot_transmissibility(model, freq, name, input, ax=a, label=text, speed=speed)
-        base = names[0]
-        for v in RIDE_VARIANTS:
-            base = base.removesuffix(v)
-        text = (_ylabel(system, names[0], input) if len(names) == 1
-                else ratio_label(base, input, ratio_unit(system, names[0], input)))
+        if len(names) == 1:
+            text, title = _ylabel(system, names[0], input), _title(system, names[0])
+        else:  # one role at every axle: its words without the location
+            place = system.location_of(names[0]) or ""
+            what = words(names[0]).removeprefix(f"{place} ")
+            text = f"{what} / {words(input)} [{simplify_unit(ratio_unit(system, names[0], input))}]"
+            title = _title(system, names[0]).removesuffix(f" ({place})")
         a.set_ylabel(text if len(text) <= 45 else text.replace(" / ", " /\n", 1))  # two lines when long
-        a.set_title(_TITLES.get(base, base) + ("" if len(names) > 1 or base == names[0]
-                                               else f" ({names[0][len(base) + 1:]})"), fontsize=10)
+        a.set_title(title, fontsize=10)
     fig.suptitle(f"Ride transmissibility: {system.name}{_at(system, input, speed)}")
     fig.tight_layout()
     return fig
