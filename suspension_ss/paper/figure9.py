@@ -20,6 +20,8 @@ import pint
 
 from .._checks import boolean, positive
 from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, UnitError, describe
+from ..models.gravity import STANDARD_GRAVITY
+from ..models.roles import Role, role_outputs
 from ..results import SimulationResponse
 from ..roads import paper_road
 from ..solvers.simulate import simulate
@@ -34,8 +36,10 @@ __all__ = [
     "paper_figure9",
 ]
 
-#: Standard gravity (m/s^2), for static loads.
-STANDARD_GRAVITY = 9.80665
+
+def _named(system, role: Role) -> str:
+    """The quarter car's output with *role* (Figure 9 reads its signals by role)."""
+    return role_outputs(system, role)[0]
 
 
 # ---------------------------------------------------------------- limits
@@ -230,21 +234,25 @@ class Figure9:
         """Peak values and the extension check, in the paper's feet and inches."""
         ft, inch = 0.3048, 0.0254
         r = self.response
+        system = r.model.system
         lines = []
-        for name, label in (("body", "chassis displacement"), ("wheel", "wheel displacement"),
-                            ("tire_deflection", "tire deflection")):
-            value, when = r.peak(name)
+        for role, label in ((Role.BODY_DISPLACEMENT, "chassis displacement"),
+                            (Role.WHEEL_DISPLACEMENT, "wheel displacement"),
+                            (Role.CONTACT_DEFLECTION, "tire deflection")):
+            value, when = r.peak(_named(system, role))
             lines.append(f"peak {label:22s} {value / ft:+8.4f} ft ({value / inch:+7.3f} in) at t = {when:.3f} s")
-        stroke = r.output("stroke")
+        stroke = r.output(_named(system, Role.STROKE))
         for i, label in ((int(np.argmax(stroke)), "shock extension"), (int(np.argmin(stroke)), "shock compression")):
             value = stroke[i]
             lines.append(f"peak {label:22s} {value / ft:+8.4f} ft ({value / inch:+7.3f} in) at t = {r.time[i]:.3f} s")
-        for name, label, unit in (("body_accel", "chassis acceleration", "m/s^2"), ("tire_force", "dynamic tire force", "N")):
+        tire = _named(system, Role.CONTACT_FORCE)
+        for name, label, unit in ((_named(system, Role.COMFORT), "chassis acceleration", "m/s^2"),
+                                  (tire, "dynamic tire force", "N")):
             value, when = r.peak(name)
             extra = f" ({value / STANDARD_GRAVITY:+.3f} g)" if unit == "m/s^2" else f" ({value / 4.4482216152605:+.1f} lbf)"
             lines.append(f"peak {label:22s} {value:+8.4g} {unit}{extra} at t = {when:.3f} s")
         # the tire lifts off when the dynamic force (compression positive) cancels the static load
-        low = float(np.min(r.output("tire_force")))
+        low = float(np.min(r.output(tire)))
         state = "LIFTS OFF (the linear tire model no longer holds)" if -low > self.static_tire_load else "stays on the ground"
         lines.append(f"tire {state}: least dynamic tire force {low:+.1f} N, static load {self.static_tire_load:.1f} N")
         ex = self.exceedance
@@ -339,10 +347,12 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     eq = positive(equilibrium, "length", "equilibrium")
     travel = positive(max_extension, "length", "max_extension")
     resp = simulate(car.modal(), road, speed=speed, t=t, method=method)
-    body, wheel = resp.output("body"), resp.output("wheel")
+    system = car.system()
+    body, wheel = (resp.output(_named(system, r)) for r in (Role.BODY_DISPLACEMENT, Role.WHEEL_DISPLACEMENT))
     mount = car.motion_ratio * wheel
-    shock = resp.output("stroke") + eq
-    ex = exceedance(resp, "stroke", travel)
+    stroke = _named(system, Role.STROKE)
+    shock = resp.output(stroke) + eq
+    ex = exceedance(resp, stroke, travel)
     ex = Exceedance("shock", eq + travel, True, ex.peak + eq, ex.peak_time, ex.excess, ex.intervals)
     if ex.exceeded:
         warnings.warn(
@@ -351,5 +361,6 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
             LinearityWarning, stacklevel=2,
         )
     radius = car.wheel_radius or 0.0
-    return Figure9(resp, np.asarray(resp.time), body + eq, wheel + radius, resp.output("road_elevation"),
-                   mount, shock, eq, eq + travel, ex, (car.sprung_mass + car.unsprung_mass) * STANDARD_GRAVITY)
+    road_name = f"{system.inputs_with_role(Role.ROAD)[0]}_elevation"
+    return Figure9(resp, np.asarray(resp.time), body + eq, wheel + radius, resp.output(road_name),
+                   mount, shock, eq, eq + travel, ex, system.static_load(_named(system, Role.CONTACT_FORCE)))
