@@ -22,8 +22,9 @@ import numpy as np
 
 from ..analysis.worksheet import half_car_worksheet, modal_worksheet
 from ..errors import LinearityWarning
+from ..models.roles import Role, resolve_outputs, role_outputs
 from ..paper.figure9 import paper_figure9
-from ..plots.frequency import plot_ride_transmissibility, plot_transmissibility
+from ..plots.frequency import RIDE_OUTPUTS, plot_ride_transmissibility, plot_transmissibility
 from ..plots.modes import plot_mode_shapes
 from ..plots.time import plot_excitation, plot_figure9, plot_response
 from ..roads import CosineBump
@@ -126,7 +127,7 @@ def _transmissibility(car, out) -> dict:
     print("\nRide transmissibility, peak |output / road| and its frequency:", file=out)
     for label, model in ((f"modal damping {car.zeta}", car.modal()), ("physical dampers", car.system())):
         peaks = []
-        for name in ("body", "body_accel", "suspension_travel", "tire_deflection"):
+        for name in resolve_outputs(model.system, (Role.BODY_DISPLACEMENT, *RIDE_OUTPUTS)):
             mag = np.abs(transmissibility(model, f, name))
             peaks.append(f"{name} {mag.max():.3g} at {f[np.argmax(mag)]:.3g} Hz")
         print(f"  {label}: " + "; ".join(peaks), file=out)
@@ -203,7 +204,8 @@ def run_half(output_dir=DEFAULT_OUTPUT, out=None, *, speed="10 mph", tires: bool
     v = car.reference_speed
     f = np.logspace(-1, 1.5, 1500)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    for a, name in zip(axes, ("heave", "pitch")):
+    heave, pitch = (role_outputs(model.system, r)[0] for r in (Role.BODY_DISPLACEMENT, Role.PITCH))
+    for a, name in zip(axes, (heave, pitch)):
         plot_transmissibility(model, f, name, ax=a)
         mag = np.abs(transmissibility(model, f, name, speed=v))
         print(f"  |{name} / road| peaks at {mag.max():.4g} near {f[np.argmax(mag)]:.3g} Hz ({v:.3g} m/s)", file=out)
@@ -213,7 +215,7 @@ def run_half(output_dir=DEFAULT_OUTPUT, out=None, *, speed="10 mph", tires: bool
     resp = simulate(model, CosineBump(0.1, 1.0, start=1.0), speed=v, t=t)
     figures["half_car_bump.png"] = _png(plot_response(resp).figure)
     figures["half_car_excitation.png"] = _png(plot_excitation(resp))
-    print(f"\nOver a 0.1 m bump at {v:.3g} m/s: peak heave {np.max(np.abs(resp.output('heave'))):.4g} m, "
-          f"peak pitch {np.max(np.abs(resp.output('pitch'))):.4g} rad, rear delayed {car.wheelbase / v:.4g} s",
+    print(f"\nOver a 0.1 m bump at {v:.3g} m/s: peak heave {np.max(np.abs(resp.output(heave))):.4g} m, "
+          f"peak pitch {np.max(np.abs(resp.output(pitch))):.4g} rad, rear delayed {car.wheelbase / v:.4g} s",
           file=out)
     return _write(output_dir, figures, force)
