@@ -10,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+import suspension_ss as ss
+
 PACKAGE = Path(__file__).resolve().parents[1] / "suspension_ss"
 
 LAYERS = {
@@ -113,3 +115,41 @@ def test_no_import_cycles():
     for module in sorted(edges):
         if module not in state:
             visit(module, [])
+
+
+def _vehicle_output_names() -> set[str]:
+    """Every output name the vehicles build: quarter car (with and without a linkage), half car (with and
+    without tires, with a force point)."""
+    cars = (ss.QuarterCar.mini_baja(), ss.QuarterCar(300.0, 40.0, 2e4, 2e5), ss.HalfCar.mini_baja(),
+            ss.HalfCar.mini_baja(tires=False), ss.HalfCar.mini_baja().replace(force_position=0.1))
+    return {name for car in cars for name in car.system().output_names}
+
+
+def _docstring_ids(tree) -> set[int]:
+    """The string constants that are docstrings: a module's, class's or function's, and bare string statements."""
+    return {id(node.value) for node in ast.walk(tree)
+            if isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant) and isinstance(node.value.value, str)}
+
+
+#: String constants allowed although they spell an output name, with the reason: the scenario file format's
+#: ``[outputs] tire_force = "..."`` key (which output road holding reads), not an output.
+OUTPUT_NAME_KEYS = {("scenarios/spec.py", "tire_force"), ("scenarios/scenario.py", "tire_force")}
+
+
+def test_no_output_name_literals_outside_the_vehicles():
+    # consumers find an output by its role (system.outputs_with_role), never by the name a vehicle gave it
+    names = _vehicle_output_names()
+    assert {"body_accel", "tire_force", "stroke", "suspension_travel", "tire_deflection", "wheel_accel",
+            "body_accel_seat", "tire_force_front", "heave"} <= names
+    found = []
+    for path in _files():
+        rel = path.relative_to(PACKAGE).as_posix()
+        if rel.startswith("vehicles/"):
+            continue
+        tree = ast.parse(path.read_text())
+        docs = _docstring_ids(tree)
+        for node in ast.walk(tree):
+            if (isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in docs
+                    and node.value in names and (rel, node.value) not in OUTPUT_NAME_KEYS):
+                found.append(f"{rel}:{node.lineno}: {node.value!r}")
+    assert not found, "output names spelt outside suspension_ss/vehicles/ (ask for a Role):\n" + "\n".join(found)
