@@ -333,11 +333,11 @@ class MechanicalSystem:
         for rname, spec in dict(road_inputs or {}).items():
             _checks.signal_name(rname, "road_inputs")
             if isinstance(spec, Mapping):
-                unknown = set(spec) - {"stiffness", "damping"}
+                unknown = set(spec) - {"stiffness", "damping", "role", "location"}
                 if unknown or "stiffness" not in spec:
                     raise InvalidParameterError(
                         f"road_inputs[{rname!r}] has keys {sorted(spec)}: expected 'stiffness' "
-                        "and optionally 'damping'"
+                        "and optionally 'damping', 'role' and 'location'"
                     )
                 spec = RoadInput(**spec)
             if not isinstance(spec, RoadInput):

@@ -28,7 +28,9 @@ __all__ = ["ModelStack", "stack"]
 def _signature(model) -> dict:
     s = model.system
     return {"degrees of freedom": s.dof_names, "road inputs": s.road_names, "force inputs": s.force_names,
-            "outputs": s.output_names, "output units": s.output_spec.units}
+            "outputs": s.output_names, "output units": s.output_spec.units,
+            "signal roles": tuple(f"{n}: {r.role.value}" + (f" ({r.location})" if r.location else "")
+                                  for n, r in s._roles.items())}
 
 
 @dataclass(frozen=True, eq=False)

@@ -209,3 +209,10 @@ def test_force_inputs_default_to_the_force_role_and_may_be_actuators():
                                  signal_roles={"u": Role.ACTUATOR})
     assert system.inputs_with_role(Role.ACTUATOR) == ("u",)
     assert system.inputs_with_role(Role.FORCE) == ("f",)
+
+
+def test_a_stack_needs_the_same_roles_and_a_mapping_road_input_takes_them():
+    with pytest.raises(InvalidParameterError, match=r"models\[1\] has signal roles .*every design of a stack"):
+        ss.stack([_system(), _system(comfort=Role.BODY_ACCELERATION)])
+    system = ss.MechanicalSystem([[1.0]], [[1.0]], road_inputs={"r": {"stiffness": [1.0], "location": "front"}})
+    assert system.role_of("r") == SignalRole(Role.ROAD, "front")
