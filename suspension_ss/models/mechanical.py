@@ -527,7 +527,17 @@ class MechanicalSystem:
         return self._roles.get(name)
 
     def location_of(self, name: str) -> str | None:
-        """The axle or corner of a signal (``"front"``, ``"rear"``, ...), or ``None``."""
+        """The axle or corner of a signal (``"front"``, ``"rear"``, ...), or ``None``.
+
+        Parameters
+        ----------
+        name : str
+            An output or an input.
+
+        Returns
+        -------
+        str or None
+        """
         role = self.role_of(name)
         return None if role is None else role.location
 

@@ -32,6 +32,7 @@ its :class:`~suspension_ss.models.mechanical.Output`.
 
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass
 from enum import Enum
 
@@ -42,7 +43,16 @@ __all__ = ["Role", "SignalRole", "AXLES", "CORNERS", "TRAVEL_ROLES", "location_d
 
 
 class Role(str, Enum):
-    """The vocabulary of signal roles (a ``str`` enum: ``Role.COMFORT == "comfort"``)."""
+    """The vocabulary of signal roles (a ``str`` enum: ``Role.COMFORT == "comfort"``).
+
+    Parameters
+    ----------
+    value : str
+        A role's value, e.g. ``Role("comfort") is Role.COMFORT``.
+    """
+
+    # the lookup Role(value); not the Enum's functional API (Role("Name", [...]))
+    __signature__ = inspect.Signature([inspect.Parameter("value", inspect.Parameter.POSITIONAL_ONLY)])
 
     COMFORT = "comfort"
     BODY_ACCELERATION = "body_acceleration"
