@@ -145,3 +145,18 @@ def test_half_car_scenario_sweep_per_axle(tmp_path):
             assert row[f"travel_rms_{axle}"] == pytest.approx(hand["travel_rms"][axle], rel=RTOL)
     k = int(np.argmin(table.data[:, 2]))
     assert result.scalars["sweep_tire_load_rms_front_min"].value == table.data[k, 2]
+
+
+def test_half_car_monte_carlo_keeps_the_axle_and_optimize_refuses_it():
+    result = ss.monte_carlo(_car, {"front_damping": 600.0}, tolerances={"front_damping": "10%"}, seeds=2, n=3,
+                            road_factory=lambda seed: ss.ISO8608Road("C", length=200.0, seed=seed), speed=SPEED,
+                            metrics=["a_w", "travel_rms"], method="spectral", progress=False)
+    samples, summary = result.samples, result.summary
+    assert samples["travel_rms"].dims == ("seed", "draw", "axle") and samples["a_w"].dims == ("seed", "draw")
+    # the summary is per axle: the mean over the six samples of each axle, by numpy
+    for axle in ("front", "rear"):
+        mean = float(summary["travel_rms"].sel(statistic="mean", axle=axle))
+        assert mean == pytest.approx(float(np.mean(samples["travel_rms"].sel(axle=axle).values)), rel=1e-14)
+    with pytest.raises(ss.InvalidParameterError, match=r"metric 'travel_rms' has one value per axle"):
+        ss.optimize(_car, {"front_damping": (300.0, 1500.0)}, objective="travel_rms", road=ROAD, speed=SPEED,
+                    method="spectral")
