@@ -23,7 +23,8 @@ from suspension_ss.models.mechanical import FrozenMapping
 RTOL_FREQ = 1e-12
 
 CONSTRUCTOR = ("mass", "stiffness", "damping", "dof_names", "road_inputs", "force_inputs", "outputs", "name",
-               "dof_units", "static_outputs", "road_offsets", "default_output", "default_input", "reference_speed")
+               "dof_units", "static_outputs", "road_offsets", "default_output", "default_input", "reference_speed",
+               "signal_roles")  # signal_roles: the roles of signals without an Output (issue 16 item 2)
 
 
 def _closed_form(m1, m2, k11, k12, k22):
