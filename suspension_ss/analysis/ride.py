@@ -338,7 +338,7 @@ def road_holding(response, output: str | None = None, *, static_load=None) -> Ro
         force; the half car has one per axle: name it).
     static_load : float, quantity, str or sequence, optional
         The static load the tire carries (N, or e.g. ``"180 lbf"``; one per
-        design for a stack).  Default: the model's ``system.static_outputs``
+        design for a stack).  Default: the model's ``system.static_load(output)``
         (``(m_s + m_u) g`` for the quarter car).
 
     Returns

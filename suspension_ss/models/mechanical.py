@@ -23,6 +23,7 @@ from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .complex_modes import ComplexModes, complex_modes
+from .gravity import gravity_static_value
 from .modal import modal_analysis, rayleigh_damping
 from .protocol import DesignBatch
 from .realisation import build_state_space, physical_initial_state
@@ -631,10 +632,14 @@ class MechanicalSystem:
         )
 
     def static_load(self, name: str) -> float | None:
-        """The static value of an output at the equilibrium under gravity, as declared, or ``None``.
+        """The static value of an output at the equilibrium under gravity, or ``None``.
 
-        For a ``Role.CONTACT_FORCE`` output it is the tire's static load (N): the
-        entry of :attr:`static_outputs`.
+        The entry of :attr:`static_outputs` where one is declared.  For a
+        ``Role.CONTACT_FORCE`` output without one it is the tire's static load (N)
+        from gravity (:func:`~suspension_ss.models.gravity.gravity_static_value`,
+        ``None`` for a system with a rigid-body mode): the one rule that the
+        lift-off check of :func:`~suspension_ss.simulate`, the ride analyses and
+        the sweep metrics all read.
 
         Parameters
         ----------
@@ -646,7 +651,11 @@ class MechanicalSystem:
         float or None
         """
         self._output_index(name)
-        return self.static_outputs.get(name)
+        value = self.static_outputs.get(name)
+        role = self._roles.get(name)
+        if value is None and role is not None and role.role is Role.CONTACT_FORCE:
+            value = gravity_static_value(self, name)
+        return value
 
     def travel_limits(self, name: str) -> tuple[float | None, float | None]:
         """The ``(bump, rebound)`` limits (m) declared on a travel output; ``(None, None)`` for none.

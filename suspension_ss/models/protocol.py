@@ -127,7 +127,7 @@ class DesignBatch:
         return arr
 
     def static_output(self, name: str) -> np.ndarray | None:
-        """Each design's static value of output *name* under gravity (``system.static_outputs``).
+        """Each design's static value of output *name* under gravity (``system.static_load(name)``).
 
         Parameters
         ----------
@@ -139,7 +139,7 @@ class DesignBatch:
         numpy.ndarray, shape (n_designs,), or None
             ``None`` when some design gives no static value for *name*.
         """
-        values = [getattr(d.system, "static_outputs", {}).get(name) for d in self.designs]
+        values = [d.system.static_load(name) if name in d.system.output_names else None for d in self.designs]
         if any(v is None for v in values):
             return None
         return np.array(values, dtype=float)

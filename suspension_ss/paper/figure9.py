@@ -325,9 +325,7 @@ def _output_unit(response, output: str) -> str:
 
 
 def _limit_in_output_unit(response, output: str, limit) -> float:
-    model = response.model
-    system = model.system
-    unit = "m" if output.endswith("_elevation") else system.output_unit(output)
+    unit = _output_unit(response, output)
     if not (isinstance(limit, str) or is_quantity(limit)):
         return to_si(limit, "dimensionless", "limit")
     try:

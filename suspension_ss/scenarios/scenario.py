@@ -686,9 +686,9 @@ class Scenario:
         cls = type(self.car)
         zeta = None if self.model_kind == "physical" else (self.zeta if self.zeta is not None else "keep")
         builder = functools.partial(_sweep_builder, cls, self.car.to_dict(), zeta)
-        method = s.get("method", "spectral" if isinstance(self.road, ISO8608Road) else "time")
+        domain = s.get("domain", "spectral" if isinstance(self.road, ISO8608Road) else "time")
         ds = sweep(builder, {s["parameter"]: list(s["values"])}, road=self.road, speed=self.speed,
-                   metrics=list(s["metrics"]), domain=method, t=self.t if method == "time" else None,
+                   metrics=list(s["metrics"]), domain=domain, t=self.t if domain == "time" else None,
                    progress=False)
         x = np.asarray(s["values"], float)
         cols, units, columns = [x], [s["unit"]], [s["parameter"]]
@@ -812,6 +812,11 @@ def _sweep_table(data, where: Location, model: str) -> dict:
         numeric = sorted(k for k, s in keys.items() if s.kind in ("quantity", "number"))
         raise where.error(ScenarioValueError, f"{parameter!r} is not a numeric vehicle parameter; "
                           f"expected one of {numeric}", "sweep", "parameter")
+    if "method" in v:  # the old key: "method" names the [run] solver everywhere else
+        if "domain" in v:
+            raise where.error(ScenarioValueError, "give domain only ([sweep] method is its old name)", "sweep",
+                              "method")
+        v["domain"] = v.pop("method")
     values = [check_value(item, x, where, "sweep", "values") for x in v["values"]]
     check_unique(values, where, "sweep", "values")  # "1 m" and 1.0 are one value
     v["values"] = values

@@ -140,5 +140,6 @@ SWEEP = Table("sweep", {
     "parameter": Key("str", required=True, help="a vehicle parameter"),
     "values": Key("any_list", required=True, max_items=10_000, help="its values, numbers (SI) or with units"),
     "metrics": Key("strs", choices=tuple(METRICS), max_items=len(METRICS), unique=True, required=True),
-    "method": Key("str", choices=("time", "spectral")),
+    "domain": Key("str", choices=("time", "spectral"), help="time responses or spectral densities"),
+    "method": Key("str", choices=("time", "spectral"), help="the old name of domain (method names a solver)"),
 }, "a one-parameter design sweep")

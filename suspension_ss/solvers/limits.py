@@ -211,7 +211,7 @@ def designs_of(response) -> tuple:
 
 
 def static_outputs_of(response, output: str) -> np.ndarray | None:
-    """Static value of *output* under gravity for each design, from ``system.static_outputs``.
+    """Static value of *output* under gravity for each design, from ``system.static_load`` (declared, else from gravity for a contact force).
 
     Parameters
     ----------
@@ -407,7 +407,7 @@ def check_linearity(response, limits=None, *, static_loads=None, stacklevel: int
         :func:`travel_limits`.
     static_loads : mapping, optional
         ``{tire_force_output: static load}`` (N, quantity or string; a sequence
-        over designs for a stack), overriding ``system.static_outputs``.
+        over designs for a stack), overriding ``system.static_load``.
     stacklevel : int
         Passed to :func:`warnings.warn` (2: the caller of this function).
 

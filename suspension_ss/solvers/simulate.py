@@ -320,7 +320,7 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
         tenth of the road's shortest wavelength per step.
     LinearityWarning
         When a tire leaves the ground (a ``tire_force`` output below minus the
-        static load of ``system.static_outputs``) or a travel passes one of
+        static load of ``system.static_load``) or a travel passes one of
         *limits*: the linear model no longer holds.
 
     Examples

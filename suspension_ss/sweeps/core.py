@@ -48,7 +48,6 @@ __all__ = [
     "failure_error",
     "format_params",
     "check_domain",
-    "check_method",
     "check_batch_size",
     "check_seed",
     "run_attrs",
@@ -163,26 +162,6 @@ def prepare_road(road, speed, t):
     if isinstance(road, Mapping):
         return {k: _prepare_one(v, speed, t) for k, v in road.items()}
     return _prepare_one(road, speed, t)
-
-
-def check_method(method) -> str:
-    """Validate the evaluation method.
-
-    Parameters
-    ----------
-    method : str
-        ``"time"`` or ``"spectral"``.
-
-    Returns
-    -------
-    str
-    """
-    if not isinstance(method, str) or method not in METHODS:
-        raise InvalidParameterError(
-            f"method={describe(method)}: expected 'time' (simulated response over the road) or 'spectral' "
-            "(stationary response to the road's PSD)"
-        )
-    return method
 
 
 def check_domain(domain, method=None, where: str = "sweep") -> str:

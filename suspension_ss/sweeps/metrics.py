@@ -229,8 +229,8 @@ def static_loads(stack, output: str) -> np.ndarray:
     values = []
     for i, model in enumerate(stack.batch.designs):
         system = model.system
-        value = dict(getattr(system, "static_outputs", {}) or {}).get(output)
-        if value is None:
+        value = system.static_load(output) if output in system.output_names else None
+        if value is None:  # an output without the contact-force role: gravity still gives its static value
             value = _gravity_static(system, output)
         if value is None or not np.isfinite(value) or value <= 0:
             raise InvalidParameterError(
