@@ -6,7 +6,7 @@ metrics ``a_w`` and ``tire_load_rms``.  The loop -- one design at a time,
 ``simulate`` (only the two outputs needed, no states) then
 ``iso2631.evaluate`` and ``road_holding`` -- is timed on a subset of the
 designs and scaled to the 400; the sweeps run the whole grid, with
-``method="time"`` (target >= 100x) and ``method="spectral"`` (target >= 1000x).
+``domain="time"`` (target >= 100x) and ``domain="spectral"`` (target >= 1000x).
 BLAS runs single-threaded (small matrices; threads only contend on a busy machine).
 
 Run:  python benchmarks/bench_sweep.py [--subset 8]
@@ -70,7 +70,7 @@ def main(subset: int) -> None:
     time_s, ds = _timed(lambda: sweep(BASE.replace, grid, road=ROAD, speed=10.0, t=T, metrics=METRICS,
                                       progress=False))
     spec_s, _ = _timed(lambda: sweep(BASE.replace, grid, road=ROAD, speed=10.0, metrics=METRICS,
-                                     method="spectral", progress=False))
+                                     domain="spectral", progress=False))
     flat = np.stack([ds[m].values.ravel()[pick] for m in METRICS], axis=1)
     worst = float(np.max(np.abs(flat - np.array(loop_values)) / np.abs(np.array(loop_values))))
     print(f"designs: {n} ({subset} timed in the loop and scaled); sweep cells vs loop, max relative "

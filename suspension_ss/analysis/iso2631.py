@@ -132,8 +132,13 @@ def comfort_output(system=None, labels=()) -> str:
             raise InvalidParameterError(
                 f"{system.name} declares {len(names)} comfort outputs {list(names)}: name one with output="
             )
+        raise InvalidParameterError(
+            f"{system.name} declares no comfort output: name the acceleration to weight with output=, or build "
+            "the system with Output(..., role=Role.COMFORT) on it"
+        )
     known = _vehicle_comfort_outputs()
     return next((name for name in known if name in labels), known[0])
+
 
 Q1 = 1.0 / math.sqrt(2.0)
 """Quality factor of the Butterworth band-limiting filters (ISO 8041: 1/sqrt 2)."""
