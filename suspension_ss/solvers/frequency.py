@@ -205,16 +205,18 @@ def frequency_response(model, omega, *, speed=None):
     Returns
     -------
     FrequencyResponse or numpy.ndarray
-        A :class:`control.FrequencyResponseData` (with ``to_xarray()`` and the
-        unit of each ratio in ``ratio_units``), outputs named as
-        ``model.output_names`` and inputs as the system's ``input_names`` (and
-        ``"road"`` last with *speed*); frequencies sorted ascending (as
-        python-control does).
-        For a :class:`~suspension_ss.ModelStack`, a complex array of shape
-        ``(n_designs, n_outputs, n_inputs, n_omega)`` evaluated in one vectorised
-        pass (the modal sum, or a batched solve for full-state designs).
-        ``.frdata`` has shape (n_outputs, n_inputs, n_omega); index by name,
-        e.g. ``resp["body", "road"]``, and plot with :func:`control.bode_plot`.
+        For one model, a :class:`control.FrequencyResponseData` (with
+        ``to_xarray()`` and the unit of each ratio in ``ratio_units``), outputs
+        named as ``model.output_names`` and inputs as the system's
+        ``input_names`` (and ``"road"`` last with *speed*); frequencies sorted
+        ascending (as python-control does).  Its ``.frdata`` has shape
+        (n_outputs, n_inputs, n_omega); index by name, e.g.
+        ``resp["body", "road"]``, and plot with :func:`control.bode_plot`.
+        For a :class:`~suspension_ss.ModelStack`, a plain complex array of shape
+        ``(n_designs, n_outputs, n_inputs, n_omega)`` (design axis first; the
+        signal names are the stack's ``output_names`` and its system's
+        ``input_names``), evaluated in one vectorised pass (the modal sum, or a
+        batched solve for full-state designs).
 
     Raises
     ------
