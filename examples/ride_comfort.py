@@ -58,7 +58,7 @@ def main(output_dir: Path) -> list[Path]:
     print(f"\nClass C at {v:g} m/s, one 40 s record: a_w = {comfort.a_w:.3f} m/s^2 "
           f"(spectral {spec.weighted_rms('body_accel'):.3f}), VDV = {comfort.vdv:.3f} m/s^1.75, "
           f"crest factor {comfort.crest_factor:.2f}; tire load RMS/static = {holding.rms_ratio:.3f} "
-          f"(spectral {spec.rms('tire_force') / static:.3f}), lift-off time {holding.lift_off_time:.2f} s")
+          f"(spectral {spec.rms('tire_force') / static:.3f}), airborne time {holding.airborne_time:.2f} s")
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for (road_class, v), spec in spectra.items():

@@ -28,6 +28,7 @@ linear interpolation between samples (:func:`~suspension_ss.solvers.limits.find_
 from __future__ import annotations
 
 import functools
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -84,8 +85,9 @@ class RoadHolding(ResultMixin):
         Each interval with ``F_dyn < -static_load``: start and end times (s,
         interpolated crossings), distances (m, ``None`` without a known
         distance), the deepest load ``peak`` and ``excess = -(peak + static_load)``.
-    lift_off_time : float or numpy.ndarray
-        Total time off the ground (s).
+    airborne_time : float or numpy.ndarray
+        Total time the tire is off the ground, summed over every lift-off (s):
+        the sum of the :attr:`lift_offs` durations, not the time of the first one.
     """
 
     output: str
@@ -96,7 +98,14 @@ class RoadHolding(ResultMixin):
     minimum_time: float | np.ndarray
     minimum_ratio: float | np.ndarray
     lift_offs: tuple
-    lift_off_time: float | np.ndarray
+    airborne_time: float | np.ndarray
+
+    @property
+    def lift_off_time(self) -> float | np.ndarray:
+        """Deprecated name of :attr:`airborne_time` (the total time off the ground, s)."""
+        warnings.warn("RoadHolding.lift_off_time is renamed airborne_time (total time off the ground, s); "
+                      "lift_off_time will be removed", FutureWarning, stacklevel=2)
+        return self.airborne_time
 
     @property
     def lifts_off(self) -> bool | np.ndarray:
@@ -111,7 +120,7 @@ class RoadHolding(ResultMixin):
         xarray.Dataset
             Scalars (arrays over ``design`` for a stack) ``static_load``, ``rms``,
             ``minimum`` (N), ``rms_ratio``, ``minimum_ratio`` (-), ``minimum_time``,
-            ``lift_off_time`` (s), ``lifts_off`` and ``n_lift_offs``, each with
+            ``airborne_time`` (s), ``lifts_off`` and ``n_lift_offs``, each with
             ``attrs["units"]``; ``attrs["output"]`` the tire-force output.
         """
         return scalars({
@@ -121,7 +130,7 @@ class RoadHolding(ResultMixin):
             "minimum": (self.minimum, "N", "most negative dynamic tire load"),
             "minimum_time": (self.minimum_time, "s", "time of the minimum"),
             "minimum_ratio": (self.minimum_ratio, "", "minimum / static_load"),
-            "lift_off_time": (self.lift_off_time, "s", "total time off the ground"),
+            "airborne_time": (self.airborne_time, "s", "total time off the ground, over every lift-off"),
             "lifts_off": (self.lifts_off, "", "whether the tire leaves the ground"),
             "n_lift_offs": (_counts(self.lift_offs), "", "number of lift-offs"),
         }, attrs={"result": "RoadHolding", "output": self.output})
@@ -398,7 +407,7 @@ def road_holding(response, output: str | None = None, *, static_load=None) -> Ro
         minimum_time=_shape(t[i_min], single),
         minimum_ratio=_shape(minimum / static, single),
         lift_offs=_events(lift_offs, single),
-        lift_off_time=_shape([_total(e) for e in lift_offs], single),
+        airborne_time=_shape([_total(e) for e in lift_offs], single),
     )
 
 

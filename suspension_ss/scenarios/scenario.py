@@ -226,7 +226,7 @@ class ScenarioResult(ResultMixin):
     scenario : Scenario
         The scenario run.
     scalars : Mapping of str to Scalar
-        Every scalar result with its unit, e.g. ``"mode_1_frequency_hz"``, ``"a_w"``.
+        Every scalar result with its unit, e.g. ``"mode_1_complex_natural_frequency_hz"``, ``"a_w"``.
     labels : Mapping of str to str
         Results in words (the ISO 2631 comfort label).
     tables : Mapping of str to ResultTable
@@ -624,16 +624,27 @@ class Scenario:
                               response, model, _version(), tuple(recorded))
 
     def _modes(self, model, response, scalars, labels, tables):
+        # one name per quantity (issue 18): the undamped frequency in rad/s, and the frequency and damping
+        # ratio read from the run model's eigenvalues ("complex": |lambda| / 2 pi, -Re(lambda) / |lambda|)
         modal = self.car.modal(self.zeta)
         if self.model_kind == "physical":
             cm = self.car.system().complex_modes()
-            hz, ratios, what = cm.natural_frequencies_hz, cm.damping_ratios, "full-state"
+            hz, ratios, what = cm.natural_frequencies_hz, cm.damping_ratios, "full-state complex mode"
+            projected = self.car.system().modal().damping_ratios
         else:
-            hz, ratios, what = modal.natural_frequencies_hz, modal.damping_ratios, "modal"
+            # a modal model's eigenvalues are -zeta w +- i w sqrt(1 - zeta^2): |lambda| = w, -Re / |lambda| = zeta
+            hz, ratios, what, projected = modal.natural_frequencies_hz, modal.damping_ratios, "modal model", None
         for i, w in enumerate(modal.natural_frequencies):
-            scalars[f"mode_{i + 1}_natural_frequency"] = Scalar(float(w), "rad/s", f"undamped, mode {i + 1}")
-            scalars[f"mode_{i + 1}_frequency_hz"] = Scalar(float(hz[i]), "Hz", f"{what} natural frequency")
-            scalars[f"mode_{i + 1}_damping_ratio"] = Scalar(float(ratios[i]), "", f"{what} damping ratio")
+            n = i + 1
+            scalars[f"mode_{n}_undamped_natural_frequency_rad_s"] = Scalar(
+                float(w), "rad/s", f"undamped natural frequency of mode {n}, sqrt of an eigenvalue of M^-1 K")
+            scalars[f"mode_{n}_complex_natural_frequency_hz"] = Scalar(
+                float(hz[i]), "Hz", f"|lambda| / (2 pi), {what} {n}")
+            scalars[f"mode_{n}_complex_damping_ratio"] = Scalar(
+                float(ratios[i]), "", f"-Re(lambda) / |lambda|, {what} {n}")
+            if projected is not None:
+                scalars[f"mode_{n}_projected_damping_ratio"] = Scalar(
+                    float(projected[i]), "", f"diag(S^T C S) / (2 w_n) of the physical dampers, mode {n}")
 
     def _simulate(self, model, response, scalars, labels, tables):
         system = model.system
@@ -655,10 +666,15 @@ class Scenario:
         labels["comfort"] = result.comfort
 
     def _road_holding(self, model, response, scalars, labels, tables):
+        # one unit per name, as in sweep(): tire_load_* over the static load (1), tire_force_* in N
         result = road_holding(response, self.outputs["tire_force"])
-        for key, unit in (("rms", "N"), ("rms_ratio", ""), ("minimum", "N"), ("minimum_ratio", ""),
-                          ("lift_off_time", "s")):
-            scalars[f"tire_load_{key}"] = Scalar(float(getattr(result, key)), unit, f"{key} of {result.output}")
+        for key, attr, unit, what in (
+                ("tire_force_rms", "rms", "N", "r.m.s. dynamic tire force"),
+                ("tire_load_rms", "rms_ratio", "", "r.m.s. dynamic tire load / static load"),
+                ("tire_force_min", "minimum", "N", "most negative dynamic tire force"),
+                ("tire_load_min", "minimum_ratio", "", "most negative dynamic tire load / static load"),
+                ("tire_airborne_time", "airborne_time", "s", "total time off the ground, over every lift-off")):
+            scalars[key] = Scalar(float(getattr(result, attr)), unit, f"{what} of {result.output}")
 
     def _working_space(self, model, response, scalars, labels, tables):
         result = working_space(response, self.outputs["travel"])

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from ..analysis.iso2631 import WEIGHTINGS
 from ..roads.iso8608 import CLASSES
-from ..sweeps.metrics import METRICS
+from ..sweeps.metrics import METRICS, RENAMED_METRICS
 from ..vehicles.fields import Field
 from ..vehicles.half_car import HalfCar
 from ..vehicles.quarter_car import QuarterCar
@@ -139,6 +139,7 @@ OUTPUTS = Table("outputs", {
 SWEEP = Table("sweep", {
     "parameter": Key("str", required=True, help="a vehicle parameter"),
     "values": Key("any_list", required=True, max_items=10_000, help="its values, numbers (SI) or with units"),
-    "metrics": Key("strs", choices=tuple(METRICS), max_items=len(METRICS), unique=True, required=True),
+    "metrics": Key("strs", choices=tuple(METRICS) + tuple(RENAMED_METRICS), max_items=len(METRICS), unique=True,
+                   required=True),
     "method": Key("str", choices=("time", "spectral")),
 }, "a one-parameter design sweep")

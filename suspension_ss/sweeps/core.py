@@ -573,7 +573,7 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     metrics : str, callable, Metric, or a sequence or mapping of them
         Named metrics (see :mod:`suspension_ss.sweeps.metrics`: ``"a_w"``,
         ``"vdv"``, ``"mtvv"``, ``"crest_factor"``, ``"tire_load_rms"``,
-        ``"tire_load_min"``, ``"lift_off_time"``, ``"travel_peak"``,
+        ``"tire_force_rms"``, ``"tire_load_min"``, ``"tire_airborne_time"``, ``"travel_peak"``,
         ``"travel_rms"``) or callables ``f(response) -> array over designs``.
     domain : {"time", "spectral"}
         ``"time"`` (default): simulate each batch over *road* on *t*;

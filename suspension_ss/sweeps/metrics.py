@@ -5,19 +5,26 @@ or, for a metric on a signal the vehicle has once per axle or corner, one per
 design and location.  The named metrics read the outputs by their **role**
 (:class:`~suspension_ss.models.roles.Role`), which the vehicle declares:
 
-=================  ======================  ========  ===============================================================
-name               output role             unit      value
-=================  ======================  ========  ===============================================================
-``a_w``            ``Role.COMFORT``        m/s^2     ISO 2631-1 ``Wk``-weighted r.m.s. (:func:`~suspension_ss.iso2631.evaluate`)
-``vdv``            ``Role.COMFORT``        m/s^1.75  vibration dose value (``Wk``)
-``mtvv``           ``Role.COMFORT``        m/s^2     maximum transient vibration value (``Wk``, 1 s)
-``crest_factor``   ``Role.COMFORT``        1         peak over r.m.s. of the weighted acceleration
-``tire_load_rms``  ``Role.CONTACT_FORCE``  1         r.m.s. dynamic tire load over the static load
-``tire_load_min``  ``Role.CONTACT_FORCE``  1         most negative dynamic load over the static load (< -1: lift-off)
-``lift_off_time``  ``Role.CONTACT_FORCE``  s         total time off the ground
-``travel_peak``    ``Role.TRAVEL``         m         largest magnitude of the suspension travel
-``travel_rms``     ``Role.TRAVEL``         m         r.m.s. suspension travel
-=================  ======================  ========  ===============================================================
+======================  ======================  ========  ===============================================================
+name                    output role             unit      value
+======================  ======================  ========  ===============================================================
+``a_w``                 ``Role.COMFORT``        m/s^2     ISO 2631-1 ``Wk``-weighted r.m.s. (:func:`~suspension_ss.iso2631.evaluate`)
+``vdv``                 ``Role.COMFORT``        m/s^1.75  vibration dose value (``Wk``)
+``mtvv``                ``Role.COMFORT``        m/s^2     maximum transient vibration value (``Wk``, 1 s)
+``crest_factor``        ``Role.COMFORT``        1         peak over r.m.s. of the weighted acceleration
+``tire_load_rms``       ``Role.CONTACT_FORCE``  1         r.m.s. dynamic tire load over the static load
+``tire_force_rms``      ``Role.CONTACT_FORCE``  N         r.m.s. dynamic tire force (``tire_load_rms`` times the static load)
+``tire_load_min``       ``Role.CONTACT_FORCE``  1         most negative dynamic load over the static load (< -1: lift-off)
+``tire_airborne_time``  ``Role.CONTACT_FORCE``  s         total time off the ground, summed over every lift-off
+``travel_peak``         ``Role.TRAVEL``         m         largest magnitude of the suspension travel
+``travel_rms``          ``Role.TRAVEL``         m         r.m.s. suspension travel
+======================  ======================  ========  ===============================================================
+
+Names follow one rule across :func:`~suspension_ss.sweep`, :func:`~suspension_ss.optimize`
+and a scenario's ``summary.json``: ``tire_load_*`` is dimensionless (over the
+static load), ``tire_force_*`` is in newtons.  ``lift_off_time``, the former
+name of ``tire_airborne_time``, still works with a :class:`FutureWarning`
+(:data:`RENAMED_METRICS`).
 
 The comfort output is the one the vehicle declares (the quarter car's body
 acceleration, the half car's acceleration at the seat).  Where a vehicle
@@ -33,7 +40,7 @@ the road-holding and working-space values over the whole record, as
 :func:`~suspension_ss.analysis.ride.road_holding` and
 :func:`~suspension_ss.analysis.ride.working_space` give them).  With
 ``domain="spectral"`` only the r.m.s. metrics exist -- ``a_w`` (``Wk``-weighted
-r.m.s. of the acceleration PSD), ``tire_load_rms`` and ``travel_rms`` -- from
+r.m.s. of the acceleration PSD), ``tire_load_rms``, ``tire_force_rms`` and ``travel_rms`` -- from
 :func:`~suspension_ss.analysis.spectral.spectral_response`; peaks, doses and
 times need a time history.
 
@@ -53,6 +60,7 @@ outputs it needs.
 from __future__ import annotations
 
 import dataclasses
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -313,9 +321,14 @@ def _tire_load_min(response, stack, cache):
     return _columns([h.minimum_ratio for h in _holding(response, stack, cache)])
 
 
-def _lift_off_time(response, stack, cache):
-    """``lift_off_time`` of every design of the stack."""
-    return _columns([h.lift_off_time for h in _holding(response, stack, cache)])
+def _tire_force_rms(response, stack, cache):
+    """``tire_force_rms`` (N) of every design of the stack."""
+    return _columns([h.rms for h in _holding(response, stack, cache)])
+
+
+def _tire_airborne_time(response, stack, cache):
+    """``tire_airborne_time`` of every design of the stack."""
+    return _columns([h.airborne_time for h in _holding(response, stack, cache)])
 
 
 def _travel_peak(response, stack, cache):
@@ -331,6 +344,11 @@ def _travel_rms(response, stack, cache):
 def _a_w_spectral(response, stack, cache):
     """``a_w`` of every design from the spectral response."""
     return _columns([response.weighted_rms(n, "Wk") for n in role_outputs(stack.system, Role.COMFORT)])
+
+
+def _tire_force_rms_spectral(response, stack, cache):
+    """``tire_force_rms`` (N) of every design from the spectral response."""
+    return _columns([response.rms(n) for n in role_outputs(stack.system, Role.CONTACT_FORCE)])
 
 
 def _tire_load_rms_spectral(response, stack, cache):
@@ -360,19 +378,30 @@ METRICS: dict[str, Metric] = {
                _crest_factor),
         _named("tire_load_rms", "", Role.CONTACT_FORCE, "r.m.s. dynamic tire load / static load", _tire_load_rms,
                _tire_load_rms_spectral),
+        _named("tire_force_rms", "N", Role.CONTACT_FORCE, "r.m.s. dynamic tire force", _tire_force_rms,
+               _tire_force_rms_spectral),
         _named("tire_load_min", "", Role.CONTACT_FORCE, "minimum dynamic tire load / static load (< -1: lift-off)",
                _tire_load_min),
-        _named("lift_off_time", "s", Role.CONTACT_FORCE, "total time with the tire off the ground", _lift_off_time),
+        _named("tire_airborne_time", "s", Role.CONTACT_FORCE, "total time with the tire off the ground",
+               _tire_airborne_time),
         _named("travel_peak", "m", Role.TRAVEL, "largest |suspension travel|", _travel_peak),
         _named("travel_rms", "m", Role.TRAVEL, "r.m.s. suspension travel", _travel_rms, _travel_rms_spectral),
     )
 }
 
 
+#: Former metric names, still accepted with a :class:`FutureWarning`: old name -> new name.
+RENAMED_METRICS: Mapping[str, str] = {"lift_off_time": "tire_airborne_time"}
+
+
 def _one(item, key=None) -> Metric:
     """One entry of ``metrics`` as a :class:`Metric` (renamed to *key* when given)."""
     if isinstance(item, Metric):
         return item if key is None or key == item.name else dataclasses.replace(item, name=key)
+    if isinstance(item, str) and item in RENAMED_METRICS:
+        new = RENAMED_METRICS[item]
+        warnings.warn(f"metric {item!r} is renamed {new!r}; {item!r} will be removed", FutureWarning, stacklevel=4)
+        return _one(new, item if key is None else key)  # the dataset keeps the name the caller used
     if isinstance(item, str):
         if item not in METRICS:
             raise InvalidParameterError(

@@ -169,7 +169,7 @@ def test_road_holding_to_xarray_static_load_and_stacks():
     ds = rh.to_xarray()
     assert ds.attrs["output"] == "tire_force"
     assert _units(ds["static_load"]) == "N" and _units(ds["rms"]) == "N" and _units(ds["rms_ratio"]) == ""
-    assert _units(ds["minimum_time"]) == "s" and _units(ds["lift_off_time"]) == "s"
+    assert _units(ds["minimum_time"]) == "s" and _units(ds["airborne_time"]) == "s"
     assert ds["rms"].item() == rh.rms and ds["minimum"].item() == rh.minimum
     # the static load is the weight of the corner: (m_s + m_u) g0
     assert ds["static_load"].item() == pytest.approx((car.sprung_mass + car.unsprung_mass) * G0, rel=1e-12)

@@ -72,7 +72,7 @@ def test_rms_of_a_sine_record():
     rh = road_holding(resp, static_load=800.0)
     assert rh.rms == pytest.approx(400 / np.sqrt(2), rel=1e-12)
     assert rh.rms_ratio == pytest.approx(400 / np.sqrt(2) / 800, rel=1e-12)
-    assert not rh.lifts_off and rh.lift_offs == () and rh.lift_off_time == 0.0
+    assert not rh.lifts_off and rh.lift_offs == () and rh.airborne_time == 0.0
 
 
 def test_lift_off_of_a_cosine_dipping_below_the_static_load():
@@ -89,7 +89,7 @@ def test_lift_off_of_a_cosine_dipping_below_the_static_load():
     # linear interpolation of the crossing errs by O(w dt^2)
     np.testing.assert_allclose([e.start_time for e in rh.lift_offs], starts, atol=1e-7)
     np.testing.assert_allclose([e.end_time for e in rh.lift_offs], ends, atol=1e-7)
-    assert rh.lift_off_time == pytest.approx(2 * (2 * np.pi - 2 * phi) / w, abs=1e-6)
+    assert rh.airborne_time == pytest.approx(2 * (2 * np.pi - 2 * phi) / w, abs=1e-6)
     # distance = v t for a constant speed
     np.testing.assert_allclose([e.start_distance for e in rh.lift_offs], v * starts, atol=1e-6)
     np.testing.assert_allclose([e.end_distance for e in rh.lift_offs], v * ends, atol=1e-6)
@@ -142,7 +142,7 @@ def test_mini_baja_lifts_off_over_a_large_bump(bump_resp, static):
     assert T[first - 1] < e.start_time <= T[first]
     assert T[last] <= e.end_time < T[last + 1]
     dt = T[1] - T[0]
-    assert abs(rh.lift_off_time - below.sum() * dt) <= len(rh.lift_offs) * dt
+    assert abs(rh.airborne_time - below.sum() * dt) <= len(rh.lift_offs) * dt
     assert rh.minimum == pytest.approx(f.min()) and rh.minimum < -static
     assert rh.rms == pytest.approx(np.sqrt(np.mean(f**2)))
     # constant speed: distance = speed * time at each crossing
@@ -171,7 +171,7 @@ def test_a_two_design_stack_equals_each_design_alone(stack_resp, car, soft, stat
         one = _sim(design.modal())
         r1 = road_holding(one, static_load=static)
         w1 = working_space(one, limits=(0.03, 0.04))
-        for name in ("static_load", "rms", "rms_ratio", "minimum", "minimum_time", "minimum_ratio", "lift_off_time"):
+        for name in ("static_load", "rms", "rms_ratio", "minimum", "minimum_time", "minimum_ratio", "airborne_time"):
             assert getattr(rh, name)[i] == pytest.approx(getattr(r1, name), rel=1e-9, abs=1e-12), name
         assert len(rh.lift_offs[i]) == len(r1.lift_offs)
         for a, b in zip(rh.lift_offs[i], r1.lift_offs):
@@ -273,7 +273,7 @@ def test_static_outputs_of_the_system_drive_the_metrics_and_the_warning(car, sta
     assert auto.static_load == static and auto.lift_offs == given.lift_offs
     with pytest.warns(LinearityWarning, match=r"in 2 of 2 designs"):
         both = ss.simulate(ss.stack([model, model]), BUMP, speed=SPEED, t=T)
-    np.testing.assert_allclose(road_holding(both).lift_off_time, [given.lift_off_time] * 2, rtol=1e-9)
+    np.testing.assert_allclose(road_holding(both).airborne_time, [given.airborne_time] * 2, rtol=1e-9)
 
 
 def test_half_car_axle_outputs():

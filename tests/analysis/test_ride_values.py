@@ -38,4 +38,4 @@ def test_lift_off_time_is_the_time_the_dynamic_force_exceeds_the_weight():
     assert below.any() and not below.all()
     n_events = int(np.sum(np.diff(below.astype(int)) == 1) + below[0])
     assert len(hold.lift_offs) == n_events
-    assert hold.lift_off_time == pytest.approx(np.sum(below) * dt, abs=2 * n_events * dt)
+    assert hold.airborne_time == pytest.approx(np.sum(below) * dt, abs=2 * n_events * dt)

@@ -39,8 +39,9 @@ def test_modes_command_with_units(tmp_path, capsys):
     assert f"{expected[0]:.5g}" in text
     assert (tmp_path / "out" / "mode_shapes.png").exists()  # figures only when asked
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    assert summary["scalars"]["mode_1_natural_frequency"] == {
-        "value": expected[0], "unit": "rad/s", "description": "undamped, mode 1"}
+    assert summary["scalars"]["mode_1_undamped_natural_frequency_rad_s"] == {
+        "value": expected[0], "unit": "rad/s",
+        "description": "undamped natural frequency of mode 1, sqrt of an eigenvalue of M^-1 K"}
 
 
 def test_modes_command_linkage_matches_library(tmp_path, capsys, monkeypatch):
@@ -61,7 +62,7 @@ def test_modes_command_bare_numbers_are_si(capsys):
     captured = capsys.readouterr()
     assert rc == 0, captured.err
     expected = ss.QuarterCar(300, 40, 2e4, 2e5).modal().natural_frequencies
-    assert json.loads(captured.out)["scalars"]["mode_2_natural_frequency"]["value"] == expected[1]
+    assert json.loads(captured.out)["scalars"]["mode_2_undamped_natural_frequency_rad_s"]["value"] == expected[1]
     assert main(["modes", "--sprung-mass", "nan", "--unsprung-mass", "40", "--suspension-stiffness", "2e4",
                  "--tire-stiffness", "2e5"]) == EXIT_INPUT
     err = capsys.readouterr().err
@@ -162,7 +163,7 @@ def test_one_off_commands(tmp_path, capsys):
     paper = str(EXAMPLES / "mini_baja_paper.toml")
     assert main(["modes", paper, "--json"]) == 0
     modes = json.loads(capsys.readouterr().out)
-    assert round(modes["scalars"]["mode_1_natural_frequency"]["value"], 3) == 8.705  # the paper's 8.705 rad/s
+    assert round(modes["scalars"]["mode_1_undamped_natural_frequency_rad_s"]["value"], 3) == 8.705  # the paper's 8.705 rad/s
     assert main(["simulate", paper, "-o", str(tmp_path / "sim")]) == 0
     assert sorted(p.name for p in (tmp_path / "sim").iterdir()) == ["summary.json", "time.csv"]
     assert main(["transmissibility", paper, "-o", str(tmp_path / "tr")]) == 0

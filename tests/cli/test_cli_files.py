@@ -408,7 +408,7 @@ def test_bare_numbers_are_si_for_the_linkage(capsys):
     a, b = _modes_json(capsys, *with_units), _modes_json(capsys, *bare)
     for key in a:
         np.testing.assert_allclose(b[key], a[key], rtol=1e-12, atol=0, err_msg=key)
-    assert round(a["mode_1_natural_frequency"], 3) == 8.705  # the paper's car
+    assert round(a["mode_1_undamped_natural_frequency_rad_s"], 3) == 8.705  # the paper's car
 
 
 def test_a_bare_number_that_is_not_finite_is_bad_input(capsys):

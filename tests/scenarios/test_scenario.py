@@ -46,14 +46,15 @@ def test_paper_scenario_equals_the_library():
     car = ss.QuarterCar.mini_baja()
     model = car.modal((0.5, 0.15))
     s = {k: v.value for k, v in result.scalars.items()}
-    assert s["mode_1_natural_frequency"] == model.natural_frequencies[0]  # 8.705 rad/s, the paper's
-    assert round(s["mode_1_natural_frequency"], 3) == 8.705
+    assert s["mode_1_undamped_natural_frequency_rad_s"] == model.natural_frequencies[0]  # 8.705 rad/s, the paper's
+    assert round(s["mode_1_undamped_natural_frequency_rad_s"], 3) == 8.705
     t = np.arange(4001) * 1e-3
     resp = ss.simulate(model, paper_road("10 mph", "4 s"), speed="10 mph", t=t)
     assert s["peak_body"] == resp.peak("body")[0]
     comfort = iso2631.evaluate(resp, output="body_accel", weighting="Wk", settle=0.0)
     assert s["a_w"] == comfort.a_w and result.labels["comfort"] == comfort.comfort
-    assert s["tire_load_rms"] == ss.road_holding(resp).rms
+    assert s["tire_force_rms"] == ss.road_holding(resp).rms
+    assert s["tire_load_rms"] == ss.road_holding(resp).rms_ratio
     assert s["travel_peak"] == ss.working_space(resp).peak
     f = np.logspace(-1, 2, 400)
     mag = np.abs(ss.transmissibility(model, f, output="body_accel", input="road", speed=4.4704))

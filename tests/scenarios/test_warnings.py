@@ -68,7 +68,7 @@ def test_run_records_and_raises_the_lift_off_warning(lift_off_file, expected):
     assert [w.message for w in linear] == expected
     # raised again to the caller, once each: not silenced
     assert [str(w.message) for w in caught if w.category is ss.LinearityWarning] == expected
-    assert result.scalars["tire_load_lift_off_time"].value > 0
+    assert result.scalars["tire_airborne_time"].value > 0
     summary = json.loads(result.to_json())
     assert {"category": "LinearityWarning", "message": expected[0]} in summary["warnings"]
     assert summary["warnings"] == [{"category": w.category, "message": w.message} for w in result.warnings]

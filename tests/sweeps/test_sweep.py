@@ -20,8 +20,8 @@ from suspension_ss.sweeps import executors as executors_module
 
 distributed = pytest.importorskip("distributed")
 
-TIME_METRICS = ["a_w", "vdv", "mtvv", "crest_factor", "tire_load_rms", "tire_load_min", "lift_off_time",
-                "travel_peak", "travel_rms"]
+TIME_METRICS = ["a_w", "vdv", "mtvv", "crest_factor", "tire_load_rms", "tire_force_rms", "tire_load_min",
+                "tire_airborne_time", "travel_peak", "travel_rms"]
 
 
 def _alone(car, road, t):
@@ -31,8 +31,8 @@ def _alone(car, road, t):
     holding = road_holding(resp, "tire_force")
     space = working_space(resp, "suspension_travel")
     return {"a_w": comfort.a_w, "vdv": comfort.vdv, "mtvv": comfort.mtvv, "crest_factor": comfort.crest_factor,
-            "tire_load_rms": holding.rms_ratio, "tire_load_min": holding.minimum_ratio,
-            "lift_off_time": holding.lift_off_time, "travel_peak": abs(space.peak), "travel_rms": space.rms}
+            "tire_load_rms": holding.rms_ratio, "tire_force_rms": holding.rms, "tire_load_min": holding.minimum_ratio,
+            "tire_airborne_time": holding.airborne_time, "travel_peak": abs(space.peak), "travel_rms": space.rms}
 
 
 @pytest.fixture(scope="module")

@@ -112,7 +112,7 @@ def _cli_frequencies(argv):
     with contextlib.redirect_stdout(out):
         assert main(["modes", *argv, "--json"]) == 0
     scalars = json.loads(out.getvalue())["scalars"]
-    return np.array([scalars[f"mode_{i}_natural_frequency"]["value"] for i in (1, 2)])
+    return np.array([scalars[f"mode_{i}_undamped_natural_frequency_rad_s"]["value"] for i in (1, 2)])
 
 
 def test_cli_modes_gives_the_python_api_and_the_closed_form():
