@@ -103,8 +103,10 @@ class ModalError(ResultMixin):
         Per output, the largest magnitude of each time response (in the output's unit).
     peak_error : Mapping of str to float
         Per output, ``peak_modal / peak_full - 1`` (signed, relative).
-    rms_error : Mapping of str to float
-        Per output, ``rms(y_modal - y_full) / rms(y_full)`` (relative).
+    rms_difference : Mapping of str to float
+        Per output, the r.m.s. of the difference relative to the r.m.s. of the
+        full-state response, ``rms(y_modal - y_full) / rms(y_full)`` (not the
+        difference of the two r.m.s. values; formerly ``rms_error``).
     coupling_ratio : float
         The modal model's :attr:`~suspension_ss.ModalModel.coupling_ratio`.
     damping_mismatch : float
@@ -136,7 +138,7 @@ class ModalError(ResultMixin):
     peak_full: Mapping
     peak_modal: Mapping
     peak_error: Mapping
-    rms_error: Mapping
+    rms_difference: Mapping
     coupling_ratio: float
     damping_mismatch: float
     proportionally_damped: bool
@@ -153,6 +155,13 @@ class ModalError(ResultMixin):
                       FutureWarning, stacklevel=2)
         return self.f
 
+    @property
+    def rms_error(self) -> Mapping:
+        """Deprecated name of :attr:`rms_difference` (``rms(y_modal - y_full) / rms(y_full)``)."""
+        warnings.warn("ModalError.rms_error is renamed rms_difference (the r.m.s. of the difference over the "
+                      "full-state r.m.s.); rms_error will be removed", FutureWarning, stacklevel=2)
+        return self.rms_difference
+
     def to_xarray(self) -> xr.Dataset:
         """The comparison as an :class:`xarray.Dataset`.
 
@@ -162,7 +171,7 @@ class ModalError(ResultMixin):
             ``frf_full``, ``frf_modal`` (complex) and ``frf_error_db`` (dB) over
             ``(output, input, frequency)``; ``response_full``, ``response_modal``
             over ``(output, time)``; per output ``frf_max_db``, ``frf_rms_db``,
-            ``peak_full``, ``peak_modal``, ``peak_error``, ``rms_error``; per
+            ``peak_full``, ``peak_modal``, ``peak_error``, ``rms_difference``; per
             ``mode`` the natural frequencies (rad/s) and damping ratios; units in
             ``attrs["units"]`` (per output, and per output and input for the
             responses).  attrs ``coupling_ratio``, ``damping_mismatch``,
@@ -187,7 +196,7 @@ class ModalError(ResultMixin):
              "peak_full": (per, col(self.peak_full), units, "largest |y| of the full-state response"),
              "peak_modal": (per, col(self.peak_modal), units, "largest |y| of the modal response"),
              "peak_error": (per, col(self.peak_error), "", "peak_modal / peak_full - 1"),
-             "rms_error": (per, col(self.rms_error), "", "rms(y_modal - y_full) / rms(y_full)"),
+             "rms_difference": (per, col(self.rms_difference), "", "rms(y_modal - y_full) / rms(y_full)"),
              "natural_frequencies_full": (("mode",), self.natural_frequencies_full, "rad/s",
                                           "natural frequencies of the full-state complex modes"),
              "damping_ratios_full": (("mode",), self.damping_ratios_full, "", "damping ratios, full-state"),
@@ -239,12 +248,14 @@ class ModalError(ResultMixin):
                          f"modal {wm / (2 * np.pi):.4g} Hz, zeta {zm:.4g}")
         lines.append(f"  frequency response over {f[0]:.4g}-{f[-1]:.4g} Hz ({f.size} points); "
                      f"time response: {self.road}, {self.time[0]:.4g}-{self.time[-1]:.4g} s")
-        head = f"{'output':<22}{'unit':<9}{'FRF max dB':>11}{'FRF rms dB':>11}{'peak err %':>11}{'rms err %':>10}"
+        # the last column is the r.m.s. of the difference over the full-state r.m.s., not a difference of r.m.s.
+        head = (f"{'output':<22}{'unit':<9}{'FRF max dB':>11}{'FRF rms dB':>11}{'peak err %':>11}"
+                f"{'rms(diff)/rms(full) %':>22}")
         lines += [head, "-" * len(head)]
         for name in self.outputs:
             unit = self.system.output_unit(name)
             lines.append(f"{name:<22}{unit:<9}{self.frf_max_db[name]:>11.4f}{self.frf_rms_db[name]:>11.4f}"
-                         f"{100 * self.peak_error[name]:>11.3f}{100 * self.rms_error[name]:>10.3f}")
+                         f"{100 * self.peak_error[name]:>11.3f}{100 * self.rms_difference[name]:>22.3f}")
         return "\n".join(lines)
 
 
@@ -409,7 +420,7 @@ def modal_error(system, *, f=None, band=None, road=None, speed=None, t=None) -> 
         frf_max_db=_mapping(names, frf_max), frf_rms_db=_mapping(names, frf_rms),
         time=time, response_full=y_full, response_modal=y_modal,
         peak_full=_mapping(names, peak_f), peak_modal=_mapping(names, peak_m),
-        peak_error=_mapping(names, peak_err), rms_error=_mapping(names, rms_err),
+        peak_error=_mapping(names, peak_err), rms_difference=_mapping(names, rms_err),
         coupling_ratio=float(modal.coupling_ratio), damping_mismatch=mismatch,
         proportionally_damped=system.is_proportionally_damped,
         natural_frequencies_full=wf, damping_ratios_full=zf, natural_frequencies_modal=wm,

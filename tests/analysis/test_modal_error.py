@@ -71,7 +71,7 @@ def test_time_errors_match_a_second_simulation(mini):
         np.testing.assert_allclose(mini.response_modal[i], ym, atol=1e-9 * np.max(np.abs(ym)))
         assert mini.peak_error[name] == pytest.approx(np.max(np.abs(ym)) / np.max(np.abs(yf)) - 1, abs=1e-8)
         rel_rms = np.sqrt(np.mean((ym - yf) ** 2)) / np.sqrt(np.mean(yf**2))
-        assert mini.rms_error[name] == pytest.approx(rel_rms, rel=1e-6)
+        assert mini.rms_difference[name] == pytest.approx(rel_rms, rel=1e-6)
         assert mini.peak_full[name] == pytest.approx(np.max(np.abs(yf)), rel=1e-9)
 
 
@@ -100,7 +100,7 @@ def test_mini_baja_numbers(mini):
     assert mini.frf_max_db["tire_force"] == pytest.approx(4.921, abs=2e-3)
     assert mini.frf_max_db["suspension_travel"] < 0.2
     assert abs(mini.peak_error["body"]) < 0.02
-    assert 0.02 < mini.rms_error["body"] < 0.07
+    assert 0.02 < mini.rms_difference["body"] < 0.07
 
 
 def test_proportional_damping_has_no_error():
@@ -111,7 +111,7 @@ def test_proportional_damping_has_no_error():
     assert err.coupling_ratio < 1e-12 and err.damping_mismatch < 1e-12
     assert max(err.frf_max_db.values()) < 1e-9
     assert max(abs(v) for v in err.peak_error.values()) < 1e-8
-    assert max(err.rms_error.values()) < 1e-8
+    assert max(err.rms_difference.values()) < 1e-8
 
 
 def test_frequencies_given_and_a_sampled_road():
@@ -146,7 +146,7 @@ def test_table_and_result_object(mini):
     for name in mini.outputs:
         assert f"\n{name} " in text
     assert "projected damping" in text and "coupling ratio 0.4089" in text
-    assert "FRF max dB" in text and "rms err %" in text
+    assert "FRF max dB" in text and "rms(diff)/rms(full) %" in text
     assert repr(mini).startswith("ModalError(system='Mini-Baja front quarter car'")
     assert isinstance(mini, ModalError)
     with pytest.raises(dataclasses.FrozenInstanceError):
@@ -158,7 +158,7 @@ def test_table_and_result_object(mini):
     again = pickle.loads(pickle.dumps(mini))
     assert dict(again.frf_max_db) == dict(mini.frf_max_db)
     with pytest.raises(TypeError):
-        again.rms_error["body"] = 0.0
+        again.rms_difference["body"] = 0.0
 
 
 @pytest.mark.parametrize("kwargs, error, match", [
@@ -184,5 +184,5 @@ def test_system_without_road_inputs_compares_frequency_responses_only():
     sysm = ss.MechanicalSystem(INMAN_MASS, INMAN_STIFFNESS, [[1, 0], [0, 0.1]], force_inputs={"F": "x2"})
     err = modal_error(sysm)
     assert err.inputs == ("F",) and err.road.startswith("no road input")
-    assert all(v == 0.0 for v in err.rms_error.values())
+    assert all(v == 0.0 for v in err.rms_difference.values())
     assert err.frf_max_db["x2"] > 0.1  # the diagonal dampers are not proportional: C K != K C
