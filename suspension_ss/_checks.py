@@ -347,6 +347,36 @@ def grid_step(t: np.ndarray) -> float:
     return float((t[-1] - t[0]) / (t.size - 1))
 
 
+def choice(value, name: str, choices) -> str:
+    """A string among *choices*, refused with the choices listed otherwise.
+
+    Parameters
+    ----------
+    value : object
+        The value given.
+    name : str
+        The parameter's name, for messages.
+    choices : sequence of str
+        The accepted values.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    ParameterTypeError
+        For a value that is not a string.
+    InvalidParameterError
+        For a string not among *choices*.
+    """
+    if not isinstance(value, str):
+        raise ParameterTypeError(f"{name}={describe(value)}: expected one of {list(choices)}")
+    if value not in choices:
+        raise InvalidParameterError(f"{name}={value!r}: expected one of {list(choices)}")
+    return value
+
+
 def integer(value, name: str, *, minimum: int | None = None, example: str = "") -> int:
     """Return *value* as an int if it is an integer (``numpy.integer`` included), else raise naming *name*.
 

@@ -19,12 +19,12 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
-from .._checks import _finite_number, integer
+from .._checks import _finite_number, choice, integer
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
 from ..models import STANDARD_GRAVITY
 from .fields import Field, _ratio_value, convert_fields, dict_value, table
 
-__all__ = ["CarModel", "DampingCheck", "DamperFamily", "GRAVITY"]
+__all__ = ["CarModel", "DampingCheck", "DamperFamily", "DAMPING_DEFINITIONS", "GRAVITY"]
 
 #: Standard gravity (m/s^2) used for the static loads (:data:`suspension_ss.models.STANDARD_GRAVITY`).
 GRAVITY = STANDARD_GRAVITY
@@ -51,15 +51,22 @@ class DamperFamily:
         What ``x`` is, for messages, e.g. ``"suspension_damping"``.
     unit : str
         The unit of ``x``, e.g. ``"N s/m"``.
+    definition : {"complex", "projected"}
+        Which damping ratio :meth:`ratios` gives (:data:`DAMPING_DEFINITIONS`).
     """
 
     build: Callable
     reference: float
     label: str
     unit: str = "N s/m"
+    definition: str = "complex"
 
     def ratios(self, x: float) -> np.ndarray:
-        """Full-state damping ratios of every mode for damper parameter *x*.
+        """Damping ratios of every mode for damper parameter *x*, of the family's :attr:`definition`.
+
+        ``"complex"``: ``-Re(lambda) / |lambda|`` of the full-state model's complex
+        modes; ``"projected"``: ``diag(S^T C S) / (2 w_n)``, the modal model's
+        ratios with the physical damping projected on the undamped modes.
 
         Parameters
         ----------
@@ -70,7 +77,10 @@ class DamperFamily:
         -------
         numpy.ndarray
         """
-        return self.build(float(x)).system().complex_modes().damping_ratios
+        system = self.build(float(x)).system()
+        if self.definition == "projected":
+            return system.modal().damping_ratios
+        return system.complex_modes().damping_ratios
 
     def scan(self) -> tuple[np.ndarray, np.ndarray]:
         """The search grid (0, then log-spaced) and the ratios of every mode on it.
@@ -153,6 +163,26 @@ class DampingCheck:
     message: str
 
 
+#: The two damping ratios of a mode with physical dampers, by name:
+#: ``"complex"``, ``-Re(lambda) / |lambda|`` of the full-state model's complex modes
+#: (:meth:`MechanicalSystem.complex_modes`); ``"projected"``, ``diag(S^T C S) / (2 w_n)``
+#: with ``S`` the mass-normalised undamped modes (:attr:`ModalModel.damping_ratios` of
+#: ``system.modal()``).  They agree for proportional damping only: the Mini-Baja's
+#: physical dampers give (0.063, 0.520) complex and (0.063, 0.520) projected to 3 digits,
+#: but at the damper that gives the body mode a complex ratio of 0.254 the projected
+#: ratio is 0.343.
+DAMPING_DEFINITIONS = ("complex", "projected")
+
+
+#: How messages name each definition's ratio of a mode.
+_RATIO_OF = {"complex": "the full-state model's mode", "projected": "the projected (modal) ratio of mode"}
+
+
+def damping_definition(value) -> str:
+    """*value* checked as one of :data:`DAMPING_DEFINITIONS` (the parameter ``definition``)."""
+    return choice(value, "definition", DAMPING_DEFINITIONS)
+
+
 def _mode_index(mode, n_modes: int) -> int:
     integer(mode, "mode", example=" (a mode index)")
     if not 0 <= mode < n_modes:
@@ -163,7 +193,7 @@ def _mode_index(mode, n_modes: int) -> int:
 
 
 def _solve(family: DamperFamily, zeta: float, mode: int, scan=None) -> float:
-    """The smallest damper value that gives *mode* the full-state ratio *zeta* (raises when none does)."""
+    """The smallest damper value that gives *mode* the ratio *zeta* of the family's definition (raises when none does)."""
     x, values = family.scan() if scan is None else scan
     top, x_top = family.extreme(x, values, mode, 1.0)
     low, x_low = family.extreme(x, values, mode, -1.0)
@@ -173,7 +203,7 @@ def _solve(family: DamperFamily, zeta: float, mode: int, scan=None) -> float:
         side = "above the largest" if zeta > top else "below the smallest"
         raise InvalidParameterError(
             f"zeta={zeta:g} for mode {mode} ({w:.4g} Hz with {family.label}=0) cannot be reached with "
-            f"{family.label}: it is {side} ratio that damper gives the full-state model's mode {mode}, "
+            f"{family.label}: it is {side} ratio that damper gives {_RATIO_OF[family.definition]} {mode}, "
             f"which ranges from {low:.4g} (at {family.label}={x_low:.4g} {family.unit}) to a maximum attainable "
             f"{top:.4g} (at {x_top:.4g} {family.unit}{rising}) for {family.label} from 0 to "
             f"{x[-1]:.3g} {family.unit}"
@@ -423,19 +453,21 @@ class CarModel:
         return dataclasses.replace(self, **changes)
 
     # ------------------------------------------------ dampers from damping ratios
-    def _with_ratio(self, family: DamperFamily, zeta, mode):
-        """The car of *family* whose full-state mode *mode* has damping ratio *zeta*."""
+    def _with_ratio(self, family: DamperFamily, zeta, mode, definition: str = "complex"):
+        """The car of *family* whose mode *mode* has damping ratio *zeta* (of *definition*)."""
+        family = dataclasses.replace(family, definition=damping_definition(definition))
         zeta = _ratio_value(zeta)
         mode = _mode_index(mode, self._system.n_dof)
         # the car returned has no modal ratios: its modal() projects the damper just chosen
         return dataclasses.replace(family.build(_solve(family, zeta, mode)), zeta=None)
 
-    def _ratio_range(self, family: DamperFamily, mode) -> tuple[float, float]:
+    def _ratio_range(self, family: DamperFamily, mode, definition: str = "complex") -> tuple[float, float]:
+        family = dataclasses.replace(family, definition=damping_definition(definition))
         mode = _mode_index(mode, self._system.n_dof)
         x, values = family.scan()
         return family.extreme(x, values, mode, -1.0)[0], family.extreme(x, values, mode, 1.0)[0]
 
-    def _check_zeta(self, family: DamperFamily, zeta, rtol, stacklevel: int = 3) -> DampingCheck:
+    def _check_zeta(self, family: DamperFamily, zeta, rtol, stacklevel: int = 3, scan=None) -> DampingCheck:
         n = self._system.n_dof
         if zeta is None:
             zeta = self.zeta
@@ -454,7 +486,7 @@ class CarModel:
         rtol = _finite_number(rtol, "rtol")
         if rtol <= 0:
             raise InvalidParameterError(f"rtol={rtol:g}: expected a positive relative tolerance")
-        scan = family.scan()
+        scan = family.scan() if scan is None else scan  # a scan given by modal_zeta_checks serves many checks
         lows, tops, dampers, achieved, problems = [], [], [], [], []
         for mode, z in enumerate(requested):
             lows.append(family.extreme(*scan, mode, -1.0)[0])

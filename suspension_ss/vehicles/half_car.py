@@ -539,7 +539,7 @@ class HalfCar(CarModel):
         return MappingProxyType(out)
 
     # --------------------------------------------- dampers from damping ratios
-    def _damper_family(self, axle) -> DamperFamily:
+    def _damper_family(self, axle="both") -> DamperFamily:
         if not isinstance(axle, str):
             raise ParameterTypeError(f"axle={describe(axle)}: expected one of {list(DAMPER_AXLES)}")
         if axle not in DAMPER_AXLES:
@@ -556,10 +556,15 @@ class HalfCar(CarModel):
         return DamperFamily(lambda c: dataclasses.replace(base, **{f"{axle}_damping": c}),
                             2.0 * np.sqrt(k * self.body_mass * share[axle]), f"{axle}_damping")
 
-    def with_damping_ratio(self, zeta, mode: int = 0, axle: str = "both") -> HalfCar:
-        """The car whose suspension dampers give the full-state model's mode *mode* the ratio *zeta*.
+    def with_damping_ratio(self, zeta, mode: int = 0, axle: str = "both", *, definition: str = "complex") -> HalfCar:
+        """The car whose suspension dampers give mode *mode* the damping ratio *zeta*.
 
-        Solves ``complex_modes().damping_ratios[mode] = zeta`` with
+        *definition* names the ratio, as for
+        :meth:`QuarterCar.with_damping_ratio <suspension_ss.QuarterCar.with_damping_ratio>`:
+        ``"complex"`` (default), ``complex_modes().damping_ratios``, or
+        ``"projected"``, ``system().modal().damping_ratios``.
+
+        Solves ``ratio(damper)[mode] = zeta`` with
         :func:`scipy.optimize.brentq` for the smallest damper that gives it.
         ``axle="front"`` or ``"rear"`` changes that axle's damper only;
         ``"both"`` sets both in proportion to the wheel rates,
@@ -576,6 +581,8 @@ class HalfCar(CarModel):
             Mode index, ascending in frequency.
         axle : {"both", "front", "rear"}
             Which damper(s) to change.
+        definition : {"complex", "projected"}
+            Which damping ratio *zeta* is.
 
         Returns
         -------
@@ -596,10 +603,11 @@ class HalfCar(CarModel):
         >>> round(float(car.system().complex_modes().damping_ratios[0]), 10)
         0.3
         """
-        return self._with_ratio(self._damper_family(axle), zeta, mode)
+        return self._with_ratio(self._damper_family(axle), zeta, mode, definition)
 
-    def damping_ratio_range(self, mode: int = 0, axle: str = "both") -> tuple[float, float]:
-        """The smallest and largest full-state damping ratio the damper(s) can give a mode.
+    def damping_ratio_range(self, mode: int = 0, axle: str = "both", *,
+                            definition: str = "complex") -> tuple[float, float]:
+        """The smallest and largest damping ratio the damper(s) can give a mode.
 
         Parameters
         ----------
@@ -607,12 +615,14 @@ class HalfCar(CarModel):
             Mode index, ascending in frequency.
         axle : {"both", "front", "rear"}
             Which damper(s) vary, as for :meth:`with_damping_ratio`.
+        definition : {"complex", "projected"}
+            Which damping ratio, as for :meth:`with_damping_ratio`.
 
         Returns
         -------
         (float, float)
         """
-        return self._ratio_range(self._damper_family(axle), mode)
+        return self._ratio_range(self._damper_family(axle), mode, definition)
 
     def check_modal_zeta(self, zeta=None, *, axle: str = "both", rtol: float = 0.05) -> DampingCheck:
         """Whether the suspension damper(s) can build a set of modal damping ratios; warn if not.

@@ -439,10 +439,19 @@ class QuarterCar(CarModel):
         reference = 2.0 * np.sqrt(self.suspension_stiffness * self.sprung_mass)
         return DamperFamily(build, reference, "suspension_damping")
 
-    def with_damping_ratio(self, zeta, mode: int = 0) -> QuarterCar:
-        """The car whose suspension damper gives the full-state model's mode *mode* the ratio *zeta*.
+    def with_damping_ratio(self, zeta, mode: int = 0, *, definition: str = "complex") -> QuarterCar:
+        """The car whose suspension damper gives mode *mode* the damping ratio *zeta*.
 
-        Solves ``complex_modes().damping_ratios[mode] = zeta`` for
+        A mode of a car with physical dampers has two damping ratios
+        (:data:`~suspension_ss.vehicles.base.DAMPING_DEFINITIONS`), named by
+        *definition*: ``"complex"`` (the default), the full-state model's
+        ``complex_modes().damping_ratios`` (``-Re(lambda) / |lambda|``), or
+        ``"projected"``, the ratio of ``system().modal()``, the physical damping
+        projected on the undamped modes (``diag(S^T C S) / (2 w_n)``).  For the
+        Mini-Baja, the damper that gives the body mode a complex ratio of 0.254
+        gives it a projected ratio of 0.343.
+
+        Solves ``ratio(suspension_damping)[mode] = zeta`` for
         ``suspension_damping`` with :func:`scipy.optimize.brentq`: the smallest
         damper that gives it (a ratio below a mode's maximum is usually reached
         twice, once more past the maximum).  With a :attr:`linkage`, the shock's
@@ -457,6 +466,8 @@ class QuarterCar(CarModel):
             Damping ratio wanted, non-negative.
         mode : int
             Mode index, ascending in frequency (0: the body mode, 1: wheel hop).
+        definition : {"complex", "projected"}
+            Which damping ratio *zeta* is.
 
         Returns
         -------
@@ -467,20 +478,23 @@ class QuarterCar(CarModel):
         InvalidParameterError
             When no damper value gives that ratio (the message gives the attainable
             range, e.g. a maximum of about 0.25 for the Mini-Baja's body mode), or
-            for a negative ratio or a mode index out of range.
+            for a negative ratio, a mode index out of range or an unknown *definition*.
         ParameterTypeError
-            For a ratio or mode that is not a number.
+            For a ratio or mode that is not a number, or a *definition* that is not a string.
 
         Examples
         --------
         >>> car = QuarterCar.mini_baja().with_damping_ratio(0.2)
         >>> round(float(car.system().complex_modes().damping_ratios[0]), 10)
         0.2
+        >>> car = QuarterCar.mini_baja().with_damping_ratio(0.2, definition="projected")
+        >>> round(float(car.modal().damping_ratios[0]), 10)
+        0.2
         """
-        return self._with_ratio(self._damper_family(), zeta, mode)
+        return self._with_ratio(self._damper_family(), zeta, mode, definition)
 
-    def damping_ratio_range(self, mode: int = 0) -> tuple[float, float]:
-        """The smallest and largest full-state damping ratio the suspension damper can give a mode.
+    def damping_ratio_range(self, mode: int = 0, *, definition: str = "complex") -> tuple[float, float]:
+        """The smallest and largest damping ratio the suspension damper can give a mode.
 
         Over ``suspension_damping`` from 0 to ``1e4`` times ``2 sqrt(k_s m_s)``.
 
@@ -488,12 +502,14 @@ class QuarterCar(CarModel):
         ----------
         mode : int
             Mode index, ascending in frequency.
+        definition : {"complex", "projected"}
+            Which damping ratio, as for :meth:`with_damping_ratio`.
 
         Returns
         -------
         (float, float)
         """
-        return self._ratio_range(self._damper_family(), mode)
+        return self._ratio_range(self._damper_family(), mode, definition)
 
     def check_modal_zeta(self, zeta=None, *, rtol: float = 0.05) -> DampingCheck:
         """Whether the suspension damper can build a set of modal damping ratios; warn if not.
