@@ -18,7 +18,16 @@ name                    output role             unit      value
 ``tire_airborne_time``  ``Role.CONTACT_FORCE``  s         total time off the ground, summed over every lift-off
 ``travel_peak``         ``Role.TRAVEL``         m         largest magnitude of the suspension travel
 ``travel_rms``          ``Role.TRAVEL``         m         r.m.s. suspension travel
+``zeta_complex``        (none: per ``mode``)    1         complex-mode damping ratios of the design's physical dampers
+``zeta_projected``      (none: per ``mode``)    1         projected (modal) damping ratios of the design's physical dampers
 ======================  ======================  ========  ===============================================================
+
+``zeta_complex`` and ``zeta_projected`` read no output: they are the two damping
+ratios of each mode (:data:`~suspension_ss.vehicles.base.DAMPING_DEFINITIONS`)
+that the design's physical dampers give (``model.system``, whichever model is
+evaluated) -- ``-Re(lambda) / |lambda|`` of the full-state complex modes and
+``diag(S^T C S) / (2 w_n)`` -- with a dimension ``mode`` (coordinates 1, 2, ...
+in ascending frequency): a sweep over damper rates reports the ratios it builds.
 
 Names follow one rule across :func:`~suspension_ss.sweep`, :func:`~suspension_ss.optimize`
 and a scenario's ``summary.json``: ``tire_load_*`` is dimensionless (over the
@@ -60,6 +69,8 @@ outputs it needs.
 from __future__ import annotations
 
 import dataclasses
+import os
+import sys
 import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -362,8 +373,32 @@ def _travel_rms_spectral(response, stack, cache):
     return _columns([response.rms(n) for n in role_outputs(stack.system, Role.TRAVEL)])
 
 
+def _zeta_complex(response, stack, cache):
+    """``zeta_complex``: ``-Re(lambda) / |lambda|`` of every design's full-state complex modes."""
+    return np.array([m.system.complex_modes().damping_ratios for m in stack.batch.designs], dtype=float)
+
+
+def _zeta_projected(response, stack, cache):
+    """``zeta_projected``: the physical damping projected on the undamped modes, ``diag(S^T C S) / (2 w_n)``."""
+    return np.array([m.system.modal().damping_ratios for m in stack.batch.designs], dtype=float)
+
+
+@dataclass(frozen=True, eq=False)
+class _ModeMetric(Metric):
+    """A named metric with one value per mode: dimension ``mode``, coordinates 1, 2, ... (ascending frequency)."""
+
+    def locations(self, system) -> tuple[str, tuple]:
+        """``("mode", (1, ..., n_modes))``."""
+        return "mode", tuple(range(1, system.n_dof + 1))
+
+
 def _named(name, units, role, description, time, spectral=None) -> Metric:
     return Metric(name, None, units, None, description, time, spectral, role)
+
+
+def _per_mode(name, description, function) -> Metric:
+    # reads no output (outputs=()), the same in both domains: it is a property of the design's dampers
+    return _ModeMetric(name, None, "", (), description, function, function)
 
 
 #: The named metrics.
@@ -386,8 +421,24 @@ METRICS: dict[str, Metric] = {
                _tire_airborne_time),
         _named("travel_peak", "m", Role.TRAVEL, "largest |suspension travel|", _travel_peak),
         _named("travel_rms", "m", Role.TRAVEL, "r.m.s. suspension travel", _travel_rms, _travel_rms_spectral),
+        _per_mode("zeta_complex", "complex-mode damping ratio -Re(lambda)/|lambda| of the physical dampers",
+                  _zeta_complex),
+        _per_mode("zeta_projected", "projected damping ratio diag(S^T C S)/(2 w_n) of the physical dampers",
+                  _zeta_projected),
     )
 }
+
+
+#: The package's folder: frames inside it are not the caller's.
+_PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def _caller_level() -> int:
+    """The ``stacklevel`` of the first frame outside the package, seen from the function that warns."""
+    frame, level = sys._getframe(2), 2
+    while frame is not None and os.path.abspath(frame.f_code.co_filename).startswith(_PACKAGE + os.sep):
+        frame, level = frame.f_back, level + 1
+    return level
 
 
 #: Former metric names, still accepted with a :class:`FutureWarning`: old name -> new name.
@@ -400,7 +451,8 @@ def _one(item, key=None) -> Metric:
         return item if key is None or key == item.name else dataclasses.replace(item, name=key)
     if isinstance(item, str) and item in RENAMED_METRICS:
         new = RENAMED_METRICS[item]
-        warnings.warn(f"metric {item!r} is renamed {new!r}; {item!r} will be removed", FutureWarning, stacklevel=4)
+        warnings.warn(f"metric {item!r} is renamed {new!r}; {item!r} will be removed", FutureWarning,
+                      stacklevel=_caller_level())
         return _one(new, item if key is None else key)  # the dataset keeps the name the caller used
     if isinstance(item, str):
         if item not in METRICS:
@@ -485,6 +537,7 @@ def needed_outputs(metrics, system=None) -> list[str] | None:
     Returns
     -------
     list of str or None
+        ``None`` also when the metrics read no output at all.
     """
     out: list[str] = []
     for m in metrics:
@@ -492,7 +545,7 @@ def needed_outputs(metrics, system=None) -> list[str] | None:
         if names is None:
             return None
         out.extend(o for o in names if o not in out)
-    return out
+    return out or None  # metrics that read no output (zeta_complex, ...) alone: the solver's default outputs
 
 
 def check_outputs(metrics, system) -> None:
