@@ -30,7 +30,8 @@ from ..errors import InvalidParameterError, ParameterTypeError, SuspensionError,
 from ..roads import RoadProfile, as_profile
 from ..solvers import time_grid
 from ..units import to_si
-from .errors import MetricError, SweepError
+from .damping import checked_designs, unbuildable_ratios
+from .errors import MetricError, ModalRatioWarning, SweepError
 from .executors import Batch, Job, as_model, make_batches, reissue_warnings, run, run_batch
 from .grid import builder_name, check_names, decode_params, grid_designs, parse_grid
 from .metrics import check_outputs, needed_outputs, resolve_metrics
@@ -544,6 +545,21 @@ def _check_names(axes, metrics) -> None:
             )
 
 
+def _warn_unbuildable(builder, designs) -> None:
+    """Warn (ModalRatioWarning) when designs' modal damping ratios cannot be built with the car's dampers."""
+    checked = checked_designs(designs)
+    failing = unbuildable_ratios(builder, checked)
+    if failing:
+        params, reason = failing[0]
+        of = (f"{len(checked)} designs checked (of {len(designs)})" if len(checked) < len(designs)
+              else f"{len(designs)} designs")
+        warnings.warn(
+            f"{len(failing)} of {of} have modal damping ratios their car's dampers cannot build, "
+            f"e.g. {format_params(params)}: {reason}.  Those designs are modal idealisations, not cars: sweep the "
+            "damper rates instead (a builder returning cars with zeta=None), with the metrics 'zeta_complex' and "
+            "'zeta_projected' for the damping ratios they give", ModalRatioWarning, stacklevel=3)
+
+
 def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=None, executor=None,
           progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE, method: str | None = None) -> xr.Dataset:
     """Evaluate every design of a parameter grid, in stacks, and collect the metrics.
@@ -634,6 +650,11 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         Whatever the evaluation warns (a :class:`~suspension_ss.TimeStepWarning`
         for a coarse time grid, ...), recorded in the batches -- also in worker
         processes -- and issued once per category, with the number of batches that gave it.
+    ModalRatioWarning
+        When designs are cars with modal damping ratios (``zeta`` set) that their
+        own dampers cannot build (as :meth:`~suspension_ss.QuarterCar.check_modal_zeta`
+        finds: e.g. a body ratio above the Mini-Baja's attainable 0.254), once, with
+        how many designs and the first one's parameters.
 
     Examples
     --------
@@ -655,6 +676,7 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     designs = grid_designs(axes)
     job = make_job(builder, [road], speed, t, method, resolved)
     locations = probe(job, designs[0])
+    _warn_unbuildable(builder, designs)
     attrs = run_attrs(road, speed, method, job, builder, batch_size)
     results = run(job, make_batches(designs, batch_size), executor, progress=progress, desc="sweep")
     reissue_warnings(results)

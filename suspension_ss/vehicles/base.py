@@ -60,6 +60,8 @@ class DamperFamily:
     label: str
     unit: str = "N s/m"
     definition: str = "complex"
+    # the refined extremes of the family's own scan, per (mode, sign): many checks share one family
+    _extremes: dict = dataclasses.field(default_factory=dict, init=False, repr=False, compare=False)
 
     def ratios(self, x: float) -> np.ndarray:
         """Damping ratios of every mode for damper parameter *x*, of the family's :attr:`definition`.
@@ -110,6 +112,13 @@ class DamperFamily:
         -------
         ratio, x_at : float
         """
+        key = (mode, sign, x.size, float(x[-1]))
+        if key not in self._extremes:
+            self._extremes[key] = self._extreme(x, values, mode, sign)
+        return self._extremes[key]
+
+    def _extreme(self, x: np.ndarray, values: np.ndarray, mode: int, sign: float) -> tuple[float, float]:
+        """:meth:`extreme`, computed."""
         col = np.where(np.isfinite(values[:, mode]), values[:, mode], sign * -np.inf) * sign
         k = int(np.argmax(col))
         if k == 0 or k == x.size - 1:
@@ -466,6 +475,19 @@ class CarModel:
         mode = _mode_index(mode, self._system.n_dof)
         x, values = family.scan()
         return family.extreme(x, values, mode, -1.0)[0], family.extreme(x, values, mode, 1.0)[0]
+
+    def _modal_zeta_checks(self, zetas, rtol: float = 0.05) -> tuple[DampingCheck, ...]:
+        """:meth:`check_modal_zeta` of many ratio sets against one scan of the car's damper(s), without warning.
+
+        The default damper family (the suspension damper; both axles in
+        proportion on the half car) is scanned once, so a sweep over modal ratios
+        checks each of its designs for a few root solves.
+        """
+        family = self._damper_family()
+        scan = family.scan()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", SuspensionWarning)
+            return tuple(self._check_zeta(family, z, rtol, scan=scan) for z in zetas)
 
     def _check_zeta(self, family: DamperFamily, zeta, rtol, stacklevel: int = 3, scan=None) -> DampingCheck:
         n = self._system.n_dof
