@@ -142,7 +142,11 @@ class ComplexModes:
         """``zeta = -(lambda_1 + lambda_2) / (2 w)``, i.e. ``-Re(lambda) / |lambda|`` for a conjugate pair.
 
         At least 1 for a non-oscillating mode; for a rigid-body mode (``w = 0``)
-        0 when it is undamped and ``inf`` when a damper acts on it.
+        0 when it is undamped and ``inf`` when a damper acts on it.  This is the
+        ``"complex"`` damping ratio of the physical dampers; ``system.modal()``
+        gives the ``"projected"`` one, ``diag(S^T C S) / (2 w_n)``, which differs
+        for non-proportional damping (``definition=`` of
+        :meth:`QuarterCar.with_damping_ratio <suspension_ss.QuarterCar.with_damping_ratio>`).
         """
         w = self.natural_frequencies
         two_zw = 0.0 - (self.roots[:, 0] + self.roots[:, 1]).real  # 0.0 - x: no -0.0 for undamped modes

@@ -265,6 +265,10 @@ class ModalModel:
 
         A rigid-body mode (``w = 0``) has ratio 0 when undamped and ``inf``
         when it has viscous damping (``2 zeta w`` is then finite but ``zeta`` is not).
+        For a model built from physical dampers (``system.modal()``) this is the
+        ``"projected"`` ratio, ``diag(S^T C S) / (2 w_n)``; the full-state model's
+        ``complex_modes().damping_ratios`` is the ``"complex"`` one
+        (:data:`~suspension_ss.vehicles.base.DAMPING_DEFINITIONS`).
         """
         w = self.natural_frequencies
         with np.errstate(divide="ignore", invalid="ignore"):
