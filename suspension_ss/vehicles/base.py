@@ -202,7 +202,7 @@ def _mode_index(mode, n_modes: int) -> int:
 
 
 def _solve(family: DamperFamily, zeta: float, mode: int, scan=None) -> float:
-    """The smallest damper value that gives *mode* the ratio *zeta* of the family's definition (raises when none does)."""
+    """The smallest damper value giving *mode* the ratio *zeta* of the family's definition (raises if none does)."""
     x, values = family.scan() if scan is None else scan
     top, x_top = family.extreme(x, values, mode, 1.0)
     low, x_low = family.extreme(x, values, mode, -1.0)

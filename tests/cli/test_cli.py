@@ -163,7 +163,8 @@ def test_one_off_commands(tmp_path, capsys):
     paper = str(EXAMPLES / "mini_baja_paper.toml")
     assert main(["modes", paper, "--json"]) == 0
     modes = json.loads(capsys.readouterr().out)
-    assert round(modes["scalars"]["mode_1_undamped_natural_frequency_rad_s"]["value"], 3) == 8.705  # the paper's 8.705 rad/s
+    w1 = modes["scalars"]["mode_1_undamped_natural_frequency_rad_s"]["value"]
+    assert round(w1, 3) == 8.705  # the paper's 8.705 rad/s
     assert main(["simulate", paper, "-o", str(tmp_path / "sim")]) == 0
     assert sorted(p.name for p in (tmp_path / "sim").iterdir()) == ["summary.json", "time.csv"]
     assert main(["transmissibility", paper, "-o", str(tmp_path / "tr")]) == 0

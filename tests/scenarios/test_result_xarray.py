@@ -35,5 +35,6 @@ def test_scenario_result_to_xarray(result):
     assert ds.attrs["scenario"] == result.scenario.name
     # the first mode of the modal model (zeta = 0.5, 0.15 in the file) in Hz: sqrt(eig(K, M)) / 2 pi
     model = ss.QuarterCar.mini_baja().modal((0.5, 0.15))
-    assert ds["mode_1_complex_natural_frequency_hz"].item() == pytest.approx(model.natural_frequencies[0] / (2 * np.pi), rel=1e-12)
+    assert ds["mode_1_complex_natural_frequency_hz"].item() == pytest.approx(
+        model.natural_frequencies[0] / (2 * np.pi), rel=1e-12)
     assert ds["mode_1_complex_natural_frequency_hz"].attrs["units"] == "Hz"
