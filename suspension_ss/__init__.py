@@ -23,6 +23,7 @@ from . import plots
 from .analysis import iso2631
 from .analysis.fourier import FourierSeries, fourier_series
 from .analysis.modal_error import ModalError, modal_error
+from .analysis.peaks import TransmissibilityPeaks, transmissibility_peaks
 from .analysis.periodic import bump_passing_frequency, periodic_response
 from .analysis.ride import RoadHolding, WorkingSpace, road_holding, working_space
 from .analysis.spectral import SpectralResponse, spectral_response
@@ -96,6 +97,8 @@ __all__ = [
     "frequency_response",
     "modal_frf",
     "transmissibility",
+    "transmissibility_peaks",
+    "TransmissibilityPeaks",
     "road_delays",
     "pade_road_model",
     "PadeRoadModel",

@@ -10,6 +10,8 @@ per design.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import control as ct
 import numpy as np
 import pandas
@@ -17,7 +19,27 @@ import xarray as xr
 
 from .errors import InvalidParameterError
 
-__all__ = ["SimulationResponse"]
+__all__ = ["SimulationResponse", "Peak"]
+
+
+class Peak(NamedTuple):
+    """The largest magnitude of an output: ``(value, time)``, unpacked like the tuple it is.
+
+    Attributes
+    ----------
+    value : float or numpy.ndarray
+        The signed value at the peak (an array over designs for a stack).
+    time : float or numpy.ndarray
+        Its time (s).
+    """
+
+    value: object
+    time: object
+
+    @property
+    def magnitude(self):
+        """``|value|``, the peak magnitude."""
+        return np.abs(self.value)
 
 
 class SimulationResponse(ct.TimeResponseData):
@@ -152,8 +174,8 @@ class SimulationResponse(ct.TimeResponseData):
             ) from None
         return np.asarray(self.y[i])
 
-    def peak(self, name: str):
-        """``(value, time)`` of the largest magnitude of output *name*.
+    def peak(self, name: str) -> Peak:
+        """The largest magnitude of output *name*: a :class:`Peak` ``(value, time)``.
 
         Parameters
         ----------
@@ -162,15 +184,52 @@ class SimulationResponse(ct.TimeResponseData):
 
         Returns
         -------
-        (float, float) or (numpy.ndarray, numpy.ndarray)
-            The signed value at the peak and its time (s); arrays over designs for a stack.
+        Peak
+            ``(value, time)``: the signed sample of largest magnitude and its time
+            (s), floats for one model, arrays over designs for a stack;
+            ``.magnitude`` is ``|value|``.  Unpacks as ``value, time = resp.peak(name)``.
         """
         y = self.output(name)
         i = np.argmax(np.abs(y), axis=-1)
         value = np.take_along_axis(y, np.asarray(i)[..., None], axis=-1)[..., 0]
         if y.ndim == 1:
-            return float(value), float(self.time[int(i)])
-        return value, self.time[i]
+            return Peak(float(value), float(self.time[int(i)]))
+        return Peak(value, np.asarray(self.time)[i])
+
+    def rms(self, name: str):
+        """The time-average r.m.s. of output *name* over the whole record.
+
+        ``sqrt(1/T integral y^2 dt)`` by the trapezoidal rule on the time grid,
+        ``T = t[-1] - t[0]``: exact for a sine over whole periods sampled
+        uniformly (``A / sqrt(2)``).  On a uniform grid of ``n`` steps it differs
+        from the mean of the samples, ``sqrt(mean(y^2))`` (the ride metrics'
+        ``travel_rms``, ``tire_load_rms``), only through the end samples, by
+        ``O(1/n)`` relative.
+
+        Parameters
+        ----------
+        name : str
+            An entry of ``output_labels``.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            In the output's unit; an array over designs for a stack.
+
+        Raises
+        ------
+        InvalidParameterError
+            For an unknown output, or a record of fewer than two times.
+        """
+        y = self.output(name)
+        t = np.asarray(self.time, dtype=float)
+        if t.size < 2 or not t[-1] > t[0]:
+            raise InvalidParameterError(
+                f"rms({name!r}) needs a record of at least two increasing times, got {t.size} time(s): "
+                "simulate over a longer time grid"
+            )
+        value = np.sqrt(np.trapezoid(y * y, t, axis=-1) / (t[-1] - t[0]))
+        return float(value) if y.ndim == 1 else value
 
     def _units(self) -> dict:
         labels = list(self.output_labels)
