@@ -19,6 +19,23 @@ name               output role             unit      value
 ``travel_rms``     ``Role.TRAVEL``         m         r.m.s. suspension travel
 =================  ======================  ========  ===============================================================
 
+Besides the named metrics, two **generic metrics** exist for any output of the
+system, named ``"<kind>:<output>"`` (the dataset variable keeps that name):
+
+=================  ===============  ==========================================================================
+name               domains          value (in the output's SI unit, :meth:`MechanicalSystem.output_unit`)
+=================  ===============  ==========================================================================
+``"rms:<out>"``    time, spectral   time: :meth:`SimulationResponse.rms` (trapezoidal time average over the
+                                    record); spectral: :meth:`SpectralResponse.rms` (the PSD's integral)
+``"peak:<out>"``   time             ``|value|`` of :meth:`SimulationResponse.peak`, the largest magnitude
+=================  ===============  ==========================================================================
+
+e.g. ``"rms:stroke"``, ``"peak:body_accel"``, ``"rms:tire_force"`` (newtons, not
+the ratio ``tire_load_rms``).  ``"peak:<out>"`` with ``domain="spectral"`` is
+refused (:class:`~suspension_ss.InvalidParameterError`): a spectrum has no
+peak in time.  Their ``units`` attribute is ``""``: the unit is the output's,
+named in the variable's ``long_name``.
+
 The comfort output is the one the vehicle declares (the quarter car's body
 acceleration, the half car's acceleration at the seat).  Where a vehicle
 declares a role on several outputs with locations -- the half car's tire forces
@@ -72,6 +89,8 @@ __all__ = [
     "needed_outputs",
     "check_outputs",
     "static_loads",
+    "GENERIC_KINDS",
+    "generic_metric",
 ]
 
 #: Designs weighted together by the ISO 2631 filter (small blocks stay in cache; the values do not change).
@@ -122,7 +141,7 @@ class Metric:
 
     def __post_init__(self) -> None:
         """Validate the name and the function; store the outputs as a tuple."""
-        if not isinstance(self.name, str) or not self.name.isidentifier():
+        if not isinstance(self.name, str) or not (self.name.isidentifier() or _is_generic_name(self.name)):
             raise ParameterTypeError(
                 f"Metric name={describe(self.name)}: expected an identifier, e.g. 'peak_accel'"
             )
@@ -369,14 +388,76 @@ METRICS: dict[str, Metric] = {
 }
 
 
+# ------------------------------------------------------------------ generic metrics of any output
+#: The kinds of generic metric, ``"<kind>:<output>"``, and whether each has a spectral form.
+GENERIC_KINDS = {"rms": True, "peak": False}
+
+
+def _is_generic_name(name: str) -> bool:
+    """Whether *name* reads ``"<kind>:<output>"`` with a known kind and an identifier output."""
+    kind, sep, output = name.partition(":")
+    return bool(sep) and kind in GENERIC_KINDS and output.isidentifier()
+
+
+def _rms_time(output):
+    def rms(response, stack, cache):
+        return np.atleast_1d(response.rms(output))
+    return rms
+
+
+def _rms_spectral(output):
+    def rms(response, stack, cache):
+        return np.atleast_1d(response.rms(output))
+    return rms
+
+
+def _peak_time(output):
+    def peak(response, stack, cache):
+        return np.atleast_1d(response.peak(output).magnitude)
+    return peak
+
+
+def generic_metric(name: str) -> Metric:
+    """The generic metric ``"rms:<output>"`` or ``"peak:<output>"`` (see the module).
+
+    Parameters
+    ----------
+    name : str
+        E.g. ``"rms:stroke"``, ``"peak:body_accel"``.
+
+    Returns
+    -------
+    Metric
+        Reading only *output*; ``outputs=(output,)``.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown kind or an output that is not an identifier.
+    """
+    kind, _, output = name.partition(":")
+    if kind not in GENERIC_KINDS or not output.isidentifier():
+        raise InvalidParameterError(
+            f"metrics names {name!r}, which is not a generic metric: write 'rms:<output>' or 'peak:<output>' "
+            "with an output of the system, e.g. 'rms:stroke', 'peak:body_accel'"
+        )
+    if kind == "rms":
+        return Metric(name, None, "", (output,), f"r.m.s. of output {output!r} (its SI unit)",
+                      _rms_time(output), _rms_spectral(output))
+    return Metric(name, None, "", (output,), f"peak |{output}| (its SI unit)", _peak_time(output))
+
+
 def _one(item, key=None) -> Metric:
     """One entry of ``metrics`` as a :class:`Metric` (renamed to *key* when given)."""
     if isinstance(item, Metric):
         return item if key is None or key == item.name else dataclasses.replace(item, name=key)
     if isinstance(item, str):
+        if ":" in item and item not in METRICS:
+            return _one(generic_metric(item), key)
         if item not in METRICS:
             raise InvalidParameterError(
                 f"metrics names {item!r}, which is not a known metric; the named metrics are {list(METRICS)}, "
+                "the generic ones 'rms:<output>' and 'peak:<output>', "
                 "or pass a callable f(response) -> array over designs"
             )
         return _one(METRICS[item], key)
@@ -435,6 +516,11 @@ def resolve_metrics(metrics, method: str) -> tuple[Metric, ...]:
     if method == "spectral":
         spectral = [n for n, m in METRICS.items() if m.spectral]
         for m in resolved:
+            if _is_generic_name(m.name) and not m.spectral:
+                raise InvalidParameterError(
+                    f"metric {m.name!r} is a peak in time, which a spectrum does not have: use domain='time', "
+                    f"or with domain='spectral' use 'rms:{m.name.partition(':')[2]}'"
+                )
             if not m.spectral:
                 raise InvalidParameterError(
                     f"metric {m.name!r} needs a time history: use domain='time', or with domain='spectral' "
