@@ -40,6 +40,8 @@ from .solvers import OutputChunk, frequency_response, modal_frf, simulate, strea
 from .solvers.frequency import road_delays
 from .solvers.pade import PadeRoadModel, pade_road_model
 from .sweeps import (
+    BestDesign,
+    best_design,
     MetricError,
     MonteCarloResult,
     OptimizationResult,
@@ -61,6 +63,8 @@ __all__ = [
     "plots",
     "sweep",
     "pareto_front",
+    "best_design",
+    "BestDesign",
     "optimize",
     "monte_carlo",
     "SweepError",

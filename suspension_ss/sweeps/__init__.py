@@ -2,6 +2,7 @@
 
 * :func:`sweep` -- every design of a parameter grid, evaluated in stacks, into an :class:`xarray.Dataset`;
 * :func:`pareto_front` -- the non-dominated designs of a sweep;
+* :func:`best_design` -- the best cell of a sweep under upper-bound constraints;
 * :func:`optimize` -- the best design within bounds under metric constraints (:mod:`scipy.optimize`);
 * :func:`monte_carlo` -- metrics over random-road realisations and parameter scatter.
 
@@ -10,6 +11,7 @@ callables (:class:`Metric`); executors are described in
 :mod:`suspension_ss.sweeps.executors`.
 """
 
+from .best import BestDesign, best_design
 from .core import sweep
 from .errors import MetricError, ModalRatioWarning, SweepError
 from .metrics import METRICS, Metric
@@ -19,6 +21,8 @@ from .pareto import pareto_front
 
 __all__ = [
     "sweep",
+    "best_design",
+    "BestDesign",
     "pareto_front",
     "optimize",
     "OptimizationResult",
