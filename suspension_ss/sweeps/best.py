@@ -117,7 +117,10 @@ def _bound(name, value, units: str) -> float:
         value = parse_quantity(value, label)
     if hasattr(value, "m_as"):
         try:
-            value = float(value.m_as(units or ""))
+            if not units and ":" in name:  # a generic "rms:<output>" metric: the output's SI unit
+                value = float(value.to_base_units().magnitude)
+            else:
+                value = float(value.m_as(units or ""))
         except Exception as err:  # DimensionalityError, undefined unit
             raise UnitError(f"{label}={value} does not convert to the metric's unit {units!r} ({err})") from None
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
@@ -163,7 +166,9 @@ def best_design(ds: xr.Dataset, objective: str = "a_w", constraints: Mapping | N
     constraints : mapping of str to float, quantity or str, optional
         Metric name to its **upper bound**, in the metric's unit (its ``units``
         attribute), e.g. ``{"tire_load_rms": 0.1, "rms:stroke": 0.01}``; a
-        quantity or a string with units (``"1 in"``) is converted to it.
+        quantity or a string with units (``"1 in"``) is converted to it (for a
+        generic ``"rms:<output>"``/``"peak:<output>"`` metric, to SI base units:
+        the output's unit).
     reduce : {None, "max"}
         For metrics with a value per location (``axle``, ``corner``): ``None``
         (default) refuses them; ``"max"`` uses the worst location.

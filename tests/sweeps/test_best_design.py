@@ -91,6 +91,9 @@ def test_quantity_bound_is_converted():
     assert best.parameters == {"k": 2.0} and best.constraints == {"travel_peak": pytest.approx(0.0254, rel=1e-15)}
     with pytest.raises(ss.UnitError, match="travel_peak"):
         ss.best_design(data, "a_w", {"travel_peak": "1 s"})
+    generic = data.rename({"travel_peak": "rms:stroke"})  # a generic metric is in the output's SI unit
+    generic["rms:stroke"].attrs["units"] = ""
+    assert ss.best_design(generic, "a_w", {"rms:stroke": "1 in"}).constraints == {"rms:stroke": 0.0254}
 
 
 def test_per_axle_metric():
