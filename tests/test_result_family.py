@@ -17,7 +17,8 @@ from suspension_ss.solvers.limits import Excursion
 
 RESULT_TYPES = [ss.SpectralResponse, iso2631.ComfortResult, ss.RoadHolding, LimitExceedance, ss.WorkingSpace,
                 Excursion, FourierSeries, PeriodicResponse, FrequencyResponse, ss.ModalError, Figure9,
-                ss.Exceedance, ss.OptimizationResult, ss.MonteCarloResult, ss.ScenarioResult, ResultTable]
+                ss.Exceedance, ss.OptimizationResult, ss.MonteCarloResult, ss.ScenarioResult, ResultTable,
+                ss.TransmissibilityPeaks, ss.BestDesign]
 
 
 @pytest.mark.parametrize("cls", RESULT_TYPES, ids=lambda c: c.__name__)

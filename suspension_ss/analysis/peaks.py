@@ -38,12 +38,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import xarray as xr
+
 import numpy as np
 from scipy.optimize import minimize_scalar
 
+from .._xarray import ResultMixin
 from ..errors import InvalidParameterError
 from ..models.protocol import is_single_model, resolve_model
-from ..solvers.frequency import default_signals, transmissibility
+from ..solvers.frequency import default_signals, ratio_unit, transmissibility
 
 __all__ = ["TransmissibilityPeaks", "transmissibility_peaks", "GRID_POINTS", "XTOL", "FD_STEP"]
 
@@ -62,8 +65,8 @@ FD_STEP = 1e-5
 BAND = 100.0
 
 
-@dataclass(frozen=True)
-class TransmissibilityPeaks:
+@dataclass(frozen=True, eq=False)
+class TransmissibilityPeaks(ResultMixin):
     """The resonance peak of each mode on one output per one input.
 
     Attributes
@@ -79,6 +82,8 @@ class TransmissibilityPeaks:
         The natural frequency each search started from (Hz), same shape.
     output, input : str
         The signals.
+    units : str
+        The unit of :attr:`magnitude` (``"-"`` for m/m, ``"N/m"`` for a tire force over the road).
     """
 
     frequency: np.ndarray
@@ -86,6 +91,25 @@ class TransmissibilityPeaks:
     natural_frequency: np.ndarray
     output: str
     input: str
+    units: str = ""
+
+    def to_xarray(self) -> xr.Dataset:
+        """The peaks as an :class:`xarray.Dataset` over ``(design,) mode``, with units.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``frequency`` and ``natural_frequency`` (Hz) and ``magnitude``, dims
+            ``("mode",)`` for one model, ``("design", "mode")`` for a stack.
+        """
+        dims = ("design", "mode") if self.frequency.ndim == 2 else ("mode",)
+        coords = {"mode": ("mode", np.arange(self.frequency.shape[-1]), {"units": ""})}
+        if len(dims) == 2:
+            coords["design"] = ("design", np.arange(self.frequency.shape[0]), {"units": ""})
+        data = {"frequency": (dims, self.frequency, {"units": "Hz"}),
+                "magnitude": (dims, self.magnitude, {"units": self.units}),
+                "natural_frequency": (dims, self.natural_frequency, {"units": "Hz"})}
+        return xr.Dataset(data, coords=coords, attrs={"output": self.output, "input": self.input})
 
     @property
     def has_peak(self) -> np.ndarray:
@@ -193,4 +217,4 @@ def transmissibility_peaks(model, output: str | None = None, input: str | None =
         freq, mag, nat = freq[0], mag[0], nat[0]
     if freq.size == 0:
         raise InvalidParameterError("model has no modes: transmissibility_peaks needs at least one degree of freedom")
-    return TransmissibilityPeaks(freq, mag, nat, output, drive)
+    return TransmissibilityPeaks(freq, mag, nat, output, drive, ratio_unit(model.system, output, drive))

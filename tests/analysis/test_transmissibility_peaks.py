@@ -107,3 +107,11 @@ def test_stack_has_design_axis_first():
 def test_unknown_output_is_a_typed_error():
     with pytest.raises(ss.InvalidParameterError, match="nope"):
         ss.transmissibility_peaks(ss.QuarterCar.mini_baja().modal(), output="nope")
+
+
+def test_to_xarray_has_units_and_design_first():
+    car = ss.QuarterCar.mini_baja()
+    ds = ss.transmissibility_peaks(ss.stack([car.modal(0.2), car.modal(0.3)]), "body").to_xarray()
+    assert ds["frequency"].dims == ("design", "mode") and ds["frequency"].attrs["units"] == "Hz"
+    assert ds["magnitude"].attrs["units"] == "-"  # m/m, written "-" as on the axis labels
+    assert ss.transmissibility_peaks(car.modal(), "tire_force").to_xarray()["magnitude"].attrs["units"] == "N/m"
