@@ -23,11 +23,11 @@ Besides the named metrics, two **generic metrics** exist for any output of the
 system, named ``"<kind>:<output>"`` (the dataset variable keeps that name):
 
 =================  ===============  ==========================================================================
-name               domains          value (in the output's SI unit, :meth:`MechanicalSystem.output_unit`)
+name               domains          value (in the output's SI unit, :meth:`~suspension_ss.MechanicalSystem.output_unit`)
 =================  ===============  ==========================================================================
-``"rms:<out>"``    time, spectral   time: :meth:`SimulationResponse.rms` (trapezoidal time average over the
-                                    record); spectral: :meth:`SpectralResponse.rms` (the PSD's integral)
-``"peak:<out>"``   time             ``|value|`` of :meth:`SimulationResponse.peak`, the largest magnitude
+``"rms:<out>"``    time, spectral   time: :meth:`~suspension_ss.SimulationResponse.rms` (trapezoidal average over the
+                                    record); spectral: :meth:`~suspension_ss.SpectralResponse.rms` (from the PSD)
+``"peak:<out>"``   time             ``|value|`` of :meth:`~suspension_ss.SimulationResponse.peak`, the largest magnitude
 =================  ===============  ==========================================================================
 
 e.g. ``"rms:stroke"``, ``"peak:body_accel"``, ``"rms:tire_force"`` (newtons, not
