@@ -23,6 +23,7 @@ from . import plots
 from .analysis import iso2631
 from .analysis.fourier import FourierSeries, fourier_series
 from .analysis.modal_error import ModalError, modal_error
+from .analysis.peaks import TransmissibilityPeaks, transmissibility_peaks
 from .analysis.periodic import bump_passing_frequency, periodic_response
 from .analysis.ride import RoadHolding, WorkingSpace, road_holding, working_space
 from .analysis.spectral import SpectralResponse, spectral_response
@@ -39,6 +40,8 @@ from .solvers import OutputChunk, frequency_response, modal_frf, simulate, strea
 from .solvers.frequency import road_delays
 from .solvers.pade import PadeRoadModel, pade_road_model
 from .sweeps import (
+    BestDesign,
+    best_design,
     MetricError,
     MonteCarloResult,
     OptimizationResult,
@@ -60,6 +63,8 @@ __all__ = [
     "plots",
     "sweep",
     "pareto_front",
+    "best_design",
+    "BestDesign",
     "optimize",
     "monte_carlo",
     "SweepError",
@@ -96,6 +101,8 @@ __all__ = [
     "frequency_response",
     "modal_frf",
     "transmissibility",
+    "transmissibility_peaks",
+    "TransmissibilityPeaks",
     "road_delays",
     "pade_road_model",
     "PadeRoadModel",

@@ -35,6 +35,23 @@ static load), ``tire_force_*`` is in newtons.  ``lift_off_time``, the former
 name of ``tire_airborne_time``, still works with a :class:`FutureWarning`
 (:data:`RENAMED_METRICS`).
 
+Besides the named metrics, two **generic metrics** exist for any output of the
+system, named ``"<kind>:<output>"`` (the dataset variable keeps that name):
+
+=================  ===============  ==========================================================================
+name               domains          value (in the output's SI unit, :meth:`~suspension_ss.MechanicalSystem.output_unit`)
+=================  ===============  ==========================================================================
+``"rms:<out>"``    time, spectral   time: :meth:`~suspension_ss.SimulationResponse.rms` (trapezoidal average over the
+                                    record); spectral: :meth:`~suspension_ss.SpectralResponse.rms` (from the PSD)
+``"peak:<out>"``   time             ``|value|`` of :meth:`~suspension_ss.SimulationResponse.peak`, the largest magnitude
+=================  ===============  ==========================================================================
+
+e.g. ``"rms:stroke"``, ``"peak:body_accel"``, ``"rms:tire_force"`` (newtons, not
+the ratio ``tire_load_rms``).  ``"peak:<out>"`` with ``domain="spectral"`` is
+refused (:class:`~suspension_ss.InvalidParameterError`): a spectrum has no
+peak in time.  Their ``units`` attribute is ``""``: the unit is the output's,
+named in the variable's ``long_name``.
+
 The comfort output is the one the vehicle declares (the quarter car's body
 acceleration, the half car's acceleration at the seat).  Where a vehicle
 declares a role on several outputs with locations -- the half car's tire forces
@@ -91,6 +108,8 @@ __all__ = [
     "needed_outputs",
     "check_outputs",
     "static_loads",
+    "GENERIC_KINDS",
+    "generic_metric",
 ]
 
 #: Designs weighted together by the ISO 2631 filter (small blocks stay in cache; the values do not change).
@@ -141,7 +160,7 @@ class Metric:
 
     def __post_init__(self) -> None:
         """Validate the name and the function; store the outputs as a tuple."""
-        if not isinstance(self.name, str) or not self.name.isidentifier():
+        if not isinstance(self.name, str) or not (self.name.isidentifier() or _is_generic_name(self.name)):
             raise ParameterTypeError(
                 f"Metric name={describe(self.name)}: expected an identifier, e.g. 'peak_accel'"
             )
@@ -443,6 +462,63 @@ def _caller_level() -> int:
 
 #: Former metric names, still accepted with a :class:`FutureWarning`: old name -> new name.
 RENAMED_METRICS: Mapping[str, str] = {"lift_off_time": "tire_airborne_time"}
+# ------------------------------------------------------------------ generic metrics of any output
+#: The kinds of generic metric, ``"<kind>:<output>"``, and whether each has a spectral form.
+GENERIC_KINDS = {"rms": True, "peak": False}
+
+
+def _is_generic_name(name: str) -> bool:
+    """Whether *name* reads ``"<kind>:<output>"`` with a known kind and an identifier output."""
+    kind, sep, output = name.partition(":")
+    return bool(sep) and kind in GENERIC_KINDS and output.isidentifier()
+
+
+def _rms_time(output):
+    def rms(response, stack, cache):
+        return np.atleast_1d(response.rms(output))
+    return rms
+
+
+def _rms_spectral(output):
+    def rms(response, stack, cache):
+        return np.atleast_1d(response.rms(output))
+    return rms
+
+
+def _peak_time(output):
+    def peak(response, stack, cache):
+        return np.atleast_1d(response.peak(output).magnitude)
+    return peak
+
+
+def generic_metric(name: str) -> Metric:
+    """The generic metric ``"rms:<output>"`` or ``"peak:<output>"`` (see the module).
+
+    Parameters
+    ----------
+    name : str
+        E.g. ``"rms:stroke"``, ``"peak:body_accel"``.
+
+    Returns
+    -------
+    Metric
+        Reading only *output*; ``outputs=(output,)``.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown kind or an output that is not an identifier.
+    """
+    kind, _, output = name.partition(":")
+    if kind not in GENERIC_KINDS or not output.isidentifier():
+        raise InvalidParameterError(
+            f"metrics names {name!r}, which is not a generic metric: write 'rms:<output>' or 'peak:<output>' "
+            "with an output of the system, e.g. 'rms:stroke', 'peak:body_accel'"
+        )
+    if kind == "rms":
+        return Metric(name, None, "", (output,), f"r.m.s. of output {output!r} (its SI unit)",
+                      _rms_time(output), _rms_spectral(output))
+    return Metric(name, None, "", (output,), f"peak |{output}| (its SI unit)", _peak_time(output))
 
 
 def _one(item, key=None) -> Metric:
@@ -455,9 +531,12 @@ def _one(item, key=None) -> Metric:
                       stacklevel=_caller_level())
         return _one(new, item if key is None else key)  # the dataset keeps the name the caller used
     if isinstance(item, str):
+        if ":" in item and item not in METRICS:
+            return _one(generic_metric(item), key)
         if item not in METRICS:
             raise InvalidParameterError(
                 f"metrics names {item!r}, which is not a known metric; the named metrics are {list(METRICS)}, "
+                "the generic ones 'rms:<output>' and 'peak:<output>', "
                 "or pass a callable f(response) -> array over designs"
             )
         return _one(METRICS[item], key)
@@ -516,6 +595,11 @@ def resolve_metrics(metrics, method: str) -> tuple[Metric, ...]:
     if method == "spectral":
         spectral = [n for n, m in METRICS.items() if m.spectral]
         for m in resolved:
+            if _is_generic_name(m.name) and not m.spectral:
+                raise InvalidParameterError(
+                    f"metric {m.name!r} is a peak in time, which a spectrum does not have: use domain='time', "
+                    f"or with domain='spectral' use 'rms:{m.name.partition(':')[2]}'"
+                )
             if not m.spectral:
                 raise InvalidParameterError(
                     f"metric {m.name!r} needs a time history: use domain='time', or with domain='spectral' "
