@@ -1,7 +1,11 @@
 """suspension_ss: vehicle suspension ride dynamics by linear modal analysis.
 
-The public names are re-exported here; importing the package has no side
-effects (no plotting style, no figure, no unit registry until first use).
+The public names are re-exported here, each imported on first use, so that
+``import suspension_ss`` is quick.  Importing the package has no side effects
+(no plotting style, no figure, no unit registry until first use) but one: unless
+``NUMBA_CACHE_DIR`` is set, it points numba's cache of compiled kernels at a
+per-user folder (see :mod:`suspension_ss._cache`), so that nothing is written
+into the installed package.
 
 The package is laid out in layers, each importing only from those below it:
 ``errors``/``units`` (0), ``core`` (unit-free numerics on stacks, 1), ``models``
@@ -9,7 +13,10 @@ and ``roads`` (2), ``results`` (3), ``vehicles`` and ``solvers`` (4),
 ``analysis`` (5), ``paper`` (6), ``plots`` (7) and ``cli`` (8).
 """
 
-from .errors import (
+import importlib
+
+from . import _cache
+from .errors import (  # pure Python: imported at once
     InvalidParameterError,
     LinearityWarning,
     MissingFileError,
@@ -19,38 +26,45 @@ from .errors import (
     TimeStepWarning,
     UnitError,
 )
-from . import plots
-from .analysis import iso2631
-from .analysis.fourier import FourierSeries, fourier_series
-from .analysis.modal_error import ModalError, modal_error
-from .analysis.periodic import bump_passing_frequency, periodic_response
-from .analysis.ride import RoadHolding, WorkingSpace, road_holding, working_space
-from .analysis.spectral import SpectralResponse, spectral_response
-from .analysis.worksheet import Worksheet, half_car_worksheet, modal_worksheet
-from .models.complex_modes import ComplexModes
-from .models import MechanicalSystem, ModalInput, ModalModel, Output, Rayleigh, RoadInput, Role, SignalRole
-from .models.protocol import DesignBatch
-from .models.stack import ModelStack, stack
-from .paper.figure9 import Exceedance, exceedance
-from .results import SimulationResponse
-from .roads import ISO8608Road, RoadProfile, paper_road
-from .scenarios import Scenario, ScenarioError, ScenarioResult
-from .solvers import OutputChunk, frequency_response, modal_frf, simulate, stream, transmissibility
-from .solvers.frequency import road_delays
-from .solvers.pade import PadeRoadModel, pade_road_model
-from .sweeps import (
-    MetricError,
-    MonteCarloResult,
-    OptimizationResult,
-    SweepError,
-    monte_carlo,
-    optimize,
-    pareto_front,
-    sweep,
-)
-from .units import to_si, unit_registry
-from .vehicles import HalfCar, Linkage, QuarterCar, wheel_rate_factor
-from .vehicles.half_car import OlleyReport
+
+_cache.configure()  # before anything imports numba: compiled kernels go to a user cache, not site-packages
+
+#: Where each public name lives, imported on first use (PEP 562): ``import suspension_ss`` stays light
+#: (``suspension-ss --version`` does not load numba, scipy or matplotlib) while ``ss.simulate``,
+#: ``dir(ss)`` and ``from suspension_ss import *`` see every name.  A module listed with no names is
+#: itself the public name (its last component).  A new public name: one entry here and one in
+#: ``__all__``; ``tests/packaging/test_lazy_import.py`` checks that the two agree and that every name
+#: resolves.
+_SOURCES = {
+    ".plots": (),
+    ".analysis.iso2631": (),
+    ".analysis.fourier": ("FourierSeries", "fourier_series"),
+    ".analysis.modal_error": ("ModalError", "modal_error"),
+    ".analysis.periodic": ("bump_passing_frequency", "periodic_response"),
+    ".analysis.ride": ("RoadHolding", "WorkingSpace", "road_holding", "working_space"),
+    ".analysis.spectral": ("SpectralResponse", "spectral_response"),
+    ".analysis.worksheet": ("Worksheet", "half_car_worksheet", "modal_worksheet"),
+    ".models.complex_modes": ("ComplexModes",),
+    ".models": ("MechanicalSystem", "ModalInput", "ModalModel", "Output", "Rayleigh", "RoadInput", "Role",
+                "SignalRole"),
+    ".models.protocol": ("DesignBatch",),
+    ".models.stack": ("ModelStack", "stack"),
+    ".paper.figure9": ("Exceedance", "exceedance"),
+    ".results": ("SimulationResponse",),
+    ".roads": ("ISO8608Road", "RoadProfile", "paper_road"),
+    ".scenarios": ("Scenario", "ScenarioError", "ScenarioResult"),
+    ".solvers": ("OutputChunk", "frequency_response", "modal_frf", "simulate", "stream", "transmissibility"),
+    ".solvers.frequency": ("road_delays",),
+    ".solvers.pade": ("PadeRoadModel", "pade_road_model"),
+    ".sweeps": ("MetricError", "MonteCarloResult", "OptimizationResult", "SweepError", "monte_carlo",
+                "optimize", "pareto_front", "sweep"),
+    ".units": ("to_si", "unit_registry"),
+    ".vehicles": ("HalfCar", "Linkage", "QuarterCar", "wheel_rate_factor"),
+    ".vehicles.half_car": ("OlleyReport",),
+}
+#: public name -> (module, attribute; None for the module itself)
+_WHERE = {name: (module, name) for module, names in _SOURCES.items() for name in names}
+_WHERE.update({module.rpartition(".")[2]: (module, None) for module, names in _SOURCES.items() if not names})
 
 __all__ = [
     "iso2631",
@@ -126,3 +140,18 @@ __all__ = [
 ]
 
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str):
+    """Import a public name on first use (PEP 562) and keep it in the module."""
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    module, attribute = _WHERE[name]
+    found = importlib.import_module(module, __name__)
+    value = found if attribute is None else getattr(found, attribute)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

@@ -259,7 +259,7 @@ def _run(args, parser, out) -> list[Path]:
     if args.command == "modes" and args.file is None:
         scenario = _car_scenario(args, parser)
         if not args.json:
-            print_worksheet(scenario.car, out)
+            print_worksheet(scenario.car, out, zeta=scenario.zeta)  # the modes' damping: --zeta if given
     else:
         scenario = Scenario.from_toml(args.file)
         if args.command != "run":
@@ -276,7 +276,7 @@ def _run(args, parser, out) -> list[Path]:
         written = [folder / name for name in files]
     if args.json:
         print(result.to_json(), end="", file=out)
-    elif not (args.command == "modes" and args.file is None):
+    else:  # after the worksheet of ``modes`` without a file too: the numbers --json prints
         print(_text_summary(result), file=out)
     return written
 

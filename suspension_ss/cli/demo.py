@@ -61,7 +61,7 @@ def _write(output_dir, figures: dict, force: bool) -> list[Path]:
     return [folder / name for name in figures]
 
 
-def _car_parameters(car) -> list[tuple[str, str]]:
+def _car_parameters(car, zeta=None) -> list[tuple[str, str]]:
     rows = [
         ("sprung mass m_s", f"{car.sprung_mass:.6g} kg"),
         ("unsprung mass m_u", f"{car.unsprung_mass:.6g} kg"),
@@ -80,7 +80,8 @@ def _car_parameters(car) -> list[tuple[str, str]]:
             ("shock angle theta", f"{link.shock_angle:.6g} rad"),
             ("wheel-rate factor", f"{link.rate_factor:.6g} = {rule}"),
         ]
-    rows.append(("modal damping ratios", "projected from the dampers" if car.zeta is None else f"{car.zeta}"))
+    zeta = car.zeta if zeta is None else tuple(zeta)
+    rows.append(("modal damping ratios", "projected from the dampers" if zeta is None else f"{zeta}"))
     return rows
 
 
@@ -146,7 +147,7 @@ def _figure9(car, out) -> dict:
     return {"figure9_time_response.png": _png(plot_figure9(data).figure)}
 
 
-def print_worksheet(car, out=None) -> None:
+def print_worksheet(car, out=None, *, zeta=None) -> None:
     """Print the modal worksheet of a car, with its parameters.
 
     Parameters
@@ -155,12 +156,15 @@ def print_worksheet(car, out=None) -> None:
         The car.
     out : file-like, optional
         Where to print; default standard output.
+    zeta : sequence of float, optional
+        Modal damping ratios, one per mode, replacing the car's (``modes --zeta``);
+        default the car's own (its ``zeta``, or its dampers projected on the modes).
     """
     out = out or sys.stdout
     if isinstance(car, HalfCar):
         print(half_car_worksheet(car), file=out)
     else:
-        print(modal_worksheet(car.modal(), parameters=_car_parameters(car)), file=out)
+        print(modal_worksheet(car.modal(zeta), parameters=_car_parameters(car, zeta)), file=out)
 
 
 def run_half(output_dir=DEFAULT_OUTPUT, out=None, *, speed="10 mph", tires: bool = True,

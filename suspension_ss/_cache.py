@@ -1,0 +1,125 @@
+"""Where numba keeps the package's compiled kernels: a per-user cache folder, never the installed package.
+
+The kernels in :mod:`suspension_ss.core` (and the ISO 2631 filter) are compiled
+with ``numba.njit(cache=True)``.  By default numba writes those caches
+(``*.nbi``, ``*.nbc``) into ``__pycache__`` next to the source, that is inside
+``site-packages`` after a regular install.  ``pip uninstall`` does not know
+these files, so the folder ``site-packages/suspension_ss`` outlives the
+uninstall, and after ``pip install .`` then ``pip install -e .`` the leftover
+folder shadows the editable install as an empty namespace package
+(``cannot import name 'iso2631' ... (unknown location)``).
+
+:func:`configure` therefore points numba's ``NUMBA_CACHE_DIR`` at a per-user
+cache folder before numba is first imported (``suspension_ss/__init__.py``
+calls it first thing):
+
+- ``NUMBA_CACHE_DIR`` already set by the user is respected, whatever it says;
+- otherwise :func:`user_cache_dir`, i.e. ``$XDG_CACHE_HOME/suspension_ss/numba``
+  (``~/.cache/suspension_ss/numba`` without ``XDG_CACHE_HOME``; under
+  ``%LOCALAPPDATA%`` on Windows, ``~/Library/Caches`` on macOS);
+- if that folder cannot be created or written (a read-only home, a sandbox),
+  a folder under the system's temporary directory; if neither is writable,
+  nothing is set and numba keeps its own rules (which fall back to its
+  user-wide cache when the package folder is read-only, and compile without a
+  cache otherwise).
+
+numba names each cached module's sub-folder after the source file's folder and
+a hash of its full path, and keys each entry on the source's content, numba's
+version and the Python version, so one cache folder serves any number of
+installs and versions side by side.  Deleting the folder is always safe: the
+kernels are compiled again on first use.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+__all__ = ["ENV", "configure", "user_cache_dir"]
+
+#: numba's environment variable for the cache folder.
+ENV = "NUMBA_CACHE_DIR"
+
+
+def user_cache_dir(environ=None) -> Path:
+    """The per-user folder for the compiled kernels.
+
+    Parameters
+    ----------
+    environ : mapping, optional
+        The environment to read (default ``os.environ``).
+
+    Returns
+    -------
+    Path
+        ``$XDG_CACHE_HOME/suspension_ss/numba``, or ``~/.cache/suspension_ss/numba``
+        when ``XDG_CACHE_HOME`` is unset or not absolute (the XDG rule); under
+        ``%LOCALAPPDATA%`` on Windows and ``~/Library/Caches`` on macOS.
+    """
+    environ = os.environ if environ is None else environ
+    if sys.platform == "win32" and environ.get("LOCALAPPDATA"):
+        base = Path(environ["LOCALAPPDATA"])
+    elif sys.platform == "darwin":
+        base = Path.home() / "Library" / "Caches"
+    else:
+        xdg = environ.get("XDG_CACHE_HOME", "")
+        base = Path(xdg) if os.path.isabs(xdg) else Path.home() / ".cache"
+    return base / "suspension_ss" / "numba"
+
+
+def _writable(folder: Path) -> bool:
+    """Whether *folder* exists (created if needed) and a file can be written in it."""
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        tempfile.TemporaryFile(dir=folder).close()
+    except (OSError, RuntimeError):  # RuntimeError: Path.home() without a home
+        return False
+    return True
+
+
+def _candidates(environ):
+    try:
+        yield user_cache_dir(environ)
+    except RuntimeError:  # no home folder to be found
+        pass
+    user = environ.get("USER") or environ.get("USERNAME") or str(getattr(os, "getuid", lambda: "")())
+    yield Path(tempfile.gettempdir()) / f"suspension_ss-{user}" / "numba"
+
+
+def configure(environ=None) -> str | None:
+    """Point numba's kernel cache at a per-user folder, unless the user chose one.
+
+    Parameters
+    ----------
+    environ : mutable mapping, optional
+        The environment to read and set (default ``os.environ``).
+
+    Returns
+    -------
+    str or None
+        The cache folder in force: the user's ``NUMBA_CACHE_DIR`` if set, else
+        the first writable of :func:`user_cache_dir` and a folder in the
+        temporary directory; ``None`` if neither is writable (numba's own rules
+        then apply).
+
+    Notes
+    -----
+    Called by ``suspension_ss/__init__.py`` before anything imports numba.  If
+    numba was imported earlier, its configuration is reloaded (numba's own
+    ``reload_config``, which its compiler calls anyway) so that the kernels,
+    whose cache locations are fixed when their modules are imported, still
+    use the folder.
+    """
+    environ = os.environ if environ is None else environ
+    if environ.get(ENV):
+        return environ[ENV]
+    for folder in _candidates(environ):
+        if _writable(folder):
+            environ[ENV] = str(folder)
+            config = sys.modules.get("numba.core.config")
+            if config is not None and environ is os.environ:
+                config.reload_config()  # numba already imported by the user: read the variable now
+            return str(folder)
+    return None
