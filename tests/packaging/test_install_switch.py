@@ -133,8 +133,9 @@ def _check_install(venv, step: str, expected_root: Path) -> dict:
 
 @pytest.mark.slow
 def test_regular_editable_regular(venv):
-    # measured on a loaded 2-core machine: about 40-60 s in all (three pip runs of about 3 s, three demos
-    # of 8-20 s: the kernels are compiled once per install location, then read from the user cache)
+    # about 2 minutes on a loaded 2-core machine (measured 118 s): each pip run about 4 s; each step's
+    # import + simulate 12-23 s (the kernels compile once per install location, the regular install's
+    # second life reads them from the user cache) and its demo 13-19 s, most of both importing the stack
     pip = [str(venv["python"]), "-m", "pip", "install", "--no-deps", "--no-build-isolation", "--no-index"]
     steps = (("regular", [*pip, str(venv["source"])], venv["purelib"]),
              ("editable", [*pip, "-e", str(venv["source"])], venv["source"]),
