@@ -14,6 +14,7 @@ and ``roads`` (2), ``results`` (3), ``vehicles`` and ``solvers`` (4),
 """
 
 import importlib
+import importlib.util
 
 from . import _cache
 from .errors import (  # pure Python: imported at once
@@ -143,10 +144,13 @@ __version__ = "0.1.0"
 
 
 def __getattr__(name: str):
-    """Import a public name on first use (PEP 562) and keep it in the module."""
-    if name not in _WHERE:
+    """Import a public name, or a subpackage (``ss.roads``), on first use (PEP 562) and keep it."""
+    if name in _WHERE:
+        module, attribute = _WHERE[name]
+    elif not name.startswith("_") and importlib.util.find_spec(f"{__name__}.{name}") is not None:
+        module, attribute = f".{name}", None  # a subpackage, as ``ss.roads`` or ``ss.solvers``
+    else:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    module, attribute = _WHERE[name]
     found = importlib.import_module(module, __name__)
     value = found if attribute is None else getattr(found, attribute)
     globals()[name] = value

@@ -37,6 +37,16 @@ def test_star_import_sees_every_name():
     assert set(suspension_ss.__all__) <= set(namespace)
 
 
+def test_subpackages_resolve_as_attributes():
+    # as when the package imported everything at once: ``ss.roads.SineBumpTrain`` (the README) works cold
+    code = ("import suspension_ss as ss; print(ss.roads.SineBumpTrain.__name__, ss.solvers.__name__, "
+            "ss.vehicles.quarter_car.__name__)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["SineBumpTrain", "suspension_ss.solvers",
+                                   "suspension_ss.vehicles.quarter_car"]
+
+
 def test_unknown_name_is_an_attribute_error():
     try:
         suspension_ss.no_such_name  # noqa: B018
