@@ -133,7 +133,7 @@ def _check_install(venv, step: str, expected_root: Path) -> dict:
 
 @pytest.mark.slow
 def test_regular_editable_regular(venv):
-    # about 2 minutes on a loaded 2-core machine (measured 118 s): each pip run about 4 s; each step's
+    # 40 s on a quiet 2-core machine, 2 min loaded (measured 118 s at load 3-9): each pip run 2-4 s; each step's
     # import + simulate 12-23 s (the kernels compile once per install location, the regular install's
     # second life reads them from the user cache) and its demo 13-19 s, most of both importing the stack
     pip = [str(venv["python"]), "-m", "pip", "install", "--no-deps", "--no-build-isolation", "--no-index"]
