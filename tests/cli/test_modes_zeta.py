@@ -41,7 +41,7 @@ def test_text_shows_the_zeta_given(capsys):
     assert _worksheet_zeta(text) == [0.3, 0.3]
     assert re.search(r"modal damping ratios\s+\(0\.3, 0\.3\)", text)
     scalars = _summary(text)
-    assert scalars["mode_1_damping_ratio"] == scalars["mode_2_damping_ratio"] == 0.3
+    assert scalars["mode_1_complex_damping_ratio"] == scalars["mode_2_complex_damping_ratio"] == 0.3
 
 
 def test_text_agrees_with_json(capsys):
@@ -52,7 +52,7 @@ def test_text_agrees_with_json(capsys):
         for key, value in text.items():
             # the text prints 6 significant digits (%.6g): a relative rounding error of at most 5e-6
             assert math.isclose(value, data[key]["value"], rel_tol=5e-6), key
-        ratios = [data[f"mode_{i}_damping_ratio"]["value"] for i in (1, 2)]
+        ratios = [data[f"mode_{i}_complex_damping_ratio"]["value"] for i in (1, 2)]
         assert ratios == [float(z) for z in (zeta * 2)[:2]]
 
 
@@ -61,5 +61,5 @@ def test_frequencies_against_the_closed_form(capsys):
     w = _closed_form_w()
     text = _summary(_modes(capsys, "0.3"))
     for i in (1, 2):
-        assert math.isclose(text[f"mode_{i}_natural_frequency"], w[i - 1], rel_tol=5e-6)
-        assert math.isclose(text[f"mode_{i}_frequency_hz"], w[i - 1] / (2 * math.pi), rel_tol=5e-6)
+        assert math.isclose(text[f"mode_{i}_undamped_natural_frequency_rad_s"], w[i - 1], rel_tol=5e-6)
+        assert math.isclose(text[f"mode_{i}_complex_natural_frequency_hz"], w[i - 1] / (2 * math.pi), rel_tol=5e-6)
