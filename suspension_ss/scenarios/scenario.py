@@ -19,7 +19,9 @@ import importlib.metadata
 import io
 import json
 import math
+import platform
 import re
+import sys
 import tomllib
 import warnings
 from collections.abc import Mapping
@@ -87,11 +89,48 @@ def _default_outputs(system, model: str) -> dict:
     return out
 
 
-def _version() -> str:
+def _version(distribution: str = "suspension_ss") -> str:
     try:
-        return importlib.metadata.version("suspension_ss")
+        return importlib.metadata.version(distribution)
     except importlib.metadata.PackageNotFoundError:  # pragma: no cover - not installed
         return "unknown"
+
+
+#: The distributions whose versions a result records (python-control's distribution is ``control``).
+VERSIONED = ("suspension_ss", "numpy", "scipy", "control")
+
+
+def versions() -> dict:
+    """The versions a result was computed with: the package, numpy, scipy, python-control, Python, the platform.
+
+    Returns
+    -------
+    dict of str to str
+        Keys ``"suspension_ss"``, ``"numpy"``, ``"scipy"``, ``"control"``,
+        ``"python"`` and ``"platform"`` (:func:`platform.platform`).
+    """
+    out = {name: _version(name) for name in VERSIONED}
+    out["python"] = platform.python_version()
+    out["platform"] = platform.platform()
+    return out
+
+
+def _with_unit(key, value):
+    """*value* (SI, as checked) written back with its SI unit, ``"0.001 s"``, when *key* is a quantity.
+
+    ``repr`` of the float keeps every digit, so reading it again gives the same float.
+    """
+    if key.kind == "quantity":
+        unit = DIMENSIONS.get(key.dimension, "")
+        return f"{float(value)!r} {unit}" if unit else float(value)
+    if key.kind in ("numbers", "quantities") and isinstance(value, (tuple, list)):
+        return [float(v) for v in value]
+    return value
+
+
+def _resolved(table, values: Mapping) -> dict:
+    """The checked *values* of a scenario *table*, each with its unit, in the file's own format."""
+    return {k: _with_unit(table.keys[k], v) for k, v in values.items() if v is not None}
 
 
 @dataclass(frozen=True)
@@ -242,6 +281,10 @@ class ScenarioResult(ResultMixin):
         Every warning the analyses raised (a tire lifting off, a coarse step, ...),
         deduplicated, in the order first raised; also in :meth:`summary` under
         ``"warnings"``.
+
+    versions : Mapping of str to str
+        The versions it was computed with (:func:`versions`: the package,
+        numpy, scipy, python-control, Python and the platform).
     """
 
     scenario: Any
@@ -252,18 +295,46 @@ class ScenarioResult(ResultMixin):
     model: Any
     version: str
     warnings: tuple = ()
+    versions: Mapping = field(default_factory=dict)
 
     def summary(self) -> dict:
-        """Every scalar with its unit, the labels, the version and the scenario's hash, for JSON.
+        """Everything needed to read the results and to run the study again, for JSON.
 
         Returns
         -------
         dict
+            ``"suspension_ss_version"``; ``"versions"`` (the package, numpy,
+            scipy, control, python, platform); ``"scenario"``: its name, the
+            file as an absolute ``"path"`` (``None`` for a mapping) with its
+            ``"file"`` name and the ``"sha256"`` of its bytes, the analyses;
+            ``"inputs"``: every input resolved (:attr:`Scenario.inputs`: the
+            car's parameters with units, the damping, the road with its seed,
+            the run's speed, duration and ``dt``, the outputs, the sweep), which
+            :meth:`Scenario.from_summary` reads back; ``"road"``: the road
+            object built and, for a CSV road, the data file's sha256;
+            ``"grid"``: the time grid (``dt``, samples) and the frequency grid
+            of the transmissibility; then ``"scalars"`` (value, unit,
+            description), ``"labels"``, ``"tables"`` and ``"warnings"``.
         """
+        sc = self.scenario
+        road = {"type": sc.inputs.get("road", {}).get("type"), "object": repr(sc.road),
+                "seed": getattr(sc.road, "seed", None)}
+        if road["type"] == "csv":
+            road["sha256"] = _file_sha256(sc.inputs["road"]["path"])
+        o = sc.outputs
+        grid = {"time": {"start": float(sc.t[0]), "dt": float(sc.t[1] - sc.t[0]) if len(sc.t) > 1 else None,
+                         "samples": int(len(sc.t)), "end": float(sc.t[-1]), "unit": "s"},
+                "frequency": {"f_min": float(o["f_min"]), "f_max": float(o["f_max"]), "points": int(o["n_f"]),
+                              "spacing": "logarithmic", "unit": "Hz"}}
         return {
             "suspension_ss_version": self.version,
-            "scenario": {"name": self.scenario.name, "path": self.scenario.path,
-                         "sha256": self.scenario.sha256, "analyses": list(self.scenario.analyses)},
+            "versions": dict(self.versions),
+            "scenario": {"name": sc.name, "path": sc.absolute_path,
+                         "file": Path(sc.absolute_path).name if sc.absolute_path else None,
+                         "sha256": sc.sha256, "analyses": list(sc.analyses)},
+            "inputs": _jsonable(sc.inputs),
+            "road": road,
+            "grid": grid,
             "scalars": {k: {"value": s.value, "unit": s.unit, "description": s.description}
                         for k, s in self.scalars.items()},
             "labels": dict(self.labels),
@@ -304,6 +375,15 @@ class ScenarioResult(ResultMixin):
         str
         """
         return json.dumps(_strict_json(self.summary()), indent=2, allow_nan=False) + "\n"
+
+
+def _jsonable(value):
+    """*value* with mappings as dicts and tuples as lists (what JSON writes and reads back)."""
+    if isinstance(value, Mapping):
+        return {k: _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    return value
 
 
 def _strict_json(value):
@@ -371,11 +451,20 @@ class Scenario:
     sweep : Mapping or None
         The ``[sweep]`` settings.
     path : str
-        The file read (``"<dict>"`` for a mapping).
+        The file read, as given (``"<dict>"`` for a mapping).
     sha256 : str
         Hash of the file's bytes (of the canonical JSON of a mapping).
     data : Mapping
         The raw tables, as read.
+    absolute_path : str or None
+        The file read, as an absolute path (``None`` for a mapping).
+    inputs : Mapping
+        Every input resolved, in the file's own format (tables ``vehicle``,
+        ``damping``, ``road``, ``run``, ``outputs``, ``sweep``; every quantity a
+        string with its SI unit, every default filled in, an ISO 8608 road's
+        seed and a CSV road's absolute path written out):
+        ``Scenario.from_dict(scenario.inputs)`` builds the same study, and
+        ``summary.json`` records it under ``"inputs"``.
     """
 
     name: str
@@ -393,6 +482,8 @@ class Scenario:
     path: str = "<dict>"
     sha256: str = ""
     data: Mapping = field(default_factory=dict, repr=False)
+    absolute_path: str | None = None
+    inputs: Mapping = field(default_factory=dict, repr=False)
 
     # ---------------------------------------------------------- readers
     @classmethod
@@ -438,7 +529,7 @@ class Scenario:
         except RecursionError:
             raise ScenarioSyntaxError("malformed TOML: nested too deeply", shown) from None
         return cls._from_tables(data, Location(shown, text), hashlib.sha256(raw).hexdigest(),
-                                Path(path).resolve().parent)
+                                Path(path).resolve().parent, str(Path(path).resolve()))
 
     @classmethod
     def from_dict(cls, data: Mapping, *, base_dir=".", source: str = "<dict>") -> Scenario:
@@ -472,7 +563,44 @@ class Scenario:
         return cls._from_tables(data, Location(source), hashlib.sha256(canonical).hexdigest(), Path(base_dir))
 
     @classmethod
-    def _from_tables(cls, data: Mapping, where: Location, digest: str, base_dir: Path) -> Scenario:
+    def from_summary(cls, summary) -> Scenario:
+        """The study a ``summary.json`` records, rebuilt from its ``"inputs"`` alone.
+
+        Parameters
+        ----------
+        summary : Mapping or str or path-like
+            :meth:`ScenarioResult.summary` (or its JSON), or the path of a
+            ``summary.json``.
+
+        Returns
+        -------
+        Scenario
+            ``Scenario.from_summary(result.summary()).run()`` computes the same
+            numbers (the same floats, on the same versions and platform).
+
+        Raises
+        ------
+        ScenarioError
+            When the summary has no ``"inputs"`` (written before they were
+            recorded), or the inputs do not make a scenario.
+        """
+        source = "<summary>"
+        if not isinstance(summary, Mapping):
+            source = str(summary)
+            try:
+                summary = json.loads(Path(summary).read_text(encoding="utf-8"))
+            except (OSError, ValueError) as err:
+                raise ScenarioSyntaxError(f"cannot read the summary ({err.__class__.__name__}: "
+                                          f"{getattr(err, 'strerror', None) or err})", source) from None
+        inputs = summary.get("inputs") if isinstance(summary, Mapping) else None
+        if not isinstance(inputs, Mapping):
+            raise ScenarioKeyError("the summary has no 'inputs' table: write it again with this version "
+                                   "(suspension-ss run FILE -o DIR)", source, None, "inputs")
+        return cls.from_dict(inputs, source=source)
+
+    @classmethod
+    def _from_tables(cls, data: Mapping, where: Location, digest: str, base_dir: Path,
+                     absolute_path: str | None = None) -> Scenario:
         for key, value in data.items():
             line = where.line("", str(key)) or where.line(str(key))
             if key not in spec.TOP_LEVEL:
@@ -505,6 +633,7 @@ class Scenario:
         t = np.arange(n_t) * dt
         t.setflags(write=False)
         road = _road(data["road"], where, speed, base_dir)
+        road_values = _road_inputs(data["road"], road, where, speed, base_dir)
         model = data["vehicle"].get("model")
         outputs = {**_default_outputs(car.system(), model), "input": "road", "f_min": 0.1, "f_max": 100.0,
                    "n_f": 500, "weighting": "Wk"}
@@ -548,7 +677,10 @@ class Scenario:
         return cls(name=data.get("name", where.path), description=data.get("description", ""), car=car,
                    model_kind="physical" if physical else "modal", zeta=zeta, road=road, speed=float(speed), t=t,
                    method=run.get("method", "recursive"), analyses=ordered, outputs=MappingProxyType(outputs),
-                   sweep=sweep_table, path=where.path, sha256=digest, data=data)
+                   sweep=sweep_table, path=where.path, sha256=digest, data=data,
+                   absolute_path=absolute_path,
+                   inputs=_inputs(data.get("name", where.path), data, car, damping, road_values, run, speed, duration, dt, outputs, sweep_table,
+                                  ordered))
 
     # ------------------------------------------------------------ models
     def model(self):
@@ -621,7 +753,7 @@ class Scenario:
         for w, category in recorded.items():  # raised again, once each, to the caller: recorded, never silenced
             warnings.warn(w.message, category, stacklevel=2)
         return ScenarioResult(self, MappingProxyType(scalars), MappingProxyType(labels), MappingProxyType(tables),
-                              response, model, _version(), tuple(recorded))
+                              response, model, _version(), tuple(recorded), MappingProxyType(versions()))
 
     def _modes(self, model, response, scalars, labels, tables):
         modal = self.car.modal(self.zeta)
@@ -715,6 +847,53 @@ def _table(name, kind, columns, units, cols) -> ResultTable:
     data = np.column_stack([np.asarray(c, float) for c in cols])
     data.setflags(write=False)
     return ResultTable(name, kind, tuple(columns), tuple(units), data)
+
+
+def _road_inputs(data: Mapping, road, where: Location, speed: float, base_dir: Path) -> dict:
+    """The ``[road]`` table resolved: checked values with units, an ISO 8608 seed and a CSV's absolute path."""
+    kind = data["type"]
+    values = check_table(spec.ROAD_TYPES[kind], data, where)
+    out = _resolved(spec.ROAD_TYPES[kind], values)
+    if kind == "paper":
+        out.setdefault("speed", _with_unit(spec.ROADS["paper"]["speed"], speed))
+        out.setdefault("duration", "4.0 s")
+    elif kind == "iso8608":
+        keys = spec.ROADS["iso8608"]
+        out.setdefault("seed", 0)
+        for key in ("length", "n_min", "n_max", "waviness"):  # the road's defaults, written out
+            out.setdefault(key, _with_unit(keys[key], getattr(road, key)))
+    elif kind == "csv":
+        path = Path(values["path"])
+        out["path"] = str((path if path.is_absolute() else base_dir / path).resolve())
+    return out
+
+
+def _file_sha256(path: str) -> str | None:
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except OSError:  # pragma: no cover - read once already, to build the road
+        return None
+
+
+def _inputs(name, data, car, damping, road, run, speed, duration, dt, outputs, sweep_table, analyses) -> dict:
+    """Every input of a scenario resolved, in the file's own format (see :attr:`Scenario.inputs`)."""
+    out = {"name": name, "description": data.get("description", ""), "vehicle": car.to_dict()}
+    out["damping"] = ({"physical": True} if damping.get("physical") else
+                      {"zeta": [float(z) for z in np.atleast_1d(damping["zeta"])]} if "zeta" in damping else {})
+    out["road"] = road
+    out["run"] = {"speed": _with_unit(spec.RUN.keys["speed"], speed),
+                  "duration": _with_unit(spec.RUN.keys["duration"], duration),
+                  "dt": _with_unit(spec.RUN.keys["dt"], dt), "method": run.get("method", "recursive"),
+                  "analyses": list(analyses)}
+    out["outputs"] = _resolved(spec.OUTPUTS, {k: v for k, v in outputs.items() if k in spec.OUTPUTS.keys})
+    if sweep_table is not None:
+        item = spec.VEHICLES[car.to_dict()["model"]].keys[sweep_table["parameter"]]
+        out["sweep"] = {"parameter": sweep_table["parameter"],
+                        "values": [_with_unit(item, v) for v in sweep_table["values"]],
+                        "metrics": list(sweep_table["metrics"])}
+        if "method" in sweep_table:
+            out["sweep"]["method"] = sweep_table["method"]
+    return out
 
 
 def _located(err: SuspensionError, where: Location, table: str, keys) -> ScenarioError:
