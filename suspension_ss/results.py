@@ -15,6 +15,7 @@ import numpy as np
 import pandas
 import xarray as xr
 
+from ._html import card, esc, number, table
 from .errors import InvalidParameterError
 
 __all__ = ["SimulationResponse"]
@@ -125,6 +126,29 @@ class SimulationResponse(ct.TimeResponseData):
         self.input_signals = input_signals
         self.final_state = final_state
         self.output_units = None if output_units is None else tuple(output_units)
+
+    def _repr_html_(self) -> str:
+        """The notebook summary: the grid, the model's natural frequencies, each output's RMS and peak."""
+        units = dict(zip(self.output_labels, self.output_units or ()))
+        rows = []
+        for name in self.output_labels:
+            y = self.output(name)
+            rms = np.sqrt(np.mean(np.square(y), axis=-1))
+            peak = np.max(np.abs(y), axis=-1)
+            rows.append((esc(name), number(rms, units.get(name, "")), number(peak, units.get(name, ""))))
+        t = np.asarray(self.time)
+        grid = f"{len(t)} samples over {number(t[-1] - t[0], 's')}"
+        if self.dt is not None:
+            grid += f", dt = {number(self.dt, 's')}"
+        sections = [grid + (f", {self.n_designs} designs" if self.n_designs else "")
+                    + (f", method {esc(self.method)}" if self.method else "")]
+        hz = getattr(self.model, "natural_frequencies_hz", None)  # a single modal model's
+        if hz is None and self.model is not None and hasattr(self.model, "modal") and not self.n_designs:
+            hz = self.model.modal().natural_frequencies_hz
+        if hz is not None:
+            sections.append(f"natural frequencies: {number(hz, 'Hz')}")
+        sections.append(table(rows, ("output", "RMS", "peak |value|"), raw=True))
+        return card("SimulationResponse", *sections)
 
     @property
     def states(self):

@@ -19,6 +19,7 @@ import numpy as np
 import scipy.linalg
 
 from .. import _checks
+from .._html import card, esc, number, table
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
@@ -669,6 +670,19 @@ class MechanicalSystem:
     def __repr__(self) -> str:
         return (f"MechanicalSystem(name={self.name!r}, dof_names={self.dof_names}, "
                 f"road_inputs={self.road_names}, force_inputs={self.force_names})")
+
+    def _repr_html_(self) -> str:
+        """The notebook summary: the undamped modes and the full-state (complex) modes, the signals."""
+        undamped = self.modal()
+        cm = self.complex_modes()
+        rows = [(i + 1, number(f, "Hz"), number(fc, "Hz"), number(z))
+                for i, (f, fc, z) in enumerate(zip(undamped.natural_frequencies_hz, cm.natural_frequencies_hz,
+                                                   cm.damping_ratios))]
+        return card(f"MechanicalSystem {self.name}",
+                    table(rows, ("mode", "undamped frequency", "full-state frequency", "full-state damping ratio"),
+                          raw=True),
+                    f"degrees of freedom: {esc(', '.join(self.dof_names))}; roads: {esc(', '.join(self.road_names))}"
+                    f"; outputs: {esc(', '.join(self.output_names))}")
 
     # ------------------------------------------------------------------ names
     @property

@@ -20,6 +20,7 @@ from types import MappingProxyType
 import numpy as np
 
 from .._checks import MAX_DAMPING_RATIO, _finite_number, real_array
+from .._html import card, esc, number, table
 from .._quantity import is_quantity
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
@@ -231,6 +232,15 @@ class ModalModel:
         zeta = np.array2string(self.damping_ratios, precision=4)
         return (f"ModalModel(system={self.system.name!r}, natural_frequencies_hz={hz}, "
                 f"damping_ratios={zeta}, damping_source={self.damping_source!r})")
+
+    def _repr_html_(self) -> str:
+        """The notebook summary: one row per mode (frequency in Hz and rad/s, damping ratio), the signals."""
+        rows = [(i + 1, number(f, "Hz"), number(w, "rad/s"), number(z))
+                for i, (f, w, z) in enumerate(zip(self.natural_frequencies_hz, self.natural_frequencies,
+                                                  self.damping_ratios))]
+        return card(f"ModalModel of {self.system.name}",
+                    table(rows, ("mode", "natural frequency", "", "damping ratio"), raw=True),
+                    f"damping: {esc(self.damping_source)}; outputs: {esc(', '.join(self.output_names))}")
 
     # ----------------------------------------------------------- properties
     @property

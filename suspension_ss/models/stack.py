@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._html import card, number, table
 from ..core.form import OutputMatrices, SecondOrderForm, stack_forms, stack_outputs
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from .mechanical import MechanicalSystem
@@ -104,6 +105,16 @@ class ModelStack:
 
     def __repr__(self) -> str:
         return f"ModelStack(n_designs={self.n_designs}, kind={type(self.models[0]).__name__}, system={self.system.name!r})"
+
+    def _repr_html_(self) -> str:
+        """The notebook summary: one row per design, its natural frequencies (Hz) and damping ratios."""
+        rows = []
+        for i, model in enumerate(self.models):
+            modes = model if self.is_modal else model.complex_modes()
+            rows.append((i, number(modes.natural_frequencies_hz, "Hz"), number(modes.damping_ratios)))
+        what = "modal" if self.is_modal else "full-state"
+        return card(f"ModelStack of {self.n_designs} {type(self.models[0]).__name__} designs of {self.system.name}",
+                    table(rows, ("design", f"{what} natural frequencies", "damping ratios"), raw=True))
 
     @property
     def n_designs(self) -> int:

@@ -20,6 +20,7 @@ import numpy as np
 import scipy.optimize
 
 from .._checks import _finite_number, integer
+from .. import _html
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
 from ..models import STANDARD_GRAVITY
 from .fields import Field, _ratio_value, convert_fields, dict_value, table
@@ -229,6 +230,18 @@ class CarModel:
     #: The input plots and transmissibility use when none is named (``None``: the first input).
     default_input = None
 
+
+    def _repr_html_(self) -> str:
+        """The notebook summary: the parameters with their units, and the modes of :meth:`modal`."""
+        params = [(_html.esc(k), _html.esc(v) if isinstance(v, str) else _html.number(v))
+                  for k, v in self.to_dict().items() if k != "model" and v is not None]
+        modal = self.modal()
+        modes = [(i + 1, _html.number(f, "Hz"), _html.number(z)) for i, (f, z)
+                 in enumerate(zip(modal.natural_frequencies_hz, modal.damping_ratios))]
+        ratio = f"damping ratio ({_html.esc(modal.damping_source)})"
+        return _html.card(f"{type(self).__name__} {self.name}",
+                          _html.table(params, ("parameter", "value"), raw=True),
+                          _html.table(modes, ("mode", "natural frequency", ratio), raw=True))
 
     def system(self):
         """The :class:`MechanicalSystem` with the physical dampers.
