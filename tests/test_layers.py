@@ -16,9 +16,9 @@ import suspension_ss as ss
 PACKAGE = Path(__file__).resolve().parents[1] / "suspension_ss"
 
 LAYERS = {
-    "errors": 0, "units": 0, "_checks": 0, "_quantity": 0, "_xarray": 3,
+    "errors": 0, "units": 0, "_checks": 0, "_quantity": 0, "_html": 0, "_xarray": 3,
     "core": 1, "models": 2, "roads": 2, "results": 3, "vehicles": 4, "solvers": 4,
-    "analysis": 5, "paper": 6, "sweeps": 6, "scenarios": 6, "plots": 7, "cli": 8, "__init__": 9, "__main__": 9,
+    "analysis": 5, "paper": 6, "sweeps": 6, "scenarios": 6, "plots": 7, "report": 7, "cli": 8, "__init__": 9, "__main__": 9,
 }
 
 
@@ -57,6 +57,10 @@ def _imports(path: Path):
 #: The only function-local imports allowed, each saving real start-up time (see the function's docstring).
 LOCAL_IMPORTS = {("suspension_ss.sweeps.executors", "distributed")}
 
+#: The only imports against the layers, each deferred to the call (inside a method, never at import):
+#: ``ScenarioResult.to_html`` (layer 6) returns the report, which draws with the plots (layer 7).
+DEFERRED_UPWARD = {("suspension_ss.scenarios.scenario", "suspension_ss.report")}
+
 
 def _layer(module: str) -> int:
     parts = module.split(".")
@@ -78,6 +82,9 @@ def test_imports_flow_down_and_sit_at_the_top(path):
     me = _module_name(path)
     mine = _layer(me)
     for target, line, top in _imports(path):
+        if (me, target) in DEFERRED_UPWARD:
+            assert not top, f"{me}:{line} imports {target} at module level: defer it to the call"
+            continue
         assert top or (me, target) in LOCAL_IMPORTS, f"{me}:{line} imports {target} inside a function"
         if not target.startswith("suspension_ss"):
             continue
@@ -225,3 +232,16 @@ def test_no_output_name_literals_outside_the_vehicles():
                     and node.value in names and (rel, node.value) not in OUTPUT_NAME_KEYS):
                 found.append(f"{rel}:{node.lineno}: {node.value!r}")
     assert not found, "output names spelt outside suspension_ss/vehicles/ (ask for a Role):\n" + "\n".join(found)
+
+
+def test_the_report_sits_beside_the_plots_and_only_to_html_reaches_it():
+    """``report/`` is layer 7 with ``plots/``; below it, only ``ScenarioResult.to_html`` imports it, at the call."""
+    assert LAYERS["report"] == LAYERS["plots"] == 7 and LAYERS["_html"] == 0
+    upward = {(_module_name(p), t) for p in _files() for t, _, top in _imports(p)
+              if t.startswith("suspension_ss") and not top and _layer(t) > _layer(_module_name(p))}
+    assert upward == DEFERRED_UPWARD
+    # the report reads results, it does not import the scenarios (no cycle through the deferred import)
+    report = [t for p in (PACKAGE / "report").rglob("*.py") for t, _, _ in _imports(p)]
+    assert not [t for t in report if t.startswith("suspension_ss.scenarios")]
+    # and html helpers import nothing of the package (layer 0)
+    assert not [t for t, _, _ in _imports(PACKAGE / "_html.py") if t.startswith("suspension_ss")]

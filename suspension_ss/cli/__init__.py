@@ -119,6 +119,9 @@ def _outputs(p: argparse.ArgumentParser, *, scenario_required: bool = True) -> N
     p.add_argument("--force", action="store_true",
                    help="replace DIR if it exists and is not empty (needs -o; never through a link)")
     p.add_argument("--figures", action="store_true", help="also write PNG figures (needs -o)")
+    p.add_argument("--report", action="store_true",
+                   help="also write report.html, one self-contained page to share: the inputs, the numbers "
+                        "with units, the figures embedded, the warnings and the versions (needs -o)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
 
 
@@ -237,12 +240,14 @@ def _text_summary(result) -> str:
     return "\n".join(lines)
 
 
-def _files(result, with_figures: bool) -> dict:
+def _files(result, with_figures: bool, with_report: bool = False) -> dict:
     files = {"summary.json": result.to_json().encode()}
     for name, result_table in result.tables.items():
         files[f"{name}.csv"] = result_table.to_csv().encode()
     if with_figures:
         files.update(figures(result))
+    if with_report:
+        files["report.html"] = result.to_html().encode("utf-8")
     return files
 
 
@@ -251,6 +256,8 @@ def _run(args, parser, out) -> list[Path]:
         parser.error("--figures needs -o DIR")
     if args.force and not args.output:
         parser.error("--force needs -o DIR")
+    if args.report and not args.output:
+        parser.error("--report needs -o DIR")
     if args.command == "modes" and args.file is not None and any(
             getattr(args, k) is not None for k in CAR_OPTIONS + ("zeta",)):
         parser.error("give a scenario FILE or the car's options, not both")
@@ -271,7 +278,7 @@ def _run(args, parser, out) -> list[Path]:
         _warning(f"{w.category}: {w.message}")
     written = []
     if args.output:
-        files = _files(result, args.figures)
+        files = _files(result, args.figures, args.report)
         folder = write_folder(args.output, files, force=args.force)
         written = [folder / name for name in files]
     if args.json:

@@ -33,6 +33,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from .._html import card, esc, number, table
 from .._xarray import FREQUENCY, TIME, ResultMixin, dataset
 from ..analysis import iso2631
 from ..analysis.ride import road_holding, working_space
@@ -366,6 +367,32 @@ class ScenarioResult(ResultMixin):
                 variables[key] = ((table.dim,), var.values, var.attrs["units"])
         return dataset(variables, coords=coords,
                        attrs={"result": "ScenarioResult", "scenario": self.scenario.name, "version": self.version})
+
+    def to_html(self) -> str:
+        """The report to share: one self-contained HTML page (:func:`suspension_ss.report.html_report`).
+
+        Returns
+        -------
+        str
+            The inputs, the key numbers with units, the figures embedded as PNG
+            data URIs, the warnings and the versions; every user string escaped.
+        """
+        # The one import against the layers, deferred to the call (tests/test_layers.py, DEFERRED_UPWARD): the
+        # report draws with the plots (layer 7) above this result (layer 6); importing scenarios imports neither.
+        from ..report import html_report
+
+        return html_report(self)
+
+    def _repr_html_(self) -> str:
+        """The notebook summary: every scalar with its unit, the labels, the warnings, the versions."""
+        rows = [(esc(k), number(s.value, s.unit), esc(s.description)) for k, s in self.scalars.items()]
+        rows += [(esc(k), esc(v), "label") for k, v in self.labels.items()]
+        warned = "".join(f"<li>{esc(w)}</li>" for w in self.warnings)
+        return card(f"ScenarioResult of {self.scenario.name}",
+                    f"analyses: {esc(', '.join(self.scenario.analyses))}",
+                    table(rows, ("quantity", "value", "what it is"), raw=True),
+                    f"warnings: <ul>{warned}</ul>" if warned else "no warnings",
+                    "versions: " + esc(", ".join(f"{k} {v}" for k, v in self.versions.items())))
 
     def to_json(self) -> str:
         """:meth:`summary` as JSON text (floats exactly, by ``repr``).

@@ -238,7 +238,7 @@ class CarModel:
         modal = self.modal()
         modes = [(i + 1, _html.number(f, "Hz"), _html.number(z)) for i, (f, z)
                  in enumerate(zip(modal.natural_frequencies_hz, modal.damping_ratios))]
-        ratio = f"damping ratio ({_html.esc(modal.damping_source)})"
+        ratio = f"damping ratio ({modal.damping_source})"  # headings are escaped by table()
         return _html.card(f"{type(self).__name__} {self.name}",
                           _html.table(params, ("parameter", "value"), raw=True),
                           _html.table(modes, ("mode", "natural frequency", ratio), raw=True))
