@@ -6,7 +6,8 @@ effects (no plotting style, no figure, no unit registry until first use).
 The package is laid out in layers, each importing only from those below it:
 ``errors``/``units`` (0), ``core`` (unit-free numerics on stacks, 1), ``models``
 and ``roads`` (2), ``results`` (3), ``vehicles`` and ``solvers`` (4),
-``analysis`` (5), ``paper`` (6), ``plots`` (7) and ``cli`` (8).
+``analysis`` (5), ``paper``, ``sweeps`` and ``scenarios`` (6), ``plots`` and ``report`` (7) and
+``cli`` (8).
 """
 
 from .errors import (
@@ -19,7 +20,7 @@ from .errors import (
     TimeStepWarning,
     UnitError,
 )
-from . import plots
+from . import plots, report
 from .analysis import iso2631
 from .analysis.fourier import FourierSeries, fourier_series
 from .analysis.modal_error import ModalError, modal_error
@@ -58,6 +59,7 @@ __all__ = [
     "ScenarioResult",
     "ScenarioError",
     "plots",
+    "report",
     "sweep",
     "pareto_front",
     "optimize",
