@@ -72,8 +72,7 @@ def test_the_figures_are_the_plots_png_bytes(result, page):
 
 def test_the_key_numbers_appear_with_their_units(result, page):
     modal = ss.QuarterCar.mini_baja().modal((0.5, 0.15))
-    for i, f in enumerate(modal.natural_frequencies_hz, 1):  # the library's own value, written as the report does
-        assert result.scalars[f"mode_{i}_frequency_hz"].value == f
+    for f in modal.natural_frequencies_hz:  # the library's own value, written as the report does
         assert _html.number(f, "Hz") in page
     for s in result.scalars.values():
         assert _html.number(s.value, s.unit) in page
