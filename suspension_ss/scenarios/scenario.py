@@ -21,7 +21,6 @@ import json
 import math
 import platform
 import re
-import sys
 import tomllib
 import warnings
 from collections.abc import Mapping
@@ -282,7 +281,6 @@ class ScenarioResult(ResultMixin):
         Every warning the analyses raised (a tire lifting off, a coarse step, ...),
         deduplicated, in the order first raised; also in :meth:`summary` under
         ``"warnings"``.
-
     versions : Mapping of str to str
         The versions it was computed with (:func:`versions`: the package,
         numpy, scipy, python-control, Python and the platform).
