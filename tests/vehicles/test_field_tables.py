@@ -37,7 +37,7 @@ HALF = dict(body_mass=200.0, pitch_inertia=150.0, front_distance=1.2, rear_dista
 TIRES = dict(front_unsprung_mass=20.0, rear_unsprung_mass=25.0, front_tire_stiffness=1.5e5,
              rear_tire_stiffness=1.8e5, front_tire_damping=50.0, rear_tire_damping=60.0)
 SCHEMA_EXTRAS = {"model", "preset", "tires"}  # the [vehicle] keys that are not car parameters
-CLI_GENERIC = {"help", "file", "output", "force", "figures", "json"}  # the modes options that are not the car's
+CLI_GENERIC = {"help", "file", "output", "force", "figures", "report", "json"}  # the modes options that are not the car's
 
 
 def _closed_form(m1, m2, k11, k12, k22):
