@@ -10,7 +10,8 @@ into the installed package.
 The package is laid out in layers, each importing only from those below it:
 ``errors``/``units`` (0), ``core`` (unit-free numerics on stacks, 1), ``models``
 and ``roads`` (2), ``results`` (3), ``vehicles`` and ``solvers`` (4),
-``analysis`` (5), ``paper`` (6), ``plots`` (7) and ``cli`` (8).
+``analysis`` (5), ``paper``, ``sweeps`` and ``scenarios`` (6), ``plots`` and ``report`` (7) and
+``cli`` (8).
 """
 
 import importlib
@@ -38,6 +39,7 @@ _cache.configure()  # before anything imports numba: compiled kernels go to a us
 #: resolves.
 _SOURCES = {
     ".plots": (),
+    ".report": (),
     ".analysis.iso2631": (),
     ".analysis.fourier": ("FourierSeries", "fourier_series"),
     ".analysis.modal_error": ("ModalError", "modal_error"),
@@ -75,6 +77,7 @@ __all__ = [
     "ScenarioResult",
     "ScenarioError",
     "plots",
+    "report",
     "sweep",
     "pareto_front",
     "best_design",

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
+from .. import _html
 from .._checks import _finite_number, choice, integer
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
 from ..models import STANDARD_GRAVITY
@@ -268,6 +269,18 @@ class CarModel:
     #: The input plots and transmissibility use when none is named (``None``: the first input).
     default_input = None
 
+
+    def _repr_html_(self) -> str:
+        """The notebook summary: the parameters with their units, and the modes of :meth:`modal`."""
+        params = [(_html.esc(k), _html.esc(v) if isinstance(v, str) else _html.number(v))
+                  for k, v in self.to_dict().items() if k != "model" and v is not None]
+        modal = self.modal()
+        modes = [(i + 1, _html.number(f, "Hz"), _html.number(z)) for i, (f, z)
+                 in enumerate(zip(modal.natural_frequencies_hz, modal.damping_ratios))]
+        ratio = f"damping ratio ({modal.damping_source})"  # headings are escaped by table()
+        return _html.card(f"{type(self).__name__} {self.name}",
+                          _html.table(params, ("parameter", "value"), raw=True),
+                          _html.table(modes, ("mode", "natural frequency", ratio), raw=True))
 
     def system(self):
         """The :class:`MechanicalSystem` with the physical dampers.
