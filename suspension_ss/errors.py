@@ -14,6 +14,7 @@ __all__ = [
     "ParameterTypeError",
     "UnitError",
     "MissingFileError",
+    "MainGuardError",
     "SuspensionWarning",
     "LinearityWarning",
     "TimeStepWarning",
@@ -38,6 +39,16 @@ class UnitError(SuspensionError, ValueError):
 
 class MissingFileError(InvalidParameterError, FileNotFoundError):
     """A file named by a parameter does not exist (also a :class:`FileNotFoundError`)."""
+
+
+class MainGuardError(SuspensionError, RuntimeError):
+    """Worker processes could not start because the script has no ``if __name__ == "__main__":`` guard.
+
+    Worker processes started by *spawn* (a Dask local cluster; any pool on
+    macOS and Windows) import the user's script again; without the guard they
+    re-run the sweep at import and die.  Also a :class:`RuntimeError`, as
+    :mod:`multiprocessing` raises in that case.
+    """
 
 
 class SuspensionWarning(UserWarning):

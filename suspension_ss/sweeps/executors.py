@@ -20,6 +20,16 @@ with ``"processes"`` they must be picklable (module-level functions, not
 lambdas); Dask pickles with cloudpickle, which also takes lambdas.  On Linux the
 pool forks, so functions defined in ``__main__`` or a test module work as well.
 
+Workers started by *spawn* -- a Dask local cluster always, a process pool on
+macOS and Windows or one given with ``mp_context=get_context("spawn")`` --
+import the user's script again before they run anything, so a script that
+calls ``sweep`` at module level, outside ``if __name__ == "__main__":``, would
+start the sweep again in every worker and fail there, in a traceback per
+worker.  :func:`check_main_guard` refuses that in the parent before any worker
+starts (a :class:`~suspension_ss.errors.MainGuardError`), and a worker that
+still meets it (the guard present but the sweep outside it) exits with one
+line saying so.
+
 Dask is an optional extra (``pip install "dask[distributed]"``): without it,
 ``executor="dask"`` raises :class:`~suspension_ss.errors.InvalidParameterError`
 saying so.
@@ -28,8 +38,10 @@ saying so.
 from __future__ import annotations
 
 import concurrent.futures
+from concurrent.futures.process import BrokenProcessPool
 import multiprocessing
 import pickle
+import re
 import sys
 import traceback
 import warnings
@@ -40,7 +52,7 @@ from tqdm.auto import tqdm
 
 from .._checks import boolean
 from ..analysis.spectral import spectral_response
-from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..errors import InvalidParameterError, MainGuardError, ParameterTypeError, describe
 from ..models.protocol import is_single_model
 from ..models.stack import ModelStack
 from ..solvers import simulate
@@ -75,6 +87,7 @@ __all__ = [
     "reissue_warnings",
     "run",
     "check_executor",
+    "check_main_guard",
     "show_progress",
 ]
 
@@ -430,6 +443,89 @@ def check_executor(executor, job: Job):
     return kind
 
 
+#: ``if __name__ == "__main__":`` at the start of a line, either quote.
+_GUARD = re.compile(r"""^if\s+__name__\s*==\s*['"]__main__['"]\s*:""", re.MULTILINE)
+
+_GUARD_FIX = ('put the lines that run the sweep under  if __name__ == "__main__":  (worker processes '
+              "import the script again, and must not run the sweep again)")
+
+
+def _start_method(kind: str, executor) -> str | None:
+    """How the workers of *kind* start: ``"fork"``, ``"spawn"``, ``"forkserver"``, or None (no new processes)."""
+    if kind == "processes":
+        context = _fork_context() or multiprocessing.get_context()
+        return context.get_start_method()
+    if kind == "dask":  # the nanny's multiprocessing context (dask's default: spawn)
+        _distributed()  # imports dask, its dependency (an optional extra: see _distributed)
+        return sys.modules["dask"].config.get("distributed.worker.multiprocessing-method", "spawn")
+    if kind == "pool" and isinstance(executor, concurrent.futures.ProcessPoolExecutor):
+        context = getattr(executor, "_mp_context", None) or multiprocessing.get_context()
+        return context.get_start_method()
+    return None
+
+
+def _unguarded_script() -> str | None:
+    """The path of the script run as ``__main__`` when its text has no ``__main__`` guard, else None."""
+    path = getattr(sys.modules.get("__main__"), "__file__", None)
+    if not path:  # an interactive session or a notebook: spawned workers do not import it
+        return None
+    try:
+        with open(path, encoding="utf-8", errors="replace") as handle:
+            text = handle.read()
+    except OSError:
+        return None
+    return None if _GUARD.search(text) else path
+
+
+def _importing_main_in_worker() -> bool:
+    """True while this process is a spawned worker importing (re-running) its parent's ``__main__``.
+
+    :mod:`multiprocessing` marks the bootstrap of a spawned child with
+    ``current_process()._inheriting``; it is the flag behind its own "An attempt
+    has been made to start a new process before the current process has finished
+    its bootstrapping phase".
+    """
+    # (parent_process() is still None at that stage: it is set only once the bootstrap is over)
+    return bool(getattr(multiprocessing.current_process(), "_inheriting", False))
+
+
+def check_main_guard(kind: str, executor=None) -> None:
+    """Refuse to start spawned workers from a script that would re-run the sweep in each of them.
+
+    Parameters
+    ----------
+    kind : str
+        What :func:`check_executor` returned.
+    executor : object, optional
+        The executor given (read for a pool's start method).
+
+    Raises
+    ------
+    MainGuardError
+        In the parent, for workers started by spawn or forkserver from a
+        script without an ``if __name__ == "__main__":`` guard.
+    SystemExit
+        In a worker importing the script (the guard present but the sweep
+        outside it): the worker exits with one line saying so, instead of a
+        traceback, and the parent reports the broken pool.
+    """
+    method = _start_method(kind, executor)
+    if method is None or method == "fork":  # forked workers do not import the script: nothing to guard
+        return
+    if _importing_main_in_worker():
+        # a worker that would start workers while importing the script: exit with the one line
+        # (a traceback here would be repeated by every worker)
+        raise SystemExit(f"suspension_ss: MainGuardError: this worker process is re-running the script's "
+                         f"sweep: {_GUARD_FIX}")
+    script = _unguarded_script()
+    if script is not None:
+        raise MainGuardError(
+            f"executor={'<a process pool>' if kind == 'pool' else repr(executor)} starts worker processes by "
+            f"{method}, which import the script "
+            f"{script} again, and it has no if __name__ == \"__main__\": guard: {_GUARD_FIX}"
+        )
+
+
 def show_progress(progress: bool) -> bool:
     """Whether to draw a progress bar: asked for and stderr is a terminal.
 
@@ -465,7 +561,15 @@ def _pool(pool, job, batches, bar):
     for future in concurrent.futures.as_completed(futures):
         if future.cancelled():
             continue
-        result = future.result()
+        try:
+            result = future.result()
+        except BrokenProcessPool as err:
+            if _start_method("pool", pool) in (None, "fork"):
+                raise
+            raise MainGuardError(
+                f"the worker processes died ({err}): if they printed that they re-run the script's sweep, "
+                f"{_GUARD_FIX}"
+            ) from None
         results.append(result)
         bar.update(1)
         if result.failure is not None and not stop:
@@ -523,9 +627,13 @@ def run(job: Job, batches, executor, *, progress: bool = True, desc: str = "swee
     ------
     ParameterTypeError
         For *progress* not a bool.
+    MainGuardError
+        For workers started by spawn from a script without ``if __name__ == "__main__":``
+        (see :func:`check_main_guard`).
     """
     progress = boolean(progress, "progress")
     kind = check_executor(executor, job)
+    check_main_guard(kind, executor)
     with tqdm(total=len(batches), desc=desc, unit="batch", disable=not show_progress(progress)) as bar:
         if kind == "serial":
             return _serial(job, batches, bar)

@@ -1,0 +1,71 @@
+"""Time one sweep with each executor: in-process, worker processes and a Dask local cluster.
+
+The 20 x 20 grid of suspension damping x tire damping of the Mini-Baja quarter
+car (physical dampers), an ISO 8608 class C road at 10 m/s, ``--duration``
+seconds at dt = 1 ms (default 5 s), metrics ``a_w`` and ``tire_load_rms``,
+``batch_size`` designs per batch (default 50: 8 batches).  Each executor runs
+the same sweep twice and the faster run is printed (the first Dask run includes
+starting the cluster, as every ``executor="dask"`` sweep does); the results are
+checked identical to the in-process ones, bit for bit.
+
+Run:  python benchmarks/bench_executors.py [--duration 5] [--batch-size 50] [--repeat 2]
+Without ``dask[distributed]`` the Dask row is skipped.  Nothing here is asserted in the tests.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("MKL_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import platform  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+import suspension_ss as ss  # noqa: E402
+from suspension_ss.sweeps import sweep  # noqa: E402
+
+BASE = ss.QuarterCar.mini_baja().replace(linkage=None, zeta=None)
+ROAD = ss.ISO8608Road("C", seed=1)
+METRICS = ["a_w", "tire_load_rms"]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.partition("\n")[0])
+    parser.add_argument("--duration", type=float, default=5.0, help="simulated seconds (dt = 1 ms)")
+    parser.add_argument("--batch-size", type=int, default=50, help="designs per batch")
+    parser.add_argument("--repeat", type=int, default=2, help="runs per executor (the fastest is kept)")
+    parser.add_argument("--n", type=int, default=20, help="grid points per parameter")
+    args = parser.parse_args()
+    t = np.linspace(0.0, args.duration, int(round(args.duration / 1e-3)) + 1)
+    grid = {"suspension_damping": np.linspace(100.0, 3000.0, args.n),
+            "tire_damping": np.linspace(10.0, 400.0, args.n)}
+    print(f"{platform.machine()} {platform.system()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+          f"load average {os.getloadavg()[0]:.1f}")
+    print(f"{args.n} x {args.n} sweep, {args.duration:g} s at 1 ms, batch_size={args.batch_size}")
+    executors = [None, "processes"]
+    try:
+        import distributed  # noqa: F401 - only to know whether the Dask row can run
+        executors.append("dask")
+    except ImportError:
+        print("dask.distributed not installed: no Dask row")
+    reference, serial = None, None
+    for executor in executors:
+        best = np.inf
+        for _ in range(args.repeat):
+            start = time.perf_counter()
+            ds = sweep(BASE.replace, grid, road=ROAD, speed=10.0, t=t, metrics=METRICS, executor=executor,
+                       batch_size=args.batch_size, progress=False)
+            best = min(best, time.perf_counter() - start)
+        if reference is None:
+            reference, serial = ds, best
+        same = all(np.array_equal(ds[m].values, reference[m].values) for m in METRICS)
+        print(f"executor={executor!r:12} {best:7.2f} s   serial / this = {serial / best:5.2f}   identical: {same}")
+
+
+if __name__ == "__main__":
+    main()
