@@ -43,17 +43,17 @@ print(f"coupling ratio {err.coupling_ratio:.3f}, damping left out {err.damping_m
 # The two frequency responses are in the result: draw them over each other
 # and their ratio in dB below.
 out = err.outputs.index("body_accel")
-fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True, layout="constrained")
+fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6.5), sharex=True, layout="constrained")
 top.loglog(err.f, np.abs(err.frf_full[out, 0]), label="full state (physical dampers)")
 top.loglog(err.f, np.abs(err.frf_modal[out, 0]), "--", label="modal (projected damping)")
-top.set_ylabel("body acceleration / road displacement [1/s^2]")
+top.set_ylabel("body acceleration /\nroad displacement [1/s^2]")
 top.legend()
 top.grid(True, which="both", alpha=0.3)
 bottom.semilogx(err.f, err.frf_error_db[out, 0])
 bottom.set_xlabel("frequency [Hz]")
 bottom.set_ylabel("modal / full-state [dB]")
 bottom.grid(True, which="both", alpha=0.3)
-fig.suptitle(f"Body acceleration of {car.name}: modal against full-state model")
+fig.suptitle(f"Body acceleration, modal against full-state model\n{car.name}", fontsize=11)
 
 # %%
 # And in time, on the road

@@ -28,6 +28,13 @@ def simplify_unit(unit: str) -> str:
     return f"1/{match.group(1)}" if match else unit
 
 
+def unit_words(unit: str) -> str:
+    """A unit as written in a label: pint's ``"N * s / m"`` -> ``"N s/m"``, ``"m / s ** 2"`` -> ``"m/s^2"``."""
+    text = re.sub(r"\s*\*\*\s*", "^", str(unit))
+    text = re.sub(r"\s*\*\s*", " ", text)
+    return re.sub(r"\s*/\s*", "/", text).strip()
+
+
 def ratio_label(output: str, input_name: str, unit: str) -> str:
     """``"body acceleration / road displacement [1/s^2]"``."""
     return f"{words(output)} / {words(input_name)} [{simplify_unit(unit)}]"

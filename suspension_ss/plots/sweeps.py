@@ -22,16 +22,61 @@ from .._quantity import is_quantity
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..sweeps.pareto import flatten, pareto_front
 from ._inputs import check_ax
+from ._labels import unit_words
 
 __all__ = ["carpet", "pareto"]
 
 
+def _words(dataset, name: str) -> str:
+    """Variable or coordinate *name* in words: its ``long_name``, else the name with spaces."""
+    return dataset[name].attrs.get("long_name") or name.replace("_", " ")
+
+
+def _units(dataset, name: str) -> str:
+    """The units of *name* as written in a label (``"N s/m"``, not pint's ``"N * s / m"``), or ``""``."""
+    return unit_words(dataset[name].attrs.get("units", ""))
+
+
 def _label(dataset, name: str) -> str:
     """Axis label of variable *name*: its description in words (``long_name``) and its units."""
-    attrs = dataset[name].attrs
-    units = attrs.get("units", "")
-    text = attrs.get("long_name") or name.replace("_", " ")
+    units = _units(dataset, name)
+    text = _words(dataset, name)
     return f"{text} [{units}]" if units else text
+
+
+def _renderer(figure):
+    """The figure's renderer, or None for a canvas that has none before drawing."""
+    get = getattr(figure.canvas, "get_renderer", None)
+    return get() if callable(get) else None
+
+
+def _declutter(ax, texts, pad: float = 4.0) -> None:
+    """Keep the line labels *texts* that fit: inside the axes and clear of each other.
+
+    A label running out of the axes on the right is moved to the left of its
+    point; one that still overlaps a label kept before it (by *pad* pixels, a
+    margin for the small change of scale a later ``tight_layout`` makes) or
+    leaves the axes is removed.  Without a renderer (a canvas that has none
+    before drawing) nothing is removed.
+    """
+    renderer = _renderer(ax.figure)
+    if renderer is None:
+        return
+    ax.autoscale_view()  # the data limits of the lines just drawn (applied lazily otherwise, at the draw)
+    frame = ax.get_window_extent(renderer)
+    kept = []
+    for text in texts:
+        box = text.get_window_extent(renderer)
+        if box.x1 > frame.x1:  # past the right edge: write it to the left of the line's end
+            text.set_horizontalalignment("right")
+            text.set_position((-3, 0))
+            box = text.get_window_extent(renderer)
+        grown = box.expanded(1.0, 1.0).padded(pad)
+        inside = box.x0 >= frame.x0 and box.x1 <= frame.x1 and box.y0 >= frame.y0 and box.y1 <= frame.y1
+        if not inside or any(grown.overlaps(other) for other in kept):
+            text.remove()
+            continue
+        kept.append(box)
 
 
 def _check(dataset) -> None:
@@ -78,7 +123,7 @@ def _mark(ax, chosen, x, y, dataset) -> None:
 def _fmt(value) -> str:
     """A short text for a parameter value in a line label."""
     if isinstance(value, (float, np.floating)):
-        return f"{value:.4g}"
+        return f"{value:.0f}" if 1e4 <= abs(value) < 1e7 else f"{value:.4g}"  # 17910, not 1.791e+04
     return str(value)
 
 
@@ -142,7 +187,7 @@ def carpet(dataset, x: str, y: str, *, metric: str | None = None, ax=None, label
         xv = dataset[x].transpose(*sweep_dims).values
         yv = dataset[y].transpose(*sweep_dims).values
         styles = [dict(color="tab:blue", linestyle="-"), dict(color="tab:orange", linestyle="--")]
-        first = True
+        first, notes = True, []
         for k, dim in enumerate(sweep_dims):
             xs = np.moveaxis(xv, k, -1).reshape(-1, xv.shape[k])
             ys = np.moveaxis(yv, k, -1).reshape(-1, yv.shape[k])
@@ -153,15 +198,18 @@ def carpet(dataset, x: str, y: str, *, metric: str | None = None, ax=None, label
                         label=label if (label and first) else None)
                 first = False
                 if annotate and other and np.isfinite(row_x[-1]) and np.isfinite(row_y[-1]):
-                    ax.annotate(f"{other[0]}={_fmt(values[line])}", (row_x[-1], row_y[-1]), fontsize=6,
-                                color=styles[k]["color"], xytext=(3, 0), textcoords="offset points")
+                    unit = _units(dataset, other[0])
+                    notes.append(ax.annotate(f"{_fmt(values[line])} {unit}".strip(), (row_x[-1], row_y[-1]),
+                                             fontsize=6, color=styles[k]["color"], xytext=(3, 0),
+                                             textcoords="offset points", va="center"))
         ax.set_xlabel(_label(dataset, x))
         ax.set_ylabel(_label(dataset, y))
         if len(sweep_dims) == 2:
-            ax.set_title(f"carpet: lines of constant {sweep_dims[1]} (solid) and of constant {sweep_dims[0]} "
-                         "(dashed)", fontsize=9)
+            ax.set_title(f"lines of constant {_words(dataset, sweep_dims[1])} (solid) and of constant "
+                         f"{_words(dataset, sweep_dims[0])} (dashed)", fontsize=9)
         else:
-            ax.set_title(f"over {sweep_dims[0]}", fontsize=9)
+            ax.set_title(f"over {_words(dataset, sweep_dims[0])}", fontsize=9)
+        _declutter(ax, notes)
     elif x in dataset.dims and y in dataset.dims:
         if metric is None or metric not in dataset.data_vars:
             raise InvalidParameterError(
@@ -178,10 +226,11 @@ def carpet(dataset, x: str, y: str, *, metric: str | None = None, ax=None, label
         z = field.transpose(y, x).values
         filled = ax.contourf(dataset[x].values, dataset[y].values, z, levels=levels, cmap="viridis")
         ax.contour(dataset[x].values, dataset[y].values, z, levels=filled.levels, colors="k", linewidths=0.4)
-        ax.figure.colorbar(filled, ax=ax, label=label or _label(dataset, metric))
+        units = _units(dataset, metric)
+        ax.figure.colorbar(filled, ax=ax, label=label or (f"{metric} [{units}]" if units else metric))
         ax.set_xlabel(_label(dataset, x))
         ax.set_ylabel(_label(dataset, y))
-        ax.set_title(metric.replace("_", " "), fontsize=9)
+        ax.set_title(_words(dataset, metric), fontsize=9)
     else:
         names = [str(v) for v in dataset.data_vars if v != "completed"]
         raise InvalidParameterError(
