@@ -53,7 +53,7 @@ print(f"{front.sizes['design']} of {ds['a_w'].size} designs are on the front")
 # counts.
 LIMIT = 0.092
 feasible = front.where(front["tire_load_rms"] <= LIMIT, drop=True)
-chosen = feasible.isel(design=int(feasible["a_w"].argmin()))
+chosen = feasible.isel(design=int(feasible["a_w"].argmin("design")))
 print({name: round(float(chosen[name]), 4) for name in ["suspension_damping", "suspension_stiffness", "a_w",
                                                          "tire_load_rms"]})
 ax = pareto(ds, x="a_w", y="tire_load_rms", front=front, chosen=chosen)
