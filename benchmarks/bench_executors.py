@@ -1,6 +1,6 @@
 """Time one sweep with each executor: in-process, worker processes and a Dask local cluster.
 
-The 20 x 20 grid of suspension damping x tire damping of the Mini-Baja quarter
+The 20 x 20 grid of suspension damping (100-3000 N s/m) x tire damping (10-200 N s/m) of the Mini-Baja quarter
 car (physical dampers), an ISO 8608 class C road at 10 m/s, ``--duration``
 seconds at dt = 1 ms (default 5 s), metrics ``a_w`` and ``tire_load_rms``,
 ``batch_size`` designs per batch (default 50: 8 batches).  Each executor runs
@@ -43,7 +43,7 @@ def main() -> None:
     args = parser.parse_args()
     t = np.linspace(0.0, args.duration, int(round(args.duration / 1e-3)) + 1)
     grid = {"suspension_damping": np.linspace(100.0, 3000.0, args.n),
-            "tire_damping": np.linspace(10.0, 400.0, args.n)}
+            "tire_damping": np.linspace(10.0, 200.0, args.n)}
     print(f"{platform.machine()} {platform.system()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
           f"load average {os.getloadavg()[0]:.1f}")
     print(f"{args.n} x {args.n} sweep, {args.duration:g} s at 1 ms, batch_size={args.batch_size}")

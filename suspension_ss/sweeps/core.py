@@ -586,7 +586,9 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         ``None`` (default) runs the batches one after the other in this process;
         ``"processes"`` over a process pool of 2 workers; ``"dask"`` on a
         LocalCluster started for the sweep; an Executor or a Client given is
-        used and left open.  The results are identical whichever runs them.
+        used and left open.  The results are identical whichever runs them;
+        on a small machine the default is the fastest (the docs page "Running
+        sweeps in parallel" has measurements).
     progress : bool
         Show a tqdm progress bar over the batches (default True; never when
         stderr is not a terminal).
@@ -620,6 +622,10 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         For a builder that is not callable or returns no model, a grid or metric
         of the wrong type, *progress* not a bool, *batch_size* not an int, or
         (with ``executor="processes"``) a builder that cannot be pickled.
+    MainGuardError
+        For worker processes started by spawn (``executor="dask"``; ``"processes"``
+        off Linux) from a script without ``if __name__ == "__main__":`` (see
+        the docs page "Running sweeps in parallel").
     SweepError
         When the builder raises for a design, or a batch cannot be stacked or
         evaluated: the message names the design's parameters and
