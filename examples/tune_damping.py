@@ -114,7 +114,10 @@ def main(output_dir: Path) -> list[Path]:
 
     fig, ax = plt.subplots(figsize=(7, 5))
     pareto(ds.where(sag_ok), x="a_w", y="tire_load_rms", front=front, chosen=res, ax=ax)
-    ax.axhline(TIRE_LOAD_LIMIT, color="k", linestyle=":", linewidth=0.8)
+    # the optimum lies between the grid's points, so it may beat the grid's own front: say so
+    ax.lines[-1].set_label("optimum (between the grid's points)")
+    ax.axhline(TIRE_LOAD_LIMIT, color="k", linestyle=":", linewidth=0.8, label="tire load limit")
+    ax.legend(fontsize=8)
     written.append(output_dir / "pareto.png")
     fig.savefig(written[-1], dpi=110)
 

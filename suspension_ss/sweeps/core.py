@@ -587,8 +587,8 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         ``"processes"`` over a process pool of 2 workers; ``"dask"`` on a
         LocalCluster started for the sweep; an Executor or a Client given is
         used and left open.  The results are identical whichever runs them;
-        on a small machine the default is the fastest (the docs page "Running
-        sweeps in parallel" has measurements).
+        for runs of a few seconds the default is the fastest (the docs page
+        "Running sweeps in parallel" has measurements).
     progress : bool
         Show a tqdm progress bar over the batches (default True; never when
         stderr is not a terminal).
