@@ -71,7 +71,7 @@ def _declutter(ax, texts, pad: float = 4.0) -> None:
             text.set_horizontalalignment("right")
             text.set_position((-3, 0))
             box = text.get_window_extent(renderer)
-        grown = box.expanded(1.0, 1.0).padded(pad)
+        grown = box.padded(pad)
         inside = box.x0 >= frame.x0 and box.x1 <= frame.x1 and box.y0 >= frame.y0 and box.y1 <= frame.y1
         if not inside or any(grown.overlaps(other) for other in kept):
             text.remove()
@@ -156,7 +156,8 @@ def carpet(dataset, x: str, y: str, *, metric: str | None = None, ax=None, label
     levels : int
         Contour levels (parameter plane).
     annotate : bool
-        Write each line's parameter value at its end (metric plane).
+        Write each line's parameter value, with its unit, at its end (metric
+        plane); a label that would overlap another or leave the axes is left out.
 
     Returns
     -------
