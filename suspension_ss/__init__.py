@@ -21,6 +21,7 @@ from . import _cache
 from .errors import (  # pure Python: imported at once
     InvalidParameterError,
     LinearityWarning,
+    MainGuardError,
     MissingFileError,
     ParameterTypeError,
     SuspensionError,
@@ -110,6 +111,7 @@ __all__ = [
     "Exceedance",
     "TimeStepWarning",
     "MissingFileError",
+    "MainGuardError",
     "RoadProfile",
     "ISO8608Road",
     "paper_road",
