@@ -2,10 +2,11 @@
 
 The public names are re-exported here, each imported on first use, so that
 ``import suspension_ss`` is quick.  Importing the package has no side effects
-(no plotting style, no figure, no unit registry until first use) but one: unless
-``NUMBA_CACHE_DIR`` is set, it points numba's cache of compiled kernels at a
-per-user folder (see :mod:`suspension_ss._cache`), so that nothing is written
-into the installed package.
+(no plotting style, no figure, no unit registry, no file until first use).  The
+first import of the compiled numerics (``suspension_ss.core``, the ISO 2631
+filter) points numba's cache of compiled kernels at a per-user folder unless
+``NUMBA_CACHE_DIR`` is set (see :mod:`suspension_ss._cache`), so that nothing is
+written into the installed package.
 
 The package is laid out in layers, each importing only from those below it:
 ``errors``/``units`` (0), ``core`` (unit-free numerics on stacks, 1), ``models``
@@ -17,7 +18,6 @@ and ``roads`` (2), ``results`` (3), ``vehicles`` and ``solvers`` (4),
 import importlib
 import importlib.util
 
-from . import _cache
 from .errors import (  # pure Python: imported at once
     InvalidParameterError,
     LinearityWarning,
@@ -30,7 +30,6 @@ from .errors import (  # pure Python: imported at once
     UnitError,
 )
 
-_cache.configure()  # before anything imports numba: compiled kernels go to a user cache, not site-packages
 
 #: Where each public name lives, imported on first use (PEP 562): ``import suspension_ss`` stays light
 #: (``suspension-ss --version`` does not load numba, scipy or matplotlib) while ``ss.simulate``,

@@ -10,8 +10,9 @@ folder shadows the editable install as an empty namespace package
 (``cannot import name 'iso2631' ... (unknown location)``).
 
 :func:`configure` therefore points numba's ``NUMBA_CACHE_DIR`` at a per-user
-cache folder before numba is first imported (``suspension_ss/__init__.py``
-calls it first thing):
+cache folder before numba is first imported (``suspension_ss/core/__init__.py``
+and ``suspension_ss/analysis/__init__.py`` call it first thing, so a bare
+``import suspension_ss`` touches no file):
 
 - ``NUMBA_CACHE_DIR`` already set by the user is respected, whatever it says;
 - otherwise :func:`user_cache_dir`, i.e. ``$XDG_CACHE_HOME/suspension_ss/numba``
@@ -106,7 +107,7 @@ def configure(environ=None) -> str | None:
 
     Notes
     -----
-    Called by ``suspension_ss/__init__.py`` before anything imports numba.  If
+    Called by ``suspension_ss.core`` and ``suspension_ss.analysis`` before either imports numba.  If
     numba was imported earlier, its configuration is reloaded (numba's own
     ``reload_config``, which its compiler calls anyway) so that the kernels,
     whose cache locations are fixed when their modules are imported, still

@@ -76,3 +76,13 @@ def test_the_users_numba_cache_dir_wins(tmp_path):
     env = {**CHILD_ENV, "XDG_CACHE_HOME": str(tmp_path / "xdg"), "NUMBA_CACHE_DIR": str(tmp_path / "mine")}
     out = _child("import suspension_ss.core.foh, numba.core.config as c; print(c.CACHE_DIR)", env)
     assert out == [str(tmp_path / "mine")]
+
+
+def test_a_bare_import_touches_no_file_and_the_iso_filter_configures_too(tmp_path):
+    # `import suspension_ss` (and --version) writes nothing: the folder appears with the first compiled module,
+    # whichever comes first (core, or the ISO 2631 filter in analysis)
+    env = {**CHILD_ENV, "XDG_CACHE_HOME": str(tmp_path)}
+    out = _child("import os, suspension_ss; print(os.environ.get('NUMBA_CACHE_DIR', 'unset'))", env)
+    assert out == ["unset"] and not (tmp_path / "suspension_ss").exists()
+    out = _child("import suspension_ss.analysis.iso2631, numba.core.config as c; print(c.CACHE_DIR)", env)
+    assert out == [str(tmp_path / "suspension_ss" / "numba")]
