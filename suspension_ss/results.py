@@ -43,7 +43,94 @@ class Peak(NamedTuple):
         return np.abs(self.value)
 
 
-class SimulationResponse(ct.TimeResponseData):
+class SignalAccess:
+    """``output(name)``, ``peak(name)`` and ``rms(name)`` of a time response, by output name.
+
+    Shared by every time response of the package (:class:`SimulationResponse`,
+    :class:`~suspension_ss.analysis.periodic.PeriodicResponse`): it reads only
+    ``output_labels``, ``y`` and ``time``.
+    """
+
+    def output(self, name: str) -> np.ndarray:
+        """The output *name* over :attr:`time`.
+
+        Parameters
+        ----------
+        name : str
+            An entry of ``output_labels``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(n_t,)`` for one model, ``(n_designs, n_t)`` for a stack.
+        """
+        try:
+            i = self.output_labels.index(name)
+        except ValueError:
+            raise InvalidParameterError(
+                f"output={name!r} is not an output of this response; outputs are {self.output_labels}"
+            ) from None
+        return np.asarray(self.y[i])
+
+    def peak(self, name: str) -> Peak:
+        """The largest magnitude of output *name*: a :class:`Peak` ``(value, time)``.
+
+        Parameters
+        ----------
+        name : str
+            An entry of ``output_labels``.
+
+        Returns
+        -------
+        Peak
+            ``(value, time)``: the signed sample of largest magnitude and its time
+            (s), floats for one model, arrays over designs for a stack;
+            ``.magnitude`` is ``|value|``.  Unpacks as ``value, time = resp.peak(name)``.
+        """
+        y = self.output(name)
+        i = np.argmax(np.abs(y), axis=-1)
+        value = np.take_along_axis(y, np.asarray(i)[..., None], axis=-1)[..., 0]
+        if y.ndim == 1:
+            return Peak(float(value), float(self.time[int(i)]))
+        return Peak(value, np.asarray(self.time)[i])
+
+    def rms(self, name: str):
+        """The time-average r.m.s. of output *name* over the whole record.
+
+        ``sqrt(1/T integral y^2 dt)`` by the trapezoidal rule on the time grid,
+        ``T = t[-1] - t[0]``: exact for a sine over whole periods sampled
+        uniformly (``A / sqrt(2)``).  On a uniform grid of ``n`` steps it differs
+        from the mean of the samples, ``sqrt(mean(y^2))`` (the ride metrics'
+        ``travel_rms``, ``tire_load_rms``), only through the end samples, by
+        ``O(1/n)`` relative.
+
+        Parameters
+        ----------
+        name : str
+            An entry of ``output_labels``.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            In the output's unit; an array over designs for a stack.
+
+        Raises
+        ------
+        InvalidParameterError
+            For an unknown output, or a record of fewer than two times.
+        """
+        y = self.output(name)
+        t = np.asarray(self.time, dtype=float)
+        if t.size < 2 or not t[-1] > t[0]:
+            raise InvalidParameterError(
+                f"rms({name!r}) needs a record of at least two increasing times, got {t.size} time(s): "
+                "simulate over a longer time grid"
+            )
+        value = np.sqrt(np.trapezoid(y * y, t, axis=-1) / (t[-1] - t[0]))
+        return float(value) if y.ndim == 1 else value
+
+
+class SimulationResponse(SignalAccess, ct.TimeResponseData):
     """A :class:`control.TimeResponseData` with the simulation's context.
 
     Outputs are the outputs asked for (by default every output of the system:
@@ -176,84 +263,6 @@ class SimulationResponse(ct.TimeResponseData):
     def states(self):
         """The state trajectories, or ``None`` when simulated with ``return_states=False``."""
         return None if self.x is None else super().states
-
-    def output(self, name: str) -> np.ndarray:
-        """The output *name* over :attr:`time`.
-
-        Parameters
-        ----------
-        name : str
-            An entry of ``output_labels``.
-
-        Returns
-        -------
-        numpy.ndarray
-            Shape ``(n_t,)`` for one model, ``(n_designs, n_t)`` for a stack.
-        """
-        try:
-            i = self.output_labels.index(name)
-        except ValueError:
-            raise InvalidParameterError(
-                f"output={name!r} is not an output of this response; outputs are {self.output_labels}"
-            ) from None
-        return np.asarray(self.y[i])
-
-    def peak(self, name: str) -> Peak:
-        """The largest magnitude of output *name*: a :class:`Peak` ``(value, time)``.
-
-        Parameters
-        ----------
-        name : str
-            An entry of ``output_labels``.
-
-        Returns
-        -------
-        Peak
-            ``(value, time)``: the signed sample of largest magnitude and its time
-            (s), floats for one model, arrays over designs for a stack;
-            ``.magnitude`` is ``|value|``.  Unpacks as ``value, time = resp.peak(name)``.
-        """
-        y = self.output(name)
-        i = np.argmax(np.abs(y), axis=-1)
-        value = np.take_along_axis(y, np.asarray(i)[..., None], axis=-1)[..., 0]
-        if y.ndim == 1:
-            return Peak(float(value), float(self.time[int(i)]))
-        return Peak(value, np.asarray(self.time)[i])
-
-    def rms(self, name: str):
-        """The time-average r.m.s. of output *name* over the whole record.
-
-        ``sqrt(1/T integral y^2 dt)`` by the trapezoidal rule on the time grid,
-        ``T = t[-1] - t[0]``: exact for a sine over whole periods sampled
-        uniformly (``A / sqrt(2)``).  On a uniform grid of ``n`` steps it differs
-        from the mean of the samples, ``sqrt(mean(y^2))`` (the ride metrics'
-        ``travel_rms``, ``tire_load_rms``), only through the end samples, by
-        ``O(1/n)`` relative.
-
-        Parameters
-        ----------
-        name : str
-            An entry of ``output_labels``.
-
-        Returns
-        -------
-        float or numpy.ndarray
-            In the output's unit; an array over designs for a stack.
-
-        Raises
-        ------
-        InvalidParameterError
-            For an unknown output, or a record of fewer than two times.
-        """
-        y = self.output(name)
-        t = np.asarray(self.time, dtype=float)
-        if t.size < 2 or not t[-1] > t[0]:
-            raise InvalidParameterError(
-                f"rms({name!r}) needs a record of at least two increasing times, got {t.size} time(s): "
-                "simulate over a longer time grid"
-            )
-        value = np.sqrt(np.trapezoid(y * y, t, axis=-1) / (t[-1] - t[0]))
-        return float(value) if y.ndim == 1 else value
 
     def _units(self) -> dict:
         labels = list(self.output_labels)

@@ -31,6 +31,7 @@ from .._xarray import OUTPUT, TIME, dataset, output_coords
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
 from ..models.protocol import resolve_model
+from ..results import SignalAccess
 from ..roads import ShiftedProfile
 from ..solvers.frequency import _evaluate, _single_road, design_speeds, single_road_speed
 from . import fourier as _fourier
@@ -291,7 +292,7 @@ def _input_unit(system, name: str) -> str:
     return "N m" if acts.size and all(system.dof_units[i] == "rad" for i in acts) else "N"
 
 
-class PeriodicResponse(ct.TimeResponseData):
+class PeriodicResponse(SignalAccess, ct.TimeResponseData):
     """The steady state of :func:`periodic_response`: a :class:`control.TimeResponseData` with units.
 
     Parameters
