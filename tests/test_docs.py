@@ -45,9 +45,15 @@ def _public_callables():
         if inspect.isclass(obj) and issubclass(obj, BaseException):
             continue
         yield name, obj
-        if inspect.isclass(obj):
-            for attr, member in vars(obj).items():
-                if not attr.startswith("_") and (inspect.isfunction(member) or isinstance(member, classmethod)):
+        if inspect.isclass(obj):  # its own methods and those it inherits from the package's classes (mixins)
+            for klass in inspect.getmro(obj):
+                if not klass.__module__.startswith("suspension_ss"):
+                    continue
+                for attr, member in vars(klass).items():
+                    if attr.startswith("_") or id(member) in seen or not (
+                            inspect.isfunction(member) or isinstance(member, classmethod)):
+                        continue
+                    seen.add(id(member))
                     yield f"{name}.{attr}", getattr(obj, attr)
 
 
