@@ -26,7 +26,7 @@ from ..units import to_si
 from .complex_modes import ComplexModes, complex_modes
 from .gravity import gravity_static_value
 from .modal import modal_analysis, rayleigh_damping
-from .protocol import DesignBatch
+from .protocol import SingleDesign
 from .realisation import build_state_space, physical_initial_state
 from .roles import TRAVEL_ROLES, Role, SignalRole, as_role, signal_role
 
@@ -197,7 +197,7 @@ def _columns(vectors: list[np.ndarray], n: int) -> np.ndarray:
 
 
 @dataclass(frozen=True, eq=False)
-class MechanicalSystem:
+class MechanicalSystem(SingleDesign):
     """A linear mechanical system with named road and force inputs.
 
     ``M x'' + C x' + K x = B_k y + B_c y' + B_f f``.
@@ -979,19 +979,3 @@ class MechanicalSystem:
         if unknown:
             raise InvalidParameterError(f"replace() got unknown arguments {sorted(unknown)}; valid: {sorted(valid)}")
         return dataclasses.replace(self, **changes)
-
-    # ------------------------------------------------------- design axis
-    @property
-    def designs(self) -> tuple:
-        """The designs of this model: ``(self,)`` (a single model is a stack of one)."""
-        return (self,)
-
-    @property
-    def n_designs(self) -> int:
-        """Number of designs: 1."""
-        return 1
-
-    @functools.cached_property
-    def batch(self) -> DesignBatch:
-        """This model as a :class:`~suspension_ss.models.protocol.DesignBatch` of one (``single=True``)."""
-        return DesignBatch.of_single(self)

@@ -25,7 +25,7 @@ from .._quantity import is_quantity
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
-from .protocol import DesignBatch
+from .protocol import SingleDesign
 from .realisation import build_state_space, physical_initial_state
 
 __all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis", "batched_modal_analysis", "decompose",
@@ -178,7 +178,7 @@ class ModalInput:
 
 
 @dataclass(frozen=True, eq=False)
-class ModalModel:
+class ModalModel(SingleDesign):
     """The decoupled modal model of a :class:`MechanicalSystem`.
 
     Built by :meth:`MechanicalSystem.modal`; attributes are read-only.
@@ -416,22 +416,6 @@ class ModalModel:
             The state ``[r1, w1, r2, w2, ...]``.
         """
         return physical_initial_state(self.system, self.form, x0, v0, road0, interleave=True)
-
-    # ------------------------------------------------------- design axis
-    @property
-    def designs(self) -> tuple:
-        """The designs of this model: ``(self,)`` (a single model is a stack of one)."""
-        return (self,)
-
-    @property
-    def n_designs(self) -> int:
-        """Number of designs: 1."""
-        return 1
-
-    @functools.cached_property
-    def batch(self) -> DesignBatch:
-        """This model as a :class:`~suspension_ss.models.protocol.DesignBatch` of one (``single=True``)."""
-        return DesignBatch.of_single(self)
 
 
 # -------------------------------------------------------------------- analysis

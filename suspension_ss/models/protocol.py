@@ -32,7 +32,7 @@ import numpy as np
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import ParameterTypeError
 
-__all__ = ["Model", "DesignBatch", "resolve_model", "is_single_model"]
+__all__ = ["Model", "DesignBatch", "SingleDesign", "resolve_model", "is_single_model"]
 
 _FORM_FIELDS = ("transform", "stiffness", "damping", "road_gain", "road_rate_gain", "force_gain")
 _OUTPUT_FIELDS = ("position", "velocity", "road", "road_rate", "force")
@@ -267,6 +267,28 @@ class Model(Protocol):
         road0 : array_like, optional
             Road displacements at the first time.
         """
+
+
+class SingleDesign:
+    """The design axis of a single model (a stack of one): ``designs``, ``n_designs`` and ``batch``.
+
+    Mixed into :class:`~suspension_ss.ModalModel` and :class:`~suspension_ss.MechanicalSystem`.
+    """
+
+    @property
+    def designs(self) -> tuple:
+        """The designs of this model: ``(self,)`` (a single model is a stack of one)."""
+        return (self,)
+
+    @property
+    def n_designs(self) -> int:
+        """Number of designs: 1."""
+        return 1
+
+    @functools.cached_property
+    def batch(self) -> DesignBatch:
+        """This model as a :class:`DesignBatch` of one (``single=True``)."""
+        return DesignBatch.of_single(self)
 
 
 def resolve_model(model, name: str = "model"):
