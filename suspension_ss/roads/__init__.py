@@ -15,7 +15,7 @@ from .base import (
     distance_travelled,
     sequence,
 )
-from .data import CallableProfile, SampledProfile, as_profile
+from .data import SLOPE_STEP, CallableProfile, SampledProfile, as_profile, numerical_slope
 from .iso8608 import CLASSES, N0, ISO8608Road, iso8608_psd, iso8608_time_psd
 from .obstacles import (
     CosineBump,
@@ -45,6 +45,7 @@ __all__ = [
     "SampledProfile",
     "ScaledProfile",
     "ShiftedProfile",
+    "SLOPE_STEP",
     "SineBumpTrain",
     "SineWave",
     "Step",
@@ -53,6 +54,7 @@ __all__ = [
     "distance_travelled",
     "iso8608_psd",
     "iso8608_time_psd",
+    "numerical_slope",
     "paper_road",
     "sequence",
 ]

@@ -3,14 +3,18 @@
 * :class:`SampledProfile`: elevations at distances (arrays, or a CSV file with
   :meth:`SampledProfile.from_csv`), interpolated linearly or by cubic splines;
 * :class:`CallableProfile`: any vectorised Python function of distance, with
-  its exact slope or a fourth-order central difference of the function.
+  its exact slope, or the function's derivative by complex step or by
+  Richardson-extrapolated central differences of an absolute step
+  (:func:`numerical_slope`, accurate at any distance from the origin).
 """
 
 from __future__ import annotations
 
 import csv
+import math
 import numbers
 import os
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -18,13 +22,22 @@ from typing import Any
 import numpy as np
 from scipy.interpolate import CubicSpline, PchipInterpolator
 
-from .._checks import call_user, real_array
+from .._checks import call_user, positive, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, MissingFileError, ParameterTypeError, describe
 from ..units import unit_factor
 from .base import RoadProfile, _checked, _distance_array
 
-__all__ = ["CallableProfile", "SampledProfile", "as_profile"]
+__all__ = ["CallableProfile", "SampledProfile", "SLOPE_STEP", "as_profile", "numerical_slope"]
+
+#: The default difference step (m) of a callable road's slope: 2^-8 m = 3.9 mm, absolute
+#: (the error does not grow with the distance; see :func:`numerical_slope`).
+SLOPE_STEP = 2.0**-8
+
+#: The complex step (m): tiny, since nothing cancels (the imaginary part is computed on its own).
+_COMPLEX_STEP = 1e-20
+
+_EPS = float(np.finfo(float).eps)
 
 _KINDS = ("linear", "cubic", "pchip")
 _OUTSIDE = ("error", "hold", "zero")
@@ -247,20 +260,29 @@ class CallableProfile(RoadProfile):
     func : callable
         ``func(s)`` for a float array ``s``, returning an array of the same shape.
     slope_func : callable, optional
-        Its exact derivative ``dy/ds``.  If omitted, the slope is a fourth-order
-        central difference *of the function itself* (evaluated off the grid, not a
-        difference of samples) with step ``h = eps^(1/5) max(1 m, |s|)`` (about
-        7e-4 m): error near 1e-11 m/m for a smooth road.  Give *slope_func* for a
-        function with kinks.
+        Its exact derivative ``dy/ds``.  If omitted, the slope is the derivative of
+        *func* itself (evaluated off the grid, never a difference of samples) by
+        :func:`numerical_slope`, accurate at any distance from the origin: the
+        complex step where *func* allows it, else Richardson-extrapolated central
+        differences of the absolute step *slope_step* (methods and errors there).
+        Give *slope_func* for a function with kinks (a difference across a kink
+        is wrong within ``4 h`` of it).
+    slope_step : float or quantity, optional
+        The difference step ``h`` (m) where the complex step is not available,
+        rounded down to a power of two; default :data:`SLOPE_STEP` (2^-8 m =
+        3.9 mm).  Take at most about 1/100 of the shortest wavelength *func* holds.
 
     Raises
     ------
     ParameterTypeError
         If *func* or *slope_func* is not callable.
+    InvalidParameterError, UnitError
+        If *slope_step* is not a positive finite length.
     """
 
     func: Callable
     slope_func: Callable | None = None
+    slope_step: Any = None
 
     def __post_init__(self):
         if not callable(self.func):
@@ -269,6 +291,8 @@ class CallableProfile(RoadProfile):
             raise ParameterTypeError(
                 f"slope_func={describe(self.slope_func)}: expected a callable of distance returning dy/ds, or None"
             )
+        step = SLOPE_STEP if self.slope_step is None else positive(self.slope_step, "length", "slope_step")
+        object.__setattr__(self, "slope_step", float(2.0 ** math.floor(math.log2(step))))
 
     def _elevation(self, s):
         return call_user(self.func, s, "road callable")
@@ -276,9 +300,98 @@ class CallableProfile(RoadProfile):
     def _slope(self, s):
         if self.slope_func is not None:
             return call_user(self.slope_func, s, "slope_func")
-        h = np.finfo(float).eps ** 0.2 * np.maximum(1.0, np.abs(s))
-        f = lambda x: _checked(call_user(self.func, x, "road callable"), x, self, "elevation")
-        return (8 * (f(s + h) - f(s - h)) - (f(s + 2 * h) - f(s - 2 * h))) / (12 * h)
+        return numerical_slope(self.func, s, self.slope_step, self)
+
+
+def numerical_slope(func, s, step: float = SLOPE_STEP, owner=None) -> np.ndarray:
+    """The derivative ``dy/ds`` of a user's function of distance, accurate far from the origin.
+
+    Two methods, the first where it is valid:
+
+    * **complex step**, where *func* accepts complex distances and is analytic
+      (numpy's ``sin``, ``exp``, polynomials, ``where`` on a comparison):
+      ``Im func(s + i h_c) / h_c`` with ``h_c = 1e-20`` m.  No difference is taken,
+      so nothing cancels: the truncation error ``h_c^2 |y'''| / 6`` is below
+      1e-40, and the result carries *func*'s own rounding only, about
+      ``eps |s| |y''|`` (the argument rounded inside *func*): 1e-10 of the slope
+      for a 3 m wave 100 km from the origin.  It is used only if it agrees, at
+      every point, with the differences below within their error estimate (ten
+      times it), and its real part with ``func(s)``; so a function that is not
+      analytic for complex input (``abs``, ``.real``, ``interp``), rejects it or
+      returns real numbers falls back to the differences.
+    * **Richardson-extrapolated central differences** otherwise: the
+      fourth-order ``D(h) = [8 (y(s+h) - y(s-h)) - (y(s+2h) - y(s-2h))] / 12 h``
+      at ``h`` and ``2h``, combined as ``(16 D(h) - D(2h)) / 15`` (sixth order).
+      The step *h* is absolute, not relative to ``|s|``, so the error does not
+      grow with the distance: the truncation error is ``(4/315) (2 pi h /
+      lambda)^6`` of the slope of a wave of wavelength ``lambda`` (3e-12 for
+      ``lambda = 1`` m at the default 3.9 mm, 3e-6 for 0.1 m), the round-off
+      ``1.65 delta / h`` for *func*'s absolute rounding error ``delta ~ eps
+      (|y| + |s y'|)``: 1e-8 of the slope 100 km from the origin.  *h* is a
+      power of two, so ``s +- h``, ``s +- 2h``, ``s +- 4h`` are exact floats
+      for ``|s| < 2^50 h``.
+
+    Parameters
+    ----------
+    func : callable
+        ``func(s)`` for a float array, returning elevations (m) of the same shape.
+    s : array_like
+        Distances (m).
+    step : float
+        The difference step ``h`` (m), rounded down to a power of two; default
+        :data:`SLOPE_STEP`.
+    owner : RoadProfile, optional
+        The profile named in error messages (default *func*).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``dy/ds`` at *s*, the shape of *s*.
+
+    Raises
+    ------
+    InvalidParameterError, ParameterTypeError
+        If *func* raises, or returns non-finite, complex or misshapen elevations
+        for real distances.
+    """
+    h = float(2.0 ** math.floor(math.log2(step)))
+    owner = func if owner is None else owner
+    s = np.asarray(s, float)
+    f = lambda x: _checked(call_user(func, x, "road callable"), x, owner, "elevation")  # noqa: E731
+    y0 = f(s)
+    p1, m1, p2, m2, p4, m4 = (f(s + k * h) for k in (1, -1, 2, -2, 4, -4))
+    with np.errstate(all="ignore"):
+        d1 = (8 * (p1 - m1) - (p2 - m2)) / (12 * h)
+        d2 = (8 * (p2 - m2) - (p4 - m4)) / (24 * h)
+        rich = (16 * d1 - d2) / 15
+        # the error estimate: |R - D(h)| bounds D(h)'s truncation error (so, conservatively, R's), plus the
+        # round-off 1.65 delta / h of the stencil for a rounding delta of a few eps (|y| + |s y'|)
+        estimate = np.abs(rich - d1) + 16 * _EPS * (np.abs(y0) + np.abs(s) * np.abs(rich)) / h
+    step_c = _complex_step(func, s, y0)
+    if step_c is not None and np.all(np.abs(step_c - rich) <= 10 * estimate + 1e-12 * np.abs(rich)):
+        return step_c
+    return rich
+
+
+def _complex_step(func, s: np.ndarray, y0: np.ndarray):
+    """``Im func(s + i h_c) / h_c``, or None where *func* refuses, or mangles, complex input."""
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", np.exceptions.ComplexWarning)  # the imaginary part discarded
+            with np.errstate(all="ignore"):
+                raw = np.asarray(func(s + 1j * _COMPLEX_STEP))
+    except Exception:  # noqa: BLE001 - any refusal of complex input means: fall back to differences
+        return None
+    if not np.iscomplexobj(raw) or raw.shape != s.shape or raw.dtype.kind != "c":
+        return None
+    with np.errstate(all="ignore"):
+        out = raw.imag / _COMPLEX_STEP
+        # the real part is y(s) - h_c^2 y''/2, i.e. y(s) exactly: anything else treated complex input otherwise
+        scale = np.abs(y0) + np.max(np.abs(y0), initial=0.0)
+        same = np.abs(raw.real - y0) <= 1e-9 * scale
+    if not (np.all(np.isfinite(out)) and np.all(same)):
+        return None
+    return out
 
 
 def as_profile(road, name: str = "road") -> RoadProfile:
