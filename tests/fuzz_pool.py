@@ -168,7 +168,7 @@ ROADS = {
     roads.ISO8608Road: dict(road_class="C", length=50.0, seed=1, n_min=0.011, n_max=2.83, waviness=2.0),
     roads.SampledProfile: dict(distance=[0.0, 1.0, 2.0], elevation_data=[0.0, 0.01, 0.0], kind="linear",
                                outside="zero"),
-    roads.CallableProfile: dict(func=np.sin, slope_func=None),
+    roads.CallableProfile: dict(func=np.sin, slope_func=None, slope_step=None),
     roads.ScaledProfile: dict(profile=roads.Flat(), factor=2.0),
     roads.ShiftedProfile: dict(profile=roads.CosineBump(0.05, 1.0), offset=1.0),
     roads.SumProfile: dict(profiles=(roads.Flat(), roads.CosineBump(0.05, 1.0))),
