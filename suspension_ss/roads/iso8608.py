@@ -22,8 +22,35 @@ representation) with exactly the class's power in each band:
     \\qquad n_k = k \\Delta n, \\; \\Delta n = 1 / L,
 
 for ``n_min <= n_k <= n_max`` and independent uniform phases ``phi_k`` drawn from
-a seeded generator.  It is periodic with period ``L``, evaluated exactly at any
-distance, and its exact slope is the term-by-term derivative.
+a seeded generator.  It is periodic with period ``L``, and its slope is the
+term-by-term derivative.
+
+**Synthesis by FFT.**  The harmonics sit on the uniform wavenumber grid ``k / L``,
+so on a uniform distance grid the sum *is* an inverse DFT.  The road is
+evaluated as that sum, not by summing ``K`` cosines at each of ``P`` distances
+(cost ``K P``: 33 s for a 9 km road at 2e4 samples, hours at 100 km), but as a
+type-2 non-uniform FFT (Dutt & Rokhlin 1993; Greengard & Lee 2004, "Accelerating
+the nonuniform fast Fourier transform", SIAM Review 46): the ``K`` lines, shifted
+to the band's centre ``k0`` (``y = Re e^{2 pi i k0 s / L} G(s)``), are divided by
+the Fourier coefficients of a Gaussian, inverse-FFT'd once onto a uniform grid of
+``R M`` points (``M >= K``, oversampling ``R >= 2``), and the grid is convolved
+with the Gaussian at each distance (:data:`SPREAD` grid points on each side).
+Cost: ``O(K log K)`` once per road (cached), then ``2 SPREAD`` terms per
+distance, whatever the length: a 1e6 m road (2.8e6 harmonics) at 1e4 distances
+in a fraction of a second (``benchmarks/bench_iso8608.py``).  The realisation
+is the same as the harmonic sum's for the same seed.
+
+The error of the Gaussian gridding (Greengard & Lee, eqs. 9-11) is, relative to
+``sum_k A_k``, the larger of the truncated Gaussian's tail
+``exp(-pi SPREAD (R - 1/2) / R)`` and the grid's aliasing
+``exp(-pi SPREAD (R - 1) / (R - 1/2))``, times the deconvolution's gain
+``exp(pi SPREAD / (4 R (R - 1/2)))``: at ``SPREAD = 16``, ``R = 2``, 3e-15 x 66 =
+2e-13; measured below 1e-13 (tests/roads/test_iso8608_fft.py).  The slope is
+the exact derivative of the same approximation (the Gaussian differentiated), so
+the rate the tire damper sees is consistent with the elevation; its error
+relative to ``sum_k 2 pi n_k A_k`` is of the same order.  Both carry, as any
+floating-point evaluation does, the rounding of the phase ``2 pi n (s mod L)``,
+``eps 2 pi n L`` at most (4e-9 rad on the shortest wave of a 1e6 m road).
 
 Each line carries the power ``G_d(n_k) / L`` of a band ``1/L`` wide (a
 rectangle-rule sum of the PSD), and the lines start at the first multiple of
@@ -33,26 +60,31 @@ the default ``L = 200`` m it is 0.015 .. 2.83 cycles/m, not 0.011 .. 2.83, and
 :attr:`ISO8608Road.variance` (2.01e-4 m^2 for class C) is 13 % less than the
 PSD's integral over the nominal band, :attr:`ISO8608Road.band_variance`
 (``G_d(n0) n0^2 (1/n_min - 1/n_max)`` = 2.32e-4 m^2).  A road of
-``L >= 1 / (n_min * 0.01)`` ~ 9 km realises the nominal variance within ~1 %.
+``L >= 1 / (n_min * 0.01)`` ~ 9 km realises the nominal variance within ~1 %,
+and costs no more to evaluate than a short one.
 :func:`~suspension_ss.spectral_response` integrates the PSD over the nominal
 band.
 """
 
 from __future__ import annotations
 
+import math
 import numbers
+import warnings
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
 import numpy as np
+import scipy.fft
 
 from .._checks import positive, real_array, seed as check_seed
-from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, describe
 from ..units import to_si
 from .base import RoadProfile, _length
 
-__all__ = ["CLASSES", "N0", "ISO8608Road", "iso8608_psd", "iso8608_time_psd", "WAVINESS_MAX", "MAX_HARMONICS"]
+__all__ = ["CLASSES", "N0", "ISO8608Road", "iso8608_psd", "iso8608_time_psd", "WAVINESS_MAX", "MAX_HARMONICS",
+           "WARN_HARMONICS", "SPREAD"]
 
 #: Reference spatial frequency n0 (cycles/m).
 N0 = 0.1
@@ -60,8 +92,20 @@ N0 = 0.1
 #: Geometric-mean displacement PSD G_d(n0) of each class (m^3), at n0 = 0.1 cycles/m.
 CLASSES = MappingProxyType({c: 16e-6 * 4**i for i, c in enumerate("ABCDEFGH")})
 
-#: Elements of the harmonic sum evaluated at once (memory bound of an evaluation chunk).
+#: Elements of the Gaussian convolution evaluated at once (memory bound of an evaluation chunk).
 _CHUNK = 2_000_000
+
+#: Grid points on each side of a distance that the Gaussian gridding sums (the kernel's half-width):
+#: the error is below ~2e-13 of ``sum A_k`` (module notes).
+SPREAD = 16
+
+#: Estimated seconds per point and per ``log2`` of the inverse FFT (measured on a 2-core AMD EPYC,
+#: rounded up), and per term of the Gaussian convolution at evaluation: the warnings' estimates.
+_FFT_SECONDS = 1e-8
+_TERM_SECONDS = 5e-8
+
+#: Estimated evaluation time (s) above which evaluating the road warns.
+_WARN_SECONDS = 60.0
 
 #: Accepted range of the waviness ``w``, ``0 < w <= WAVINESS_MAX``.  ISO 8608 fixes
 #: ``w = 2``; measured roads fit ``w`` between about 1.5 and 3.5 (two-slope fits
@@ -70,9 +114,14 @@ _CHUNK = 2_000_000
 #: longest wave 1.6e5 times the power density at ``n0``.
 WAVINESS_MAX = 5.0
 
-#: Most harmonics a road synthesises (``length * (n_max - n_min)``): 1e6 harmonics
-#: hold 24 MB and cover 350 km of road over ISO 8608's band.
-MAX_HARMONICS = 1_000_000
+#: Most harmonics a road synthesises (``length * (n_max - n_min)``): 2^24 = 1.7e7, 5900 km of
+#: road over ISO 8608's band, whose FFT grid (2^25 complex points) holds 540 MB.  The cost is
+#: bounded by memory, not time: the synthesis at this limit takes a few seconds.
+MAX_HARMONICS = 2**24
+
+#: Harmonics above which the synthesis warns (:class:`~suspension_ss.errors.SuspensionWarning`)
+#: with its estimated time and memory: 2^22 = 4.2e6, 1480 km over ISO 8608's band (grid 135 MB).
+WARN_HARMONICS = 2**22
 
 
 def _level(road_class) -> float:
@@ -189,7 +238,12 @@ class ISO8608Road(RoadProfile):
         ``"A"`` (very good) ... ``"H"`` (very poor), or a level ``G_d(n0)`` in m^3.
     length : float or quantity
         Period ``L`` of the synthesised road (m), default 200 m; it also sets the
-        frequency spacing ``1/L``.  Longer roads repeat after ``L``.
+        frequency spacing ``1/L``.  Longer roads repeat after ``L``.  Any length
+        costs ``O(K log K)`` once for its ``K = L (n_max - n_min)`` harmonics
+        (one inverse FFT, :attr:`fft_size`), then the same per distance: a 1e6 m
+        road at 1e4 distances in well under a second.  Above
+        :data:`WARN_HARMONICS` (4.2e6 harmonics, 1480 km of ISO 8608's band) the
+        constructor warns with the estimated time and memory.
     seed : int, numpy.random.Generator or None
         The phases' source: the same integer gives the same road.  ``None`` draws
         fresh entropy (not reproducible).
@@ -210,13 +264,20 @@ class ISO8608Road(RoadProfile):
     InvalidParameterError
         For an unknown class or a non-positive level, a non-positive length, a
         band that is not ``0 < n_min < n_max`` or holds no harmonic or more than
-        ``MAX_HARMONICS`` (1e6), a waviness outside ``(0, 5]``, a negative seed, or
+        :data:`MAX_HARMONICS` (2^24: the FFT grid would hold more than 540 MB;
+        the message gives the memory and the estimated time), a waviness outside ``(0, 5]``, a negative seed, or
         a road whose amplitudes overflow.
     ParameterTypeError
         For a seed that is not an int, a Generator or None, or a value of the
         wrong type.
     UnitError
         For a quantity of the wrong dimension (a length in seconds, say).
+
+    Warns
+    -----
+    SuspensionWarning
+        For more than :data:`WARN_HARMONICS` harmonics, with the synthesis's
+        estimated time and memory.
 
     Attributes
     ----------
@@ -254,12 +315,21 @@ class ISO8608Road(RoadProfile):
             raise InvalidParameterError(
                 f"n_min={n_min:g}, n_max={n_max:g}: expected 0 < n_min < n_max (cycles/m)"
             )
-        if (n_max - n_min) * length > MAX_HARMONICS:
+        harmonics = (n_max - n_min) * length
+        if harmonics > MAX_HARMONICS:
+            seconds, megabytes = _synthesis_cost(harmonics)
             raise InvalidParameterError(
                 f"length={length:g} m with n_min={n_min:g} to n_max={n_max:g} cycles/m needs "
-                f"{(n_max - n_min) * length:.3g} harmonics, more than {MAX_HARMONICS:g}: shorten the road "
-                "(it repeats after length) or narrow the band"
+                f"{harmonics:.3g} harmonics, more than MAX_HARMONICS = {MAX_HARMONICS:g}: its FFT grid would "
+                f"hold {megabytes:.3g} MB (estimated {seconds:.2g} s); shorten the road (it repeats after "
+                "length) or narrow the band"
             )
+        if harmonics > WARN_HARMONICS:
+            seconds, megabytes = _synthesis_cost(harmonics)
+            warnings.warn(
+                f"ISO8608Road(length={length:g} m) synthesises {harmonics:.3g} harmonics: its FFT grid holds "
+                f"{megabytes:.3g} MB and takes an estimated {seconds:.2g} s on first evaluation; a shorter road "
+                "repeats after length", SuspensionWarning, stacklevel=3)
         k = np.arange(np.ceil(n_min * length), np.floor(n_max * length) + 1)
         if k.size == 0:
             raise InvalidParameterError(
@@ -320,17 +390,72 @@ class ISO8608Road(RoadProfile):
             return float(self.level * N0 * np.log(hi / lo))
         return float(self.level * N0**w * (hi ** (1.0 - w) - lo ** (1.0 - w)) / (1.0 - w))
 
-    def _sum(self, s, derivative):
+    @property
+    def fft_size(self) -> int:
+        """Length of the one inverse FFT that synthesises the road: ``next_fast_len(2 M)``, ``M >= K``.
+
+        ``M`` is the number of harmonics ``K`` rounded up to even; the grid is
+        oversampled twice (``R = fft_size / M >= 2``).  The synthesis costs
+        ``O(fft_size log fft_size)`` once, then ``2 SPREAD`` terms per distance.
+        """
+        return int(scipy.fft.next_fast_len(2 * _even(self.frequencies.size)))
+
+    def _grid(self):
+        """The Gaussian gridding's data: the deconvolved lines on the oversampled grid (cached)."""
+        cached = self.__dict__.get("_grid_cache")
+        if cached is not None:
+            return cached
+        k = np.rint(self.frequencies * self.length).astype(np.int64)
+        m_total = _even(k.size)
+        size = self.fft_size
+        ratio = size / m_total
+        # Greengard & Lee (2004) eq. (9): the Gaussian exp(-x^2 / 4 tau) balancing truncation and aliasing
+        tau = math.pi * SPREAD / (m_total**2 * ratio * (ratio - 0.5))
+        centre = int(k[0]) + m_total // 2
+        m = (k - centre).astype(float)
+        lines = np.zeros(size, complex)
+        # a_m divided by the Gaussian's Fourier coefficient sqrt(tau / pi) exp(-m^2 tau)
+        lines[(k - centre) % size] = (self.amplitudes * np.sqrt(math.pi / tau) * np.exp(m * m * tau)
+                                      * np.exp(1j * self.phases))
+        grid = scipy.fft.ifft(lines, overwrite_x=True) * size
+        grid.setflags(write=False)
+        cached = (grid, tau, centre)
+        object.__setattr__(self, "_grid_cache", cached)
+        return cached
+
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        state.pop("_grid_cache", None)  # rebuilt on first use: a pickled road stays small
+        return state
+
+    def _synthesise(self, s, derivative):
+        """``y(s)`` or ``dy/ds`` by Gaussian gridding of the harmonics' FFT grid (module notes)."""
+        grid, tau, centre = self._grid()
+        size = grid.size
         flat = s.ravel()
-        out = np.empty_like(flat)
-        w = 2 * np.pi * self.frequencies
-        step = max(1, _CHUNK // max(1, w.size))
+        if flat.size * 2 * SPREAD * _TERM_SECONDS > _WARN_SECONDS:
+            warnings.warn(
+                f"evaluating ISO8608Road at {flat.size:.3g} distances takes an estimated "
+                f"{flat.size * 2 * SPREAD * _TERM_SECONDS:.2g} s (its cost is 2 SPREAD = {2 * SPREAD} terms per "
+                "distance): evaluate fewer distances", SuspensionWarning, stacklevel=4)
+        out = np.empty(flat.size)
+        spacing = 2 * math.pi / size
+        offsets = np.arange(1 - SPREAD, SPREAD + 1)
+        step = max(1, _CHUNK // (2 * SPREAD))
         for i in range(0, flat.size, step):
-            arg = np.outer(flat[i:i + step], w) + self.phases
+            # the phase x = 2 pi (s mod L) / L in [0, 2 pi): the road's period taken exactly (fmod is exact)
+            x = 2 * math.pi * (np.mod(flat[i:i + step], self.length) / self.length)
+            j = np.floor(x / spacing).astype(np.int64)[:, None] + offsets
+            d = x[:, None] - j * spacing
+            weight = np.exp(-d * d / (4 * tau))
+            values = grid[j % size]
+            g = np.einsum("ij,ij->i", weight, values) / size
+            carrier = np.exp(1j * (centre * x))
             if derivative:
-                out[i:i + step] = -(np.sin(arg) * (self.amplitudes * w)).sum(axis=1)
+                dg = np.einsum("ij,ij->i", weight * (-d / (2 * tau)), values) / size
+                out[i:i + step] = (2 * math.pi / self.length) * (carrier * (1j * centre * g + dg)).real
             else:
-                out[i:i + step] = (np.cos(arg) * self.amplitudes).sum(axis=1)
+                out[i:i + step] = (carrier * g).real
         return out.reshape(s.shape)
 
     @property
@@ -339,7 +464,20 @@ class ISO8608Road(RoadProfile):
         return 1.0 / float(np.max(self.frequencies))
 
     def _elevation(self, s):
-        return self._sum(s, derivative=False)
+        return self._synthesise(s, derivative=False)
 
     def _slope(self, s):
-        return self._sum(s, derivative=True)
+        return self._synthesise(s, derivative=True)
+
+
+def _even(count: int) -> int:
+    """*count* rounded up to an even number (at least 2): the shifted lines' range ``-M/2 .. M/2 - 1``."""
+    return max(2, count + count % 2)
+
+
+def _synthesis_cost(harmonics: float) -> tuple[float, float]:
+    """Estimated ``(seconds, megabytes)`` of the FFT that synthesises *harmonics* lines."""
+    if not harmonics < 1e30:  # a length or band beyond any memory (inf included)
+        return math.inf, math.inf
+    size = 2.0 * _even(int(math.ceil(harmonics)))
+    return _FFT_SECONDS * size * math.log2(size), 16 * size / 1e6
