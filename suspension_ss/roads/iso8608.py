@@ -412,12 +412,16 @@ class ISO8608Road(RoadProfile):
         # Greengard & Lee (2004) eq. (9): the Gaussian exp(-x^2 / 4 tau) balancing truncation and aliasing
         tau = math.pi * SPREAD / (m_total**2 * ratio * (ratio - 0.5))
         centre = int(k[0]) + m_total // 2
-        m = (k - centre).astype(float)
+        m = np.arange(int(k[0]) - centre, int(k[-1]) - centre + 1)  # the lines k - centre: one run of integers
+        # a_m = A e^{i phi} divided by the Gaussian's Fourier coefficient sqrt(tau / pi) exp(-m^2 tau), times
+        # the grid size (the inverse FFT's 1/size undone here, on K numbers rather than the grid's 2K)
+        gain = self.amplitudes * (math.sqrt(math.pi / tau) * size) * np.exp(m * (m * tau))
         lines = np.zeros(size, complex)
-        # a_m divided by the Gaussian's Fourier coefficient sqrt(tau / pi) exp(-m^2 tau)
-        lines[(k - centre) % size] = (self.amplitudes * np.sqrt(math.pi / tau) * np.exp(m * m * tau)
-                                      * np.exp(1j * self.phases))
-        grid = scipy.fft.ifft(lines, overwrite_x=True) * size
+        low = -int(m[0])  # the lines m < 0 go to the end of the FFT's input, m >= 0 to its start
+        for part, values in ((lines.real, gain * np.cos(self.phases)), (lines.imag, gain * np.sin(self.phases))):
+            part[size - low:] = values[:low]
+            part[:m.size - low] = values[low:]
+        grid = scipy.fft.ifft(lines, overwrite_x=True)
         grid.setflags(write=False)
         cached = (grid, tau, centre)
         object.__setattr__(self, "_grid_cache", cached)
