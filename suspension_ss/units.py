@@ -47,7 +47,8 @@ import pint
 
 from .errors import InvalidParameterError, ParameterTypeError, UnitError, describe
 
-__all__ = ["unit_registry", "to_si", "unit_factor", "frequency_values", "force_si", "quantity_in", "parse_quantity", "DIMENSIONS"]
+__all__ = ["unit_registry", "to_si", "unit_factor", "frequency_values", "force_si", "quantity_in", "parse_quantity",
+           "header_unit", "column_unit", "DIMENSIONS"]
 
 #: The SI unit of each physical dimension the package understands.
 DIMENSIONS: dict[str, str] = {
@@ -412,3 +413,114 @@ def quantity_in(value, unit: str, name: str) -> float:
         return float(quantity.m_as(unit.replace("^", "**")))
     except (pint.errors.DimensionalityError, AttributeError, TypeError, ValueError):
         raise UnitError(f"{name}={value!s} cannot be expressed in {unit}") from None
+
+
+#: A column header that states its unit: ``"elevation (mm)"``, ``"elevation [in]"``, ``"elevation / m"``
+#: (ISO 80000-1's quantity / unit), ``"elevation {ft}"``.
+_HEADER_UNIT = re.compile(r"^(?P<label>.*?)\s*(?:\((?P<p>[^()]*)\)|\[(?P<b>[^\[\]]*)\]|\{(?P<c>[^{}]*)\}|"
+                          r"\s/\s*(?P<s>[^/]+))\s*$")
+
+
+def header_unit(header: str) -> tuple[str, str | None]:
+    """Split a column header into its label and the unit it states, if any.
+
+    Parameters
+    ----------
+    header : str
+        The header cell, e.g. ``"elevation (mm)"``, ``"elevation [in]"``,
+        ``"elevation / m"`` or ``"elevation {ft}"``.
+
+    Returns
+    -------
+    label : str
+        The header without its unit (``"elevation"``); the whole header if it states none.
+    unit : str or None
+        The text in the brackets (or after `` / ``), stripped; None if there is none.
+        It is not checked here: :func:`unit_factor` parses it.
+
+    Examples
+    --------
+    >>> header_unit("elevation (mm)"), header_unit("s [ft]"), header_unit("y")
+    (('elevation', 'mm'), ('s', 'ft'), ('y', None))
+    """
+    if not isinstance(header, str):
+        raise ParameterTypeError(f"header={describe(header)}: expected the text of a column header")
+    text = header.strip()
+    match = _HEADER_UNIT.match(text)
+    if match is None:
+        return text, None
+    unit = next(g for g in (match["p"], match["b"], match["c"], match["s"]) if g is not None).strip()
+    return match["label"].strip(), unit or None
+
+
+def column_unit(header: str | None, explicit: str | None, dimension: str, column: str, argument: str,
+                default: str = "m") -> float:
+    """The SI factor of a data column: from *explicit*, the unit its *header* states, or *default*.
+
+    A header's unit and an explicit unit must agree (the same factor); a header
+    unit of another dimension, or one that is not a unit when no explicit unit is
+    given, is refused.
+
+    Parameters
+    ----------
+    header : str or None
+        The column's header cell (None for a file without a header).
+    explicit : str or None
+        The unit passed by the caller (e.g. ``elevation_unit="mm"``), or None.
+    dimension : str
+        A key of :data:`DIMENSIONS`, e.g. ``"length"``.
+    column : str
+        The column as the messages name it, e.g. ``"elevation column 1"``.
+    argument : str
+        The argument that sets the unit, e.g. ``"elevation_unit"``.
+    default : str
+        The unit when neither the header nor the caller states one.
+
+    Returns
+    -------
+    float
+        The factor from the column's unit to SI.
+
+    Raises
+    ------
+    UnitError
+        If the header's unit disagrees with *explicit*, is of another dimension
+        (a time in a distance column), or is not a unit and *explicit* is None;
+        or *explicit* is not a unit of *dimension*.
+    ParameterTypeError
+        If *explicit* is not a string.
+    """
+    given = None if explicit is None else unit_factor(explicit, dimension, argument)
+    unit = None if header is None else header_unit(header)[1]
+    if unit is None:
+        return given if given is not None else unit_factor(default, dimension, argument)
+    try:
+        stated = unit_factor(unit, dimension, argument)
+    except UnitError:
+        stated = None
+    if stated is None:
+        try:
+            found = unit_registry()(f"1 {unit}") if not _STARTS_WITH_NUMBER.match(unit) else None
+        except Exception:  # noqa: BLE001 - pint's assorted parse errors: not a unit
+            found = None
+        if _is_quantity(found):  # a unit, of another dimension: a time in a distance column, say
+            raise UnitError(
+                f"{column} has the header {header!r}, whose unit {unit!r} is a {found.dimensionality}, not a "
+                f"{dimension}: {argument} expects {DIMENSIONS[dimension]}-convertible data; "
+                + ("a time record is a distance only at a speed: convert the column to distances (s = v t) "
+                   "and name its unit" if found.dimensionality == unit_registry().s.dimensionality
+                   else f"give the column in a {dimension} unit and say so in its header")
+            )
+        if given is not None:  # an annotation that is not a unit ("(left wheel)"): the caller's unit stands
+            return given
+        raise UnitError(
+            f"{column} has the header {header!r}: {unit!r} is not a unit pint knows, so the column's unit is "
+            f"unknown; pass {argument}='...' (e.g. 'mm'), or write the unit in the header, e.g. 'elevation (mm)'"
+        )
+    if given is not None and not math.isclose(stated, given, rel_tol=1e-12):
+        raise UnitError(
+            f"{argument}={explicit!r} disagrees with the header of {column}, {header!r}, which states {unit!r} "
+            f"(1 {explicit} = {given:g} {DIMENSIONS[dimension]}, 1 {unit} = {stated:g} {DIMENSIONS[dimension]}): "
+            f"pass {argument}={unit!r} or leave it out to read the header's unit, or correct the header"
+        )
+    return stated

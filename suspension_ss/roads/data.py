@@ -25,7 +25,7 @@ from scipy.interpolate import CubicSpline, PchipInterpolator
 from .._checks import call_user, positive, real_array
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, MissingFileError, ParameterTypeError, describe
-from ..units import unit_factor
+from ..units import column_unit, header_unit, unit_factor
 from .base import RoadProfile, _checked, _distance_array
 
 __all__ = ["CallableProfile", "SampledProfile", "SLOPE_STEP", "as_profile", "numerical_slope"]
@@ -104,18 +104,28 @@ class SampledProfile(RoadProfile):
             object.__setattr__(self, "_interp", cls(x, y))
 
     @classmethod
-    def from_csv(cls, path, *, distance_column=0, elevation_column=1, distance_unit="m",
-                 elevation_unit="m", delimiter=",", skip_header=None, **kwargs) -> SampledProfile:
+    def from_csv(cls, path, *, distance_column=0, elevation_column=1, distance_unit=None,
+                 elevation_unit=None, delimiter=",", skip_header=None, **kwargs) -> SampledProfile:
         """Read distance and elevation columns from a CSV file.
+
+        A header may state each column's unit, ``elevation (mm)``, ``elevation [in]``,
+        ``elevation / m`` or ``distance {ft}`` (:func:`~suspension_ss.units.header_unit`):
+        the column is then read in that unit.  An explicit *distance_unit* or
+        *elevation_unit* must agree with it; a header unit of another dimension
+        (``time (s)`` in the distance column) is refused, and so is a bracket that
+        is not a unit when no explicit unit is given.  A column whose header states
+        no unit is in the explicit unit, else in metres.
 
         Parameters
         ----------
         path : str or path-like
             The file.  A first line that is not numeric is taken as a header.
         distance_column, elevation_column : int or str
-            Column indices, or header names.
-        distance_unit, elevation_unit : str
-            Units of the columns, e.g. ``"ft"`` or ``"mm"``.
+            Column indices, or header names (the whole header, ``"elevation (mm)"``,
+            or its label without the unit, ``"elevation"``).
+        distance_unit, elevation_unit : str, optional
+            Units of the columns, e.g. ``"ft"`` or ``"mm"``; default: the unit the
+            header states, else metres.
         delimiter : str
             Column separator.
         skip_header : int, optional
@@ -139,7 +149,10 @@ class SampledProfile(RoadProfile):
         ParameterTypeError
             For a *path* that is not a string or path-like, or an option of the wrong type.
         UnitError
-            For a unit that is not a length (or not a unit alone).
+            For a unit that is not a length (or not a unit alone), a header unit
+            that disagrees with *distance_unit* or *elevation_unit* or is not a
+            length, or a header bracket that is not a unit (with no explicit unit);
+            the message names the column, the header and the fix.
         """
         if not isinstance(path, (str, os.PathLike)):
             raise ParameterTypeError(f"path={describe(path)}: expected a file name (str or pathlib.Path)")
@@ -149,8 +162,9 @@ class SampledProfile(RoadProfile):
                                         or skip_header < 0):
             raise InvalidParameterError(f"skip_header={describe(skip_header)}: expected a non-negative integer or None")
         # the units first: a bad option is reported before the file is read
-        sx = unit_factor(distance_unit, "length", "distance_unit")
-        sy = unit_factor(elevation_unit, "length", "elevation_unit")
+        for unit, label in ((distance_unit, "distance_unit"), (elevation_unit, "elevation_unit")):
+            if unit is not None:
+                unit_factor(unit, "length", label)
         where = f"path={os.fspath(path)!r}"
         try:
             with open(path, newline="", encoding="utf-8-sig") as fh:
@@ -183,11 +197,15 @@ class SampledProfile(RoadProfile):
         cols = []
         for col, label in ((distance_column, "distance_column"), (elevation_column, "elevation_column")):
             if isinstance(col, str):
-                if header is None or col not in header:
+                labels = [] if header is None else [header_unit(h)[0] for h in header]
+                if header is not None and col.strip() in header:
+                    col = header.index(col.strip())
+                elif col.strip() in labels:
+                    col = labels.index(col.strip())
+                else:
                     raise InvalidParameterError(
                         f"{label}={col!r} is not a column of {str(path)!r}; its header is {header}"
                     )
-                col = header.index(col)
             elif isinstance(col, bool) or not isinstance(col, numbers.Integral):
                 raise ParameterTypeError(f"{label}={describe(col)}: expected a column index (int) or a header name")
             else:
@@ -206,7 +224,12 @@ class SampledProfile(RoadProfile):
             raise InvalidParameterError(
                 f"{where}: data row {i} has {data[i, j]} in column {cols[j]}: every cell must be a finite number"
             )
-        return cls(data[:, 0] * sx, data[:, 1] * sy, **kwargs)
+        factors = []
+        for col, what, unit, argument in ((cols[0], "distance", distance_unit, "distance_unit"),
+                                          (cols[1], "elevation", elevation_unit, "elevation_unit")):
+            cell = None if header is None or not -len(header) <= col < len(header) else header[col]
+            factors.append(column_unit(cell, unit, "length", f"{where}: the {what} column {col}", argument))
+        return cls(data[:, 0] * factors[0], data[:, 1] * factors[1], **kwargs)
 
     @property
     def shortest_wavelength(self) -> float:
