@@ -435,7 +435,8 @@ def header_unit(header: str) -> tuple[str, str | None]:
     label : str
         The header without its unit (``"elevation"``); the whole header if it states none.
     unit : str or None
-        The text in the brackets (or after `` / ``), stripped; None if there is none.
+        The text in the brackets (or after the slash of ``elevation / m``),
+        stripped; None if there is none.
         It is not checked here: :func:`unit_factor` parses it.
 
     Examples

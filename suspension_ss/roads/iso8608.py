@@ -45,12 +45,14 @@ The error of the Gaussian gridding (Greengard & Lee, eqs. 9-11) is, relative to
 ``exp(-pi SPREAD (R - 1/2) / R)`` and the grid's aliasing
 ``exp(-pi SPREAD (R - 1) / (R - 1/2))``, times the deconvolution's gain
 ``exp(pi SPREAD / (4 R (R - 1/2)))``: at ``SPREAD = 16``, ``R = 2``, 3e-15 x 66 =
-2e-13; measured below 1e-13 (tests/roads/test_iso8608_fft.py).  The slope is
+2e-13; measured, 7e-14 for a 200 m road against the sum with exactly reduced
+phases (tests/roads/test_iso8608_fft.py).  The slope is
 the exact derivative of the same approximation (the Gaussian differentiated), so
 the rate the tire damper sees is consistent with the elevation; its error
 relative to ``sum_k 2 pi n_k A_k`` is of the same order.  Both carry, as any
 floating-point evaluation does, the rounding of the phase ``2 pi n (s mod L)``,
-``eps 2 pi n L`` at most (4e-9 rad on the shortest wave of a 1e6 m road).
+``eps 2 pi n L`` at most (4e-9 rad on the shortest wave of a 1e6 m road), which
+dominates on long roads (the elevation within 1e-12 of ``sum_k A_k`` at 1e5 m).
 
 Each line carries the power ``G_d(n_k) / L`` of a band ``1/L`` wide (a
 rectangle-rule sum of the PSD), and the lines start at the first multiple of
