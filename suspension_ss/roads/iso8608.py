@@ -95,7 +95,7 @@ N0 = 0.1
 CLASSES = MappingProxyType({c: 16e-6 * 4**i for i, c in enumerate("ABCDEFGH")})
 
 #: Elements of the Gaussian convolution evaluated at once (memory bound of an evaluation chunk).
-_CHUNK = 2_000_000
+_CHUNK = 500_000
 
 #: Grid points on each side of a distance that the Gaussian gridding sums (the kernel's half-width):
 #: the error is below ~2e-13 of ``sum A_k`` (module notes).
