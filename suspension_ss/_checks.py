@@ -194,6 +194,24 @@ def _finite_number(value, name: str) -> float:
     return value
 
 
+def settle_seconds(settle, name: str = "settle") -> float | None:
+    """Check a settle time (s): ``None`` (the record's default) or a finite number ``>= 0``.
+
+    The one check behind every ``settle=`` (ISO 2631 evaluation, ride metrics, sweeps, scenarios).
+    """
+    if settle is None:
+        return None
+    if isinstance(settle, (bool, np.bool_)) or not isinstance(settle, numbers.Real):
+        raise ParameterTypeError(f"{name} must be a number of seconds or None, got {describe(settle)}")
+    value = float(settle)
+    if not np.isfinite(value) or value < 0:
+        raise InvalidParameterError(
+            f"{name} must be finite and >= 0 s, got {settle!r}; pass None for the default "
+            "(0 for a record that starts at rest, else the weighting's settling time)"
+        )
+    return value
+
+
 def signal_name(value, name: str) -> str:
     """Check that *value* is a usable signal name."""
     if not isinstance(value, str) or not value.isidentifier():

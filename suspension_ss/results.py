@@ -180,6 +180,15 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
         The state at the last time, batched like *states* when *single* is given.
     output_units : sequence of str, optional
         The SI unit of each output label.
+    starts_at_rest : bool or None, optional
+        Whether the record starts at rest: ``True`` when the simulation began at
+        static equilibrium -- zero initial displacements and velocities, every road
+        input at zero elevation and every force zero at ``t[0]`` -- so that the
+        record holds the whole event and a filter started at rest at ``t[0]``
+        (the ISO 2631 weighting) has no start-up transient; ``False`` when it did
+        not; ``None`` (the default) when unknown.  :func:`~suspension_ss.iso2631.evaluate`
+        evaluates a record that starts at rest whole by default
+        (:func:`~suspension_ss.iso2631.default_settle`).
     **kwargs
         The other arguments of :class:`control.TimeResponseData`: ``issiso``,
         ``output_labels``, ``state_labels``, ``input_labels``, ``title``,
@@ -189,7 +198,7 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
 
     Attributes
     ----------
-    model, method, roads, speed, distance, dt, input_signals, final_state, output_units
+    model, method, roads, speed, distance, dt, input_signals, final_state, output_units, starts_at_rest
         The constructor fields: ``final_state`` has shape ``(n_states,)`` for one
         model, ``(n_designs, n_states)`` for a stack.
     n_designs : int or None
@@ -206,10 +215,11 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
     input_signals = None
     final_state = None
     output_units = None
+    starts_at_rest = None
 
     def __init__(self, time, outputs, states=None, inputs=None, *, single=None, model=None, method=None,
                  roads=None, speed=None, distance=None, dt=None, input_signals=None, final_state=None,
-                 output_units=None, **kwargs):
+                 output_units=None, starts_at_rest=None, **kwargs):
         n_designs = None
         if single is not None:
             outputs = np.asarray(outputs)
@@ -235,6 +245,7 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
         self.input_signals = input_signals
         self.final_state = final_state
         self.output_units = None if output_units is None else tuple(output_units)
+        self.starts_at_rest = None if starts_at_rest is None else bool(starts_at_rest)
 
     def _repr_html_(self) -> str:
         """The notebook summary: the grid, the model's natural frequencies, each output's RMS and peak."""

@@ -17,6 +17,22 @@ The weightings are built from the blocks of ISO 2631-1:1997 Annex A / ISO
 evaluation values of ISO 2631-1 clause 6 together with the Annex C comfort
 label.
 
+**The evaluation window (one rule, everywhere).**  The weighting filter starts
+at rest at ``t[0]``.  A record that starts at rest too -- every
+:func:`~suspension_ss.simulate` response run from static equilibrium says so in
+``resp.starts_at_rest`` -- has no start-up transient: it is evaluated **whole**
+by default, so an event early in the record (a bump at 0.5 s) is counted.  A
+record that does not start at rest, or whose start is unknown (a ``(t, a)``
+pair, a periodic steady state), drops the weighting's :func:`settling_time`
+(3.89 s for ``Wk``) before the r.m.s. by default.  ``settle=`` given in seconds
+overrides the default, and it is the same ``settle`` that
+:func:`~suspension_ss.analysis.ride.road_holding`,
+:func:`~suspension_ss.analysis.ride.working_space`, the sweep metrics
+(``sweep(..., settle=...)``) and a scenario's ``[outputs] settle`` honour
+(:func:`default_settle` is the rule).  The settle applies to ``a_w`` and to the
+values read against it (MTVV, crest factor); the **VDV is a dose over the whole
+exposure** and is always summed from ``t[0]``.
+
 Filtering is exact for the straight-line (first-order hold) interpolation of the
 samples, starting from rest at ``t[0]``.  The discrete system is not applied as
 one polynomial ``lfilter(b, a)``: the weightings' poles cluster near ``z = 1``
@@ -54,7 +70,7 @@ import scipy.optimize
 import scipy.signal
 import xarray as xr
 
-from .._checks import UNIFORM_RTOL, boolean, grid_step, time_grid
+from .._checks import UNIFORM_RTOL, boolean, grid_step, settle_seconds, time_grid
 from .._xarray import ResultMixin, scalars
 from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
 from ..units import frequency_values
@@ -75,6 +91,7 @@ __all__ = [
     "weighting",
     "weighting_factor",
     "settling_time",
+    "default_settle",
     "weighted_signal",
     "comfort_label",
     "comfort_output",
@@ -283,10 +300,11 @@ class ComfortResult(ResultMixin):
     a_w : float or numpy.ndarray
         Weighted r.m.s. acceleration (m/s^2) over the evaluated part.
     vdv : float or numpy.ndarray
-        Vibration dose value ``(integral a_w^4 dt)^(1/4)`` (m/s^1.75).
+        Vibration dose value ``(integral a_w^4 dt)^(1/4)`` (m/s^1.75) over the
+        whole exposure, from ``t[0]`` (the settle does not shorten a dose).
     mtvv : float or numpy.ndarray
         Maximum transient vibration value: the largest 1 s linear running
-        r.m.s. (m/s^2).
+        r.m.s. (m/s^2) over the evaluated part.
     crest_factor : float or numpy.ndarray
         Peak ``|a_w(t)|`` over ``a_w`` (``nan`` for a zero record).
     comfort : str or numpy.ndarray
@@ -295,13 +313,16 @@ class ComfortResult(ResultMixin):
         Whether any of :attr:`ratios` exceeds :data:`ADDITIONAL_EVALUATION_LIMITS`,
         i.e. whether the standard asks for the MTVV or VDV methods.
     ratios : EvaluationRatios
-        Crest factor, ``MTVV / a_w`` and ``VDV / (a_w T^(1/4))``.
+        Crest factor, ``MTVV / a_w`` and ``VDV / (a_w T^(1/4))`` (``T`` the exposure).
     weighting : str
         Name of the weighting applied.
     settle : float
-        Time (s) discarded at the start of the weighted record.
+        Time (s) discarded at the start of the weighted record before ``a_w``,
+        MTVV and the crest factor (0 for a record that starts at rest, by default).
     duration : float
-        Length ``T`` (s) of the evaluated part (samples kept times ``dt``).
+        Length (s) of the evaluated part (samples kept times ``dt``).
+    exposure : float
+        Length ``T`` (s) of the whole record (samples times ``dt``), over which the VDV is summed.
     """
 
     a_w: float | np.ndarray
@@ -314,6 +335,7 @@ class ComfortResult(ResultMixin):
     weighting: str
     settle: float
     duration: float
+    exposure: float = math.nan
 
     def to_xarray(self) -> xr.Dataset:
         """The evaluation as an :class:`xarray.Dataset`.
@@ -324,7 +346,7 @@ class ComfortResult(ResultMixin):
             ``a_w``, ``mtvv`` (m/s^2; rad/s^2 for ``"We"``), ``vdv`` (m/s^1.75),
             ``crest_factor``, ``mtvv_ratio``, ``vdv_ratio`` (-), ``comfort`` (the
             label) and ``additional_evaluation``; over ``design`` for a stack.
-            attrs ``weighting``, ``settle`` and ``duration`` (s).
+            attrs ``weighting``, ``settle``, ``duration`` and ``exposure`` (s).
         """
         base = "rad" if self.weighting.lower() == "we" else "m"
         return scalars({
@@ -337,7 +359,8 @@ class ComfortResult(ResultMixin):
             "comfort": (self.comfort, "", "ISO 2631-1 Annex C comfort label"),
             "additional_evaluation": (self.additional_evaluation, "", "whether the standard asks for MTVV or VDV"),
         }, attrs={"result": "ComfortResult", "weighting": self.weighting, "settle": self.settle,
-                  "settle_units": "s", "duration": self.duration, "duration_units": "s"})
+                  "settle_units": "s", "duration": self.duration, "duration_units": "s",
+                  "exposure": self.exposure, "exposure_units": "s"})
 
 
 # ------------------------------------------------------------------ weightings
@@ -476,9 +499,10 @@ def _poles(p: WeightingParameters, band_limiting: bool) -> np.ndarray:
 
 
 def settling_time(name: str) -> float:
-    """Default time (s) discarded at the start of a weighted record.
+    """Time (s) for the weighting's start-up transient to die away: the settle of a record not at rest.
 
-    The time for ``exp(-sigma t)`` of the weighting's slowest pole (smallest
+    :func:`default_settle` applies it to a record that does not start at rest
+    (or whose start is unknown); a record that starts at rest needs none.  The time for ``exp(-sigma t)`` of the weighting's slowest pole (smallest
     ``sigma = -Re p``, band-limiting included) to fall to
     :data:`SETTLE_FRACTION`: ``ln(1000) / sigma``.  For ``Wk`` that is the
     0.4 Hz high-pass, 3.89 s; for ``Wf`` the 0.08 Hz high-pass, 19.4 s.
@@ -774,17 +798,51 @@ def _acceleration(a, n_t: int) -> np.ndarray:
     return a
 
 
-def _settle(settle, name: str) -> float:
-    """The settle time: default from the weighting, else a finite non-negative number."""
+def _settle(settle, name: str, at_rest: bool = False) -> float:
+    """The settle time: *settle* checked, or the default of :func:`default_settle`."""
+    settle = settle_seconds(settle)
     if settle is None:
-        return settling_time(name)
-    if isinstance(settle, (bool, np.bool_)) or not isinstance(settle, (int, float, np.integer, np.floating)):
-        raise ParameterTypeError(f"settle must be a number of seconds or None, got {describe(settle)}")
-    if not math.isfinite(settle) or settle < 0:
-        raise InvalidParameterError(
-            f"settle must be finite and >= 0 s, got {settle!r}; pass None for the weighting's settling time"
-        )
-    return float(settle)
+        return 0.0 if at_rest else settling_time(name)
+    return settle
+
+
+def _at_rest(response) -> bool:
+    """Whether *response* says it starts at rest (``response.starts_at_rest is True``); a ``(t, a)`` pair does not."""
+    return getattr(response, "starts_at_rest", None) is True
+
+
+def default_settle(response, weighting: str = "Wk", settle=None) -> float:
+    """The seconds of record :func:`evaluate` discards before the r.m.s.: the package's one settle rule.
+
+    *settle* given: that (checked).  Otherwise 0 for a record that starts at
+    rest (``response.starts_at_rest``, set by :func:`~suspension_ss.simulate`:
+    the weighting filter starts at rest at ``t[0]`` too, so nothing is
+    transient and the whole event counts), and the weighting's
+    :func:`settling_time` for a record that does not or may not (a ``(t, a)``
+    pair, whose history is unknown; a periodic steady state).
+
+    Parameters
+    ----------
+    response : object or (t, a)
+        The record, as for :func:`evaluate`.
+    weighting : str, optional
+        One of :data:`WEIGHTINGS` (default ``"Wk"``).
+    settle : float, optional
+        Seconds asked for, finite and non-negative; ``None`` for the default.
+
+    Returns
+    -------
+    float
+        The settle (s).
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown weighting, or a negative or non-finite *settle*.
+    ParameterTypeError
+        For a non-numeric *settle* or a weighting that is not a str.
+    """
+    return _settle(settle, _parameters(weighting).name, _at_rest(response))
 
 
 # ------------------------------------------------------------------ evaluation
@@ -865,11 +923,15 @@ def comfort_label(a_w):
 def evaluate(response, output: str | None = None, weighting: str = "Wk", *, settle=None) -> ComfortResult:
     """ISO 2631-1 ride-comfort values of an acceleration record.
 
-    The record is weighted (:func:`weighted_signal`), its first *settle*
-    seconds dropped, and over the remaining ``T`` seconds (``n`` samples of
-    step ``dt``, ``T = n dt``): ``a_w = sqrt(mean(a_w^2))``, ``VDV =
-    (sum(a_w^4) dt)^(1/4)``, ``MTVV`` = largest r.m.s. over any window of
+    The record is weighted (:func:`weighted_signal`) from rest at ``t[0]``.
+    Over the whole exposure (``N`` samples of step ``dt``, ``T = N dt``): ``VDV
+    = (sum(a_w^4) dt)^(1/4)``, a dose, never shortened.  Its first *settle*
+    seconds dropped, over the remaining ``n`` samples: ``a_w =
+    sqrt(mean(a_w^2))``, ``MTVV`` = largest r.m.s. over any window of
     ``round(1 s / dt)`` consecutive samples, crest factor = ``max|a_w| / a_w``.
+    By default a record that starts at rest (a :func:`~suspension_ss.simulate`
+    response from static equilibrium) is evaluated whole, any other record
+    after the weighting's :func:`settling_time` (:func:`default_settle`).
 
     Parameters
     ----------
@@ -885,8 +947,13 @@ def evaluate(response, output: str | None = None, weighting: str = "Wk", *, sett
     weighting : str, optional
         One of :data:`WEIGHTINGS` (default ``"Wk"``, vertical).
     settle : float, optional
-        Seconds of weighted record to discard before the statistics (filter
-        start-up transient).  Default :func:`settling_time` of the weighting.
+        Seconds of weighted record to discard before ``a_w``, MTVV and the crest
+        factor (a filter start-up transient); the VDV is over the whole record
+        whatever it is.  Default (:func:`default_settle`): 0 when the response
+        starts at rest (``response.starts_at_rest``, every
+        :func:`~suspension_ss.simulate` response run from static equilibrium),
+        else :func:`settling_time` of the weighting (also for a ``(t, a)`` pair,
+        whose history is unknown: pass ``settle=0`` for a pair that starts at rest).
         The record must last at least ``settle + 1 s`` (the MTVV window).
 
     Returns
@@ -923,7 +990,7 @@ def evaluate(response, output: str | None = None, weighting: str = "Wk", *, sett
     t, dt = _time_grid(t)
     _sampling(dt, p)
     a = _acceleration(a, t.size)
-    settle = _settle(settle, name)
+    settle = _settle(settle, name, _at_rest(response))
     window = max(1, round(MTVV_WINDOW / dt))
     start = max(0, math.ceil(settle / dt - 1e-9))
     if t.size - start < window:
@@ -933,17 +1000,19 @@ def evaluate(response, output: str | None = None, weighting: str = "Wk", *, sett
             f"(settle={settle:.6g} s for the filter transient, {MTVV_WINDOW:g} s for the MTVV window); "
             "lengthen the record or pass a smaller settle="
         )
-    aw = _filter(name, dt, np.atleast_2d(a))[:, start:]
+    whole = _filter(name, dt, np.atleast_2d(a))
+    exposure = whole.shape[-1] * dt
+    vdv = (np.sum(whole**4, axis=-1) * dt) ** 0.25  # a dose: over the whole exposure, never after the settle
+    aw = whole[:, start:]
     duration = aw.shape[-1] * dt
     sq = aw**2
     rms = np.sqrt(np.mean(sq, axis=-1))
-    vdv = (np.sum(sq**2, axis=-1) * dt) ** 0.25
     csum = np.concatenate([np.zeros((aw.shape[0], 1)), np.cumsum(sq, axis=-1)], axis=-1)
     running = (csum[:, window:] - csum[:, :-window]) / window
     mtvv = np.sqrt(np.max(np.maximum(running, 0.0), axis=-1))
     peak = np.max(np.abs(aw), axis=-1)
     with np.errstate(divide="ignore", invalid="ignore"):
-        ratios = EvaluationRatios(peak / rms, mtvv / rms, vdv / (rms * duration**0.25))
+        ratios = EvaluationRatios(peak / rms, mtvv / rms, vdv / (rms * exposure**0.25))
     limits = ADDITIONAL_EVALUATION_LIMITS
     extra = ((ratios.crest_factor > limits.crest_factor) | (ratios.mtvv > limits.mtvv)
              | (ratios.vdv > limits.vdv))
@@ -952,5 +1021,6 @@ def evaluate(response, output: str | None = None, weighting: str = "Wk", *, sett
     if a.ndim == 1:
         ratios = EvaluationRatios(*(float(getattr(ratios, f.name)[0]) for f in dataclasses.fields(ratios)))
         return ComfortResult(float(rms[0]), float(vdv[0]), float(mtvv[0]), ratios.crest_factor,
-                             str(labels[0]), bool(extra[0]), ratios, name, settle, duration)
-    return ComfortResult(rms, vdv, mtvv, ratios.crest_factor, labels, extra, ratios, name, settle, duration)
+                             str(labels[0]), bool(extra[0]), ratios, name, settle, duration, exposure)
+    return ComfortResult(rms, vdv, mtvv, ratios.crest_factor, labels, extra, ratios, name, settle, duration,
+                         exposure)

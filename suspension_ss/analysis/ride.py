@@ -21,19 +21,22 @@ of a stack of designs: for a stack every numeric attribute is an array over
 designs and each event list a tuple with one entry per design.
 
 R.m.s. values are those of the samples, ``sqrt(mean(y^2))`` over the whole
-record (as in :mod:`suspension_ss.analysis.iso2631`); crossings are placed by
+record, or from ``settle`` seconds on when ``settle=`` is given (the window of
+:mod:`suspension_ss.analysis.iso2631`, whose rule is one for the package); crossings are placed by
 linear interpolation between samples (:func:`~suspension_ss.solvers.limits.find_excursions`).
 """
 
 from __future__ import annotations
 
 import functools
+import math
 import warnings
 from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
 
+from .._checks import settle_seconds
 from .._xarray import ResultMixin, scalars
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.roles import Role, role_outputs
@@ -281,8 +284,14 @@ class WorkingSpace(ResultMixin):
 
 
 # ------------------------------------------------------------------ helpers
-def _record(response, output: str):
-    """``(time, y, single)``: *output* as ``(n_designs, n_t)`` and whether it is one model's."""
+def _record(response, output: str, settle=None):
+    """``(time, y, single, distance)``: *output* as ``(n_designs, n_t)`` from *settle* s on, and whether one model's.
+
+    ``settle=None`` keeps the whole record: these values pass through no filter, so
+    nothing is transient but the response itself; a settle given drops the samples
+    before ``t[0] + settle`` by the index rule of :func:`~suspension_ss.iso2631.evaluate`
+    (``ceil(settle / dt)`` samples), so every metric of one run sees the same window.
+    """
     if not (hasattr(response, "output") and hasattr(response, "time")):
         raise ParameterTypeError(
             f"response={describe(response)}: expected a SimulationResponse from suspension_ss.simulate"
@@ -290,7 +299,21 @@ def _record(response, output: str):
     if not isinstance(output, str):
         raise ParameterTypeError(f"output={describe(output)}: expected an output name")
     y = np.asarray(response.output(output), dtype=float)  # an unknown name fails here, naming the outputs
-    return np.asarray(response.time, dtype=float), np.atleast_2d(y), y.ndim == 1
+    t = np.asarray(response.time, dtype=float)
+    distance = getattr(response, "distance", None)
+    single = y.ndim == 1
+    y = np.atleast_2d(y)
+    settle = settle_seconds(settle)
+    if settle:
+        dt = (t[-1] - t[0]) / (t.size - 1)
+        start = max(0, math.ceil(settle / dt - 1e-9))
+        if start >= t.size:
+            raise InvalidParameterError(
+                f"settle={settle:g} s discards the whole record ({t[-1] - t[0]:g} s long); pass a smaller settle="
+            )
+        t, y = t[start:], y[:, start:]
+        distance = None if distance is None else np.asarray(distance)[start:]
+    return t, y, single, distance
 
 
 def _shape(values, single: bool):
@@ -334,7 +357,7 @@ def _output_with_role(response, output, role: Role, what: str) -> str:
     return names[0]
 
 
-def road_holding(response, output: str | None = None, *, static_load=None) -> RoadHolding:
+def road_holding(response, output: str | None = None, *, static_load=None, settle=None) -> RoadHolding:
     """Road holding of a response: the dynamic tire load against the static load, and every lift-off.
 
     Parameters
@@ -349,6 +372,10 @@ def road_holding(response, output: str | None = None, *, static_load=None) -> Ro
         The static load the tire carries (N, or e.g. ``"180 lbf"``; one per
         design for a stack).  Default: the model's ``system.static_load(output)``
         (``(m_s + m_u) g`` for the quarter car).
+    settle : float, optional
+        Seconds discarded at the start of the record (``ceil(settle / dt)``
+        samples, as :func:`~suspension_ss.iso2631.evaluate` drops them); default
+        ``None``, the whole record (no filter is involved).
 
     Returns
     -------
@@ -358,10 +385,11 @@ def road_holding(response, output: str | None = None, *, static_load=None) -> Ro
     ------
     InvalidParameterError
         If *output* is not an output of the response or not a force, if no
-        static load is known (pass *static_load*), or if *static_load* is not
-        positive or has the wrong number of entries.
+        static load is known (pass *static_load*), if *static_load* is not
+        positive or has the wrong number of entries, or for a negative,
+        non-finite or too long *settle*.
     ParameterTypeError
-        For a response or static load of the wrong type.
+        For a response, static load or settle of the wrong type.
     UnitError
         For a static load that is not a force.
 
@@ -375,7 +403,7 @@ def road_holding(response, output: str | None = None, *, static_load=None) -> Ro
     (False, ())
     """
     output = _output_with_role(response, output, Role.CONTACT_FORCE, "tire-force")
-    t, y, single = _record(response, output)
+    t, y, single, distance = _record(response, output, settle)
     designs = designs_of(response)
     if designs:
         unit = designs[0].system.output_unit(output) if not output.endswith("_elevation") else "m"
@@ -393,7 +421,6 @@ def road_holding(response, output: str | None = None, *, static_load=None) -> Ro
                 f"no static load is known for output={output!r} (the model's system.static_outputs has none): "
                 "pass static_load=, the weight the tire carries in N"
             )
-    distance = getattr(response, "distance", None)
     rms = np.sqrt(np.mean(y**2, axis=-1))
     i_min = np.argmin(y, axis=-1)
     minimum = y[np.arange(y.shape[0]), i_min]
@@ -411,7 +438,7 @@ def road_holding(response, output: str | None = None, *, static_load=None) -> Ro
     )
 
 
-def working_space(response, output: str | None = None, *, limits=None) -> WorkingSpace:
+def working_space(response, output: str | None = None, *, limits=None, settle=None) -> WorkingSpace:
     """Suspension working space of a response: r.m.s., peak and range of a travel, and its limits.
 
     Parameters
@@ -428,6 +455,9 @@ def working_space(response, output: str | None = None, *, limits=None) -> Workin
         such as ``"2 in"``): the travel may reach ``-bump`` and ``+rebound``.
         Either may be ``None`` for no limit on that side.  Default the limits the
         model declares on the output (``system.travel_limits(output)``), if any.
+    settle : float, optional
+        Seconds discarded at the start of the record, as for :func:`road_holding`;
+        default ``None``, the whole record.
 
     Returns
     -------
@@ -436,10 +466,10 @@ def working_space(response, output: str | None = None, *, limits=None) -> Workin
     Raises
     ------
     InvalidParameterError
-        If *output* is not an output of the response or not a length, or a
-        limit is zero or negative.
+        If *output* is not an output of the response or not a length, a
+        limit is zero or negative, or *settle* is negative, non-finite or too long.
     ParameterTypeError
-        For a response of the wrong type, or limits that are not a pair.
+        For a response or settle of the wrong type, or limits that are not a pair.
     UnitError
         For limits that are not lengths.
 
@@ -453,7 +483,7 @@ def working_space(response, output: str | None = None, *, limits=None) -> Workin
     True
     """
     output = _output_with_role(response, output, Role.STROKE, "travel")
-    t, y, single = _record(response, output)
+    t, y, single, distance = _record(response, output, settle)
     length_output(response, output, "output")
     if limits is None:
         designs = designs_of(response)
@@ -462,7 +492,6 @@ def working_space(response, output: str | None = None, *, limits=None) -> Workin
         bump_limit, rebound_limit = declared
     else:
         bump_limit, rebound_limit = travel_limits(limits)
-    distance = getattr(response, "distance", None)
     rows = np.arange(y.shape[0])
     i_peak = np.argmax(np.abs(y), axis=-1)
     minimum, maximum = y.min(axis=-1), y.max(axis=-1)

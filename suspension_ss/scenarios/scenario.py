@@ -825,7 +825,7 @@ class Scenario:
 
     def _road_holding(self, model, response, scalars, labels, tables):
         # one unit per name, as in sweep(): tire_load_* over the static load (1), tire_force_* in N
-        result = road_holding(response, self.outputs["tire_force"])
+        result = road_holding(response, self.outputs["tire_force"], settle=self.outputs.get("settle"))
         for key, attr, unit, what in (
                 ("tire_force_rms", "rms", "N", "r.m.s. dynamic tire force"),
                 ("tire_load_rms", "rms_ratio", "", "r.m.s. dynamic tire load / static load"),
@@ -835,7 +835,7 @@ class Scenario:
             scalars[key] = Scalar(float(getattr(result, attr)), unit, f"{what} of {result.output}")
 
     def _working_space(self, model, response, scalars, labels, tables):
-        result = working_space(response, self.outputs["travel"])
+        result = working_space(response, self.outputs["travel"], settle=self.outputs.get("settle"))
         for key in ("rms", "peak", "minimum", "maximum"):
             scalars[f"travel_{key}"] = Scalar(float(getattr(result, key)), "m", f"{key} of {result.output}")
 
@@ -863,7 +863,7 @@ class Scenario:
         domain = s.get("domain", "spectral" if isinstance(self.road, ISO8608Road) else "time")
         ds = sweep(builder, {s["parameter"]: list(s["values"])}, road=self.road, speed=self.speed,
                    metrics=list(s["metrics"]), domain=domain, t=self.t if domain == "time" else None,
-                   progress=False)
+                   progress=False, settle=self.outputs.get("settle"))  # one settle for every analysis
         x = np.asarray(s["values"], float)
         cols, units, columns = [x], [s["unit"]], [s["parameter"]]
         for m in s["metrics"]:

@@ -131,7 +131,9 @@ OUTPUTS = Table("outputs", {
     "n_f": Key("int", minimum=2, maximum=100_000),
     "comfort": Key("str", help="acceleration output for ISO 2631"),
     "weighting": Key("str", choices=tuple(WEIGHTINGS)),
-    "settle": _q("time", minimum=0.0, help="seconds of weighted record discarded (default the filter's)"),
+    "settle": _q("time", minimum=0.0, help="seconds discarded at the start of the record by comfort, road_holding, "
+                 "working_space and the sweep's time metrics (default: none, the simulation starts at rest; the "
+                 "VDV is always over the whole record)"),
     "tire_force": Key("str"), "travel": Key("str"),
 }, "which outputs to tabulate and evaluate")
 

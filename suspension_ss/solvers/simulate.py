@@ -230,6 +230,20 @@ def _design_signals(batch, road, speed, t, forces):
     return out
 
 
+def _starts_at_rest(x0, v0, groups) -> bool:
+    """Whether the simulation starts at static equilibrium: zero ``x0``, ``v0``, road elevations and forces at ``t[0]``.
+
+    Then nothing happened before ``t[0]``: the record holds the whole event, and a
+    filter started at rest there (the ISO 2631 weighting) sees the true history.
+    A road rate at ``t[0]`` (a bump entered at once) is an event starting at
+    ``t[0]`` and keeps the record at rest; a road at a height (an ISO 8608
+    road's first elevation) under a car at zero displacement does not.
+    """
+    if any(v is not None and np.any(np.asarray(v, dtype=float) != 0.0) for v in (x0, v0)):
+        return False
+    return all(not np.any(g.road[:, 0]) and not np.any(g.force[:, 0]) for _, _, g in groups)
+
+
 def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=None, v0=None,
              forces: Mapping[str, Callable | Any] | None = None, outputs=None, return_states: bool = True,
              limits=None):
@@ -292,6 +306,10 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
         own ``road_offsets`` (half cars of different wheelbases): the designs are
         grouped by their offsets and each group is run on its own road signals,
         so that a stack's row equals the simulation of its design alone.
+        ``resp.starts_at_rest`` is ``True`` when the run began at static
+        equilibrium (zero *x0*, *v0*, road elevations and forces at ``t[0]``):
+        the record is then the whole event, and :func:`~suspension_ss.iso2631.evaluate`
+        weights it whole by default.
 
     Raises
     ------
@@ -386,6 +404,6 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
         speed=speed if callable(speed) and not isinstance(speed, str) else (
             None if speed is None else to_si(speed, "speed", "speed")),
         distance=sig.distance, dt=dt, input_signals=(input_names, shared_inputs), final_state=final,
-        output_units=units)
+        output_units=units, starts_at_rest=_starts_at_rest(x0, v0, groups))
     check_linearity(resp, limits, stacklevel=3)
     return resp

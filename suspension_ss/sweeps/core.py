@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .._checks import boolean, seed as _seed
+from .._checks import boolean, seed as _seed, settle_seconds
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionError, describe
 from ..roads import RoadProfile, as_profile
 from ..solvers import time_grid
@@ -248,7 +248,7 @@ def check_seed(seed, name: str = "seed"):
     return _seed(seed, name)
 
 
-def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
+def make_job(builder, roads, speed, t, method: str, metrics, settle=None) -> Job:
     """The shared inputs of a run: time grid validated, road profiles evaluated once.
 
     Parameters
@@ -265,11 +265,15 @@ def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
         The evaluation method.
     metrics : tuple of Metric
         The metrics.
+    settle : float, optional
+        Seconds the time metrics drop from the start of each record (``None``:
+        :func:`~suspension_ss.iso2631.default_settle`); checked here.
 
     Returns
     -------
     Job
     """
+    settle = settle_seconds(settle)
     if method == "time":
         if t is None:
             raise InvalidParameterError(
@@ -281,7 +285,7 @@ def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
     else:
         t = None
         roads = tuple(roads)
-    return Job(builder, roads, speed, t, method, tuple(metrics), needed_outputs(metrics))
+    return Job(builder, roads, speed, t, method, tuple(metrics), needed_outputs(metrics), settle)
 
 
 def format_params(params) -> str:
@@ -474,7 +478,8 @@ def run_attrs(road, speed, method: str, job: Job, builder, batch_size: int) -> d
     -------
     dict
         ``road`` (its repr), ``speed`` (m/s, or the repr of a speed profile), ``speed_units``,
-        ``domain``, ``t`` (the time grid, s; ``domain="time"`` only), ``builder`` and ``batch_size``.
+        ``domain``, ``t`` (the time grid, s; ``domain="time"`` only), ``builder`` and ``batch_size``;
+        for ``domain="time"`` also ``settle`` (s, or ``"default"``: :func:`~suspension_ss.iso2631.default_settle`).
     """
     if callable(speed) and not isinstance(speed, str):
         speed_attr = repr(speed)
@@ -485,6 +490,7 @@ def run_attrs(road, speed, method: str, job: Job, builder, batch_size: int) -> d
     if job.t is not None:
         attrs["t"] = job.t
         attrs["t_units"] = "s"
+        attrs["settle"] = "default" if job.settle is None else job.settle
     return attrs
 
 
@@ -540,7 +546,8 @@ def _warn_unbuildable(builder, designs) -> None:
 
 
 def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=None, executor=None,
-          progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE, method: str | None = None) -> xr.Dataset:
+          progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE, method: str | None = None,
+          settle=None) -> xr.Dataset:
     """Evaluate every design of a parameter grid, in stacks, and collect the metrics.
 
     Parameters
@@ -592,6 +599,14 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     method : str, optional
         Deprecated name of *domain* (a FutureWarning): ``method`` names a solver
         of :func:`~suspension_ss.simulate` everywhere else.
+    settle : float, optional
+        Seconds dropped from the start of every simulated record before the time
+        metrics (``a_w``, ``mtvv``, ``crest_factor``, the tire and travel
+        metrics; ``vdv`` is a dose over the whole record), as
+        ``iso2631.evaluate(settle=)`` drops them.  Default ``None``: the package's
+        rule (:func:`~suspension_ss.iso2631.default_settle`), the whole record for
+        a simulation from rest.  Unused by ``domain="spectral"`` (a stationary
+        spectrum has no start).
 
     Returns
     -------
@@ -604,7 +619,8 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         ``tire_load_rms``, has a last dimension ``axle`` with coordinates
         ``"front"``, ``"rear"``), and
         the attributes ``road``, ``speed`` (m/s), ``domain``, ``t`` (the time
-        grid, ``domain="time"`` only), ``builder`` and ``batch_size``.
+        grid, ``domain="time"`` only), ``builder``, ``batch_size`` and, with
+        ``domain="time"``, ``settle`` (s; ``"default"`` when not given).
 
     Raises
     ------
@@ -612,10 +628,10 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         For an empty grid or axis, a parameter the builder does not take, an
         unknown metric, a metric needing an output the model lacks or a time
         history with ``domain="spectral"``, a bad time grid, speed or road, or
-        a *batch_size* below 1.
+        a *batch_size* below 1, or a negative or non-finite *settle*.
     ParameterTypeError
         For a builder that is not callable or returns no model, a grid or metric
-        of the wrong type, *progress* not a bool, *batch_size* not an int, or
+        of the wrong type, *progress* not a bool, *batch_size* or *settle* not a number, or
         (with ``executor="processes"``) a builder that cannot be pickled.
     MainGuardError
         For worker processes started by spawn (``executor="dask"``; ``"processes"``
@@ -659,7 +675,7 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     resolved = resolve_metrics(metrics, method)
     _check_names(axes, resolved)
     designs = grid_designs(axes)
-    job = make_job(builder, [road], speed, t, method, resolved)
+    job = make_job(builder, [road], speed, t, method, resolved, settle)
     locations = probe(job, designs[0])
     _warn_unbuildable(builder, designs)
     attrs = run_attrs(road, speed, method, job, builder, batch_size)

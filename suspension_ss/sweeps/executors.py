@@ -118,6 +118,9 @@ class Job:
         The metrics.
     outputs : list of str or None
         The outputs to compute (``None``: all).
+    settle : float or None
+        Seconds dropped from the start of each record by the time metrics
+        (``None``: the default of :func:`~suspension_ss.iso2631.default_settle`).
     """
 
     builder: object
@@ -127,6 +130,7 @@ class Job:
     method: str
     metrics: tuple
     outputs: list | None
+    settle: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -356,7 +360,7 @@ def _run_batch(job: Job, batch: Batch) -> BatchResult:
     except Exception as err:  # noqa: BLE001
         return _fail("evaluate", batch, err)
     n = len(models)
-    values, failure, cache = {}, None, {}
+    values, failure, cache = {}, None, {"settle": job.settle}
     for metric in job.metrics:
         try:
             raw = metric.compute(response, stack, cache, job.method)

@@ -60,11 +60,19 @@ and travels at ``"front"`` and ``"rear"`` -- the metric has a value per location
 ``"front"``, ``"rear"``; ``corner`` for a four-corner vehicle,
 :func:`~suspension_ss.models.roles.location_dimension`).
 
-With ``domain="time"`` they come from a simulated response (the ISO 2631
-values after the weighting's settling time, :func:`~suspension_ss.iso2631.settling_time`;
-the road-holding and working-space values over the whole record, as
+With ``domain="time"`` they come from a simulated response, on the window of the
+package's one settle rule (:func:`~suspension_ss.iso2631.default_settle`): with
+``settle=None`` (the default of :func:`~suspension_ss.sweep`) a response that
+starts at rest -- every simulation from static equilibrium -- is evaluated whole,
+the ISO 2631 values of any other after the weighting's settling time
+(:func:`~suspension_ss.iso2631.settling_time`), the road-holding and
+working-space values over the whole record; a ``settle`` given (seconds) is
+dropped from the start of every record before ``a_w``, ``mtvv``,
+``crest_factor``, the tire and travel metrics alike, as
+:func:`~suspension_ss.iso2631.evaluate`,
 :func:`~suspension_ss.analysis.ride.road_holding` and
-:func:`~suspension_ss.analysis.ride.working_space` give them).  With
+:func:`~suspension_ss.analysis.ride.working_space` drop it.  ``vdv`` is a dose over
+the whole record, whatever the settle.  With
 ``domain="spectral"`` only the r.m.s. metrics exist -- ``a_w`` (``Wk``-weighted
 r.m.s. of the acceleration PSD), ``tire_load_rms``, ``tire_force_rms`` and ``travel_rms`` -- from
 :func:`~suspension_ss.analysis.spectral.spectral_response`; peaks, doses and
@@ -224,7 +232,9 @@ class Metric:
         stack : ModelStack
             The designs.
         cache : dict
-            Shared by the metrics of one batch (the ISO 2631 evaluation is done once).
+            Shared by the metrics of one batch (the ISO 2631 evaluation is done
+            once); its ``"settle"`` entry, if any, is the run's ``settle`` (s, or
+            ``None`` for the default), which the named time metrics honour.
         method : {"time", "spectral"}
             Which kind of response *response* is.
 
@@ -296,9 +306,10 @@ def _comfort(response, stack, cache):
     """
     if "comfort" not in cache:
         per_output = []
+        settle = iso2631.default_settle(response, "Wk", cache.get("settle"))  # the response says if it is at rest
         for name in role_outputs(stack.system, Role.COMFORT):
             acc = np.atleast_2d(response.output(name))
-            parts = [iso2631.evaluate((response.time, acc[i:i + COMFORT_BLOCK]), weighting="Wk")
+            parts = [iso2631.evaluate((response.time, acc[i:i + COMFORT_BLOCK]), weighting="Wk", settle=settle)
                      for i in range(0, acc.shape[0], COMFORT_BLOCK)]
             per_output.append({f: np.concatenate([getattr(p, f) for p in parts])
                                for f in ("a_w", "vdv", "mtvv", "crest_factor")})
@@ -309,7 +320,8 @@ def _comfort(response, stack, cache):
 def _holding(response, stack, cache):
     """The road holding of each contact force against its static loads, computed once per batch."""
     if "holding" not in cache:
-        cache["holding"] = [road_holding(response, name, static_load=static_loads(stack, name))
+        cache["holding"] = [road_holding(response, name, static_load=static_loads(stack, name),
+                                         settle=cache.get("settle"))
                             for name in role_outputs(stack.system, Role.CONTACT_FORCE)]
     return cache["holding"]
 
@@ -317,7 +329,8 @@ def _holding(response, stack, cache):
 def _space(response, stack, cache):
     """The working space of each suspension travel, computed once per batch."""
     if "space" not in cache:
-        cache["space"] = [working_space(response, name) for name in role_outputs(stack.system, Role.TRAVEL)]
+        cache["space"] = [working_space(response, name, settle=cache.get("settle"))
+                          for name in role_outputs(stack.system, Role.TRAVEL)]
     return cache["space"]
 
 

@@ -19,4 +19,5 @@ def test_evaluate_without_a_comfort_role_asks_for_output_or_the_role():
     # named explicitly it is weighted: the same number as the weighted r.m.s. of that output by hand
     a = resp.output("b_accel")
     by_name = ss.iso2631.evaluate(resp, output="b_accel").a_w
-    assert by_name == ss.iso2631.evaluate((t, a)).a_w
+    # the simulation starts at rest (whole record by default); a bare (t, a) pair must say so with settle=0
+    assert by_name == ss.iso2631.evaluate((t, a), settle=0.0).a_w

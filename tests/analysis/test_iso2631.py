@@ -144,11 +144,16 @@ def test_sine_metrics(name, f, dt, settle, keep):
     # sampled sine (gain sinc^2(f dt), 1 - 1.3e-4 at 6.3 Hz, 1 ms) and its images
     # near the sampling rate (< 1e-4): 1e-3 covers them.
     assert r.duration == pytest.approx(keep)
+    assert r.exposure == pytest.approx(settle + keep)
     assert r.a_w == pytest.approx(W * A / math.sqrt(2), rel=1e-3)
-    assert r.vdv == pytest.approx(W * A * (3 * keep / 8) ** 0.25, rel=1e-3)
+    # The VDV is a dose over the whole exposure (issue 17, class 4): its fourth power less the
+    # settled part's is the kept part's, |W| A (3 keep / 8)^(1/4), to the same 1e-3.
+    aw = weighted_signal(t, A * np.sin(2 * np.pi * f * t), name)
+    head = np.sum(aw[:round(settle / dt)] ** 4) * dt
+    assert (r.vdv**4 - head) ** 0.25 == pytest.approx(W * A * (3 * keep / 8) ** 0.25, rel=1e-3)
     # Sampled peak misses the true peak by at most 1 - cos(pi f dt) < 2e-4.
     assert r.crest_factor == pytest.approx(math.sqrt(2), rel=1e-3)
-    assert r.ratios.vdv == pytest.approx((3 / 8) ** 0.25 * math.sqrt(2), rel=2e-3)
+    assert r.ratios.vdv == pytest.approx(r.vdv / (r.a_w * r.exposure**0.25), rel=1e-12)
     assert not r.additional_evaluation
     assert r.comfort == comfort_label(r.a_w)
 

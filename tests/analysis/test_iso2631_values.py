@@ -54,4 +54,7 @@ def test_vdv_and_rms_of_a_weighted_sinusoid():
     res = iso2631.evaluate((t, amp * np.sin(2 * np.pi * f0 * t)), weighting="Wk")
     gain = _wk_by_hand(f0)
     assert res.a_w == pytest.approx(gain * amp / math.sqrt(2), rel=2e-3)
-    assert res.vdv == pytest.approx(gain * amp * (3 * res.duration / 8) ** 0.25, rel=2e-3)
+    # the VDV is a dose over the whole exposure (issue 17): less the settled head, the evaluated part's
+    a_w = iso2631.weighted_signal(t, amp * np.sin(2 * np.pi * f0 * t), "Wk")
+    head = np.sum(a_w[:t.size - round(res.duration / dt)] ** 4) * dt
+    assert (res.vdv**4 - head) ** 0.25 == pytest.approx(gain * amp * (3 * res.duration / 8) ** 0.25, rel=2e-3)
