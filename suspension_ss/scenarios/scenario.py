@@ -863,7 +863,8 @@ class Scenario:
         domain = s.get("domain", "spectral" if isinstance(self.road, ISO8608Road) else "time")
         ds = sweep(builder, {s["parameter"]: list(s["values"])}, road=self.road, speed=self.speed,
                    metrics=list(s["metrics"]), domain=domain, t=self.t if domain == "time" else None,
-                   progress=False, settle=self.outputs.get("settle"))  # one settle for every analysis
+                   progress=False,  # one settle for every analysis of a time record; a spectrum has no start
+                   settle=self.outputs.get("settle") if domain == "time" else None)
         x = np.asarray(s["values"], float)
         cols, units, columns = [x], [s["unit"]], [s["parameter"]]
         for m in s["metrics"]:

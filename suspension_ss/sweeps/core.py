@@ -267,13 +267,19 @@ def make_job(builder, roads, speed, t, method: str, metrics, settle=None) -> Job
         The metrics.
     settle : float, optional
         Seconds the time metrics drop from the start of each record (``None``:
-        :func:`~suspension_ss.iso2631.default_settle`); checked here.
+        :func:`~suspension_ss.iso2631.default_settle`); checked here, and refused
+        for the spectral method.
 
     Returns
     -------
     Job
     """
     settle = settle_seconds(settle)
+    if settle is not None and method != "time":
+        raise InvalidParameterError(
+            f"settle={settle:g} s with domain={method!r}: a stationary spectrum has no start to discard; "
+            "leave settle out, or use domain='time'"
+        )
     if method == "time":
         if t is None:
             raise InvalidParameterError(
@@ -605,7 +611,7 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         metrics; ``vdv`` is a dose over the whole record), as
         ``iso2631.evaluate(settle=)`` drops them.  Default ``None``: the package's
         rule (:func:`~suspension_ss.iso2631.default_settle`), the whole record for
-        a simulation from rest.  Unused by ``domain="spectral"`` (a stationary
+        a simulation from rest.  Refused with ``domain="spectral"`` (a stationary
         spectrum has no start).
 
     Returns
@@ -628,7 +634,8 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         For an empty grid or axis, a parameter the builder does not take, an
         unknown metric, a metric needing an output the model lacks or a time
         history with ``domain="spectral"``, a bad time grid, speed or road, or
-        a *batch_size* below 1, or a negative or non-finite *settle*.
+        a *batch_size* below 1, a negative or non-finite *settle*, or a *settle*
+        with ``domain="spectral"``.
     ParameterTypeError
         For a builder that is not callable or returns no model, a grid or metric
         of the wrong type, *progress* not a bool, *batch_size* or *settle* not a number, or
