@@ -31,6 +31,13 @@ string with units, e.g. ``"5.4 slug"``; nothing is ever evaluated)::
     values = ["300 N*s/m", "600 N*s/m"]
     metrics = ["a_w", "tire_load_rms"]
 
+Every key left out takes a stated default -- ``[run]`` ``speed = "10 mph"``,
+``duration = "2 s"``, ``dt = "1 ms"``, ... (the full list in
+:mod:`suspension_ss.scenarios.spec`) -- and a run records each default it used in
+``summary.json`` under ``"defaults"`` (:attr:`Scenario.defaults`).  A paper road's
+``[road] speed`` and a ``[run] speed`` that differ are refused
+(:class:`ScenarioValueError` naming both); given in ``[road]`` alone, it is the run's too.
+
 :meth:`Scenario.from_toml` reads and checks a file, :meth:`Scenario.run`
 returns a :class:`ScenarioResult`; every problem in a file raises a
 :class:`ScenarioError` subclass whose one-line message names the file, the

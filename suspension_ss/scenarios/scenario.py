@@ -133,6 +133,25 @@ def _resolved(table, values: Mapping) -> dict:
     return {k: _with_unit(table.keys[k], v) for k, v in values.items() if v is not None}
 
 
+def _default(table, key: str, where: Location, defaults: dict | None = None):
+    """The schema's default of ``[table] key`` (:attr:`Key.default`), checked and converted like a value read.
+
+    With *defaults* given, the default is recorded there as ``{"value": ..., "default": ...}``
+    under ``"<table>.<key>"`` (the value as :attr:`Scenario.inputs` writes it).
+    """
+    item = table.keys[key]
+    given = list(item.default) if isinstance(item.default, tuple) else item.default
+    value = check_value(item, given, where, table.name, key)
+    if defaults is not None:
+        _note(defaults, f"{table.name}.{key}", _with_unit(item, value), given)
+    return value
+
+
+def _note(defaults: dict, name: str, value, rule) -> None:
+    """Record that ``name`` took a default: the value used and the rule (the schema's default or where it came from)."""
+    defaults[name] = {"value": _jsonable(value), "default": _jsonable(rule)}
+
+
 @dataclass(frozen=True)
 class Scalar:
     """One scalar result and its unit.
@@ -312,8 +331,11 @@ class ScenarioResult(ResultMixin):
             :meth:`Scenario.from_summary` reads back; ``"road"``: the road
             object built and, for a CSV road, the data file's sha256;
             ``"grid"``: the time grid (``dt``, samples) and the frequency grid
-            of the transmissibility; then ``"scalars"`` (value, unit,
-            description), ``"labels"``, ``"tables"`` and ``"warnings"``.
+            of the transmissibility; ``"defaults"``: every key the file left out
+            with the value it took and its default (:attr:`Scenario.defaults`;
+            the ``outputs.settle`` rule with the settle it gave, s); then
+            ``"scalars"`` (value, unit, description), ``"labels"``, ``"tables"``
+            and ``"warnings"``.
         """
         sc = self.scenario
         road = {"type": sc.inputs.get("road", {}).get("type"), "object": repr(sc.road),
@@ -334,6 +356,7 @@ class ScenarioResult(ResultMixin):
             "inputs": _jsonable(sc.inputs),
             "road": road,
             "grid": grid,
+            "defaults": self._defaults(),
             "scalars": {k: {"value": s.value, "unit": s.unit, "description": s.description}
                         for k, s in self.scalars.items()},
             "labels": dict(self.labels),
@@ -341,6 +364,14 @@ class ScenarioResult(ResultMixin):
                            "file": f"{k}.csv"} for k, t in self.tables.items()},
             "warnings": [{"category": w.category, "message": w.message} for w in self.warnings],
         }
+
+    def _defaults(self) -> dict:
+        """:attr:`Scenario.defaults`, the settle rule resolved on the response the run simulated."""
+        out = {k: dict(v) for k, v in getattr(self.scenario, "defaults", {}).items()}
+        if "outputs.settle" in out and self.response is not None:
+            weighting = self.scenario.outputs.get("weighting", "Wk")
+            out["outputs.settle"]["value"] = f"{iso2631.default_settle(self.response, weighting)!r} s"
+        return out
 
     def to_xarray(self) -> xr.Dataset:
         """Every scalar, label and table as one :class:`xarray.Dataset`.
@@ -491,6 +522,13 @@ class Scenario:
         seed and a CSV road's absolute path written out):
         ``Scenario.from_dict(scenario.inputs)`` builds the same study, and
         ``summary.json`` records it under ``"inputs"``.
+    defaults : Mapping
+        Every key the file left out and what it took, ``"<table>.<key>"`` to
+        ``{"value": ..., "default": ...}``: the value used (as in :attr:`inputs`)
+        and the schema's default or the rule it came from (see
+        :mod:`suspension_ss.scenarios.spec`), e.g. ``"run.speed": {"value":
+        "4.4704 m/s", "default": "10 mph"}``; ``summary.json`` records it under
+        ``"defaults"``.
     """
 
     name: str
@@ -510,6 +548,7 @@ class Scenario:
     data: Mapping = field(default_factory=dict, repr=False)
     absolute_path: str | None = None
     inputs: Mapping = field(default_factory=dict, repr=False)
+    defaults: Mapping = field(default_factory=dict, repr=False)
 
     # ---------------------------------------------------------- readers
     @classmethod
@@ -646,8 +685,10 @@ class Scenario:
         if "zeta" in damping and damping.get("physical"):
             raise where.error(ScenarioValueError, "give zeta or physical = true, not both", "damping", "physical")
         run = check_table(spec.RUN, data.get("run"), where)
-        speed = run.get("speed", 4.4704)  # 10 mph
-        duration, dt = run.get("duration", 2.0), run.get("dt", 1e-3)
+        defaults: dict = {}  # every key left out and the value it took, for summary.json
+        speed = _run_speed(run, data, where, defaults)
+        duration = run["duration"] if "duration" in run else _default(spec.RUN, "duration", where, defaults)
+        dt = run["dt"] if "dt" in run else _default(spec.RUN, "dt", where, defaults)
         n_t = round(duration / dt) + 1
         if abs((n_t - 1) * dt - duration) > 1e-9 * duration:
             raise where.error(ScenarioValueError, f"duration {duration:g} s is not a whole number of steps "
@@ -659,11 +700,21 @@ class Scenario:
         t = np.arange(n_t) * dt
         t.setflags(write=False)
         road = _road(data["road"], where, speed, base_dir)
-        road_values = _road_inputs(data["road"], road, where, speed, base_dir)
+        road_values = _road_inputs(data["road"], road, where, speed, base_dir, defaults)
         model = data["vehicle"].get("model")
-        outputs = {**_default_outputs(car.system(), model), "input": "road", "f_min": 0.1, "f_max": 100.0,
-                   "n_f": 500, "weighting": "Wk"}
-        outputs.update(check_table(spec.OUTPUTS, data.get("outputs"), where))
+        given_outputs = check_table(spec.OUTPUTS, data.get("outputs"), where)
+        outputs = {}
+        for key, value in _default_outputs(car.system(), model).items():  # by role: the vehicle's own outputs
+            if key not in given_outputs:
+                outputs[key] = value
+                _note(defaults, f"outputs.{key}", value, f"the {model}'s outputs of the roles in DEFAULT_OUTPUTS")
+        for key in ("input", "f_min", "f_max", "n_f", "weighting"):
+            if key not in given_outputs:
+                outputs[key] = _default(spec.OUTPUTS, key, where, defaults)
+        if "settle" not in given_outputs:
+            _note(defaults, "outputs.settle", None,
+                  "iso2631.default_settle: none for a simulation from rest, else the weighting's settling time")
+        outputs.update(given_outputs)
         if not outputs["f_min"] < outputs["f_max"]:
             raise where.error(ScenarioValueError, "f_max must exceed f_min", "outputs", "f_max")
         names = set(car.modal().output_names)
@@ -679,7 +730,9 @@ class Scenario:
             raise where.error(ScenarioValueError, f"{outputs['comfort']!r} is in {comfort_unit}: ISO 2631 comfort "
                               "needs a translational acceleration in m/s^2"
                               + (f", e.g. {example[0]!r}" if example else ""), "outputs", "comfort")
-        analyses = tuple(run.get("analyses", ["modes", "simulate", "transmissibility"]))
+        analyses = tuple(run["analyses"] if "analyses" in run else _default(spec.RUN, "analyses", where, defaults))
+        if "method" not in run:
+            _default(spec.RUN, "method", where, defaults)
         sweep_table = None
         if "sweep" in data:
             sweep_table = _sweep_table(data["sweep"], where, model)
@@ -689,6 +742,12 @@ class Scenario:
         ordered = tuple(a for a in spec.ANALYSES if a in analyses)
         physical = bool(damping.get("physical", False))
         zeta = damping.get("zeta")
+        if not damping:
+            _note(defaults, "damping", "the car's zeta" if car.zeta is not None else "the dampers projected",
+                  "the car's own zeta, else the dampers projected on the modes")
+        if sweep_table is not None and "domain" not in sweep_table:
+            _note(defaults, "sweep.domain", "spectral" if isinstance(road, ISO8608Road) else "time",
+                  "spectral on an iso8608 road, else time")
         zeta = tuple(zeta) if isinstance(zeta, list) else zeta
         if zeta is not None:
             try:
@@ -706,7 +765,7 @@ class Scenario:
                    sweep=sweep_table, path=where.path, sha256=digest, data=data,
                    absolute_path=absolute_path,
                    inputs=_inputs(data.get("name", where.path), data, car, damping, road_values, run, speed, duration, dt, outputs, sweep_table,
-                                  ordered))
+                                  ordered), defaults=MappingProxyType(defaults))
 
     # ------------------------------------------------------------ models
     def model(self):
@@ -892,19 +951,27 @@ def _table(name, kind, columns, units, cols) -> ResultTable:
     return ResultTable(name, kind, tuple(columns), tuple(units), data)
 
 
-def _road_inputs(data: Mapping, road, where: Location, speed: float, base_dir: Path) -> dict:
-    """The ``[road]`` table resolved: checked values with units, an ISO 8608 seed and a CSV's absolute path."""
+def _road_inputs(data: Mapping, road, where: Location, speed: float, base_dir: Path, defaults: dict) -> dict:
+    """The ``[road]`` table resolved: checked values with units, an ISO 8608 seed and a CSV's absolute path.
+
+    Each key left out that has a default is written out and recorded in *defaults*.
+    """
     kind = data["type"]
-    values = check_table(spec.ROAD_TYPES[kind], data, where)
-    out = _resolved(spec.ROAD_TYPES[kind], values)
-    if kind == "paper":
-        out.setdefault("speed", _with_unit(spec.ROADS["paper"]["speed"], speed))
-        out.setdefault("duration", "4.0 s")
+    table = spec.ROAD_TYPES[kind]
+    values = check_table(table, data, where)
+    out = _resolved(table, values)
+    for key, item in table.keys.items():  # the schema's own defaults
+        if key not in out and item.default is not None:
+            out[key] = _with_unit(item, _default(table, key, where, defaults))
+    if kind == "paper" and "speed" not in out:
+        out["speed"] = _with_unit(spec.ROADS["paper"]["speed"], speed)
+        _note(defaults, "road.speed", out["speed"], "the [run] speed")
     elif kind == "iso8608":
         keys = spec.ROADS["iso8608"]
-        out.setdefault("seed", 0)
-        for key in ("length", "n_min", "n_max", "waviness"):  # the road's defaults, written out
-            out.setdefault(key, _with_unit(keys[key], getattr(road, key)))
+        for key in ("n_min", "n_max", "waviness"):  # the road's defaults, written out
+            if key not in out:
+                out[key] = _with_unit(keys[key], getattr(road, key))
+                _note(defaults, f"road.{key}", out[key], "ISO8608Road's default")
     elif kind == "csv":
         path = Path(values["path"])
         out["path"] = str((path if path.is_absolute() else base_dir / path).resolve())
@@ -978,6 +1045,32 @@ def _unit_name(value, where, key) -> str:
     return value
 
 
+def _run_speed(run: Mapping, data: Mapping, where: Location, defaults: dict) -> float:
+    """The run's speed (m/s): ``[run] speed``, else the paper road's ``[road] speed``, else the schema's 10 mph.
+
+    A ``[road] speed`` (the speed the paper road's bumps are laid out for) and a
+    ``[run] speed`` (the speed the car is driven at) that differ are refused: the
+    car would meet a road stretched for another speed, silently.
+    """
+    road, road_speed = data["road"], None
+    if isinstance(road, Mapping) and road.get("type") == "paper" and "speed" in road:
+        road_speed = check_value(spec.ROADS["paper"]["speed"], road["speed"], where, "road", "speed")
+    if "speed" in run:
+        speed = run["speed"]
+        if road_speed is not None and not math.isclose(road_speed, speed, rel_tol=1e-9):
+            raise where.error(
+                ScenarioValueError,
+                f"{data['run']['speed']!r} ({speed:.6g} m/s) disagrees with [road] speed = {road['speed']!r} "
+                f"({road_speed:.6g} m/s), the speed the paper road's bumps are laid out for: the car would be "
+                "driven at one speed over bumps spaced for the other.  Give the speed once, in [run] (leave "
+                "[road] speed out: the road takes the run's), or make the two equal", "run", "speed")
+        return speed
+    if road_speed is not None:
+        _note(defaults, "run.speed", _with_unit(spec.RUN.keys["speed"], road_speed), "the [road] speed")
+        return road_speed
+    return _default(spec.RUN, "speed", where, defaults)
+
+
 def _road(data, where: Location, speed: float, base_dir: Path):
     if not isinstance(data, Mapping):
         raise where.error(ScenarioKeyError, "[road] must be a table", "road")
@@ -988,11 +1081,15 @@ def _road(data, where: Location, speed: float, base_dir: Path):
     v = check_table(spec.ROAD_TYPES[kind], data, where)
     v.pop("type")
     try:
+        table = spec.ROAD_TYPES[kind]
+        for key, item in table.keys.items():  # a key left out takes the schema's default
+            if key not in v and item.default is not None and kind not in ("iso8608", "csv"):
+                v[key] = _default(table, key, where)
         if kind == "paper":
-            return paper_road(v.get("speed", speed), v.get("duration", 4.0))
+            return paper_road(v.get("speed", speed), v["duration"])
         if kind == "bump":
-            shape = CosineBump if v.pop("shape", "half_sine") == "cosine" else HalfSineBump
-            return shape(v["height"], v["length"], v.get("start", 0.0))
+            shape = CosineBump if v.pop("shape") == "cosine" else HalfSineBump
+            return shape(v["height"], v["length"], v["start"])
         if kind == "iso8608":
             if v.get("length", 200.0) * v.get("n_max", 2.83) > spec.MAX_HARMONICS:
                 raise where.error(ScenarioValueError, f"length * n_max gives more than {spec.MAX_HARMONICS} "
@@ -1013,11 +1110,11 @@ def _road(data, where: Location, speed: float, base_dir: Path):
             except UnicodeDecodeError:
                 raise where.error(ScenarioValueError, f"{str(path)!r} is not text", "road", "path") from None
         if kind == "sine":
-            return SineWave(v["amplitude"], v["wavelength"], v.get("phase", 0.0))
+            return SineWave(v["amplitude"], v["wavelength"], v["phase"])
         if kind == "step":
-            return Step(v["height"], v.get("at", 0.0))
+            return Step(v["height"], v["at"])
         if kind == "pothole":
-            return Pothole(v["depth"], v["length"], v.get("start", 0.0), v.get("rounded", False))
+            return Pothole(v["depth"], v["length"], v["start"], v["rounded"])
         return Flat()
     except ScenarioError:
         raise

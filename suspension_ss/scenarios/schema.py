@@ -22,6 +22,7 @@ import numbers
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 from ..errors import SuspensionError, UnitError
 from ..units import DIMENSIONS, to_si
@@ -185,6 +186,11 @@ class Key:
         For arrays: refuse an item given twice (``analyses = ["modes", "modes"]``).
     help : str
         One line on what the key means (for messages and documentation).
+    default : object, optional
+        The value used when the key is left out, written as in a file (``"10 mph"``,
+        ``500``, ``"recursive"``); ``None`` when there is none, or when it is
+        derived from other keys (the *help* then says from what).  A run records
+        every default it used in ``summary.json`` under ``"defaults"``.
     """
 
     kind: str
@@ -196,6 +202,7 @@ class Key:
     max_items: int = 10_000
     unique: bool = False
     help: str = ""
+    default: Any = None
 
 
 @dataclass(frozen=True)

@@ -2,6 +2,33 @@
 
 See :mod:`suspension_ss.scenarios` for the file format.  Every quantity takes
 a number in SI units or a string with units (``"5.4 slug"``, ``"200 lbf/in"``).
+
+**Defaults.**  A key left out takes its :attr:`~suspension_ss.scenarios.schema.Key.default`
+(written here as in a file), or one derived from other keys where the key's
+``help`` says so; none is silent: a run records every default it used in
+``summary.json`` under ``"defaults"`` (:attr:`~suspension_ss.scenarios.Scenario.defaults`).
+
+* ``[run]``: ``speed = "10 mph"`` (the paper road's ``[road] speed`` when only that
+  is given), ``duration = "2 s"``, ``dt = "1 ms"``, ``method = "recursive"``,
+  ``analyses = ["modes", "simulate", "transmissibility"]``.  A ``[road] speed`` and
+  a ``[run] speed`` that disagree are refused (:class:`~suspension_ss.scenarios.ScenarioValueError`
+  naming both).
+* ``[road]``: ``paper``: ``speed`` the run's, ``duration = "4 s"``; ``bump``:
+  ``shape = "half_sine"``, ``start = "0 m"``; ``iso8608``: ``length = "200 m"``,
+  ``seed = 0``, ``n_min``, ``n_max``, ``waviness`` those of
+  :class:`~suspension_ss.ISO8608Road` (0.011 and 2.83 cycles/m, 2); ``sine``:
+  ``phase = "0 rad"``; ``step``: ``at = "0 m"``; ``pothole``: ``start = "0 m"``,
+  ``rounded = false``; ``csv``: the defaults of
+  :meth:`~suspension_ss.roads.SampledProfile.from_csv` (columns 0 and 1, ``","``,
+  ``kind = "linear"``, ``outside = "error"``).
+* ``[outputs]``: ``time``, ``transmissibility``, ``comfort``, ``tire_force`` and
+  ``travel`` the vehicle's outputs of the roles of
+  :data:`~suspension_ss.scenarios.scenario.DEFAULT_OUTPUTS`; ``input = "road"``,
+  ``f_min = "0.1 Hz"``, ``f_max = "100 Hz"``, ``n_f = 500``, ``weighting = "Wk"``;
+  ``settle`` the package's rule (:func:`~suspension_ss.iso2631.default_settle`: none
+  for a simulation from rest, else the weighting's settling time).
+* ``[damping]``: neither key: the car's own ``zeta``, else the dampers projected on the modes.
+* ``[sweep]``: ``domain = "spectral"`` for an ``iso8608`` road, else ``"time"``.
 """
 
 from __future__ import annotations
@@ -91,11 +118,15 @@ _LONG = 1e5  # m: the longest synthesised road
 
 #: The ``[road]`` table, by type.
 ROADS = {
-    "paper": {"speed": _q("speed", minimum=1e-9), "duration": _q("time", minimum=1e-9)},
-    "bump": {"shape": Key("str", choices=("half_sine", "cosine")), "height": _q("length", required=True),
-             "length": _q("length", required=True, minimum=1e-9), "start": _q("length")},
+    "paper": {"speed": _q("speed", minimum=1e-9, help="the speed the bumps are laid out for (default the [run] "
+                                                     "speed; a different [run] speed is refused)"),
+              "duration": _q("time", minimum=1e-9, default="4 s")},
+    "bump": {"shape": Key("str", choices=("half_sine", "cosine"), default="half_sine"),
+             "height": _q("length", required=True),
+             "length": _q("length", required=True, minimum=1e-9), "start": _q("length", default="0 m")},
     "iso8608": {"class": Key("str", choices=tuple(CLASSES), required=True),
-                "length": _q("length", minimum=1.0, maximum=_LONG), "seed": Key("int", minimum=0, maximum=2**63),
+                "length": _q("length", minimum=1.0, maximum=_LONG, default="200 m"),
+                "seed": Key("int", minimum=0, maximum=2**63, default=0),
                 "n_min": _q("spatial frequency", minimum=1e-6), "n_max": _q("spatial frequency", maximum=100.0),
                 "waviness": Key("number", minimum=0.0, maximum=10.0)},
     "csv": {"path": Key("str", required=True, help="relative to the scenario file"),
@@ -105,36 +136,41 @@ ROADS = {
             "kind": Key("str", choices=("linear", "cubic", "pchip")),
             "outside": Key("str", choices=("error", "hold", "zero")), "delimiter": Key("str", choices=(",", ";", "\t", " "))},
     "sine": {"amplitude": _q("length", required=True), "wavelength": _q("length", required=True, minimum=1e-9),
-             "phase": _q("angle")},
-    "step": {"height": _q("length", required=True), "at": _q("length")},
+             "phase": _q("angle", default="0 rad")},
+    "step": {"height": _q("length", required=True), "at": _q("length", default="0 m")},
     "pothole": {"depth": _q("length", required=True), "length": _q("length", required=True, minimum=1e-9),
-                "start": _q("length"), "rounded": Key("bool")},
+                "start": _q("length", default="0 m"), "rounded": Key("bool", default=False)},
     "flat": {},
 }
 ROAD_TYPES = {kind: Table("road", {"type": _TYPE, **keys}, f"a {kind} road") for kind, keys in ROADS.items()}
 
 #: The ``[run]`` table.
 RUN = Table("run", {
-    "speed": _q("speed", minimum=1e-9, maximum=1e4, help="vehicle speed"),
-    "duration": _q("time", minimum=1e-9, maximum=1e5, help="simulated time"),
-    "dt": _q("time", minimum=1e-9, maximum=1.0, help="time step"),
-    "method": Key("str", choices=("recursive", "lsim", "convolution")),
-    "analyses": Key("strs", choices=ANALYSES, max_items=len(ANALYSES), unique=True, help="what to compute"),
+    "speed": _q("speed", minimum=1e-9, maximum=1e4, default="10 mph",
+                help="vehicle speed (default 10 mph, or the paper road's [road] speed when only that is given)"),
+    "duration": _q("time", minimum=1e-9, maximum=1e5, help="simulated time", default="2 s"),
+    "dt": _q("time", minimum=1e-9, maximum=1.0, help="time step", default="1 ms"),
+    "method": Key("str", choices=("recursive", "lsim", "convolution"), help="time solver", default="recursive"),
+    "analyses": Key("strs", choices=ANALYSES, max_items=len(ANALYSES), unique=True, help="what to compute",
+                    default=("modes", "simulate", "transmissibility")),
 }, "speed, time grid and analyses")
 
 #: The ``[outputs]`` table.
 OUTPUTS = Table("outputs", {
-    "time": Key("strs", max_items=100, unique=True, help="outputs tabulated against time"),
-    "transmissibility": Key("strs", max_items=100, unique=True, help="outputs tabulated against frequency"),
-    "input": Key("str", help="input of the transmissibility (default the single road)"),
-    "f_min": _q("frequency", minimum=1e-6), "f_max": _q("frequency", maximum=1e6),
-    "n_f": Key("int", minimum=2, maximum=100_000),
-    "comfort": Key("str", help="acceleration output for ISO 2631"),
-    "weighting": Key("str", choices=tuple(WEIGHTINGS)),
+    "time": Key("strs", max_items=100, unique=True,
+                help="outputs tabulated against time (default the vehicle's outputs of DEFAULT_OUTPUTS' roles)"),
+    "transmissibility": Key("strs", max_items=100, unique=True,
+                            help="outputs tabulated against frequency (default by role, as time)"),
+    "input": Key("str", help="input of the transmissibility", default="road"),
+    "f_min": _q("frequency", minimum=1e-6, default="0.1 Hz"), "f_max": _q("frequency", maximum=1e6, default="100 Hz"),
+    "n_f": Key("int", minimum=2, maximum=100_000, default=500),
+    "comfort": Key("str", help="acceleration output for ISO 2631 (default the vehicle's Role.COMFORT output)"),
+    "weighting": Key("str", choices=tuple(WEIGHTINGS), default="Wk"),
     "settle": _q("time", minimum=0.0, help="seconds discarded at the start of the record by comfort, road_holding, "
                  "working_space and the sweep's time metrics (default: none, the simulation starts at rest; the "
                  "VDV is always over the whole record)"),
-    "tire_force": Key("str"), "travel": Key("str"),
+    "tire_force": Key("str", help="tire force of road_holding (default the vehicle's Role.CONTACT_FORCE output)"),
+    "travel": Key("str", help="travel of working_space (default the vehicle's Role.STROKE output)"),
 }, "which outputs to tabulate and evaluate")
 
 #: The ``[sweep]`` table.
@@ -143,6 +179,7 @@ SWEEP = Table("sweep", {
     "values": Key("any_list", required=True, max_items=10_000, help="its values, numbers (SI) or with units"),
     "metrics": Key("strs", choices=tuple(METRICS) + tuple(RENAMED_METRICS), max_items=len(METRICS), unique=True,
                    required=True),
-    "domain": Key("str", choices=("time", "spectral"), help="time responses or spectral densities"),
+    "domain": Key("str", choices=("time", "spectral"),
+                  help="time responses or spectral densities (default spectral on an iso8608 road, else time)"),
     "method": Key("str", choices=("time", "spectral"), help="the old name of domain (method names a solver)"),
 }, "a one-parameter design sweep")
