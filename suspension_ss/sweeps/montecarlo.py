@@ -313,7 +313,7 @@ def _summary(samples: xr.Dataset, metrics, confidence: float) -> xr.Dataset:
 def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=None, speed, metrics,
                 domain: str | None = None, t=None, n=None, seed=0, confidence: float = 0.95, executor=None,
                 progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE,
-                method: str | None = None) -> MonteCarloResult:
+                method: str | None = None, settle=None) -> MonteCarloResult:
     """Metrics over random-road realisations and normal scatter of the parameters.
 
     Parameters
@@ -358,6 +358,11 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
     method : str, optional
         Deprecated name of *domain* (a FutureWarning): ``method`` names a solver
         of :func:`~suspension_ss.simulate` everywhere else.
+    settle : float, optional
+        Seconds dropped from the start of every simulated record before the time
+        metrics, as for :func:`~suspension_ss.sweep` (default ``None``: the rule of
+        :func:`~suspension_ss.iso2631.default_settle`, the whole record for a
+        simulation from rest); refused with ``domain="spectral"``.
 
     Returns
     -------
@@ -408,7 +413,7 @@ def monte_carlo(builder, nominal, *, tolerances=None, seeds=None, road_factory=N
     roads = [factory(s) for s in seed_list]
     resolved = resolve_metrics(metrics, method)
     designs, scattered = _draws(params, tolerances, int(n), seed)
-    job = make_job(builder, roads, speed, t, method, resolved)
+    job = make_job(builder, roads, speed, t, method, resolved, settle)
     locations = probe(job, designs[0]) or {}
     batches = []
     for g in range(len(roads)):

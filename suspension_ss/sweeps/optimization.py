@@ -463,7 +463,7 @@ def _modal_check(builder, params) -> None:
 
 def optimize(builder, bounds, *, objective, constraints=None, road, speed, domain: str | None = None, t=None,
              optimizer: str = "SLSQP", x0=None, maximize: bool = False, options=None, polish: bool = True,
-             seed=0, batch_size: int = 256, method: str | None = None) -> OptimizationResult:
+             seed=0, batch_size: int = 256, method: str | None = None, settle=None) -> OptimizationResult:
     """The design within *bounds* that minimises a metric, subject to bounds on other metrics.
 
     Parameters
@@ -505,6 +505,11 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, domai
     method : str, optional
         Deprecated name of *domain* (a FutureWarning): ``method`` names a solver
         of :func:`~suspension_ss.simulate` everywhere else.
+    settle : float, optional
+        Seconds dropped from the start of every simulated record before the time
+        metrics, as for :func:`~suspension_ss.sweep` (default ``None``: the rule of
+        :func:`~suspension_ss.iso2631.default_settle`, the whole record for a
+        simulation from rest); refused with ``domain="spectral"``.
 
     Returns
     -------
@@ -560,7 +565,7 @@ def optimize(builder, bounds, *, objective, constraints=None, road, speed, domai
     optimizer = _check_optimizer(optimizer, cons)
     metrics = [goal] + [m for m, _, _ in cons if m.name != goal.name]
     metrics = list({m.name: m for m in metrics}.values())
-    job = make_job(builder, [road], speed, t, method, tuple(metrics))
+    job = make_job(builder, [road], speed, t, method, tuple(metrics), settle)
     stencil = optimizer in GRADIENT_OPTIMIZERS
     ev = _Evaluator(job, variables, metrics, goal, cons, batch_size, stencil, -1.0 if maximize else 1.0)
 

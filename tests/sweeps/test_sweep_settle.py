@@ -73,3 +73,19 @@ def test_a_settle_with_the_spectral_domain_is_refused_not_ignored():
     with pytest.raises(InvalidParameterError, match=r"settle=1 s with domain='spectral'.*leave settle out"):
         ss.sweep(_car, {"suspension_damping": DAMPING}, road=ss.ISO8608Road("C", seed=1), speed=SPEED,
                  metrics=["a_w"], domain="spectral", progress=False, settle=1.0)
+
+
+def test_monte_carlo_and_optimize_take_the_same_settle():
+    base = ss.QuarterCar.mini_baja().replace(zeta=None, linkage=None)
+    kw = dict(tolerances={"suspension_damping": "10%"}, seeds=[0], road_factory=lambda seed: ROAD, speed=SPEED,
+              metrics=["a_w", "vdv"], t=T, n=2, progress=False)
+    whole = ss.monte_carlo(base.replace, {"suspension_damping": 700.0}, **kw)
+    late = ss.monte_carlo(base.replace, {"suspension_damping": 700.0}, settle=1.0, **kw)
+    np.testing.assert_array_equal(late.samples["vdv"].values, whole.samples["vdv"].values)  # a dose: unchanged
+    # each draw's a_w is that design evaluated alone after the same 1 s
+    for value, c in zip(late.samples["a_w"].values.ravel(), late.samples["suspension_damping"].values.ravel()):
+        resp = ss.simulate(base.replace(suspension_damping=float(c)).system(), ROAD, speed=SPEED, t=T)
+        assert value == pytest.approx(iso2631.evaluate(resp, settle=1.0).a_w, rel=RTOL)
+    with pytest.raises(InvalidParameterError, match=r"settle must be finite and >= 0 s"):
+        ss.optimize(base.replace, {"suspension_damping": (200.0, 3000.0)}, objective="a_w", road=ROAD,
+                    speed=SPEED, t=T, settle=-1.0)
