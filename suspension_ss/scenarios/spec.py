@@ -167,8 +167,8 @@ OUTPUTS = Table("outputs", {
     "comfort": Key("str", help="acceleration output for ISO 2631 (default the vehicle's Role.COMFORT output)"),
     "weighting": Key("str", choices=tuple(WEIGHTINGS), default="Wk"),
     "settle": _q("time", minimum=0.0, help="seconds discarded at the start of the record by comfort, road_holding, "
-                 "working_space and the sweep's time metrics (default: none, the simulation starts at rest; the "
-                 "VDV is always over the whole record)"),
+                 "working_space and the sweep's time metrics (default iso2631.default_settle: none for a "
+                 "simulation from rest, else the weighting's settling time; the VDV is always over the whole record)"),
     "tire_force": Key("str", help="tire force of road_holding (default the vehicle's Role.CONTACT_FORCE output)"),
     "travel": Key("str", help="travel of working_space (default the vehicle's Role.STROKE output)"),
 }, "which outputs to tabulate and evaluate")
