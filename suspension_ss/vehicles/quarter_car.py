@@ -28,6 +28,7 @@ from ..models import MechanicalSystem, Output, Role, RoadInput
 from ..units import to_si
 from .base import GRAVITY, CarModel, DampingCheck, DamperFamily
 from .fields import Field, choice, component, convert_fields, label, quantity, ratios, table
+from .limits import limits_model, per_axle
 
 __all__ = ["QuarterCar", "Linkage", "wheel_rate_factor", "CONVENTIONS"]
 
@@ -391,6 +392,52 @@ class QuarterCar(CarModel):
             signal_roles={"body": Role.BODY_DISPLACEMENT, "wheel": Role.WHEEL_DISPLACEMENT,
                           "body_accel": Role.COMFORT},
         )
+
+    # ------------------------------------------------------ nonlinear model
+    def with_limits(self, bump_stop=None, top_out=None, lift_off=None, damper=None, spring=None, *,
+                    gravity=None):
+        """The car past its linear range: stops, unilateral tire, measured damper and spring curves.
+
+        Returns a :class:`~suspension_ss.NonlinearSystem` that :func:`~suspension_ss.simulate`
+        runs with the same arguments as ``car.system()``, starting at rest on the road in static
+        equilibrium under *gravity*.  The stops bound the ``suspension_travel`` (body minus wheel,
+        extension positive, from static equilibrium), or the ``stroke`` for a stop built with
+        ``coordinate="stroke"`` (:meth:`~suspension_ss.TopOut.paper`, the paper's 2 in shock
+        extension limit); the curves replace the linear suspension damper ``c_s`` and spring
+        ``k_s`` (vertical wheel rates).
+
+        Parameters
+        ----------
+        bump_stop : BumpStop, optional
+            Engages at ``suspension_travel < -clearance``; its force is ``bump_stop_force``.
+        top_out : TopOut, optional
+            Engages at ``suspension_travel > +clearance``; ``top_out_force``.
+        lift_off : bool, optional
+            Unilateral tire (default True): its total load ``tire_load`` (static plus dynamic) never
+            pulls; the wheel flies and lands.  False keeps the linear (bilateral) tire.
+        damper : DamperCurve, optional
+            Replaces ``c_s``: force against the travel's rate, rebound positive; ``damper_force``.
+        spring : SpringCurve, optional
+            Replaces ``k_s``: force against compression from the free length; ``spring_force``.
+        gravity : float, optional
+            m/s^2 (default 9.80665); the static loads scale with it.
+
+        Returns
+        -------
+        NonlinearSystem
+
+        Examples
+        --------
+        >>> import suspension_ss as ss
+        >>> car = ss.QuarterCar.mini_baja()
+        >>> model = car.with_limits(bump_stop=ss.BumpStop("1 in", "2000 lbf/in"))
+        >>> model.output_names[-2:]
+        ('tire_load', 'bump_stop_force')
+        """
+        elements = {arg: per_axle(arg, value, {}, (None,)) for arg, value in
+                    (("bump_stop", bump_stop), ("top_out", top_out), ("damper", damper), ("spring", spring))}
+        return limits_model(self, elements, lift_off, gravity,
+                            {None: (self.suspension_stiffness, self.suspension_damping)})
 
     # -------------------------------------------------------- static loads
     @property
