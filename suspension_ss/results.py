@@ -180,6 +180,9 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
         The state at the last time, batched like *states* when *single* is given.
     output_units : sequence of str, optional
         The SI unit of each output label.
+    events : sequence of Event, optional
+        A nonlinear model's contacts, top-outs and lift-offs
+        (:class:`~suspension_ss.models.nonlinear.Event`); empty for a linear model.
     **kwargs
         The other arguments of :class:`control.TimeResponseData`: ``issiso``,
         ``output_labels``, ``state_labels``, ``input_labels``, ``title``,
@@ -189,7 +192,7 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
 
     Attributes
     ----------
-    model, method, roads, speed, distance, dt, input_signals, final_state, output_units
+    model, method, roads, speed, distance, dt, input_signals, final_state, output_units, events
         The constructor fields: ``final_state`` has shape ``(n_states,)`` for one
         model, ``(n_designs, n_states)`` for a stack.
     n_designs : int or None
@@ -206,10 +209,11 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
     input_signals = None
     final_state = None
     output_units = None
+    events = ()
 
     def __init__(self, time, outputs, states=None, inputs=None, *, single=None, model=None, method=None,
                  roads=None, speed=None, distance=None, dt=None, input_signals=None, final_state=None,
-                 output_units=None, **kwargs):
+                 output_units=None, events=(), **kwargs):
         n_designs = None
         if single is not None:
             outputs = np.asarray(outputs)
@@ -235,6 +239,7 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
         self.input_signals = input_signals
         self.final_state = final_state
         self.output_units = None if output_units is None else tuple(output_units)
+        self.events = tuple(events)
 
     def _repr_html_(self) -> str:
         """The notebook summary: the grid, the model's natural frequencies, each output's RMS and peak."""

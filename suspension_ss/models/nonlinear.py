@@ -614,11 +614,54 @@ class NonlinearSystem:
             force = P["k"].reshape(shape) * (delta - P["offset"].reshape(shape)) + P["c"].reshape(shape) * rate
             acc = acc - P["minv_gc"] @ (self._switch(engaged) * force)
         if self.laws:
-            delta = P["gl"] @ x + P["hl"] @ y
-            rate = P["gl"] @ v + P["hl"] @ yd
-            phi = np.array([law.phi(d, r) for law, d, r in zip(self.laws, delta, rate)], dtype=float)
-            acc = acc + P["minv_gl"] @ phi
+            acc = acc + self._law_accel(x, v, y, yd)
         return acc
+
+    def _law_accel(self, x, v, y, yd):
+        P = self._parts
+        delta = P["gl"] @ x + P["hl"] @ y
+        rate = P["gl"] @ v + P["hl"] @ yd
+        phi = np.array([law.phi(d, r) for law, d, r in zip(self.laws, delta, rate)], dtype=float)
+        return P["minv_gl"] @ phi
+
+    def law_rhs(self, z, u) -> np.ndarray:
+        """The force laws' share of ``z'``: ``[0; M^-1 sum_l phi_l g_l]`` (zeros without laws).
+
+        ``rhs(t, z, u, engaged) = A z + B u + q + law_rhs(z, u)`` with ``(A, B, q)`` the
+        regime's :meth:`regime_matrices`.
+
+        Parameters
+        ----------
+        z : array_like, shape (2N,) or (2N, n)
+        u : array_like, shape (2R + F,) or (2R + F, n)
+
+        Returns
+        -------
+        numpy.ndarray, shape of *z*
+        """
+        x, v, y, yd, _ = self._split(z, u)
+        acc = self._law_accel(x, v, y, yd) if self.laws else np.zeros_like(x)
+        return np.concatenate([np.zeros_like(x), acc])
+
+    def law_guards(self, z, u) -> np.ndarray:
+        """The force laws' guards (:attr:`ForceLaw.guard`; NaN for a law without one), shape (n_laws, ...).
+
+        Parameters
+        ----------
+        z : array_like, shape (2N,) or (2N, n)
+        u : array_like, shape (2R + F,) or (2R + F, n)
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        x, v, y, yd, _ = self._split(z, u)
+        P = self._parts
+        delta = P["gl"] @ x + P["hl"] @ y
+        rate = P["gl"] @ v + P["hl"] @ yd
+        return np.array([np.full(np.shape(d), np.nan) if law.guard is None else law.guard(d, r)
+                         for law, d, r in zip(self.laws, delta, rate)], dtype=float).reshape(
+                             (len(self.laws),) + np.shape(x)[1:])
 
     def rhs(self, t, z, u, engaged=None) -> np.ndarray:
         """``z'`` for the state ``z = [x; x']`` and the inputs ``u = [y; y'; f]``.
@@ -677,7 +720,7 @@ class NonlinearSystem:
         need_acc = any(n in lin_names and np.any(spec.acceleration[lin_names.index(n)]) for n in names)
         acc = self._accel(x, v, y, yd, f, engaged) if need_acc else None
         p, force = self.contact_state(z, u)
-        contact_force = np.where(engaged, force, 0.0)
+        contact_force = np.where(engaged, np.maximum(force, 0.0), 0.0)  # a contact never pulls
         tires = {c.name: i for i, c in enumerate(self.contacts) if c.in_base}
         paired = self._tire_outputs
         out = np.empty((len(names), z.shape[1]))

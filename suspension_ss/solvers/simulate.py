@@ -44,7 +44,7 @@ from ..errors import InvalidParameterError, TimeStepWarning
 from ..models.protocol import resolve_model
 from ..results import SimulationResponse
 from ..units import to_si
-from . import convolution, lsim, recursive
+from . import convolution, lsim, nonlinear, recursive
 from .limits import check_linearity
 from .signals import InputSignals, force_signals, road_signals, time_grid
 
@@ -230,17 +230,39 @@ def _design_signals(batch, road, speed, t, forces):
     return out
 
 
-def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=None, v0=None,
+def _simulate_nonlinear(model, road, speed, t, method, x0, v0, forces, outputs, return_states, limits):
+    """A :class:`~suspension_ss.NonlinearSystem` over the road: the same signals and step rule, its engines."""
+    return_states = boolean(return_states, "return_states")
+    if speed is not None and not (callable(speed) and not isinstance(speed, str)):
+        positive(speed, "speed", "speed")
+    t = time_grid(t)
+    system = model.system
+    sig = road_signals(system, road, speed, t)
+    signals = InputSignals(sig.road, sig.road_rate, force_signals(system, forces, t), sig.profiles, sig.distance)
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    functions = (any(p is not None for p in sig.profiles.values())
+                 or any(callable(f) for f in dict(forces or {}).values()))
+    _check_step(system.form, dt, functions=functions)  # the linear model's rule: the inputs' representation
+    _check_road_spacing(sig.profiles.values(), sig.distance, dt)
+    speed_si = speed if callable(speed) and not isinstance(speed, str) else (
+        None if speed is None else to_si(speed, "speed", "speed"))
+    return nonlinear.simulate_model(model, signals, t, method=method, x0=x0, v0=v0, outputs=outputs,
+                                    return_states=return_states, speed=speed_si, limits=limits)
+
+
+def simulate(model, road=None, *, speed=None, t, method: str | None = None, x0=None, v0=None,
              forces: Mapping[str, Callable | Any] | None = None, outputs=None, return_states: bool = True,
              limits=None):
     """Time response of a suspension model (or a stack of designs) driven over a road.
 
     Parameters
     ----------
-    model : ModalModel, MechanicalSystem or ModelStack
+    model : ModalModel, MechanicalSystem, ModelStack or NonlinearSystem
         The decoupled modal model (``car.modal()``), a physical system simulated
         with its full-state model (``car.system()``), or a stack of designs
-        (``ss.stack(models)``), all run in one vectorised pass.
+        (``ss.stack(models)``), all run in one vectorised pass; or a nonlinear
+        model (``car.with_limits(...)``), with the same arguments, its response
+        carrying ``.events``.
     road : RoadProfile, callable, array_like, mapping or None
         Elevation (m) as a function of distance (m) -- a
         :class:`~suspension_ss.roads.RoadProfile` or any vectorised callable,
@@ -256,10 +278,13 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
         for road profiles.  The tire is at distance ``s = v t`` at time ``t``.
     t : array_like or quantity
         Uniform, increasing time grid (s).
-    method : {"recursive", "lsim", "convolution"}
+    method : {"recursive", "lsim", "convolution"}, or {"auto", "exact", "radau", "lsoda"}
         Solver (see the module notes); all three agree to round-off.
         ``"convolution"`` needs decoupled modes: a ModalModel, or a proportionally
-        damped MechanicalSystem.
+        damped MechanicalSystem.  Default ``None``: ``"recursive"`` for a linear
+        model; ``"auto"`` for a :class:`~suspension_ss.NonlinearSystem`
+        (``car.with_limits(...)``), whose engines are those of
+        :mod:`suspension_ss.solvers.nonlinear` (the one used is ``response.method``).
     x0, v0 : array_like, shape (n_dof,), optional
         Initial physical displacements (m) and velocities (m/s) at ``t[0]``.
     forces : mapping, optional
@@ -331,7 +356,11 @@ def simulate(model, road=None, *, speed=None, t, method: str = "recursive", x0=N
     >>> resp.output_labels[:3]
     ['body', 'body_vel', 'body_accel']
     """
+    if getattr(model, "is_nonlinear", False):
+        return _simulate_nonlinear(model, road, speed, t, method, x0, v0, forces, outputs, return_states, limits)
     model = resolve_model(model)
+    if method is None:
+        method = "recursive"
     if not isinstance(method, str) or method not in METHODS:
         raise InvalidParameterError(f"method={method!r}: expected one of {list(METHODS)}")
     return_states = boolean(return_states, "return_states")

@@ -1,0 +1,507 @@
+"""Time responses of nonlinear models: the dispatch, the stiff-integrator engine, the events.
+
+:func:`run` is the one entry point of the engines (NL_CONTRACT.md section 3)::
+
+    y, states, events, info = run(model, t, signals, outputs=names, method="auto")
+
+* ``method="exact"``: the event-driven piecewise-linear engine (exact FOH recursion in each
+  regime, events located inside the step), :mod:`suspension_ss.solvers.nonlinear_exact` -- for
+  models whose elements are all :class:`~suspension_ss.models.nonlinear.Contact`\\ s.
+* ``method="radau"`` / ``"lsoda"``: :func:`scipy.integrate.solve_ivp` with events, here.
+* ``method="auto"`` (default): ``"exact"`` when every element is a contact and the exact engine is
+  installed, else ``"radau"``; the engine used is reported (``info["method"]``, ``response.method``).
+
+The solve_ivp engine
+--------------------
+The inputs are those of the linear engine: road ``y`` and forces ``f`` **linear between samples**
+(first-order hold), so the road rate inside a step is the step's slope.  Each regime (set of
+engaged contacts, :meth:`~suspension_ss.NonlinearSystem.regime_matrices`) is integrated as a
+smooth system in the shifted state ``s = z - E_r y`` (``E_r`` the regime's road-rate columns of
+``B``, as the linear realisation's ``w = x' - M^-1 B_c y``), in which the road rate drops out: the
+right-hand side is then continuous across the samples, and only its slope jumps there.  Each
+contact's guard ``min(p, F)`` (engaged iff it is positive) is a terminal event, watched in the
+direction that leaves the regime; at an event the regime switches, ``z`` is continuous and the
+integration restarts.  A force law's guard (a progressive stop's first contact, the kink of its
+force) is a terminal event too.  ``max_step`` is the sample spacing, so that no contact shorter
+than a sample can hide inside one step.  Defaults: Radau IIA (order 5), ``rtol = 1e-10``,
+``atol = rtol`` times the state's scale (:func:`state_scale`).
+
+Events: every engagement of a stop (``kind`` ``"bump_stop"``/``"top_out"``) and every airborne
+interval of a tire (``"lift_off"``, from lift-off to landing) is an
+:class:`~suspension_ss.models.nonlinear.Event`; its ``peak_force`` is the largest force during the
+contact (for a lift-off, the largest tire load of the landing that ends it, until the next
+lift-off), located on the integrator's dense output by a bounded scalar search around the largest
+sample.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.integrate
+import scipy.optimize
+
+from .._checks import output_list
+from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..models.nonlinear import Event, NonlinearSystem
+from ..results import SimulationResponse
+from .signals import InputSignals
+
+try:  # the exact event-driven engine (nlengine's module); "auto" falls back on Radau without it
+    from . import nonlinear_exact
+except ImportError:  # pragma: no cover - until the exact engine is merged
+    nonlinear_exact = None
+
+__all__ = ["METHODS", "DEFAULT_RTOL", "run", "ivp_run", "simulate_model", "state_scale", "events_from_history"]
+
+#: The engines of a nonlinear model.
+METHODS = ("auto", "exact", "radau", "lsoda")
+
+#: The solve_ivp engine's default relative tolerance.
+DEFAULT_RTOL = 1e-10
+
+_IVP = {"radau": "Radau", "lsoda": "LSODA"}
+
+
+def choose_method(model: NonlinearSystem, method) -> str:
+    """The engine *method* names for *model*: ``"auto"`` resolved, the others checked.
+
+    Parameters
+    ----------
+    model : NonlinearSystem
+    method : str or None
+        One of :data:`METHODS`; ``None`` is ``"auto"``.
+
+    Returns
+    -------
+    str
+        ``"exact"``, ``"radau"`` or ``"lsoda"``.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an unknown method, or ``"exact"`` on a model with force laws (tables, smooth laws)
+        or when the exact engine is not installed.
+    """
+    if method is None:
+        method = "auto"
+    if not isinstance(method, str) or method not in METHODS:
+        raise InvalidParameterError(
+            f"method={describe(method)}: a nonlinear model takes one of {list(METHODS)} (the linear "
+            "solvers 'recursive', 'lsim' and 'convolution' do not apply)"
+        )
+    exact_ok = model.is_piecewise_linear and nonlinear_exact is not None
+    if method == "auto":
+        return "exact" if exact_ok else "radau"
+    if method == "exact" and not model.is_piecewise_linear:
+        raise InvalidParameterError(
+            f"method='exact': {model.name} has force laws {[law.name for law in model.laws]} (tables or smooth "
+            "laws), which only the stiff integrator runs; use method='radau' or 'auto'"
+        )
+    if method == "exact" and nonlinear_exact is None:
+        raise InvalidParameterError("method='exact': the exact event-driven engine is not installed; use 'radau'")
+    return method
+
+
+def run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, outputs=None, method="auto",
+        initial=None, rtol: float = DEFAULT_RTOL, atol=None):
+    """Simulate a nonlinear model on *t*: the engines' one entry point.
+
+    Parameters
+    ----------
+    model : NonlinearSystem
+    t : numpy.ndarray
+        The validated uniform time grid (s).
+    signals : InputSignals
+        Road displacements, their rates and forces on *t* (:func:`~suspension_ss.solvers.signals.road_signals`,
+        :func:`~suspension_ss.solvers.signals.force_signals`).
+    outputs : sequence of str, optional
+        Output names (default every output of the model).
+    method : {"auto", "exact", "radau", "lsoda"}
+        The engine (see the module notes).
+    initial : (array_like, array_like), optional
+        ``(x0, v0)`` at ``t[0]``; default ``model.initial``.
+    rtol : float
+        solve_ivp's relative tolerance (the exact engine has none).
+    atol : float or array_like, optional
+        solve_ivp's absolute tolerance; default ``rtol * state_scale(...)``.
+
+    Returns
+    -------
+    y : numpy.ndarray, shape (n_outputs, n_t)
+    states : numpy.ndarray, shape (2N, n_t)
+        ``z = [x; x']``.
+    events : tuple of Event
+    info : dict
+        ``"method"`` (the engine used) and engine statistics.
+    """
+    method = choose_method(model, method)
+    names = list(model.output_names) if outputs is None else list(outputs)
+    if method == "exact":
+        return nonlinear_exact.run(model, t, signals, outputs=names, initial=initial)
+    return ivp_run(model, t, signals, outputs=names, method=method, initial=initial, rtol=rtol, atol=atol)
+
+
+def state_scale(model: NonlinearSystem, signals: InputSignals, z0: np.ndarray) -> np.ndarray:
+    """The scale of each state for solve_ivp's absolute tolerance (m for ``x``, m/s for ``x'``).
+
+    ``L`` = the largest of 1 mm, the road's amplitude, the initial displacements and the contacts'
+    offsets (the static tire deflection); ``V`` = the largest of ``L w_max`` (``w_max`` the fastest
+    pole of the linear model, rad/s), ``sqrt(2 g L)``, the road's rate and the initial velocities.
+
+    Parameters
+    ----------
+    model : NonlinearSystem
+    signals : InputSignals
+    z0 : numpy.ndarray
+        The initial state.
+
+    Returns
+    -------
+    numpy.ndarray, shape (2N,)
+    """
+    n = model.n_dof
+    offsets = [abs(c.offset) for c in model.contacts]
+    length = max([1e-3, float(np.max(np.abs(signals.road), initial=0.0)), float(np.max(np.abs(z0[:n])))]
+                 + offsets)
+    form = model.linear.form
+    k, c = form.stiffness, form.damping
+    a = np.block([[np.zeros((n, n)), np.eye(n)], [-k, -c]])
+    w_max = float(np.max(np.abs(np.linalg.eigvals(a)))) if n else 0.0
+    speed = max(length * w_max, np.sqrt(2 * model.gravity * length),
+                float(np.max(np.abs(signals.road_rate), initial=0.0)), float(np.max(np.abs(z0[n:]))))
+    return np.concatenate([np.full(n, length), np.full(n, speed)])
+
+
+@dataclass(frozen=True, eq=False)
+class _Segment:
+    """One regime's stretch of the solution inside the step *step*: ``z(tau) = sol(tau)`` on ``[start, end]``."""
+
+    start: float
+    end: float
+    sol: object
+    step: int
+    regime: tuple
+    sides: tuple
+
+
+def _guard_rows(model: NonlinearSystem):
+    """Each contact's ``p`` and ``F`` as affine functions of ``[z; u]``: rows ``(P, p0, Fm, f0)``."""
+    n, r = model.n_dof, len(model.road_names)
+    n_u = 2 * r + len(model.force_names)
+    rows_p = np.zeros((len(model.contacts), 2 * n + n_u))
+    rows_f = np.zeros_like(rows_p)
+    p0 = np.zeros(len(model.contacts))
+    for i, c in enumerate(model.contacts):
+        pos = np.concatenate([c.g, np.zeros(n), c.h, np.zeros(r + n_u - 2 * r)])
+        vel = np.concatenate([np.zeros(n), c.g, np.zeros(r), c.h, np.zeros(n_u - 2 * r)])
+        rows_p[i] = c.sigma * pos
+        rows_f[i] = c.sigma * (c.stiffness * pos + c.damping * vel)
+        p0[i] = -c.sigma * c.offset
+    return rows_p, p0, rows_f, p0 * np.array([c.stiffness for c in model.contacts])
+
+
+def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, outputs, method: str = "radau",
+            initial=None, rtol: float = DEFAULT_RTOL, atol=None):
+    """The solve_ivp engine (see the module notes); arguments and returns as :func:`run`.
+
+    Parameters
+    ----------
+    model : NonlinearSystem
+    t : numpy.ndarray
+    signals : InputSignals
+    outputs : sequence of str
+    method : {"radau", "lsoda"}
+    initial : (array_like, array_like), optional
+    rtol : float
+    atol : float or array_like, optional
+
+    Returns
+    -------
+    y, states, events, info
+    """
+    if method not in _IVP:
+        raise InvalidParameterError(f"method={method!r}: the solve_ivp engine runs {list(_IVP)}")
+    if t.size < 2:
+        raise InvalidParameterError(f"t has {t.size} sample(s): a nonlinear simulation needs at least two")
+    n, r = model.n_dof, len(model.road_names)
+    x0, v0 = model.initial if initial is None else initial
+    z0 = np.concatenate([np.asarray(x0, float), np.asarray(v0, float)])
+    if atol is None:
+        atol = rtol * state_scale(model, signals, z0)
+    n_c, n_l = len(model.contacts), len(model.laws)
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    # the inputs on each step: y and f linear (first-order hold), y' the step's slope
+    y_s, f_s = signals.road, signals.force
+    slope = np.diff(y_s, axis=1) / dt
+    u_start = np.vstack([y_s[:, :-1], slope, f_s[:, :-1]])
+    u_rate = np.vstack([slope, np.zeros_like(slope), np.diff(f_s, axis=1) / dt])
+    rows_p, p0, rows_f, f0 = _guard_rows(model)
+    u0 = u_start[:, 0]
+    regime = tuple(bool(e) for e in model.engaged(z0, u0))
+    start_regime = regime
+    sides = sides_of(model, z0, u0)
+    start_sides = sides
+    watched = [j for j in range(n_l) if model.laws[j].guard is not None]
+    states = np.empty((2 * n, t.size))
+    regimes = np.zeros((n_c, t.size), dtype=bool)
+    states[:, 0] = z0
+    regimes[:, 0] = regime
+    segments: list[_Segment] = []
+    switches = []
+    nfev = 0
+    z = z0
+    for k in range(t.size - 1):
+        ta, tb = float(t[k]), float(t[k + 1])
+        uk, du = u_start[:, k], u_rate[:, k]
+        tau = ta
+        while True:
+            a, b, q = model.regime_matrices(regime)
+            c0 = b @ uk + q
+            c1 = b @ du
+
+            def fun(time, zz, a=a, c0=c0, c1=c1, ta=ta, uk=uk, du=du):
+                out = a @ zz + c0 + (time - ta) * c1
+                if n_l:
+                    out = out + model.law_rhs(zz, uk + (time - ta) * du)
+                return out
+
+            events = []
+            for i in range(n_c):
+                def guard(time, zz, i=i, ta=ta, uk=uk, du=du):
+                    w = np.concatenate([zz, uk + (time - ta) * du])
+                    return min(rows_p[i] @ w + p0[i], rows_f[i] @ w + f0[i])
+                guard.terminal = True
+                guard.direction = -1.0 if regime[i] else 1.0
+                events.append(guard)
+            for j in watched:
+                def law_guard(time, zz, j=j, ta=ta, uk=uk, du=du):
+                    return float(model.law_guards(zz, uk + (time - ta) * du)[j])
+                law_guard.terminal = True
+                law_guard.direction = -1.0 if sides[j] else 1.0
+                events.append(law_guard)
+            sol = scipy.integrate.solve_ivp(fun, (tau, tb), z, method=_IVP[method], rtol=rtol, atol=atol,
+                                            events=events or None, dense_output=True,
+                                            jac=None if n_l else a, first_step=tb - tau)
+            nfev += sol.nfev
+            if sol.status == -1 and tb - sol.t[-1] <= 64 * np.spacing(tb):
+                # scipy's step control refuses the last few ulps before the bound: the step is done
+                sol.status = 0
+            if sol.status == -1:
+                raise InvalidParameterError(
+                    f"{model.name}: the {method} integration failed at t={sol.t[-1]:.6g} s: {sol.message}")
+            segments.append(_Segment(tau, float(sol.t[-1]), sol.sol, k, regime, sides))
+            if sol.status != 1:
+                z = sol.y[:, -1]
+                break
+            hits = [(float(te[0]), e) for e, te in enumerate(sol.t_events) if len(te)]
+            t_hit, e = min(hits)
+            z = sol.y_events[e][0]
+            u_hit = uk + (t_hit - ta) * du
+            new_regime, new_sides = list(regime), list(sides)
+            if e < n_c:
+                new_regime[e] = not regime[e]
+                switches.append((t_hit, "contact", e, new_regime[e]))
+            else:
+                j = watched[e - n_c]
+                new_sides[j] = not sides[j]
+                switches.append((t_hit, "law", j, new_sides[j]))
+            # a coincident crossing of another guard (found on its far side at the restart) switches too
+            actual = model.engaged(z, u_hit)
+            for i in range(n_c):
+                if i != e and bool(actual[i]) != new_regime[i]:
+                    new_regime[i] = bool(actual[i])
+                    switches.append((t_hit, "contact", i, new_regime[i]))
+            regime, sides, tau = tuple(new_regime), tuple(new_sides), t_hit
+            if tau >= tb:
+                break
+        states[:, k + 1] = z
+        regimes[:, k + 1] = regime
+    u_out = np.vstack([signals.road, signals.road_rate, signals.force])
+    y = model.outputs(states, u_out, outputs, engaged=regimes)
+    trajectory = _Trajectory(model, segments, t, u_start, u_rate)
+    events = events_from_history(model, t, (start_regime, start_sides), switches, trajectory.contact_force,
+                                 trajectory.law_force)
+    info = {"method": method, "nfev": nfev, "n_segments": len(segments), "rtol": rtol}
+    return y, states, events, info
+
+
+def sides_of(model: NonlinearSystem, z, u) -> tuple:
+    """The sides (``guard > 0``) of the force laws' guards at a state (``False`` for a law without one).
+
+    Parameters
+    ----------
+    model : NonlinearSystem
+    z, u : numpy.ndarray
+
+    Returns
+    -------
+    tuple of bool
+    """
+    if not model.laws:
+        return ()
+    g = model.law_guards(z, u)
+    return tuple(bool(v > 0) for v in g)
+
+
+class _Trajectory:
+    """The continuous solution: state, contact forces and law forces at any time of the run."""
+
+    def __init__(self, model: NonlinearSystem, segments, t, u_start, u_rate) -> None:
+        self.model, self.segments, self.t = model, segments, t
+        self.u_start, self.u_rate = u_start, u_rate
+        self.starts = np.array([s.start for s in segments])
+        self.dt = (t[-1] - t[0]) / (t.size - 1)
+
+    def state(self, tau: float):
+        m = int(np.clip(np.searchsorted(self.starts, tau, side="right") - 1, 0, len(self.segments) - 1))
+        seg = self.segments[m]
+        tau = float(np.clip(tau, seg.start, seg.end))
+        k = seg.step
+        u = self.u_start[:, k] + (tau - self.t[k]) * self.u_rate[:, k]
+        return np.asarray(seg.sol(tau)), u
+
+    def contact_force(self, i: int, tau: float) -> float:
+        z, u = self.state(tau)
+        return float(self.model.contact_state(z, u)[1][i])
+
+    def law_force(self, j: int, tau: float) -> float:
+        z, u = self.state(tau)
+        law = self.model.laws[j]
+        n = self.model.n_dof
+        r = len(self.model.road_names)
+        delta = law.g @ z[:n] + law.h @ u[:r]
+        rate = law.g @ z[n:] + law.h @ u[r:2 * r]
+        return float(law.force(delta, rate))
+
+
+def _peak(force, start: float, end: float, t: np.ndarray) -> float:
+    """The largest ``force(tau)`` on ``[start, end]``: the best sample refined by a bounded search."""
+    inside = t[(t > start) & (t < end)]
+    times = np.concatenate([[start], inside, [end]])
+    values = np.array([force(tau) for tau in times])
+    k = int(np.argmax(values))
+    best = float(values[k])
+    lo, hi = times[max(k - 1, 0)], times[min(k + 1, times.size - 1)]
+    if hi > lo:
+        res = scipy.optimize.minimize_scalar(lambda tau: -force(tau), bounds=(lo, hi), method="bounded",
+                                             options={"xatol": 1e-12 * max(1.0, abs(hi))})
+        best = max(best, float(-res.fun))
+    return best
+
+
+def events_from_history(model: NonlinearSystem, t: np.ndarray, start, switches, contact_force, law_force):
+    """The :class:`Event`\\ s of a run from its switches.
+
+    Parameters
+    ----------
+    model : NonlinearSystem
+    t : numpy.ndarray
+        The time grid.
+    start : (tuple of bool, tuple of bool)
+        The contacts' engagement and the laws' guard sides at ``t[0]``.
+    switches : sequence of (float, str, int, bool)
+        ``(time, "contact" or "law", index, engaged after)`` in time order.
+    contact_force : callable
+        ``contact_force(i, tau)``: contact *i*'s force ``F`` at time *tau*.
+    law_force : callable
+        ``law_force(j, tau)``: law *j*'s force.
+
+    Returns
+    -------
+    tuple of Event
+        In order of start time.
+    """
+    t0, t_end = float(t[0]), float(t[-1])
+    out = []
+    items = [("contact", i, c) for i, c in enumerate(model.contacts)]
+    items += [("law", j, law) for j, law in enumerate(model.laws) if law.kind in ("bump_stop", "top_out")]
+    for what, i, element in items:
+        state = start[0][i] if what == "contact" else start[1][i]
+        times = [tau for tau, w, k, _ in switches if w == what and k == i]
+        edges = [t0] + times + [None]
+        # intervals of one state alternate: the element's state on [edges[m], edges[m + 1]]
+        intervals = []
+        on = state
+        for m in range(len(edges) - 1):
+            intervals.append((edges[m], edges[m + 1], on))
+            on = not on
+
+        def force(tau, i=i, what=what):
+            return contact_force(i, tau) if what == "contact" else law_force(i, tau)
+
+        airborne = what == "contact" and element.in_base
+        for m, (a, b, engaged) in enumerate(intervals):
+            if airborne:
+                if engaged:
+                    continue
+                peak = None
+                if b is not None and m + 1 < len(intervals):
+                    na, nb, _ = intervals[m + 1]
+                    peak = _peak(force, na, t_end if nb is None else nb, t)
+                out.append(Event("lift_off", element.name, element.location, a, b, peak))
+            elif engaged:
+                peak = _peak(force, a, t_end if b is None else b, t)
+                out.append(Event(element.kind, element.name, element.location, a, b, peak))
+    out.sort(key=lambda e: (e.start, e.name))
+    return tuple(out)
+
+
+def simulate_model(model: NonlinearSystem, signals: InputSignals, t: np.ndarray, *, method=None, x0=None, v0=None,
+                   outputs=None, return_states: bool = True, speed=None, limits=None) -> SimulationResponse:
+    """The :class:`~suspension_ss.SimulationResponse` of a nonlinear model (``ss.simulate``'s path for it).
+
+    Parameters
+    ----------
+    model : NonlinearSystem
+    signals : InputSignals
+        Roads and forces on *t*.
+    t : numpy.ndarray
+        The validated time grid.
+    method : {"auto", "exact", "radau", "lsoda"} or None
+        The engine (None: ``"auto"``).
+    x0, v0 : array_like, optional
+        Initial displacements and velocities (from static equilibrium); default ``model.initial``.
+    outputs : sequence of str, optional
+        Default every output.
+    return_states : bool
+        Keep the states.
+    speed : float, callable or None
+        For the response's record.
+    limits : None
+        Refused for a nonlinear model (its stops are its limits).
+
+    Returns
+    -------
+    SimulationResponse
+        With ``.events`` and ``.method``.
+    """
+    if limits is not None:
+        raise InvalidParameterError(
+            f"limits={describe(limits)}: a nonlinear model's stops are its limits; read response.events and "
+            "the stop forces instead (limits= checks a linear model)"
+        )
+    if not isinstance(model, NonlinearSystem):
+        raise ParameterTypeError(f"model={describe(model)}: expected a NonlinearSystem")
+    names = list(model.output_names) if outputs is None else output_list(outputs, model.output_names, model.name,
+                                                                           action="simulate")
+    initial = model.initial
+    if x0 is not None or v0 is not None:  # checked as the model checks its own initial state
+        initial = model.replace(initial=(initial[0] if x0 is None else x0,
+                                         initial[1] if v0 is None else v0)).initial
+    y, states, events, info = run(model, t, signals, outputs=names, method=method, initial=initial)
+    system = model.linear
+    road_names = list(system.road_names)
+    out = np.concatenate([y, signals.road])[None]
+    labels = names + [f"{r}_elevation" for r in road_names]
+    units = [model.output_unit(n) for n in names] + ["m"] * len(road_names)
+    input_names = road_names + [f"{r}_rate" for r in road_names] + list(system.force_names)
+    inputs = np.vstack([signals.road, signals.road_rate, signals.force])
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    return SimulationResponse(
+        t, out, states[None] if return_states else None, inputs, single=True, issiso=False, output_labels=labels,
+        state_labels=list(model.state_names) if return_states else None, input_labels=input_names,
+        title=f"{model.name}: {info['method']}", sysname=model.name, plot_inputs=False, model=model,
+        method=info["method"], roads=signals.profiles, speed=speed, distance=signals.distance, dt=dt,
+        input_signals=(input_names, inputs), final_state=states[None, :, -1], output_units=units, events=events)
