@@ -283,7 +283,7 @@ def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, out
                 events.append(law_guard)
             sol = scipy.integrate.solve_ivp(fun, (tau, tb), z, method=_IVP[method], rtol=rtol, atol=atol,
                                             events=events or None, dense_output=True,
-                                            jac=None if n_l else a, first_step=tb - tau)
+                                            jac=None if n_l else (lambda time, zz, a=a: a), first_step=tb - tau)
             nfev += sol.nfev
             if sol.status == -1 and tb - sol.t[-1] <= 64 * np.spacing(tb):
                 # scipy's step control refuses the last few ulps before the bound: the step is done

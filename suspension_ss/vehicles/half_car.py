@@ -48,6 +48,7 @@ from ..models import MechanicalSystem, Output, Role, RoadInput
 from ..units import to_si
 from .base import GRAVITY, CarModel, DampingCheck, DamperFamily
 from .fields import label, number, quantity, ratios
+from .limits import limits_model, per_axle
 
 __all__ = ["HalfCar", "OlleyReport", "FLAT_RIDE_MAX_HZ", "BOUNCE_PITCH_MAX_RATIO"]
 
@@ -486,6 +487,59 @@ class HalfCar(CarModel):
                                 static_outputs=static, road_offsets={"road_front": 0.0, "road_rear": self.wheelbase},
                                 default_output=self.default_output, default_input=self.default_input,
                                 reference_speed=self.reference_speed, signal_roles=roles)
+
+    # ------------------------------------------------------ nonlinear model
+    def with_limits(self, bump_stop=None, top_out=None, lift_off=None, damper=None, spring=None, *,
+                    bump_stop_front=None, bump_stop_rear=None, top_out_front=None, top_out_rear=None,
+                    damper_front=None, damper_rear=None, spring_front=None, spring_rear=None, gravity=None):
+        """The car past its linear range, per axle: stops, unilateral tires, damper and spring curves.
+
+        Returns a :class:`~suspension_ss.NonlinearSystem` that :func:`~suspension_ss.simulate` runs
+        with the same arguments as ``car.system()`` (one road profile meets both axles at their
+        offsets), starting at rest on the road in static equilibrium.  Each element is given for
+        both axles (``bump_stop=stop``), by axle (``bump_stop={"front": stop}``) or by keyword
+        (``bump_stop_front=stop``), not twice for one axle.  Stops bound each axle's
+        ``suspension_travel_<axle>`` (body over the axle minus wheel, extension positive, from
+        static equilibrium) or, built with ``coordinate="stroke"``, its ``stroke_<axle>``; curves
+        replace the axle's linear suspension spring and damper (vertical wheel rates).  Outputs
+        ``bump_stop_force_<axle>``, ``top_out_force_<axle>``, ``tire_load_<axle>``,
+        ``damper_force_<axle>``, ``spring_force_<axle>``.
+
+        Parameters
+        ----------
+        bump_stop, top_out : BumpStop or TopOut, or mapping by axle, optional
+            Stops on both axles (or per axle).
+        lift_off : bool, optional
+            Unilateral tires (default True with tires; the model without tires has none).
+        damper, spring : DamperCurve or SpringCurve, or mapping by axle, optional
+            Curves replacing the linear suspension damper and spring.
+        bump_stop_front, bump_stop_rear, top_out_front, top_out_rear : optional
+            Stops of one axle.
+        damper_front, damper_rear, spring_front, spring_rear : optional
+            Curves of one axle.
+        gravity : float, optional
+            m/s^2 (default 9.80665).
+
+        Returns
+        -------
+        NonlinearSystem
+
+        Examples
+        --------
+        >>> import suspension_ss as ss
+        >>> car = ss.HalfCar.mini_baja()
+        >>> model = car.with_limits(bump_stop_front=ss.BumpStop("2 in", "1000 lbf/in"))
+        >>> model.output_names[-3:]
+        ('tire_load_front', 'tire_load_rear', 'bump_stop_force_front')
+        """
+        given = {"bump_stop": (bump_stop, bump_stop_front, bump_stop_rear),
+                 "top_out": (top_out, top_out_front, top_out_rear),
+                 "damper": (damper, damper_front, damper_rear), "spring": (spring, spring_front, spring_rear)}
+        elements = {arg: per_axle(arg, both, {"front": front, "rear": rear}, _AXLES)
+                    for arg, (both, front, rear) in given.items()}
+        rates = {"front": (self.front_stiffness, self.front_damping),
+                 "rear": (self.rear_stiffness, self.rear_damping)}
+        return limits_model(self, elements, lift_off, gravity, rates)
 
     # -------------------------------------------------------- static loads
     @property
