@@ -922,32 +922,66 @@ def _coordinate(system: MechanicalSystem, mount: Mount) -> tuple[np.ndarray, np.
     return np.array(spec.displacement[j]), np.array(spec.road[j])
 
 
-def _stop_law(name: str, stop: BumpStop, g, h, location) -> ForceLaw:
-    sigma, offset = stop.sigma, stop.sigma * stop.clearance
+@dataclass(frozen=True, eq=False)
+class _StopLaw:
+    """A progressive stop's force, its generalised-force factor and its guard (picklable, unlike closures)."""
 
-    def force(delta, rate):
-        return stop.force(sigma * (np.asarray(delta) - offset), sigma * np.asarray(rate))
+    stop: BumpStop
 
-    def phi(delta, rate):
-        return -sigma * force(delta, rate)
+    def force(self, delta, rate):
+        sigma = self.stop.sigma
+        return self.stop.force(sigma * (np.asarray(delta) - sigma * self.stop.clearance), sigma * np.asarray(rate))
 
-    def guard(delta, rate):
-        p = sigma * (np.asarray(delta) - offset)
-        raw = stop.table(np.maximum(p, 0.0)) + stop.damping * sigma * np.asarray(rate)
+    def phi(self, delta, rate):
+        return -self.stop.sigma * self.force(delta, rate)
+
+    def guard(self, delta, rate):
+        sigma = self.stop.sigma
+        p = sigma * (np.asarray(delta) - sigma * self.stop.clearance)
+        raw = self.stop.table(np.maximum(p, 0.0)) + self.stop.damping * sigma * np.asarray(rate)
         return np.minimum(p, raw)
 
-    return ForceLaw(name, stop.kind, g, h, phi, location, force, guard)
+
+@dataclass(frozen=True, eq=False)
+class _DamperLaw:
+    """A damper curve replacing the linear rate *rate* on its coordinate."""
+
+    curve: DamperCurve
+    rate: float
+
+    def force(self, delta, speed):
+        return self.curve(speed)
+
+    def phi(self, delta, speed):
+        # the curve replaces the linear damper c_lin on this coordinate: remove c_lin delta', add the table's
+        return -(self.curve(speed) - self.rate * np.asarray(speed))
+
+
+@dataclass(frozen=True, eq=False)
+class _SpringLaw:
+    """A spring curve at static compression *s0* (force *f0*) replacing the linear rate *rate*."""
+
+    curve: SpringCurve
+    rate: float
+    s0: float
+    f0: float
+
+    def force(self, delta, speed):
+        return self.curve(self.s0 - np.asarray(delta))
+
+    def phi(self, delta, speed):
+        # compression s0 - delta pushes the coordinate's ends apart (+F g); the linear spring's -k delta is removed
+        return self.curve(self.s0 - np.asarray(delta)) - self.f0 + self.rate * np.asarray(delta)
+
+
+def _stop_law(name: str, stop: BumpStop, g, h, location) -> ForceLaw:
+    law = _StopLaw(stop)
+    return ForceLaw(name, stop.kind, g, h, law.phi, location, law.force, law.guard)
 
 
 def _damper_law(name: str, curve: DamperCurve, rate: float, g, h, location) -> ForceLaw:
-    def force(delta, speed):
-        return curve(speed)
-
-    def phi(delta, speed):
-        # the curve replaces the linear damper c_lin on this coordinate: remove c_lin delta', add the table's
-        return -(curve(speed) - rate * np.asarray(speed))
-
-    return ForceLaw(name, "damper", g, h, phi, location, force)
+    law = _DamperLaw(curve, rate)
+    return ForceLaw(name, "damper", g, h, law.phi, location, law.force)
 
 
 def _spring_law(name: str, curve: SpringCurve, rate: float, g, h, location, system, gravity) -> ForceLaw:
@@ -962,13 +996,5 @@ def _spring_law(name: str, curve: SpringCurve, rate: float, g, h, location, syst
         x_static = np.linalg.solve(system.stiffness, -system.mass @ (gravity * e))
         static = -rate * float(g @ x_static)  # the linear spring's static force, compression positive
     s0 = curve.static_deflection(static)
-    f0 = float(curve(s0))
-
-    def force(delta, speed):
-        return curve(s0 - np.asarray(delta))
-
-    def phi(delta, speed):
-        # compression s0 - delta pushes the coordinate's ends apart (+F g); the linear spring's -k delta is removed
-        return curve(s0 - np.asarray(delta)) - f0 + rate * np.asarray(delta)
-
-    return ForceLaw(name, "spring", g, h, phi, location, force)
+    law = _SpringLaw(curve, rate, s0, float(curve(s0)))
+    return ForceLaw(name, "spring", g, h, law.phi, location, law.force)
