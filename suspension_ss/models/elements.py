@@ -85,11 +85,13 @@ class Table:
     owner: str = "table"
     _pchip: Any = field(init=False, repr=False, default=None)
     _slopes: tuple[float, float] = field(init=False, repr=False, default=(0.0, 0.0))
+    _bounds: tuple[float, float] = field(init=False, repr=False, default=(0.0, 0.0))
 
     def __post_init__(self) -> None:
         pchip = PchipInterpolator(self.x, self.y, extrapolate=False)
         d = pchip.derivative()
         object.__setattr__(self, "_pchip", pchip)
+        object.__setattr__(self, "_bounds", (float(self.x[0]), float(self.x[-1])))
         object.__setattr__(self, "_slopes", (float(d(self.x[0])), float(d(self.x[-1]))))
 
     def __call__(self, x):
@@ -103,8 +105,10 @@ class Table:
         -------
         float or numpy.ndarray
         """
+        lo, hi = self._bounds
+        if isinstance(x, float) and lo <= x <= hi:  # the integrators' scalar calls, inside the table
+            return float(self._pchip(x))
         x = np.asarray(x, dtype=float)
-        lo, hi = self.x[0], self.x[-1]
         inside = np.clip(x, lo, hi)
         out = self._pchip(inside)
         below, above = x < lo, x > hi

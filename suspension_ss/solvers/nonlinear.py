@@ -202,6 +202,27 @@ def _guard_rows(model: NonlinearSystem):
     return rows_p, p0, rows_f, p0 * np.array([c.stiffness for c in model.contacts])
 
 
+def _jacobian(model: NonlinearSystem, a: np.ndarray, uk, du, ta: float, scale: np.ndarray):
+    """``d z'/d z``: the regime's ``A`` plus the force laws' share by central differences.
+
+    A central difference of a function linear in ``z`` is exact up to rounding (``eps / h`` relative, with
+    ``h = eps^(1/3)`` of each state's scale: ~1e-11), so a model whose laws are linear in their
+    arguments gets the Jacobian its Newton iteration converges on in one step, as the contacts' models do.
+    """
+    steps = np.cbrt(np.finfo(float).eps) * scale
+
+    def jac(time, zz):
+        u = uk + (time - ta) * du
+        out = np.array(a, dtype=float)
+        for i, h in enumerate(steps):
+            dz = np.zeros_like(zz)
+            dz[i] = h
+            out[:, i] += (model.law_rhs(zz + dz, u) - model.law_rhs(zz - dz, u)) / (2 * h)
+        return out
+
+    return jac
+
+
 def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, outputs, method: str = "radau",
             initial=None, rtol: float = DEFAULT_RTOL, atol=None):
     """The solve_ivp engine (see the module notes); arguments and returns as :func:`run`.
@@ -228,8 +249,9 @@ def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, out
     n, r = model.n_dof, len(model.road_names)
     x0, v0 = model.initial if initial is None else initial
     z0 = np.concatenate([np.asarray(x0, float), np.asarray(v0, float)])
+    scale = state_scale(model, signals, z0)
     if atol is None:
-        atol = rtol * state_scale(model, signals, z0)
+        atol = rtol * scale
     n_c, n_l = len(model.contacts), len(model.laws)
     dt = (t[-1] - t[0]) / (t.size - 1)
     # the inputs on each step: y and f linear (first-order hold), y' the step's slope
@@ -283,7 +305,8 @@ def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, out
                 events.append(law_guard)
             sol = scipy.integrate.solve_ivp(fun, (tau, tb), z, method=_IVP[method], rtol=rtol, atol=atol,
                                             events=events or None, dense_output=True,
-                                            jac=None if n_l else (lambda time, zz, a=a: a), first_step=tb - tau)
+                                            jac=_jacobian(model, a, uk, du, ta, scale) if n_l else (lambda time, zz, a=a: a),
+                                            first_step=tb - tau)
             nfev += sol.nfev
             if sol.status == -1 and tb - sol.t[-1] <= 64 * np.spacing(tb):
                 # scipy's step control refuses the last few ulps before the bound: the step is done
