@@ -41,6 +41,7 @@ from .. import _checks
 from .._quantity import magnitude
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
+from .roles import Role, as_role
 
 __all__ = ["BumpStop", "TopOut", "DamperCurve", "SpringCurve", "Mount", "Table", "EXTRAPOLATIONS",
            "PAPER_TOP_OUT_CLEARANCE", "COORDINATES"]
@@ -48,8 +49,8 @@ __all__ = ["BumpStop", "TopOut", "DamperCurve", "SpringCurve", "Mount", "Table",
 #: What a table does outside its points: continue linearly with the end slope, or refuse.
 EXTRAPOLATIONS = ("linear", "refuse")
 
-#: The car coordinates a stop may bound: the suspension travel or the shock's extension.
-COORDINATES = ("travel", "stroke")
+#: The car coordinates a stop may bound, by role: the suspension travel or the shock's extension.
+COORDINATES = (Role.TRAVEL, Role.STROKE)
 
 #: The paper car's shock extension limit: the maximum-extension line of Figure 9 at 2 in above the
 #: static shock extension (the line ``0.75 ft + 2 in`` over the chassis at ``0.75 ft``), on the
@@ -324,10 +325,11 @@ class BumpStop(_Placeable):
         stiffness is piecewise linear (the exact engine runs it).
     extrapolate : {"linear", "refuse"}
         Past the table's last penetration (default: continue with the end slope).
-    coordinate : {None, "travel", "stroke"}
-        On a car, the travel the stop bounds: the suspension travel (``None``, default, or
-        ``"travel"``: body minus wheel) or the shock's extension ``stroke`` (through the linkage's
-        motion ratio; the stiffness is then along the shock).  Ignored by :meth:`between` and :meth:`on`.
+    coordinate : Role, optional
+        On a car, the travel the stop bounds, by its role: the suspension travel (``None``, default,
+        or ``Role.TRAVEL``: body minus wheel) or the shock's extension (``Role.STROKE``, the
+        ``stroke`` output, through the linkage; the stiffness is then along the shock).  Ignored by
+        :meth:`between` and :meth:`on`.
 
     Raises
     ------
@@ -355,7 +357,7 @@ class BumpStop(_Placeable):
     damping: float = 0.0
     table: Any = None
     extrapolate: str = "linear"
-    coordinate: str | None = None
+    coordinate: Role | None = None
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -398,11 +400,14 @@ class BumpStop(_Placeable):
             raise InvalidParameterError(
                 f"extrapolate={describe(self.extrapolate)}: expected one of {list(EXTRAPOLATIONS)}"
             )
-        if self.coordinate is not None and self.coordinate not in COORDINATES:
-            raise InvalidParameterError(
-                f"coordinate={describe(self.coordinate)}: expected None, or one of {list(COORDINATES)} (the car's "
-                "suspension travel, or its shock extension through the linkage)"
-            )
+        if self.coordinate is not None:
+            role = as_role(self.coordinate, "coordinate")
+            if role not in COORDINATES:
+                raise InvalidParameterError(
+                    f"coordinate={describe(self.coordinate)}: expected None, Role.TRAVEL or Role.STROKE (the car's "
+                    "suspension travel, or its shock extension through the linkage)"
+                )
+            set_(self, "coordinate", role)
 
     @property
     def is_piecewise_linear(self) -> bool:
@@ -445,12 +450,12 @@ class TopOut(BumpStop):
         A progressive force-penetration curve, as for :class:`BumpStop`.
     extrapolate : {"linear", "refuse"}
         Past the table's last penetration.
-    coordinate : {None, "travel", "stroke"}
+    coordinate : Role, optional
         On a car, the travel the stop bounds, as for :class:`BumpStop`.
 
     Examples
     --------
-    The paper car's 2 in shock-extension limit (Figure 9), on the ``stroke`` coordinate:
+    The paper car's 2 in shock-extension limit (Figure 9), on the shock's extension (``Role.STROKE``):
 
     >>> import suspension_ss as ss
     >>> car = ss.QuarterCar.mini_baja()
@@ -468,8 +473,8 @@ class TopOut(BumpStop):
 
         The paper gives the limit, not the stop's rate: the default ``2000 lbf/in`` (ten times the
         shock spring's 200 lbf/in) is an assumption, stated; pass the measured one.  On the quarter
-        car, :meth:`~suspension_ss.QuarterCar.with_limits` places this stop on the ``stroke`` (the
-        shock's extension, the coordinate the paper's line bounds) when the stop comes from here.
+        car, :meth:`~suspension_ss.QuarterCar.with_limits` places this stop on the output with
+        ``Role.STROKE`` (the shock's extension, the coordinate the paper's line bounds).
 
         Parameters
         ----------
@@ -482,7 +487,7 @@ class TopOut(BumpStop):
         -------
         TopOut
         """
-        return cls(PAPER_TOP_OUT_CLEARANCE, stiffness, damping, coordinate="stroke")
+        return cls(PAPER_TOP_OUT_CLEARANCE, stiffness, damping, coordinate=Role.STROKE)
 
 
 @dataclass(frozen=True, eq=False)

@@ -500,7 +500,7 @@ class HalfCar(CarModel):
         both axles (``bump_stop=stop``), by axle (``bump_stop={"front": stop}``) or by keyword
         (``bump_stop_front=stop``), not twice for one axle.  Stops bound each axle's
         ``suspension_travel_<axle>`` (body over the axle minus wheel, extension positive, from
-        static equilibrium) or, built with ``coordinate="stroke"``, its ``stroke_<axle>``; curves
+        static equilibrium) or, built with ``coordinate=Role.STROKE``, its ``stroke_<axle>``; curves
         replace the axle's linear suspension spring and damper (vertical wheel rates).  Outputs
         ``bump_stop_force_<axle>``, ``top_out_force_<axle>``, ``tire_load_<axle>``,
         ``damper_force_<axle>``, ``spring_force_<axle>``.

@@ -2,7 +2,7 @@
 
 The one rule both cars follow: a stop bounds the axle's suspension travel (body minus wheel,
 extension positive, from static equilibrium: the ``Role.TRAVEL`` output at that location), or the
-shock's extension (the ``Role.STROKE`` output) for a stop built with ``coordinate="stroke"`` (the
+shock's extension (the ``Role.STROKE`` output) for a stop built with ``coordinate=Role.STROKE`` (the
 paper's :meth:`~suspension_ss.TopOut.paper`); a damper or spring curve replaces the axle's linear
 suspension damper or spring (at the wheel: vertical wheel rates); ``lift_off`` makes every tire
 unilateral.
@@ -111,7 +111,7 @@ def limits_model(car, elements: dict, lift_off, gravity, rates: dict) -> Nonline
             if loc not in travel:
                 raise InvalidParameterError(f"{arg}: {car.name} has no suspension travel at {loc!r}")
             if arg in ("bump_stop", "top_out"):
-                coordinate = stroke if element.coordinate == "stroke" else travel
+                coordinate = stroke if element.coordinate is Role.STROKE else travel
                 mounts.append(element.on(coordinate[loc], location=loc))
             else:
                 k, c = rates[loc]

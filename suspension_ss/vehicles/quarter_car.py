@@ -402,7 +402,7 @@ class QuarterCar(CarModel):
         runs with the same arguments as ``car.system()``, starting at rest on the road in static
         equilibrium under *gravity*.  The stops bound the ``suspension_travel`` (body minus wheel,
         extension positive, from static equilibrium), or the ``stroke`` for a stop built with
-        ``coordinate="stroke"`` (:meth:`~suspension_ss.TopOut.paper`, the paper's 2 in shock
+        ``coordinate=Role.STROKE`` (:meth:`~suspension_ss.TopOut.paper`, the paper's 2 in shock
         extension limit); the curves replace the linear suspension damper ``c_s`` and spring
         ``k_s`` (vertical wheel rates).
 

@@ -36,12 +36,13 @@ def test_paper_top_out_preset_is_the_figure_9_line():
     # Figure 9: the maximum-extension line at 0.75 ft + 2 in over the chassis at 0.75 ft: 2 in of stroke
     stop = ss.TopOut.paper()
     assert stop.clearance == pytest.approx(2 * IN, rel=ROUND) == PAPER_TOP_OUT_CLEARANCE
-    assert stop.coordinate == "stroke"
+    assert stop.coordinate is ss.Role.STROKE
     assert stop.stiffness == pytest.approx(2000 * LBF_IN, rel=1e-12)  # the stated default (assumed)
     model = ss.QuarterCar.mini_baja().with_limits(top_out=ss.TopOut.paper())
     contact = model.contacts[-1]
-    stroke = model.linear.output_spec
-    row = stroke.displacement[stroke.names.index("stroke")]
+    spec = model.linear.output_spec
+    (stroke,) = model.linear.outputs_with_role(ss.Role.STROKE)
+    row = spec.displacement[spec.names.index(stroke)]
     np.testing.assert_array_equal(contact.g, row)
     assert contact.offset == pytest.approx(2 * IN, rel=ROUND) and contact.sigma == 1.0
 
@@ -74,6 +75,9 @@ def test_stop_bad_types_and_units():
         ss.BumpStop(0.01, table="stiff")
     with pytest.raises(InvalidParameterError, match="coordinate="):
         ss.TopOut(0.01, 1e5, coordinate="shock")
+    with pytest.raises(InvalidParameterError, match="coordinate="):
+        ss.TopOut(0.01, 1e5, coordinate=ss.Role.COMFORT)
+    assert ss.BumpStop(0.01, 1e5, coordinate="shock_stroke").coordinate is ss.Role.STROKE
     with pytest.raises(InvalidParameterError, match="extrapolate="):
         ss.BumpStop(0.01, 1e5, extrapolate="cubic")
 
