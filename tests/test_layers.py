@@ -246,3 +246,19 @@ def test_the_report_sits_beside_the_plots_and_only_to_html_reaches_it():
     assert not [t for t in report if t.startswith("suspension_ss.scenarios")]
     # and html helpers import nothing of the package (layer 0)
     assert not [t for t, _, _ in _imports(PACKAGE / "_html.py") if t.startswith("suspension_ss")]
+
+
+def test_nonlinear_engines_are_reached_only_through_their_dispatch():
+    """``solvers/nonlinear.py`` owns the choice of engine (``run``): no other module imports an engine module,
+    and the models the engines run (``models/nonlinear.py``, ``models/elements.py``) know no solver."""
+    engines = {"suspension_ss.solvers.nonlinear_exact", "suspension_ss.core.events"}
+    allowed = {"suspension_ss.solvers.nonlinear", "suspension_ss.solvers.nonlinear_exact"}
+    for path in _files():
+        me = _module_name(path)
+        for target, line, _ in _imports(path):
+            if any(target == e or target.startswith(e + ".") for e in engines):
+                assert me in allowed or me in engines, f"{me}:{line} imports the engine {target}: call solvers.nonlinear.run"
+    for name in ("elements", "nonlinear"):
+        path = PACKAGE / "models" / f"{name}.py"
+        targets = [t for t, _, _ in _imports(path)]
+        assert not [t for t in targets if ".solvers" in t or ".vehicles" in t], f"models/{name}.py imports {targets}"
