@@ -173,7 +173,8 @@ class Event:
         When it ends (s), ``None`` if still going at the end of the record.
     peak_force : float or None
         The largest force of the element during a contact (N); for a ``"lift_off"`` interval the
-        largest tire load of the landing impact that ends it (N) -- ``None`` when it has not landed.
+        peak tire load of the landing impact that ends it (its first maximum after landing, N) --
+        ``None`` when it has not landed.
     """
 
     kind: str

@@ -29,8 +29,8 @@ than a sample can hide inside one step.  Defaults: Radau IIA (order 5), ``rtol =
 Events: every engagement of a stop (``kind`` ``"bump_stop"``/``"top_out"``) and every airborne
 interval of a tire (``"lift_off"``, from lift-off to landing) is an
 :class:`~suspension_ss.models.nonlinear.Event`; its ``peak_force`` is the largest force during the
-contact (for a lift-off, the largest tire load of the landing that ends it, until the next
-lift-off), located on the integrator's dense output by a bounded scalar search around the largest
+contact (for a lift-off, the peak tire load of the landing that ends it: its first maximum after
+landing), located on the integrator's dense output by a bounded scalar search around the largest
 sample.
 """
 
@@ -138,8 +138,10 @@ def run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, outputs
     """
     method = choose_method(model, method)
     names = list(model.output_names) if outputs is None else list(outputs)
-    if method == "exact":
-        return nonlinear_exact.run(model, t, signals, outputs=names, initial=initial)
+    if method == "exact":  # nlengine's engine starts from the model's own initial state
+        if initial is not None:
+            model = model.replace(initial=initial)
+        return nonlinear_exact.run(model, t, signals, names)
     return ivp_run(model, t, signals, outputs=names, method=method, initial=initial, rtol=rtol, atol=atol)
 
 
@@ -461,8 +463,17 @@ def events_from_history(model: NonlinearSystem, t: np.ndarray, start, switches, 
                     continue
                 peak = None
                 if b is not None and m + 1 < len(intervals):
-                    na, nb, _ = intervals[m + 1]
-                    peak = _peak(force, na, t_end if nb is None else nb, t)
+                    land, lift, _ = intervals[m + 1]
+                    lift = t_end if lift is None else lift
+                    # the landing impact: up to the first maximum of the load after landing
+                    stop, last = lift, -np.inf
+                    for tau in t[(t > land) & (t < lift)]:
+                        load = force(tau)
+                        if load < last:
+                            stop = float(tau)
+                            break
+                        last = load
+                    peak = _peak(force, land, stop, t)
                 out.append(Event("lift_off", element.name, element.location, a, b, peak))
             elif engaged:
                 peak = _peak(force, a, t_end if b is None else b, t)
