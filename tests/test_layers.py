@@ -257,7 +257,8 @@ def test_nonlinear_engines_are_reached_only_through_their_dispatch():
         me = _module_name(path)
         for target, line, _ in _imports(path):
             if any(target == e or target.startswith(e + ".") for e in engines):
-                assert me in allowed or me in engines, f"{me}:{line} imports the engine {target}: call solvers.nonlinear.run"
+                assert me in allowed or me in engines, (
+                    f"{me}:{line} imports the engine {target}: call solvers.nonlinear.run")
     for name in ("elements", "nonlinear"):
         path = PACKAGE / "models" / f"{name}.py"
         targets = [t for t, _, _ in _imports(path)]

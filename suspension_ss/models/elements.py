@@ -154,7 +154,7 @@ def _table(x, y, *, names: tuple[str, str], units: tuple[str, str], dims: tuple[
     ys = _array(y, names[1], units[1], dims[1])
     if xs.shape != ys.shape:
         raise InvalidParameterError(
-            f"{names[0]} has {xs.size} points and {names[1]} {ys.size}: give one {names[1]} per {names[0][:-1] if names[0].endswith('s') else names[0]}"
+            f"{names[0]} has {xs.size} points and {names[1]} {ys.size}: give one {names[1]} per {names[0]} point"
         )
     if xs.size < 2:
         raise InvalidParameterError(f"{names[0]} has {xs.size} point(s): a table needs at least two")

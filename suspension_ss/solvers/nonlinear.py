@@ -14,17 +14,19 @@
 The solve_ivp engine
 --------------------
 The inputs are those of the linear engine: road ``y`` and forces ``f`` **linear between samples**
-(first-order hold), so the road rate inside a step is the step's slope.  Each regime (set of
-engaged contacts, :meth:`~suspension_ss.NonlinearSystem.regime_matrices`) is integrated as a
-smooth system in the shifted state ``s = z - E_r y`` (``E_r`` the regime's road-rate columns of
-``B``, as the linear realisation's ``w = x' - M^-1 B_c y``), in which the road rate drops out: the
-right-hand side is then continuous across the samples, and only its slope jumps there.  Each
-contact's guard ``min(p, F)`` (engaged iff it is positive) is a terminal event, watched in the
-direction that leaves the regime; at an event the regime switches, ``z`` is continuous and the
-integration restarts.  A force law's guard (a progressive stop's first contact, the kink of its
-force) is a terminal event too.  ``max_step`` is the sample spacing, so that no contact shorter
-than a sample can hide inside one step.  Defaults: Radau IIA (order 5), ``rtol = 1e-10``,
-``atol = rtol`` times the state's scale (:func:`state_scale`).
+(first-order hold), so the road rate inside a step is the step's slope.  The right-hand side is
+therefore smooth inside each sample step and only its slope jumps at the samples: the engine runs
+one :func:`scipy.integrate.solve_ivp` per sample step (the samples are step ends, never
+interpolated, so the integrator's full order holds there), in the regime of the engaged contacts
+(:meth:`~suspension_ss.NonlinearSystem.regime_matrices`, its ``A`` the exact Jacobian; a model with
+force laws adds their Jacobian by central differences).  Each contact's guard ``min(p, F)`` (engaged
+iff it is positive, ``F`` with the step's road slope: the force the regime applies) is a terminal
+event, watched in the direction that leaves the regime; at an event the regime switches, ``z`` is
+continuous and the step is finished in the new regime.  A force law's guard (a progressive stop's
+first contact, the kink of its force) is a terminal event too.  A contact that begins and ends
+inside one integrator step shows no sign change and is missed; the step is at most the sample
+step and, at ``rtol = 1e-10``, a fraction of the fastest period.  Defaults: Radau IIA (order 5),
+``rtol = 1e-10``, ``atol = rtol`` times the state's scale (:func:`state_scale`).
 
 Events: every engagement of a stop (``kind`` ``"bump_stop"``/``"top_out"``) and every airborne
 interval of a tire (``"lift_off"``, from lift-off to landing) is an
@@ -307,7 +309,8 @@ def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, out
                 events.append(law_guard)
             sol = scipy.integrate.solve_ivp(fun, (tau, tb), z, method=_IVP[method], rtol=rtol, atol=atol,
                                             events=events or None, dense_output=True,
-                                            jac=_jacobian(model, a, uk, du, ta, scale) if n_l else (lambda time, zz, a=a: a),
+                                            jac=(_jacobian(model, a, uk, du, ta, scale) if n_l
+                                                 else (lambda time, zz, a=a: a)),
                                             first_step=tb - tau)
             nfev += sol.nfev
             if sol.status == -1 and tb - sol.t[-1] <= 64 * np.spacing(tb):

@@ -409,3 +409,19 @@ def test_models_with_laws_pickle():
     again = pickle.loads(pickle.dumps(model))
     z, u = np.array([0.01, -0.005, 0.3, -0.2]), np.array([0.002, 0.1])
     np.testing.assert_array_equal(again.rhs(0.0, z, u), model.rhs(0.0, z, u))
+
+
+def test_dropped_from_with_curves_unloads_the_spring():
+    # a progressive spring: the free-fall state is its free length (force zero), found by the nonlinear solve
+    spring = ss.SpringCurve([0.0, 0.05, 0.2], [0.0, 800.0, 6000.0])
+    model = CAR.with_limits(spring=spring, damper=ss.DamperCurve([-1, 0, 1], [-800, 0, 1500])).dropped_from(0.1)
+    z = np.concatenate(model.initial)
+    np.testing.assert_allclose(model.rhs(0.0, z, np.zeros(2))[2:], -G, rtol=1e-10)
+    force = model.outputs(z[:, None], np.zeros((2, 1)), ["spring_force"])[0, 0]
+    # least squares to 1e-15 in x: the force to k x 1e-15 with k ~ 3e4 N/m, plus the residual's rounding
+    assert abs(force) < 1e-8
+    # at static equilibrium the spring carries the body: its static compression s0 with curve(s0) = m_s g
+    assert model.laws[1].force(0.0, 0.0) == pytest.approx(MS_G, rel=1e-12)
+
+
+MS_G = 250.0 * G

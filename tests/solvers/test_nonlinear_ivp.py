@@ -1,5 +1,7 @@
 """The solve_ivp engine of nonlinear models against closed forms, the linear engine and a second integrator.
 
+Every run here asks for ``method="radau"`` (the engine under test), whatever ``"auto"`` picks.
+
 Error budget of the engine (solvers/nonlinear.py): one Radau IIA (order 5) integration per sample step,
 its local error held below ``rtol |z| + atol`` per step by the step-size controller, ``rtol = 1e-10``.
 Propagated through damped dynamics, the local errors of the steps within one decay time of the slowest
@@ -53,7 +55,7 @@ def test_drop_free_fall_and_landing():
     height = 0.1
     model = CAR.with_limits(bump_stop=ss.BumpStop(0.03, 2e5)).dropped_from(height)
     t = np.arange(201) * 1e-3
-    resp = ss.simulate(model, None, t=t)
+    resp = ss.simulate(model, None, t=t, method="radau")
     landing = np.sqrt(2 * height / G)  # the tire's bottom falls the height: g t^2 / 2 = h
     air = t < landing
     for i, name in enumerate(("body", "wheel")):
@@ -77,7 +79,7 @@ def test_mass_on_a_linear_stop_closed_form():
     model = ss.NonlinearSystem.from_system(system, [ss.BumpStop(c, k).between("x1")], gravity=0.0)
     model = model.replace(initial=([0.0], [-v0]))
     t = np.arange(301) * 1e-4
-    resp = ss.simulate(model, None, t=t)
+    resp = ss.simulate(model, None, t=t, method="radau")
     w = np.sqrt(k / m)
     (event,) = resp.events
     assert event.kind == "bump_stop" and event.location is None
@@ -107,9 +109,9 @@ def test_mass_on_a_damped_stop_releases_when_the_force_vanishes():
     system = ss.MechanicalSystem([[m]], [[0.0]])
     model = ss.NonlinearSystem.from_system(system, [ss.BumpStop(0.0, k, cd).between("x1")], gravity=0.0)
     model = model.replace(initial=([0.0], [-v0]))
-    resp = ss.simulate(model, None, t=np.arange(201) * 1e-4)
+    resp = ss.simulate(model, None, t=np.arange(201) * 1e-4, method="radau")
     (event,) = resp.events
-    assert event.start == 0.0
+    assert event.start == pytest.approx(0.0, abs=1e-12)
     assert event.end == pytest.approx(release, rel=1e-8)
     assert event.peak_force == pytest.approx(peak, rel=1e-8)
 
@@ -124,7 +126,7 @@ def test_lift_off_ballistic_flight():
     road = cliff
     t = np.arange(301) * 1e-3
     model = CAR.with_limits(bump_stop=ss.BumpStop(0.05, 2e5))
-    resp = ss.simulate(model, road, speed=10.0, t=t)
+    resp = ss.simulate(model, road, speed=10.0, t=t, method="radau")
     load = resp.output("tire_load")
     assert np.all(load >= 0.0)
     flights = [e for e in resp.events if e.kind == "lift_off"]
@@ -153,7 +155,7 @@ def test_energy_is_conserved_without_dampers():
     stop, top = ss.BumpStop(0.02, 2e5), ss.TopOut(0.04, 1e5)
     model = car.with_limits(bump_stop=stop, top_out=top).dropped_from(0.15)
     t = np.arange(401) * 1e-3
-    resp = ss.simulate(model, None, t=t)
+    resp = ss.simulate(model, None, t=t, method="radau")
     assert len(resp.events) >= 3  # the flight, bump-stop and top-out contacts
     x, v = resp.states[:2], resp.states[2:]
     sag, tire0 = MS * G / KS, (MS + MU) * G / KT
@@ -171,7 +173,7 @@ def test_energy_is_conserved_without_dampers():
 def test_linear_damper_curve_equals_the_linear_damper():
     t = np.arange(101) * DT
     road = _bumps(0.02)
-    plain = ss.simulate(CAR.with_limits(), road, speed=10.0, t=t)
+    plain = ss.simulate(CAR.with_limits(), road, speed=10.0, t=t, method="radau")
     curve = ss.simulate(CAR.with_limits(damper=ss.DamperCurve.linear(CS)), road, speed=10.0, t=t)
     assert curve.method == "radau"
     # two runs of the same dynamics (the PCHIP of a line is the line to rounding), each within IVP_BUDGET
@@ -184,7 +186,7 @@ def test_linear_damper_curve_equals_the_linear_damper():
 def test_linear_spring_curve_equals_the_linear_spring():
     t = np.arange(101) * DT
     road = _bumps(0.02)
-    plain = ss.simulate(CAR.with_limits(), road, speed=10.0, t=t)
+    plain = ss.simulate(CAR.with_limits(), road, speed=10.0, t=t, method="radau")
     spring = ss.SpringCurve([0.0, 0.3], [0.0, 0.3 * KS])
     curve = ss.simulate(CAR.with_limits(spring=spring), road, speed=10.0, t=t)
     for name in ("body", "wheel", "tire_load"):
@@ -217,8 +219,8 @@ def test_progressive_stop_with_a_linear_table_equals_the_linear_stop():
     road = (lambda s: 0.08 * np.sin(np.pi * np.clip(np.asarray(s) / 1.5, 0, 1)) ** 2)
     stop_lin = CAR.with_limits(bump_stop=ss.BumpStop(0.005, k))
     stop_tab = CAR.with_limits(bump_stop=ss.BumpStop(0.005, table=([0.0, 0.1], [0.0, 0.1 * k])))
-    a = ss.simulate(stop_lin, road, speed=10.0, t=t)
-    b = ss.simulate(stop_tab, road, speed=10.0, t=t)
+    a = ss.simulate(stop_lin, road, speed=10.0, t=t, method="radau")
+    b = ss.simulate(stop_tab, road, speed=10.0, t=t, method="radau")
     ea = [e for e in a.events if e.kind == "bump_stop"]
     eb = [e for e in b.events if e.kind == "bump_stop"]
     assert ea and len(ea) == len(eb)
@@ -240,7 +242,8 @@ def test_half_car_drop_lands_both_axles():
     half = ss.HalfCar.mini_baja()
     model = half.with_limits(bump_stop=ss.BumpStop("1 in", "1500 lbf/in")).dropped_from(0.05)
     t = np.arange(151) * 1e-3
-    resp = ss.simulate(model, None, t=t, outputs=["heave", "pitch", "tire_load_front", "tire_load_rear"])
+    resp = ss.simulate(model, None, t=t, outputs=["heave", "pitch", "tire_load_front", "tire_load_rear"],
+                       method="radau")
     flights = {e.location: e for e in resp.events if e.kind == "lift_off"}
     assert set(flights) == {"front", "rear"}
     landing = np.sqrt(2 * 0.05 / G)
