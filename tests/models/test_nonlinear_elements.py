@@ -425,3 +425,23 @@ def test_dropped_from_with_curves_unloads_the_spring():
 
 
 MS_G = 250.0 * G
+
+
+@pytest.mark.parametrize("tires", [True, False])
+def test_half_car_curves_replace_each_axles_rates(tires):
+    half = ss.HalfCar.mini_baja(tires=tires)
+    curves = {axle: ss.DamperCurve.linear(getattr(half, f"{axle}_damping")) for axle in ("front", "rear")}
+    springs = {axle: ss.SpringCurve([0.0, 0.5], [0.0, 0.5 * getattr(half, f"{axle}_stiffness")])
+               for axle in ("front", "rear")}
+    model = half.with_limits(damper=curves, spring_front=springs["front"], spring_rear=springs["rear"], lift_off=False)
+    plain = half.with_limits(lift_off=False)
+    assert [law.name for law in model.laws] == ["damper_force_front", "damper_force_rear", "spring_force_front",
+                                                "spring_force_rear"]
+    n, n_u = model.n_dof, 2 * len(model.road_names) + len(model.force_names)
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        z = rng.normal(scale=0.02, size=2 * n)
+        u = rng.normal(scale=0.01, size=n_u)
+        ref = plain.rhs(0.0, z, u)
+        # PCHIP of a line: the line to rounding; a few operations on forces of ~1e4 N over masses of ~10 kg
+        np.testing.assert_allclose(model.rhs(0.0, z, u), ref, rtol=0, atol=1e-11 * np.max(np.abs(ref)))
