@@ -445,3 +445,30 @@ def test_half_car_curves_replace_each_axles_rates(tires):
         ref = plain.rhs(0.0, z, u)
         # PCHIP of a line: the line to rounding; a few operations on forces of ~1e4 N over masses of ~10 kg
         np.testing.assert_allclose(model.rhs(0.0, z, u), ref, rtol=0, atol=1e-11 * np.max(np.abs(ref)))
+
+
+def _hand_built(tire_force_scale=1.0, deflection=True):
+    ms, mu, ks, kt = 300.0, 40.0, 2e4, 2e5
+    outputs = {
+        "fz": ss.Output(displacement={"xu": -kt * tire_force_scale}, road={"y": kt}, unit="N",
+                        role=ss.Role.CONTACT_FORCE),
+        "gap": ss.Output(displacement={"xs": 1.0, "xu": -1.0}, role=ss.Role.TRAVEL),
+    }
+    if deflection:
+        outputs["squash"] = ss.Output(displacement={"xu": -1.0}, road={"y": 1.0}, role=ss.Role.CONTACT_DEFLECTION)
+    return ss.MechanicalSystem(np.diag([ms, mu]), [[ks, -ks], [-ks, ks + kt]], dof_names=["xs", "xu"],
+                               road_inputs={"y": ss.RoadInput({"xu": kt})}, outputs=outputs,
+                               static_outputs={"fz": (ms + mu) * G}, name="hand-built")
+
+
+def test_tire_contact_from_the_roles_of_any_system():
+    model = ss.NonlinearSystem.from_system(_hand_built(), [ss.BumpStop(0.02, 1e5).on("gap")], lift_off=True)
+    tire = model.contacts[0]
+    assert (tire.name, tire.stiffness, tire.damping) == ("fz_load", 2e5, 0.0)
+    assert tire.offset == pytest.approx(340.0 * G / 2e5, rel=ROUND)
+    out = dict(zip(model.output_names, model.outputs(np.zeros((4, 1)), np.zeros((2, 1)))[:, 0]))
+    assert out["fz_load"] == pytest.approx(340.0 * G, rel=ROUND) and out["bump_stop_force"] == 0.0
+    with pytest.raises(InvalidParameterError, match="no Role.CONTACT_DEFLECTION"):
+        ss.NonlinearSystem.from_system(_hand_built(deflection=False), lift_off=True)
+    with pytest.raises(InvalidParameterError, match="is not k_t times the deflection"):
+        ss.NonlinearSystem.from_system(_hand_built(tire_force_scale=2.0), lift_off=True)
