@@ -56,6 +56,11 @@ def per_axle(arg: str, both, axles: dict, locations: tuple[str, ...]) -> dict:
     dict
     """
     out = {}
+    if isinstance(both, Mapping) and locations == (None,):
+        raise ParameterTypeError(
+            f"{arg}={describe(dict(both))}: this car has one suspension; give one {_KINDS[arg].__name__}, "
+            "not a mapping by axle"
+        )
     if isinstance(both, Mapping):
         unknown = sorted(set(both) - set(locations))
         if unknown:

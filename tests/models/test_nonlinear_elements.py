@@ -312,6 +312,8 @@ def test_with_limits_argument_checks():
         CAR.with_limits(damper=1500.0)
     with pytest.raises(ParameterTypeError, match="lift_off="):
         CAR.with_limits(lift_off="yes")
+    with pytest.raises(ParameterTypeError, match="one suspension"):
+        CAR.with_limits(bump_stop={"front": ss.BumpStop(0.01, 1e5)})
     half = ss.HalfCar.mini_baja()
     with pytest.raises(InvalidParameterError, match="names \\['middle'\\]"):
         half.with_limits(bump_stop={"middle": ss.BumpStop(0.01, 1e5)})
