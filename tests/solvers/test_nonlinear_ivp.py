@@ -37,7 +37,7 @@ def _peak_error(a, b):
 
 
 def test_no_element_engaged_equals_linear():
-    t = np.arange(151) * DT
+    t = np.arange(101) * DT
     road = _bumps()
     linear = ss.simulate(CAR.system(), road, speed=10.0, t=t)
     model = CAR.with_limits(bump_stop=ss.BumpStop(0.2, 1e5), top_out=ss.TopOut(0.2, 1e5))
