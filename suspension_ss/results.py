@@ -189,6 +189,9 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
         not; ``None`` (the default) when unknown.  :func:`~suspension_ss.iso2631.evaluate`
         evaluates a record that starts at rest whole by default
         (:func:`~suspension_ss.iso2631.default_settle`).
+    events : sequence of Event, optional
+        A nonlinear model's contacts, top-outs and lift-offs
+        (:class:`~suspension_ss.models.nonlinear.Event`); empty for a linear model.
     **kwargs
         The other arguments of :class:`control.TimeResponseData`: ``issiso``,
         ``output_labels``, ``state_labels``, ``input_labels``, ``title``,
@@ -198,7 +201,7 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
 
     Attributes
     ----------
-    model, method, roads, speed, distance, dt, input_signals, final_state, output_units, starts_at_rest
+    model, method, roads, speed, distance, dt, input_signals, final_state, output_units, starts_at_rest, events
         The constructor fields: ``final_state`` has shape ``(n_states,)`` for one
         model, ``(n_designs, n_states)`` for a stack.
     n_designs : int or None
@@ -216,10 +219,11 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
     final_state = None
     output_units = None
     starts_at_rest = None
+    events = ()
 
     def __init__(self, time, outputs, states=None, inputs=None, *, single=None, model=None, method=None,
                  roads=None, speed=None, distance=None, dt=None, input_signals=None, final_state=None,
-                 output_units=None, starts_at_rest=None, **kwargs):
+                 output_units=None, starts_at_rest=None, events=(), **kwargs):
         n_designs = None
         if single is not None:
             outputs = np.asarray(outputs)
@@ -246,6 +250,7 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
         self.final_state = final_state
         self.output_units = None if output_units is None else tuple(output_units)
         self.starts_at_rest = None if starts_at_rest is None else bool(starts_at_rest)
+        self.events = tuple(events)
 
     def _repr_html_(self) -> str:
         """The notebook summary: the grid, the model's natural frequencies, each output's RMS and peak."""
