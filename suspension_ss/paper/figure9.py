@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from .._checks import boolean, positive
+from .._checks import boolean, choice, positive
 from .._quantity import is_quantity
 from .._xarray import TIME, ResultMixin, dataset, scalars
 from ..errors import InvalidParameterError, LinearityWarning, ParameterTypeError, UnitError, describe
@@ -28,7 +28,7 @@ from ..results import SimulationResponse
 from ..roads import paper_road
 from ..solvers.simulate import simulate
 from ..units import parse_quantity, quantity_in, to_si
-from ..vehicles.quarter_car import QuarterCar
+from ..vehicles.quarter_car import CONVENTIONS, QuarterCar
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -163,7 +163,11 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
         )
     y = response.output(output)  # an unknown name fails here, naming the outputs
     lim = _limit_in_output_unit(response, output, limit)
-    tt = np.asarray(response.time)
+    return _crossings(np.asarray(response.time), y, lim, upper, output, _output_unit(response, output))
+
+
+def _crossings(tt, y, lim: float, upper: bool, output: str, unit: str) -> Exceedance:
+    """The :class:`Exceedance` of the samples *y* on *tt* past *lim* (SI), named *output*."""
     over = (y - lim) if upper else (lim - y)
     i = int(np.argmax(over))
     intervals = []
@@ -183,8 +187,7 @@ def exceedance(response, output: str, limit, *, upper: bool = True) -> Exceedanc
     if start is not None:
         intervals.append((float(start), float(tt[-1])))
     intervals = [(float(a), float(b)) for a, b in intervals]
-    return Exceedance(output, lim, upper, float(y[i]), float(tt[i]), float(over[i]), tuple(intervals),
-                      unit=_output_unit(response, output))
+    return Exceedance(output, lim, upper, float(y[i]), float(tt[i]), float(over[i]), tuple(intervals), unit=unit)
 
 
 def check_response(response, name: str = "response") -> SimulationResponse:
@@ -232,9 +235,15 @@ class Figure9(ResultMixin):
     road : numpy.ndarray
         The road profile under the tire.
     mount : numpy.ndarray
-        ``a = (l1/l2) x_wheel``, the lower A-arm mounting point.
+        ``a``, the lower A-arm's shock mount: ``x_body + (l1/l2)(x_wheel - x_body)``
+        (the arm pivots on the chassis; :attr:`convention` ``"virtual_work"``),
+        or the sheet's ``(l1/l2) x_wheel`` (``"paper"``, the pivot fixed to the
+        ground: erratum 8).
     shock : numpy.ndarray
-        Shock extension ``b - a`` (= stroke + equilibrium).
+        Shock extension, equilibrium plus the stroke: ``equilibrium + (l1/l2)
+        cos(theta) (x_body - x_wheel)``, the length change along the shock's axis
+        (``"virtual_work"``, the car's ``stroke`` output), or the sheet's ``b - a``
+        (``"paper"``).
     equilibrium : float
         The sheet's equilibrium shock position, 0.75 ft.
     max_extension : float
@@ -243,6 +252,8 @@ class Figure9(ResultMixin):
         Where ``shock`` passes ``max_extension`` (``exceedance.exceeded``).
     static_tire_load : float
         ``(m_s + m_u) g`` (N): a dynamic tire force below minus this lifts the tire.
+    convention : {"virtual_work", "paper"}
+        The shock kinematics: the physical ones (default) or the sheet's.
     """
 
     response: Any
@@ -256,6 +267,7 @@ class Figure9(ResultMixin):
     max_extension: float
     exceedance: Exceedance
     static_tire_load: float
+    convention: str = "virtual_work"
 
     def to_xarray(self) -> xr.Dataset:
         """The figure's signals as an :class:`xarray.Dataset` along ``time``.
@@ -265,8 +277,8 @@ class Figure9(ResultMixin):
         xarray.Dataset
             ``chassis``, ``wheel_centre``, ``road``, ``mount``, ``shock`` (m)
             over ``time`` (s); attrs ``equilibrium``, ``max_extension`` (m),
-            ``static_tire_load`` (N) and the extension check's ``excess`` (m)
-            and ``exceeded``.
+            ``static_tire_load`` (N), the extension check's ``excess`` (m)
+            and ``exceeded``, and the ``convention``.
         """
         t = (TIME,)
         return dataset(
@@ -274,11 +286,12 @@ class Figure9(ResultMixin):
              "wheel_centre": (t, self.wheel_centre, "m", "wheel centre"),
              "road": (t, self.road, "m", "road profile under the tire"),
              "mount": (t, self.mount, "m", "lower A-arm mounting point a"),
-             "shock": (t, self.shock, "m", "shock extension b - a")},
+             "shock": (t, self.shock, "m", "shock extension")},
             coords={TIME: (t, self.time, "s")},
             attrs={"result": "Figure9", "equilibrium": self.equilibrium, "max_extension": self.max_extension,
                    "length_units": "m", "static_tire_load": self.static_tire_load, "static_tire_load_units": "N",
-                   "excess": self.exceedance.excess, "exceeded": int(self.exceedance.exceeded)},
+                   "excess": self.exceedance.excess, "exceeded": int(self.exceedance.exceeded),
+                   "convention": self.convention},
         )
 
     def summary(self) -> str:
@@ -292,7 +305,7 @@ class Figure9(ResultMixin):
                             (Role.CONTACT_DEFLECTION, "tire deflection")):
             value, when = r.peak(_named(system, role))
             lines.append(f"peak {label:22s} {value / ft:+8.4f} ft ({value / inch:+7.3f} in) at t = {when:.3f} s")
-        stroke = r.output(_named(system, Role.STROKE))
+        stroke = self.shock - self.equilibrium  # the convention's stroke
         for i, label in ((int(np.argmax(stroke)), "shock extension"), (int(np.argmin(stroke)), "shock compression")):
             value = stroke[i]
             lines.append(f"peak {label:22s} {value / ft:+8.4f} ft ({value / inch:+7.3f} in) at t = {r.time[i]:.3f} s")
@@ -345,8 +358,15 @@ def _limit_in_output_unit(response, output: str, limit) -> float:
 
 
 def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = "lsim",
-                  equilibrium="0.75 ft", max_extension="2 in") -> Figure9:
+                  equilibrium="0.75 ft", max_extension="2 in", convention: str = "virtual_work") -> Figure9:
     """Reproduce the signals of the paper's Figure 9 and check the shock's extension limit.
+
+    The shock's extension is its length change along its axis, ``(l1/l2)
+    cos(theta) (x_body - x_wheel)`` (the car's ``stroke``; the A-arm pivots on
+    the chassis): for the Mini-Baja its peak is 0.483 in, 1.517 in below the
+    2 in line.  ``convention="paper"`` gives the sheet's ``b - a = x_body -
+    (l1/l2) x_wheel`` instead (erratum 8: a rigid lift of the car "extends" the
+    shock by ``1 - l1/l2`` of the lift), whose peak is the reproduced 1.736 in.
 
     Parameters
     ----------
@@ -365,6 +385,10 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
         The chassis equilibrium height of the sheet, 0.75 ft.
     max_extension : float, quantity or str
         Extension allowed beyond equilibrium, 2 in.
+    convention : {"virtual_work", "paper"}
+        The shock kinematics: ``"virtual_work"`` (default), those of the
+        virtual-work wheel rate, the shock moving ``(l1/l2) cos(theta)`` per unit
+        of wheel travel relative to the body; ``"paper"``, the sheet's formula.
 
     Returns
     -------
@@ -375,7 +399,8 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     ParameterTypeError
         If *car* is not a QuarterCar.
     InvalidParameterError
-        If *equilibrium* or *max_extension* is not a positive length.
+        If *equilibrium* or *max_extension* is not a positive length, or
+        *convention* is not one of the two.
     UnitError
         If *equilibrium* or *max_extension* is not a length.
 
@@ -391,6 +416,7 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
             f"car={describe(car)}: Figure 9 is the quarter car's (its A-arm mount and wheel radius); "
             "pass a QuarterCar, or use simulate() and exceedance() for other models"
         )
+    convention = choice(convention, "convention", CONVENTIONS)
     if t is None:
         t = np.linspace(0.0, 2.0, 2001)
     if road is None:
@@ -400,10 +426,15 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     resp = simulate(car.modal(), road, speed=speed, t=t, method=method)
     system = car.system()
     body, wheel = (resp.output(_named(system, r)) for r in (Role.BODY_DISPLACEMENT, Role.WHEEL_DISPLACEMENT))
-    mount = car.motion_ratio * wheel
-    stroke = _named(system, Role.STROKE)
-    shock = resp.output(stroke) + eq
-    ex = exceedance(resp, stroke, travel)
+    ratio = car.motion_ratio
+    if convention == "paper":
+        mount = ratio * wheel  # the sheet's a: the arm's pivot taken fixed to the ground
+        stroke = body - mount
+    else:
+        mount = body + ratio * (wheel - body)  # the pivot on the chassis
+        stroke = resp.output(_named(system, Role.STROKE))  # (l1/l2) cos(theta) (body - wheel), along the axis
+    shock = stroke + eq
+    ex = _crossings(np.asarray(resp.time), stroke, travel, True, "shock", "m")
     ex = Exceedance("shock", eq + travel, True, ex.peak + eq, ex.peak_time, ex.excess, ex.intervals, unit="m")
     if ex.exceeded:
         warnings.warn(
@@ -414,4 +445,5 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     radius = car.wheel_radius or 0.0
     road_name = f"{system.inputs_with_role(Role.ROAD)[0]}_elevation"
     return Figure9(resp, np.asarray(resp.time), body + eq, wheel + radius, resp.output(road_name),
-                   mount, shock, eq, eq + travel, ex, system.static_load(_named(system, Role.CONTACT_FORCE)))
+                   mount, shock, eq, eq + travel, ex, system.static_load(_named(system, Role.CONTACT_FORCE)),
+                   convention)

@@ -16,8 +16,9 @@ a speed profile ``v(t)`` too; in the frequency domain the input ``"road"`` is
 with ``speed=``).  The two inputs stay available by name.
 
 **Names** (the quarter car's, per corner): ``body_front``/``body_rear`` (body
-displacement over the axle), ``stroke_<axle>`` (``body - r wheel`` with the
-axle's motion ratio ``r``), ``suspension_travel_<axle>`` (body minus wheel),
+displacement over the axle), ``stroke_<axle>`` (``r (body - wheel)`` with the
+axle's motion ratio ``r``: the shock's length change, zero for a rigid lift),
+``suspension_travel_<axle>`` (body minus wheel),
 ``tire_deflection_<axle>`` and ``tire_force_<axle>`` (with tires),
 ``body_accel_<axle>``, and ``body_seat``/``body_accel_seat`` at ``seat_position``
 ahead of the centre of mass.  ``heave`` and ``pitch`` (rad) are the degrees of
@@ -182,9 +183,11 @@ class HalfCar(CarModel):
         Adds the force input ``point_force`` acting up at this point (m ahead of
         the centre of mass, on the body).
     front_motion_ratio, rear_motion_ratio : float
-        Shock travel per unit of wheel travel, defining ``stroke_<axle> = body - r
-        wheel`` as the quarter car's ``stroke``; default 1 (``stroke`` is then the
-        suspension travel).
+        Shock travel per unit of wheel travel relative to the body (for a shock
+        on the lower A-arm ``(l1/l2) cos(theta)``, the quarter car's
+        :attr:`~suspension_ss.QuarterCar.shock_ratio`), defining ``stroke_<axle> =
+        r (body - wheel)`` (``r (body - road)`` with rigid tires) as the quarter
+        car's ``stroke``; default 1 (``stroke`` is then the suspension travel).
     reference_speed : float or quantity
         The speed (m/s) used for the single-road frequency response when no
         ``speed=`` is given (plots called with their defaults); default the
@@ -245,8 +248,8 @@ class HalfCar(CarModel):
                                     sign="any")
     force_position: float | None = quantity("length", "where point_force acts, ahead of the centre of mass",
                                             None, sign="any")
-    front_motion_ratio: float = number("front shock travel per unit of wheel travel", 1.0)
-    rear_motion_ratio: float = number("rear shock travel per unit of wheel travel", 1.0)
+    front_motion_ratio: float = number("front shock travel per unit of wheel travel relative to the body", 1.0)
+    rear_motion_ratio: float = number("rear shock travel per unit of wheel travel relative to the body", 1.0)
     reference_speed: float = quantity("speed", "speed of the single-road frequency response without speed=",
                                       "10 mph")
     _system: MechanicalSystem = field(init=False, repr=False, compare=False, default=None)
@@ -292,7 +295,8 @@ class HalfCar(CarModel):
         sprung share ``m b / L = 5.4 slug``, the sheet's wheel rate (shock
         200 lbf/in, l1/l2 = 8/14, 56 deg, its single-ratio convention: 63.9 lbf/in),
         tire 75 lbf/in, unsprung 0.30 slug, dampers 700 kg/s at the shock (223.7 N s/m
-        at the wheel) and 110 kg/s at the tire, motion ratio 8/14 for ``stroke_front``.
+        at the wheel) and 110 kg/s at the tire, and the shock's motion ratio
+        ``(8/14) cos 56 deg = 0.3195`` for ``stroke_front``.
         Doubling every mass, inertia and rate gives the whole car with the same
         frequencies and mode shapes.
 
@@ -336,7 +340,8 @@ class HalfCar(CarModel):
             raise ParameterTypeError(f"tires={describe(tires)}: expected True or False")
         slug, inch = to_si("1 slug", "mass", "slug"), to_si("1 in", "length", "in")
         lbf_in = to_si("1 lbf/in", "stiffness", "lbf/in")
-        # the paper's front corner, with the sheet's single-ratio wheel rate (QuarterCar.mini_baja)
+        # the paper's front corner, with the sheet's single-ratio wheel rate (QuarterCar.mini_baja); the same
+        # (l1/l2) cos(theta) is the shock's travel per unit of wheel travel (QuarterCar.shock_ratio)
         ratio = (8.0 / 14.0) * np.cos(np.radians(56.0))
         k_front, c_front = ratio * 200.0 * lbf_in, ratio * to_si("700 kg/s", "damping", "c")
         length, share = 60.0 * inch, 0.4
@@ -347,7 +352,7 @@ class HalfCar(CarModel):
         common = dict(body_mass=mass, pitch_inertia=mass * (0.4 * length) ** 2,
                       front_distance=(1 - share) * length, rear_distance=share * length,
                       front_stiffness=k_front, rear_stiffness=k_rear, front_damping=c_front, rear_damping=c_rear,
-                      seat_position=8.0 * inch, front_motion_ratio=8.0 / 14.0, wheelbase=length)
+                      seat_position=8.0 * inch, front_motion_ratio=ratio, wheelbase=length)
         if not tires:
             return cls(**common, zeta=(0.5, 0.5), name="Mini-Baja half car (rigid tires)")
         return cls(**common, front_unsprung_mass=0.30 * slug, rear_unsprung_mass=0.40 * slug,
@@ -435,16 +440,16 @@ class HalfCar(CarModel):
                 wheel = f"wheel_{axle}"
                 deflect = body_point.copy()
                 deflect[2 + i] = -1.0
-                stroke = body_point.copy()
-                stroke[2 + i] = -ratio[axle]
                 kt = self.front_tire_stiffness if axle == "front" else self.rear_tire_stiffness
                 ct = self.front_tire_damping if axle == "front" else self.rear_tire_damping
                 kk[2 + i, 2 + i] += kt
                 cc[2 + i, 2 + i] += ct
                 roads[road] = RoadInput({wheel: kt}, {wheel: ct}, location=axle)
                 roles[wheel] = (Role.WHEEL_DISPLACEMENT, axle)
+                # the shock's length change: r (body - wheel), zero for a rigid lift (erratum 8)
                 outputs[f"stroke_{axle}"] = Output(
-                    displacement=stroke, description=f"{axle} shock extension, body - {ratio[axle]:.4g} wheel",
+                    displacement=ratio[axle] * deflect,
+                    description=f"{axle} shock extension, {ratio[axle]:.4g} (body - wheel)",
                     role=Role.STROKE, location=axle)
                 outputs[f"suspension_travel_{axle}"] = Output(
                     displacement=deflect, description=f"{axle} suspension travel, body minus wheel",
@@ -460,8 +465,8 @@ class HalfCar(CarModel):
                 deflect = body_point
                 roads[road] = RoadInput(k[axle] * body_point, c[axle] * body_point, location=axle)
                 outputs[f"stroke_{axle}"] = Output(
-                    displacement=body_point, road={road: -ratio[axle]},
-                    description=f"{axle} shock extension, body - {ratio[axle]:.4g} road (rigid tire)",
+                    displacement=ratio[axle] * body_point, road={road: -ratio[axle]},
+                    description=f"{axle} shock extension, {ratio[axle]:.4g} (body - road) (rigid tire)",
                     role=Role.STROKE, location=axle)
                 outputs[f"suspension_travel_{axle}"] = Output(
                     displacement=body_point, road={road: -1.0},

@@ -155,6 +155,18 @@ class Linkage:
         return self.mount_distance / self.arm_length
 
     @property
+    def shock_ratio(self) -> float:
+        """``(l1/l2) cos(theta)``: shock length change per unit of wheel travel relative to the body.
+
+        The arm pivots on the body, so its shock mount moves ``l1/l2`` of the
+        wheel's travel relative to the body, and ``cos(theta)`` of that lies
+        along the shock's axis.  Independent of :attr:`convention` (the
+        kinematics are the same under both rate conventions); its square is the
+        ``"virtual_work"`` rate factor.  Defines the ``stroke`` output.
+        """
+        return float(self.motion_ratio * np.cos(self.shock_angle))
+
+    @property
     def rate_factor(self) -> float:
         """Shock-to-wheel rate factor in this linkage's convention (:func:`wheel_rate_factor`)."""
         return _rate_factor(self.mount_distance, self.arm_length, self.shock_angle, self.convention)
@@ -186,7 +198,7 @@ class QuarterCar(CarModel):
         ``None`` (default) projects the physical dampers instead.
     linkage : Linkage, optional
         The shock linkage the rates came from (set by :meth:`from_linkage`); its
-        motion ratio defines the ``stroke`` output.
+        :attr:`~Linkage.shock_ratio` ``(l1/l2) cos(theta)`` defines the ``stroke`` output.
     wheel_radius : float or quantity, optional
         For plots of the wheel centre (m).
     name : str
@@ -354,17 +366,29 @@ class QuarterCar(CarModel):
     # ------------------------------------------------------------- models
     @property
     def motion_ratio(self) -> float:
-        """``l1/l2`` of the linkage, or 1 without one (defines ``stroke``)."""
+        """``l1/l2`` of the linkage, or 1 without one: the A-arm mount's travel per unit of wheel travel."""
         return 1.0 if self.linkage is None else self.linkage.motion_ratio
+
+    @property
+    def shock_ratio(self) -> float:
+        """Shock length change per unit of wheel travel relative to the body; defines ``stroke``.
+
+        ``(l1/l2) cos(theta)`` with a linkage (:attr:`Linkage.shock_ratio`), 1
+        without one (``stroke`` is then the suspension travel).
+        """
+        return 1.0 if self.linkage is None else self.linkage.shock_ratio
 
     def _build_system(self) -> MechanicalSystem:
         ks, kt = self.suspension_stiffness, self.tire_stiffness
         cs, ct = self.suspension_damping, self.tire_damping
-        ratio = self.motion_ratio
+        # the A-arm pivots on the body: the shock's length changes by (l1/l2) cos(theta) (x_b - x_w), zero for
+        # a rigid lift of the car (the sheet's x_b - (l1/l2) x_w is erratum 8; paper_figure9(convention="paper"))
+        ratio = self.shock_ratio
         outputs = {
             "stroke": Output(
-                displacement={"body": 1.0, "wheel": -ratio}, role=Role.STROKE,
-                description="shock extension b - a, a = (l1/l2) x_wheel (the paper's); body - wheel without a linkage",
+                displacement={"body": ratio, "wheel": -ratio}, role=Role.STROKE,
+                description="shock extension along its axis, (l1/l2) cos(theta) (body - wheel); "
+                            "body - wheel without a linkage",
             ),
             "suspension_travel": Output(displacement={"body": 1.0, "wheel": -1.0}, role=Role.TRAVEL,
                                         description="body minus wheel displacement (rattle space used)"),

@@ -201,7 +201,7 @@ def test_figure9_paper_convention_keeps_the_sheets_1736_in(independent):
 
 def test_figure9_default_is_the_physical_extension(independent):
     # corrected: the shock's length change along its axis, (8/14) cos 56 deg (x_b - x_w): peak 0.483 in at
-    # t = 0.61 s.  Checked two independent ways (neither uses the package): an adaptive integration of the
+    # t = 1.008 s (the paper's formula peaked at 0.498 s).  Checked two independent ways (neither uses the package): an adaptive integration of the
     # modal equations and the paper's own Duhamel convolution; both within the lsim error above (5e-4).
     t, (body, wheel), (body_c, wheel_c) = independent
     fig = paper_figure9()
@@ -212,7 +212,8 @@ def test_figure9_default_is_the_physical_extension(independent):
         assert peak == pytest.approx(stroke.max(), rel=5e-4)
         assert fig.exceedance.peak_time == pytest.approx(t[np.argmax(stroke)], abs=2e-3)
     assert round(peak / INCH, 3) == 0.483
-    np.testing.assert_allclose(fig.shock - fig.equilibrium, fig.response.output("stroke"), rtol=1e-15)
+    # shock = stroke + 0.2286 m: adding and taking off the equilibrium costs an ulp of 0.23 m each (6e-17)
+    np.testing.assert_allclose(fig.shock - fig.equilibrium, fig.response.output("stroke"), rtol=0, atol=1e-16)
     # the A-arm mount moves with the body and (8/14) of the wheel's travel relative to it
     r = fig.response
     np.testing.assert_allclose(fig.mount, r.output("body") + 8 / 14 * (r.output("wheel") - r.output("body")),
