@@ -194,8 +194,9 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0), lab
 
     Draws, as the Mathcad sheet does, the chassis position ``b = x_body + 0.75 ft``,
     the wheel centre ``x_wheel + wheel radius``, the road profile, the shock
-    extension ``b - a`` with ``a = (l1/l2) x_wheel``, and the maximum-extension
-    line ``0.75 ft + 2 in``.  Where the shock passes the line the excess is shaded
+    extension ``0.75 ft + stroke`` (its length change along its axis; with
+    ``paper_figure9(convention="paper")`` the sheet's ``b - a``, ``a = (l1/l2)
+    x_wheel``), and the maximum-extension line ``0.75 ft + 2 in``.  Where the shock passes the line the excess is shaded
     red and annotated: the linear model is then being asked too much.
 
     Parameters
@@ -246,7 +247,7 @@ def plot_figure9(data=None, ax=None, *, unit: str = "ft", window=(0.0, 2.0), lab
     ax.plot(t, data.chassis / scale, color="C0", lw=1.8, label=_tag(label, "chassis position b"))
     ax.plot(t, data.wheel_centre / scale, color="C2", lw=1.5, label=_tag(label, "wheel centre"))
     ax.plot(t, data.road / scale, color="0.35", lw=1.2, ls="--", label=_tag(label, "road profile"))
-    ax.plot(t, data.shock / scale, color="C1", lw=1.5, label=_tag(label, "shock extension b - a"))
+    ax.plot(t, data.shock / scale, color="C1", lw=1.5, label=_tag(label, "shock extension b - a" if data.convention == "paper" else "shock extension"))
     ax.axhline(data.max_extension / scale, color="C3", lw=1.2, ls="-.", label=_tag(label, "maximum shock extension"))
     ax.axhline(data.equilibrium / scale, color="0.6", lw=0.8, ls=":", label=_tag(label, "equilibrium"))
     ex = data.exceedance

@@ -165,12 +165,13 @@ def test_static_load_from_the_system(bump_resp, car, static):
 
 def test_a_two_design_stack_equals_each_design_alone(stack_resp, car, soft, static):
     rh = road_holding(stack_resp, static_load=static)
-    ws = working_space(stack_resp, limits=(0.03, 0.04))
+    # the stroke spans -0.0256 to +0.0195 m (the shock along its axis): limits both sides reach
+    ws = working_space(stack_resp, limits=(0.02, 0.015))
     assert rh.rms.shape == (2,) and len(rh.lift_offs) == 2
     for i, design in enumerate((car, soft)):
         one = _sim(design.modal())
         r1 = road_holding(one, static_load=static)
-        w1 = working_space(one, limits=(0.03, 0.04))
+        w1 = working_space(one, limits=(0.02, 0.015))
         for name in ("static_load", "rms", "rms_ratio", "minimum", "minimum_time", "minimum_ratio", "airborne_time"):
             assert getattr(rh, name)[i] == pytest.approx(getattr(r1, name), rel=1e-9, abs=1e-12), name
         assert len(rh.lift_offs[i]) == len(r1.lift_offs)
@@ -186,13 +187,13 @@ def test_a_two_design_stack_equals_each_design_alone(stack_resp, car, soft, stat
 
 # ------------------------------------------------------------------ linearity warnings
 def test_travel_limit_warns_when_and_by_how_much(car, bump_resp):
-    ws = working_space(bump_resp, limits=(0.03, None))
+    ws = working_space(bump_resp, limits=(0.02, None))  # the stroke reaches -0.0256 m
     first = ws.bump.events[0].start_time
     with pytest.warns(LinearityWarning, match=rf"'stroke' passes its bump limit .* first at t = {first:.4g} s "
                                               rf"\(distance {SPEED * first:.4g} m\), by up to "
                                               rf"{-ws.bump.margin:.4g} m"):
         warnings.filterwarnings("ignore", "the tire leaves the ground", LinearityWarning)
-        ss.simulate(car.modal(), BUMP, speed=SPEED, t=T, limits={"stroke": (0.03, None)})
+        ss.simulate(car.modal(), BUMP, speed=SPEED, t=T, limits={"stroke": (0.02, None)})
 
 
 def test_lift_off_warns_when_and_by_how_much(bump_resp, stack_resp, static):

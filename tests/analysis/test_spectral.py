@@ -43,8 +43,9 @@ GD0 = ss.roads.CLASSES["C"]  # 256e-6 m^3 at n0 = 0.1 cycles/m
 # infinity to |H(inf)|^2 c / f^2 (missing power ~ 1/f_max); with f = 1e-11 .. 1e11 Hz both
 # tails are below 1e-10 relative.
 #
-# Body displacement (H(0) = 1) and the shock stroke (H(0) = 1 - l1/l2 = 0.43) follow the road
-# height, whose variance integral c/f^2 diverges at f -> 0.  They are checked on the
+# Body displacement (H(0) = 1) follows the road height, whose variance integral c/f^2 diverges
+# at f -> 0; the shock stroke (H(0) = 0: the A-arm pivots on the body, erratum 8) is checked with
+# it.  Both are checked on the
 # Ornstein-Uhlenbeck road G_d(n) = G_d0 n0^2 / (n^2 + a^2) (the ISO shape above n = a, flat
 # below), a callable PSD: y' = -alpha y + u with alpha = 2 pi a v has the one-sided PSD
 # 2 W / ((2 pi f)^2 + alpha^2) = G_d0 n0^2 v / (f^2 + (a v)^2) = G_d(f/v)/v for the same W, so
@@ -214,10 +215,10 @@ def test_default_grid_is_converged_and_error_estimate_is_honest():
 # requires its difference from the spectral variance (band grid + FOH) to be below 0.25
 # standard errors.  The comparison is made on the mean *square* (unbiased); the mean of the
 # per-record RMS is biased low by Jensen's inequality (~CV^2/8, comparable to the SE).
-# Outputs: the relative motions and the body acceleration.  Body displacement and the shock
-# stroke (which follow the road height, H(0) != 0) are dominated by the lowest harmonics, and
+# Outputs: the relative motions and the body acceleration.  Body displacement (which follows the
+# road height, H(0) = 1) is dominated by the lowest harmonics, and
 # for the n^-2 law harmonic k carries (k^2 - 1/4)/k^2 of its cell's integral whatever L is
-# (0.75 for k_min = 1): a bias of -18 % in their variance; they are checked against Lyapunov
+# (0.75 for k_min = 1): a bias of -18 % in its variance; it and the stroke are checked against Lyapunov
 # in (a) instead.
 MC_LENGTH, MC_T, MC_SETTLE, MC_DT, MC_SEEDS = 50.0, 5.0, 1.5, 0.002, 100
 MC_OUTPUTS = ["suspension_travel", "tire_deflection", "body_accel"]

@@ -73,7 +73,7 @@ def test_half_car_spectral_rms_against_quadrature_of_the_hand_built_frf():
         rhs[2] = HC["ktf"] + 1j * w * HC["ctf"]
         rhs[3] = (HC["ktr"] + 1j * w * HC["ctr"]) * np.exp(-1j * w * length / v)
         x = np.linalg.solve(dyn, rhs)
-        return x[0] + HC["a"] * x[1], x[0] + HC["a"] * x[1] - HC["rf"] * x[2]
+        return x[0] + HC["a"] * x[1], HC["rf"] * (x[0] + HC["a"] * x[1] - x[2])  # stroke: r (body - wheel)
 
     def density(f, which):
         return abs(body_front(f)[which]) ** 2 * g_d(f / v) / v

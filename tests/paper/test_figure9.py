@@ -16,7 +16,8 @@ from tests.references import FT, INCH  # exact unit factors
 
 @pytest.fixture(scope="module")
 def fig9():
-    return paper_figure9()
+    # the sheet's own kinematics, to check its signals (the corrected default: tests/vehicles/test_stroke_kinematics.py)
+    return paper_figure9(convention="paper")
 
 
 def test_signals_follow_the_sheet(fig9):
@@ -39,7 +40,7 @@ def test_signals_follow_the_sheet(fig9):
 def test_paper_case_is_within_the_extension_limit_by_both_methods(fig9):
     ex = fig9.exceedance
     assert not ex.exceeded and ex.intervals == ()
-    conv = paper_figure9(method="convolution")
+    conv = paper_figure9(method="convolution", convention="paper")
     # the recursion and the exact FOH convolution agree on the peak extension to round-off, at the same sample
     assert conv.exceedance.peak == pytest.approx(ex.peak, rel=1e-9)
     assert conv.exceedance.peak_time == ex.peak_time
@@ -63,7 +64,7 @@ def test_paper_case_is_within_the_extension_limit_by_both_methods(fig9):
         return np.concatenate([xd, minv @ (force - sysm.damping @ xd - sysm.stiffness @ x)])
 
     sol = solve_ivp(rhs, (0, 2), np.zeros(4), t_eval=fig9.time, rtol=1e-10, atol=1e-12, method="DOP853")
-    stroke = sol.y[0] - car.motion_ratio * sol.y[1]
+    stroke = sol.y[0] - car.motion_ratio * sol.y[1]  # the sheet's b - a
     assert ex.peak - fig9.equilibrium == pytest.approx(stroke.max(), rel=5e-4)
     assert ex.peak_time == pytest.approx(fig9.time[np.argmax(stroke)], abs=2e-3)
     text = fig9.summary()
@@ -71,8 +72,9 @@ def test_paper_case_is_within_the_extension_limit_by_both_methods(fig9):
 
 
 def test_exceeding_the_limit_warns_and_reports():
+    # the physical stroke peaks at 0.483 in (tests/vehicles/test_stroke_kinematics.py): a 0.4 in line is passed
     with pytest.warns(LinearityWarning, match="past its maximum extension.*small motions"):
-        data = paper_figure9(max_extension="1.5 in")
+        data = paper_figure9(max_extension="0.4 in")
     ex = data.exceedance
     assert ex.exceeded
     assert ex.excess == pytest.approx(np.max(data.shock) - data.max_extension)
@@ -102,8 +104,9 @@ def test_plot_figure9(fig9):
     assert plot_figure9(fig9, ax=given, unit="in") is given
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", LinearityWarning)
-        over = plot_figure9(paper_figure9(max_extension="1.5 in"))
+        over = plot_figure9(paper_figure9(max_extension="0.4 in"))
     assert len(over.collections) >= 1  # the shaded excess
+    assert "shock extension" in [line.get_label() for line in over.get_lines()]  # the default kinematics
     with pytest.raises(InvalidParameterError, match="window="):
         plot_figure9(fig9, window=(2, 0))
 

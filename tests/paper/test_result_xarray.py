@@ -10,7 +10,7 @@ FT, INCH = 0.3048, 0.0254  # exact (international foot and inch)
 
 
 def test_figure9_to_xarray_and_the_sheet_lines():
-    fig = paper_figure9()
+    fig = paper_figure9(convention="paper")  # the sheet's b - a
     ds = fig.to_xarray()
     assert ds["shock"].dims == ("time",) and ds["time"].attrs["units"] == "s"
     for name in ("chassis", "wheel_centre", "road", "mount", "shock"):
@@ -23,6 +23,7 @@ def test_figure9_to_xarray_and_the_sheet_lines():
     ex = fig.exceedance.to_xarray()
     assert ex["limit"].attrs["units"] == "m" and ex.attrs["output"] == "shock"
     assert ex["excess"].item() == fig.exceedance.excess == ds.attrs["excess"]
+    assert ds.attrs["convention"] == "paper" and paper_figure9().to_xarray().attrs["convention"] == "virtual_work"
 
 
 def test_exceedance_carries_the_output_unit():

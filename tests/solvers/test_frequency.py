@@ -135,7 +135,7 @@ def test_quarter_car_output_identities(car_modal):
         "body_accel": jw**2 * body,
         "body_vel": jw * body,
         "suspension_travel": body - wheel,
-        "stroke": body - car.motion_ratio * wheel,
+        "stroke": 8 / 14 * np.cos(np.radians(56.0)) * (body - wheel),  # (l1/l2) cos(theta) (body - wheel)
         "tire_deflection": 1 - wheel,
         "tire_force": (car.tire_stiffness + jw * car.tire_damping) * (1 - wheel),
     }
@@ -146,6 +146,7 @@ def test_quarter_car_output_identities(car_modal):
     gain = dict(zip(car_modal.output_names, h0))
     assert gain["body"] == pytest.approx(1.0, abs=1e-14) and gain["wheel"] == pytest.approx(1.0, abs=1e-14)
     assert abs(gain["tire_force"]) < 1e-9 and abs(gain["suspension_travel"]) < 1e-14
+    assert abs(gain["stroke"]) < 1e-14  # a rigid lift does not stroke the shock
 
 
 def test_modal_damping_differs_from_physical_dampers():

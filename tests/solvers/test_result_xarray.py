@@ -25,14 +25,12 @@ def test_frequency_response_to_xarray_units_and_the_static_gain():
     units = dict(zip(ds["output"].values, ds["response"].attrs["units"]))
     assert units["body"] == ["-"] and units["body_accel"] == ["(m/s^2)/m"] and units["tire_force"] == ["N/m"]
     # at f = 0 body and wheel follow the road (static gain 1), the suspension travel and the dynamic
-    # tire force stay 0, and the shock stroke is 1 - l1/l2 of the road (the linkage ratio): round-off only
+    # tire force stay 0, and so does the shock stroke (the arm pivots on the body): round-off only
     h0 = ds["response"].sel(input="road", frequency=0.0)
     for name in ("body", "wheel"):
         assert h0.sel(output=name).item() == pytest.approx(1.0, abs=1e-12)
-    for name in ("suspension_travel", "tire_force"):
+    for name in ("suspension_travel", "tire_force", "stroke"):
         assert abs(h0.sel(output=name).item()) < 1e-9
-    linkage = ss.QuarterCar.mini_baja().linkage
-    assert h0.sel(output="stroke").item() == pytest.approx(1 - linkage.mount_distance / linkage.arm_length, abs=1e-12)
     # indexing by name keeps python-control's behaviour
     assert isinstance(resp["body", "road"], ct.FrequencyResponseData)
 

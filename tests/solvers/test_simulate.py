@@ -135,7 +135,10 @@ def test_outputs_named_and_pandas():
         assert name in resp.output_labels
     df = resp.to_pandas()
     assert {"time", "road", "road_rate", "body", "tire_force", "road_elevation", "r1", "w2"} <= set(df.columns)
-    np.testing.assert_allclose(df["stroke"], resp.outputs["body"] - car.motion_ratio * resp.outputs["wheel"])
+    # the shock's length change along its axis: (l1/l2) cos(theta) (body - wheel), the paper's 8/14 and 56 deg
+    shock_ratio = 8 / 14 * np.cos(np.radians(56.0))
+    np.testing.assert_allclose(df["stroke"], shock_ratio * (resp.outputs["body"] - resp.outputs["wheel"]),
+                               rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(df["tire_deflection"], df["road_elevation"] - df["wheel"], atol=1e-15)
     # tire force = k_t (y - x_w) + c_t (y' - x_w'), with the exact road rate
     kt, ct_ = car.tire_stiffness, car.tire_damping
@@ -403,12 +406,13 @@ def test_exceedance_of_a_full_state_response():
     # (AttributeError: no .system).  Second way to the numbers: the stroke samples themselves.
     car = QuarterCar.mini_baja()
     resp = simulate(car.system(), paper_road(), speed="10 mph", t=np.linspace(0, 2, 2001))
+    # the physical dampers' stroke peaks at 0.674 in (the sheet's b - a at 2.1 in): a 0.5 in limit is passed
     stroke = resp.output("stroke")
-    ex = exceedance(resp, "stroke", "2 in")
-    assert ex.limit == pytest.approx(2 * 0.0254)
-    assert ex.peak == stroke.max() and ex.excess == pytest.approx(stroke.max() - 2 * 0.0254)
+    ex = exceedance(resp, "stroke", "0.5 in")
+    assert ex.limit == pytest.approx(0.5 * 0.0254)
+    assert ex.peak == stroke.max() and ex.excess == pytest.approx(stroke.max() - 0.5 * 0.0254)
     # linear interpolation puts each crossing inside the sample interval where the sign changes
-    above = np.flatnonzero(stroke > 2 * 0.0254)
+    above = np.flatnonzero(stroke > 0.5 * 0.0254)
     assert ex.first_time == pytest.approx(resp.time[above[0]], abs=1e-3)
     assert all(type(a) is float and type(b) is float for a, b in ex.intervals)
     with pytest.raises(ParameterTypeError, match="response=None"):

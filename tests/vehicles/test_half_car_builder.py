@@ -25,7 +25,7 @@ def test_mini_baja_front_corner_is_the_quarter_car():
     assert BAJA.front_tire_stiffness == pytest.approx(QUARTER.tire_stiffness, rel=1e-14)
     assert BAJA.front_tire_damping == QUARTER.tire_damping
     assert BAJA.front_unsprung_mass == pytest.approx(QUARTER.unsprung_mass, rel=1e-14)
-    assert BAJA.front_motion_ratio == pytest.approx(QUARTER.motion_ratio, rel=1e-15)
+    assert BAJA.front_motion_ratio == pytest.approx(QUARTER.shock_ratio, rel=1e-15)  # the same shock
     # the front static state is the quarter car's: the same tire load and suspension sag
     assert BAJA.static_tire_loads["front"] == pytest.approx(QUARTER.static_tire_load, rel=1e-14)
     assert BAJA.static_sag()["suspension_front"] == pytest.approx(QUARTER.static_sag()["suspension"], rel=1e-14)
@@ -91,7 +91,9 @@ def test_corner_outputs_are_the_body_points():
     acc = resp.output("heave_accel") + x * resp.output("pitch_accel")
     np.testing.assert_allclose(resp.output("body_accel_seat"), acc, rtol=0, atol=1e-12 * np.max(np.abs(acc)))
     wf = resp.output("wheel_front")
-    np.testing.assert_allclose(resp.output("stroke_front"), z + a * th - (8 / 14) * wf, rtol=0, atol=tol)
+    # the shock's length change: (8/14) cos 56 deg (body - wheel), the quarter car's shock ratio
+    np.testing.assert_allclose(resp.output("stroke_front"), 8 / 14 * np.cos(np.radians(56.0)) * (z + a * th - wf),
+                               rtol=0, atol=tol)
     np.testing.assert_allclose(resp.output("suspension_travel_front"), z + a * th - wf, rtol=0, atol=tol)
     np.testing.assert_allclose(resp.output("stroke_rear"), resp.output("suspension_travel_rear"), rtol=0, atol=tol)
 

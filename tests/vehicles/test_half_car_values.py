@@ -147,7 +147,7 @@ def test_half_car_travel_and_stroke_against_an_independent_integration(tires):
 
     Independent value: ``solve_ivp`` of the half car's equations written out in
     ``_half_car_ivp`` from masses, rates and geometry; ``travel = body - wheel``
-    (``body - road`` for rigid tires), ``stroke = body - r wheel``.  Tolerance
+    (``body - road`` for rigid tires), ``stroke = r (body - wheel)``.  Tolerance
     2e-4 of each signal's peak: the package holds the road linear between
     samples (first-order hold), an input error ``dt^2/8 max|y''| = 3e-7 m``
     at dt = 2e-4 s (``y'' = v^2 max y_ss = 59 m/s^2``), 1e-5 of the 0.03 m
@@ -165,8 +165,8 @@ def test_half_car_travel_and_stroke_against_an_independent_integration(tires):
     expected = {
         "suspension_travel_front": body_f - wheel_f,
         "suspension_travel_rear": body_r - wheel_r,
-        "stroke_front": body_f - HC["rf"] * wheel_f,
-        "stroke_rear": body_r - HC["rr"] * wheel_r,
+        "stroke_front": HC["rf"] * (body_f - wheel_f),  # the shock's length change, zero for a rigid lift
+        "stroke_rear": HC["rr"] * (body_r - wheel_r),
         "body_front": body_f,
         "body_accel_front": acc[0] + a * acc[1],
         "body_accel_rear": acc[0] - b * acc[1],
