@@ -35,7 +35,9 @@ from suspension_ss.plots.sweeps import carpet, pareto
 SMALL = os.environ.get("SUSPENSION_SS_EXAMPLE_SMALL") == "1"
 N, DURATION = (5, 6.0) if SMALL else (20, 20.0)
 ureg = ss.unit_registry()
-LIMITS = {"tire_load_rms": 0.12, "rms:stroke": "0.5 in", "static_sag": "3 in"}  # upper bounds
+# upper bounds; the stroke is the shock's length change along its axis, (8/14) cos 56 deg = 0.32 of the
+# suspension travel
+LIMITS = {"tire_load_rms": 0.12, "rms:stroke": "0.1 in", "static_sag": "3 in"}
 
 
 def static_sag(response):

@@ -142,8 +142,13 @@ def _figure9(car, out) -> dict:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", LinearityWarning)  # the summary says it in words
         data = paper_figure9(car)
+        sheet = paper_figure9(car, convention="paper")
     print("\nTime response over the paper's road at 10 mph (lsim, dt = 1 ms, 0-2 s):", file=out)
     print(data.summary(), file=out)
+    inch = 0.0254
+    print(f"with the sheet's shock kinematics b - a (convention='paper', erratum 8): peak shock extension "
+          f"{(sheet.exceedance.peak - sheet.equilibrium) / inch:.3f} in at t = {sheet.exceedance.peak_time:.3f} s",
+          file=out)
     return {"figure9_time_response.png": _png(plot_figure9(data).figure)}
 
 

@@ -130,6 +130,7 @@ def test_demo_writes_figure9_and_peaks(tmp_path):
     assert "peak shock extension" in text and "below the limit" in text
     data = paper_figure9()
     assert f"{np.max(data.response.output('stroke')) / INCH:+7.3f} in" in text
+    assert "convention='paper', erratum 8): peak shock extension 1.736 in" in text  # the sheet's, by name
 
 
 def test_bad_models_and_outputs():
