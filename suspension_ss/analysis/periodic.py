@@ -30,7 +30,7 @@ from .._quantity import magnitude
 from .._xarray import OUTPUT, TIME, dataset, output_coords
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
-from ..models.protocol import resolve_model
+from ..models.protocol import single_design
 from ..results import SignalAccess
 from ..roads import ShiftedProfile
 from ..solvers.frequency import _evaluate, _single_road, design_speeds, single_road_speed
@@ -149,7 +149,8 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     Parameters
     ----------
     model : ModalModel or MechanicalSystem
-        A stable model (``car.modal()`` or ``car.system()``).
+        A stable model (``car.modal()`` or ``car.system()``); one design (for
+        a stack, ``stack[i]``).
     signal : callable, FourierSeries or mapping
         The periodic input: a function of time (road displacement in m, or force
         in N), a :class:`~suspension_ss.analysis.fourier.FourierSeries`, or, with
@@ -199,7 +200,8 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
         :data:`~suspension_ss.analysis.fourier.MAX_SAMPLES` samples per period.
     ParameterTypeError
         For a non-integer ``n_max`` or ``n_samples``, a *check_periodic* that is
-        not ``True`` or ``False``, or a signal that is not callable.
+        not ``True`` or ``False``, a signal that is not callable, or a
+        :class:`~suspension_ss.ModelStack` (one design: ``stack[i]``).
     UnitError
         For a period, speed or times of the wrong dimension.
 
@@ -216,7 +218,7 @@ def periodic_response(model, signal, period, t, n_max: int = 20, *, input: str |
     >>> bool(np.isclose(resp.outputs[0, 0], abs(h) * np.sin(0.4 * np.pi + np.angle(h))))
     True
     """
-    model = resolve_model(model)
+    model = single_design(model, "model", "periodic_response (one steady state)")
     check_periodic = boolean(check_periodic, "check_periodic")
     system = model.system
     inputs = list(system.input_names)

@@ -32,7 +32,7 @@ import numpy as np
 from ..core.form import OutputMatrices, SecondOrderForm
 from ..errors import ParameterTypeError
 
-__all__ = ["Model", "DesignBatch", "SingleDesign", "resolve_model", "is_single_model"]
+__all__ = ["Model", "DesignBatch", "SingleDesign", "resolve_model", "is_single_model", "single_design"]
 
 _FORM_FIELDS = ("transform", "stiffness", "damping", "road_gain", "road_rate_gain", "force_gain")
 _OUTPUT_FIELDS = ("position", "velocity", "road", "road_rate", "force")
@@ -320,6 +320,37 @@ def resolve_model(model, name: str = "model"):
     raise ParameterTypeError(
         f"{name}={type(model).__name__}: expected a ModalModel, a MechanicalSystem or a ModelStack"
     )
+
+
+def single_design(model, name: str = "model", what: str = "this function"):
+    """Return *model* resolved (:func:`resolve_model`) if it is one design, else refuse the stack.
+
+    Parameters
+    ----------
+    model : object
+        The value given.
+    name : str
+        The parameter's name, for the message.
+    what : str
+        What takes one design, for the message (e.g. ``"periodic_response"``).
+
+    Returns
+    -------
+    Model
+
+    Raises
+    ------
+    ParameterTypeError
+        For a stack of designs (the message says to index it, ``stack[i]``), a
+        car or anything that is not a model.
+    """
+    model = resolve_model(model, name)
+    if not model.batch.single:
+        raise ParameterTypeError(
+            f"{name}={type(model).__name__} of {model.n_designs} designs: {what} takes one design; "
+            "index the stack: stack[i] for design i, or loop over the designs"
+        )
+    return model
 
 
 def is_single_model(obj, *, modal: bool | None = None) -> bool:

@@ -19,7 +19,7 @@ from matplotlib.ticker import NullLocator
 from .._checks import boolean
 from ..analysis.fourier import FourierSeries, sample
 from ..errors import InvalidParameterError, ParameterTypeError, describe
-from ..models.protocol import is_single_model, resolve_model
+from ..models.protocol import is_single_model, resolve_model, single_design
 from ..models.roles import Role, role_outputs
 from ._inputs import check_ax, check_axes
 from ._labels import ratio_label, simplify_unit, words
@@ -82,9 +82,10 @@ def _title(system, name: str) -> str:
 
 
 def _natural_hz(model) -> np.ndarray:
-    modal = model if model.form.modal else model.modal()
-    f = np.asarray(modal.natural_frequencies_hz)
-    return f[f > 0]
+    """The positive undamped natural frequencies (Hz) of every design of *model*, sorted."""
+    f = np.concatenate([np.asarray((d if d.form.modal else d.modal()).natural_frequencies_hz)
+                        for d in model.designs])
+    return np.sort(f[f > 0])
 
 
 def _default_f(model, f):
@@ -129,7 +130,8 @@ def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None,
     Parameters
     ----------
     model : ModalModel or MechanicalSystem
-        The model.
+        The model (one design: for a stack, draw ``stack[i]`` on the same *ax*
+        with a *label* each).
     omega : array_like, optional
         Angular frequencies (rad/s), positive; default a decade below the first
         to a decade above the last natural frequency.
@@ -164,11 +166,11 @@ def bode_plot(model, omega=None, output=None, input: str | None = None, ax=None,
     InvalidParameterError
         For unknown names or frequencies that are not positive.
     ParameterTypeError
-        For a model that is not a ModalModel, MechanicalSystem or ModelStack
-        (a car: pass ``car.modal()``), *ax* that are not matplotlib Axes, or
-        *hz* or *control_plot* not a bool.
+        For a model that is not a ModalModel or MechanicalSystem (a car: pass
+        ``car.modal()``; a stack: one design, ``stack[i]``), *ax* that are not
+        matplotlib Axes, or *hz* or *control_plot* not a bool.
     """
-    model = resolve_model(model)
+    model = single_design(model, "model", "bode_plot (one magnitude and phase per output)")
     checked = check_axes(ax, "ax")
     hz = boolean(hz, "hz")
     control_plot = boolean(control_plot, "control_plot")
@@ -237,8 +239,10 @@ def plot_transmissibility(model, f=None, output: str | None = None, input: str |
 
     Parameters
     ----------
-    model : ModalModel or MechanicalSystem
-        The model.
+    model : ModalModel, MechanicalSystem or ModelStack
+        The model, or a stack of designs: one curve per design (``"design i"``
+        in the legend, after *label*), without the modes marked (they differ
+        by design).
     f : array_like, optional
         Frequencies (Hz), positive; default a decade either side of the modes.
     output, input : str, optional
@@ -252,9 +256,11 @@ def plot_transmissibility(model, f=None, output: str | None = None, input: str |
     mark_modes : bool
         Mark the undamped natural frequencies (default).
     ratio : bool
-        Plot against the frequency ratio ``r = f / f_1`` instead of Hz.
+        Plot against the frequency ratio ``r = f / f_1`` instead of Hz (each
+        design's own ``f_1`` for a stack).
     speed : float, quantity or str, optional
-        Speed for the single road (default the system's ``reference_speed``).
+        Speed for the single road (default the system's ``reference_speed``;
+        each design's own for a stack).
 
     Returns
     -------
@@ -278,10 +284,17 @@ def plot_transmissibility(model, f=None, output: str | None = None, input: str |
     freq = _default_f(model, f)
     h = transmissibility(model, freq, output=output, input=input, speed=speed)
     ax = _axes(ax)
-    fn = _natural_hz(model)
-    scale = 1.0 / fn[0] if ratio else 1.0
-    ax.loglog(freq * scale, np.abs(h), label=label)
-    if mark_modes and not getattr(ax, "_ss_modes_marked", False):
+    single = model.batch.single
+    if single:
+        fn = _natural_hz(model)
+        scale = 1.0 / fn[0] if ratio else 1.0
+        ax.loglog(freq * scale, np.abs(h), label=label)
+    else:  # one curve per design, each against its own f_1 with ratio=True
+        for i, (design, row) in enumerate(zip(model.designs, np.atleast_2d(h))):
+            scale_i = 1.0 / _natural_hz(design)[0] if ratio else 1.0
+            ax.loglog(freq * scale_i, np.abs(row), label=f"{label}: design {i}" if label else f"design {i}")
+        label = label or "designs"  # a legend names the designs
+    if single and mark_modes and not getattr(ax, "_ss_modes_marked", False):
         _mark(ax, fn, scale=scale)
         ax._ss_modes_marked = True
     ax.set_xlabel(r"frequency ratio $r = f / f_1$ [-]" if ratio else "frequency [Hz]")
@@ -372,8 +385,9 @@ def plot_ride_transmissibility(model, f=None, axes=None, *, outputs=None, input:
 
     Parameters
     ----------
-    model : ModalModel or MechanicalSystem
-        The model.
+    model : ModalModel, MechanicalSystem or ModelStack
+        The model, or a stack of designs (one curve per design in each panel,
+        as :func:`plot_transmissibility` draws them).
     f : array_like, optional
         Frequencies (Hz), positive.
     axes : sequence of matplotlib.axes.Axes, optional

@@ -6,7 +6,7 @@ import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .._checks import boolean, output_list
+from .._checks import boolean, integer, output_list
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..paper.figure9 import Figure9, paper_figure9
 from ..units import to_si
@@ -19,22 +19,51 @@ def _scale(unit: str) -> float:
     return to_si(f"1 {unit}", "length", "unit")
 
 
+def _designs(response, design) -> list[tuple[int | None, str]]:
+    """The designs of *response* to draw, each with its legend prefix: ``[(None, "")]`` for one model.
+
+    A stack response draws every design (``design=None``) or the one named; a
+    single model's response takes ``design=None`` or ``0`` only.
+    """
+    n = response.n_designs
+    if design is None:
+        return [(None, "")] if n is None else [(i, f"design {i}") for i in range(n)]
+    integer(design, "design", example=" (a design index)")
+    if n is None:
+        if design != 0:
+            raise InvalidParameterError(
+                f"design={design}: the response is of one model (design 0); design= picks a design of a stack's "
+                "response, simulate(ss.stack([...]), ...)")
+        return [(None, "")]
+    if not -n <= design < n:
+        raise InvalidParameterError(f"design={design}: the response has {n} designs, numbered 0 to {n - 1}")
+    return [(int(design) % n, f"design {int(design) % n}")]
+
+
+def _row(y, index):
+    """The trace of design *index* (None: the only one) of an output of shape (n_t,) or (n_designs, n_t)."""
+    y = np.asarray(y)
+    return y if index is None or y.ndim == 1 else y[index]
+
+
 def _default_outputs(system) -> list[str]:
     """The displacements of the degrees of freedom and the road under each tire."""
     return list(system.dof_names) + [f"{r}_elevation" for r in system.road_names]
 
 
 def plot_response(response, outputs=None, ax=None, *, unit: str = "m", label: str | None = None,
-                  control_plot: bool = False):
+                  control_plot: bool = False, design: int | None = None):
     """Plot displacement outputs of a :class:`~suspension_ss.solvers.simulate.SimulationResponse` against time.
 
     Lengths share the axes, in *unit*; angles (outputs in rad, such as the half
-    car's ``pitch``) go on their own axis on the right.
+    car's ``pitch``) go on their own axis on the right.  The response of a
+    stack of designs draws each design (``"design i: body"`` in the legend), or
+    the one *design* names.
 
     Parameters
     ----------
     response : SimulationResponse
-        From :func:`suspension_ss.simulate`.
+        From :func:`suspension_ss.simulate`, of one model or a stack of designs.
     outputs : sequence of str, optional
         Output names, lengths (m) or angles (rad).  Default every degree of
         freedom's displacement and the road under each tire (the quarter car's
@@ -50,6 +79,9 @@ def plot_response(response, outputs=None, ax=None, *, unit: str = "m", label: st
     control_plot : bool
         Return python-control's :class:`control.ControlPlot` (``lines``,
         ``axes``, ``figure``, ``legend``) instead of the axes.
+    design : int, optional
+        For a stack's response, the one design to draw (default every design);
+        for one model's response only ``None`` or ``0``.
 
     Returns
     -------
@@ -60,15 +92,17 @@ def plot_response(response, outputs=None, ax=None, *, unit: str = "m", label: st
     Raises
     ------
     InvalidParameterError
-        For an unknown output, one that is neither a length nor an angle, or an
-        empty list of outputs.
+        For an unknown output, one that is neither a length nor an angle, an
+        empty list of outputs, or a *design* out of range.
     ParameterTypeError
         If *response* is not a SimulationResponse, *outputs* not a name or a
-        sequence of names, *ax* not a matplotlib Axes, or *control_plot* not a bool.
+        sequence of names, *ax* not a matplotlib Axes, *control_plot* not a
+        bool, or *design* not an integer.
     """
     response = check_response(response)
     ax = check_ax(ax)
     control_plot = boolean(control_plot, "control_plot")
+    designs = _designs(response, design)
     scale = _scale(unit)
     model = response.model
     system = model.system
@@ -88,19 +122,21 @@ def plot_response(response, outputs=None, ax=None, *, unit: str = "m", label: st
             )
     if ax is None:
         _, ax = plt.subplots(figsize=(7, 4), layout="constrained")
-    prefix = "" if label is None else f"{label}: "
     lines = []
-    for name in (n for n in outputs if units[n] == "m"):
-        lines += ax.plot(response.time, response.output(name) / scale, label=prefix + name.replace("_", " "))
     angles = [n for n in outputs if units[n] == "rad"]
-    right = None
-    if angles:
-        right = ax.twinx()
+    right = ax.twinx() if angles else None
+    for index, tag in designs:
+        prefix = ": ".join(p for p in (label, tag) if p)
+        prefix = f"{prefix}: " if prefix else ""
+        for name in (n for n in outputs if units[n] == "m"):
+            lines += ax.plot(response.time, _row(response.output(name), index) / scale,
+                             label=prefix + name.replace("_", " "))
         styles = iter(["--", "-.", ":"] * len(angles))
         for i, name in enumerate(angles):
-            lines += right.plot(response.time, response.output(name), ls=next(styles),
+            lines += right.plot(response.time, _row(response.output(name), index), ls=next(styles),
                                 color=f"C{(len(lines) + i) % 10}",
                                 label=f"{prefix}{name.replace('_', ' ')} (right)")
+    if right is not None:
         right.set_ylabel("angle [rad]")
     ax.right_axis = right
     ax.set_xlabel("time [s]")
@@ -118,24 +154,30 @@ def plot_response(response, outputs=None, ax=None, *, unit: str = "m", label: st
     return ax
 
 
-def plot_excitation(response, axes=None, *, unit: str = "m", label: str | None = None):
+def plot_excitation(response, axes=None, *, unit: str = "m", label: str | None = None, design: int | None = None):
     """The road under each tire against time and against distance along the road.
 
     Against time, a tire behind another meets the same road later (the
     wheelbase delay, ``L / v`` at a constant speed); against the distance of each
     tire along the road (``s - d_k``, with ``d_k`` from ``system.road_offsets``)
-    the curves fall on one another: the same road, met at the same places.
+    the curves fall on one another: the same road, met at the same places.  The
+    response of a stack draws each design's roads (with its own offsets), or
+    the one *design* names.
 
     Parameters
     ----------
     response : SimulationResponse
-        From :func:`suspension_ss.simulate` with a speed (its ``distance``).
+        From :func:`suspension_ss.simulate` with a speed (its ``distance``), of
+        one model or a stack of designs.
     axes : sequence of two matplotlib.axes.Axes, optional
         Axes for time and distance; default a new figure.
     unit : str
         Length unit of the elevation and distance axes.
     label : str, optional
         Put before each road in the legend (``"10 m/s: road front"``).
+    design : int, optional
+        For a stack's response, the one design to draw (default every design);
+        for one model's response only ``None`` or ``0``.
 
     Returns
     -------
@@ -144,13 +186,15 @@ def plot_excitation(response, axes=None, *, unit: str = "m", label: str | None =
     Raises
     ------
     InvalidParameterError
-        For a response without a speed (road samples: no distance) or a wrong
-        number of axes.
+        For a response without a speed (road samples: no distance), a wrong
+        number of axes or a *design* out of range.
     ParameterTypeError
-        If *response* is not a SimulationResponse or *axes* are not matplotlib Axes.
+        If *response* is not a SimulationResponse, *axes* are not matplotlib
+        Axes or *design* is not an integer.
     """
     response = check_response(response)
     checked = check_axes(axes)
+    designs = _designs(response, design)
     scale = _scale(unit)
     system = response.model.system
     if getattr(response, "distance", None) is None:
@@ -165,14 +209,20 @@ def plot_excitation(response, axes=None, *, unit: str = "m", label: str | None =
         if len(axes) != 2:
             raise InvalidParameterError(f"axes has {len(axes)} axes: give two (time, distance)")
         fig = axes[0].figure
-    offsets = system.road_offsets or {}
-    s = np.asarray(response.distance)
-    for i, road in enumerate(system.road_names):
-        y = response.output(f"{road}_elevation") / scale
-        text = ("" if label is None else f"{label}: ") + road.replace("_", " ")
-        axes[0].plot(response.time, y, color=f"C{i}", ls=("-", "--", ":")[i % 3], label=text)
-        axes[1].plot((s - offsets.get(road, 0.0)) / scale, y, color=f"C{i}", ls=("-", "--", ":")[i % 3],
-                     label=f"{text} at s - {offsets.get(road, 0.0):.4g} m")
+    n_roads = len(system.road_names)
+    for k, (index, tag) in enumerate(designs):
+        # each design's own road offsets (a stack's half cars may differ in wheelbase)
+        own = system if index is None else response.model[index].system
+        offsets = own.road_offsets or {}
+        s = _row(response.distance, index)
+        prefix = ": ".join(p for p in (label, tag) if p)
+        for i, road in enumerate(system.road_names):
+            y = _row(response.output(f"{road}_elevation"), index) / scale
+            text = (f"{prefix}: " if prefix else "") + road.replace("_", " ")
+            style = dict(color=f"C{(k * n_roads + i) % 10}", ls=("-", "--", ":")[i % 3])
+            axes[0].plot(response.time, y, label=text, **style)
+            axes[1].plot((s - offsets.get(road, 0.0)) / scale, y, label=f"{text} at s - {offsets.get(road, 0.0):.4g} m",
+                         **style)
     axes[0].set_xlabel("time [s]")
     axes[1].set_xlabel(f"distance of the tire along the road [{unit}]")
     for a in axes:

@@ -8,9 +8,39 @@ import matplotlib
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
+from ..errors import ParameterTypeError, describe
 from ..plots.modes import plot_mode_shapes
+from ..scenarios.scenario import ScenarioResult
 
-__all__ = ["figures"]
+__all__ = ["figures", "check_result"]
+
+
+def check_result(result, name: str = "result"):
+    """Return *result* if it is a :class:`~suspension_ss.ScenarioResult`, else raise naming *name*.
+
+    Parameters
+    ----------
+    result : object
+        The value given.
+    name : str
+        The parameter's name, for the message.
+
+    Returns
+    -------
+    ScenarioResult
+
+    Raises
+    ------
+    ParameterTypeError
+        For anything else (a model, a stack, a simulation response, ...).
+    """
+    if not isinstance(result, ScenarioResult):
+        raise ParameterTypeError(
+            f"{name}={describe(result)} ({type(result).__name__}): expected a ScenarioResult, from "
+            "suspension_ss.Scenario.from_toml(path).run(); for a model or a response use the plots "
+            "(suspension_ss.plots) directly"
+        )
+    return result
 
 
 def _png(fig) -> bytes:
@@ -48,7 +78,13 @@ def figures(result) -> dict[str, bytes]:
     Returns
     -------
     dict of str to bytes
+
+    Raises
+    ------
+    ParameterTypeError
+        If *result* is not a ScenarioResult.
     """
+    check_result(result)
     matplotlib.use("Agg")
     out = {}
     if "modes" in result.scenario.analyses:

@@ -12,7 +12,7 @@ import base64
 from collections.abc import Mapping
 
 from .. import _html
-from .figures import figures
+from .figures import check_result, figures
 
 __all__ = ["html_report", "FIGURE_CAPTIONS"]
 
@@ -84,6 +84,11 @@ def html_report(result) -> str:
         the labels, every warning of the run, the figures embedded as PNG data
         URIs, and the versions it was computed with.
 
+    Raises
+    ------
+    ParameterTypeError
+        If *result* is not a ScenarioResult.
+
     Examples
     --------
     >>> import suspension_ss as ss
@@ -93,7 +98,7 @@ def html_report(result) -> str:
     >>> page.startswith("<!DOCTYPE html>") and "data:image/png;base64," in page
     True
     """
-    sc = result.scenario
+    sc = check_result(result).scenario
     summary = result.summary()
     study = [("name", _html.esc(sc.name)), ("file", _html.esc(sc.absolute_path or sc.path)),
              ("sha256", f"<code>{_html.esc(sc.sha256)}</code>"), ("analyses", _html.esc(", ".join(sc.analyses))),
