@@ -40,7 +40,7 @@ import xarray as xr
 from .._xarray import FREQUENCY, OUTPUT, TIME, ResultMixin, dataset, output_coords
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models import MechanicalSystem
-from ..models.protocol import is_single_model
+from ..models.protocol import Model, is_single_model, single_design
 from ..roads import paper_road
 from ..solvers.frequency import frequency_array, frequency_response, modal_frf, ratio_unit
 from ..solvers.simulate import simulate
@@ -264,6 +264,8 @@ def _system_of(system):
         return system.system()
     if is_single_model(system, modal=False):
         return system
+    if isinstance(system, Model):
+        single_design(system, "system", "modal_error (one design's error bound)")  # a stack: index it
     raise ParameterTypeError(
         f"system={describe(system)}: expected a MechanicalSystem (car.system()) or a car; "
         "modal_error builds the modal model itself, with projected damping"

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterTypeError, describe
-from ..models.protocol import is_single_model
+from ..models.protocol import Model, is_single_model, single_design
 from ..vehicles import HalfCar
 
 __all__ = ["Worksheet", "WorksheetStep", "modal_worksheet", "half_car_worksheet"]
@@ -184,6 +184,8 @@ def modal_worksheet(model, title: str | None = None, parameters=()) -> Worksheet
 def _check_model(model) -> None:
     if is_single_model(model, modal=True):
         return
+    if isinstance(model, Model):
+        single_design(model, "model", "modal_worksheet (one design's sheet)")  # a stack: index it
     hint = "pass its modal model, model=car.modal() (or system.modal())"
     if isinstance(model, HalfCar):
         hint += ", or use half_car_worksheet(car) for the half car's full sheet"

@@ -20,6 +20,7 @@ from .._checks import boolean
 from ..analysis.fourier import FourierSeries, sample
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.protocol import is_single_model, resolve_model, single_design
+from ..models.stack import ModelStack, stack
 from ..models.roles import Role, role_outputs
 from ._inputs import check_ax, check_axes
 from ._labels import ratio_label, simplify_unit, words
@@ -319,11 +320,12 @@ def plot_damping_family(model, zetas, f=None, output: str | None = None, input: 
 
     Parameters
     ----------
-    model : QuarterCar, MechanicalSystem, ModalModel or callable
+    model : QuarterCar, MechanicalSystem, ModalModel, ModelStack or callable
         Anything whose modal model can be rebuilt with other damping ratios
         (``model.modal(zeta)``, or ``model.system.modal(zeta)`` for a ModalModel),
         or a function ``zeta -> model`` (e.g. an SDOF whose damper to the road
         changes with ``zeta``, which modal damping ratios alone do not change).
+        A stack draws each design's curve per ratio (``"design i"`` in the legend).
     zetas : sequence
         Damping ratios: each a float (every mode) or one per mode.
     f : array_like, optional
@@ -354,6 +356,10 @@ def plot_damping_family(model, zetas, f=None, output: str | None = None, input: 
     """
     if is_single_model(model, modal=True):
         build = model.system.modal
+    elif isinstance(model, ModelStack) and model.is_modal:  # each design's modal model rebuilt from its system
+
+        def build(z, designs=model.designs):
+            return stack([d.system.modal(z) for d in designs])
     elif callable(getattr(model, "modal", None)):
         build = model.modal
     elif callable(model):

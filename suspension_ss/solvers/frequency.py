@@ -51,7 +51,7 @@ from ..core.form import select_outputs
 from ..core.frf import dense_frf_sum, modal_frf_sum
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.mechanical import SINGLE_ROAD
-from ..models.protocol import resolve_model
+from ..models.protocol import resolve_model, single_design
 from ..units import frequency_values, to_si
 
 __all__ = ["FrequencyResponse", "frequency_array", "frequency_response", "modal_frf", "transmissibility", "road_delays",
@@ -331,12 +331,12 @@ def modal_frf(model, omega) -> np.ndarray:
     Raises
     ------
     ParameterTypeError
-        If *model* is not a ModalModel.
+        If *model* is not a ModalModel (a stack: one design, ``stack[i]``).
     InvalidParameterError
         For bad frequencies or a frequency on an undamped resonance.
     """
-    model = resolve_model(model)
-    if not model.form.modal or not model.batch.single:
+    model = single_design(model, "model", "modal_frf")
+    if not model.form.modal:
         raise ParameterTypeError(
             f"model={type(model).__name__}: modal_frf needs a ModalModel; call model.modal(zeta) first"
         )
