@@ -192,6 +192,17 @@ def _evaluate(d):
         assert res.a_w[i] == pytest.approx(iso2631.evaluate(one, settle=0.0).a_w, rel=1e-9)
 
 
+def _weighted_signal(d):
+    t = d["resp"].time
+    a = d["resp"].output("body_accel")  # (n_designs, n_t): each row weighted alone
+    w = iso2631.weighted_signal(t, a, "Wk")
+    for i, one in enumerate(d["singles"]):
+        np.testing.assert_allclose(w[i], iso2631.weighted_signal(t, one.output("body_accel"), "Wk"), rtol=RTOL,
+                                   atol=1e-12 * np.max(np.abs(w[i])))
+    res = iso2631.evaluate((t, a), settle=0.0)
+    assert res.a_w[1] == pytest.approx(iso2631.evaluate((t, a[1]), settle=0.0).a_w, rel=RTOL)
+
+
 def _comfort_output(d):
     assert iso2631.comfort_output(d["stack"]) == iso2631.comfort_output(d["designs"][0])
 
@@ -219,6 +230,7 @@ WORKS = {
     "working_space": _working_space,
     "road_holding": _road_holding,
     "iso2631.evaluate": _evaluate,
+    "iso2631.weighted_signal and evaluate((t, a))": _weighted_signal,
     "iso2631.comfort_output": _comfort_output,
     "stream": _stream,
 }
