@@ -3,7 +3,8 @@
 
 Modes of the front quarter car, the sin^11 bump road at 10 mph, the response by
 the paper's impulse convolution per mode and by python-control's lsim, and the
-Figure 9 plot with the shock's maximum-extension check.
+Figure 9 plot with the shock's maximum-extension check (the corrected shock
+extension, and the sheet's by ``convention="paper"``).
 
 Run:  python examples/mini_baja_quarter_car.py [--output-dir FOLDER]
 (figures go to a new temporary folder unless one is given).
@@ -58,9 +59,13 @@ def main(output_dir: str | None = None) -> list[Path]:
         diff = np.max(np.abs(conv.output(name) - lsim.output(name))) / np.max(np.abs(lsim.output(name)))
         print(f"  {name:7s} convolution vs lsim: {diff:.2e} of peak (both O(dt^2))")
 
-    # Figure 9, with the extension limit
+    # Figure 9, with the extension limit: the shock's length change along its axis (the A-arm pivots on the
+    # chassis), and the sheet's own b - a by name (erratum 8: it "extends" the shock when the car rises rigidly)
     data = paper_figure9(car)
     print(data.summary())
+    sheet = paper_figure9(car, convention="paper")
+    print(f"the sheet's b - a (convention='paper'): peak {(sheet.exceedance.peak - sheet.equilibrium) / INCH:.3f} in, "
+          f"the shock's own: {(data.exceedance.peak - data.equilibrium) / INCH:.3f} in")
 
     written = []
     fig, ax = plt.subplots(figsize=(7, 3))

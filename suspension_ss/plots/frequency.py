@@ -19,8 +19,8 @@ from matplotlib.ticker import NullLocator
 from .._checks import boolean
 from ..analysis.fourier import FourierSeries, sample
 from ..errors import InvalidParameterError, ParameterTypeError, describe
-from ..models.protocol import is_single_model, resolve_model, single_design
-from ..models.stack import ModelStack, stack
+from ..models.protocol import Model, is_single_model, resolve_model, single_design
+from ..models.stack import stack
 from ..models.roles import Role, role_outputs
 from ._inputs import check_ax, check_axes
 from ._labels import ratio_label, simplify_unit, words
@@ -356,7 +356,7 @@ def plot_damping_family(model, zetas, f=None, output: str | None = None, input: 
     """
     if is_single_model(model, modal=True):
         build = model.system.modal
-    elif isinstance(model, ModelStack) and model.is_modal:  # each design's modal model rebuilt from its system
+    elif isinstance(model, Model) and not model.batch.single and model.form.modal:  # each design's, from its system
 
         def build(z, designs=model.designs):
             return stack([d.system.modal(z) for d in designs])

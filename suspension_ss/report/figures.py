@@ -10,7 +10,6 @@ from matplotlib.figure import Figure
 
 from ..errors import ParameterTypeError, describe
 from ..plots.modes import plot_mode_shapes
-from ..scenarios.scenario import ScenarioResult
 
 __all__ = ["figures", "check_result"]
 
@@ -34,7 +33,8 @@ def check_result(result, name: str = "result"):
     ParameterTypeError
         For anything else (a model, a stack, a simulation response, ...).
     """
-    if not isinstance(result, ScenarioResult):
+    # by what the report reads (a ScenarioResult's scenario and tables): the report does not import the scenarios
+    if not all(hasattr(result, name) for name in ("scenario", "tables", "scalars", "summary")):
         raise ParameterTypeError(
             f"{name}={describe(result)} ({type(result).__name__}): expected a ScenarioResult, from "
             "suspension_ss.Scenario.from_toml(path).run(); for a model or a response use the plots "
