@@ -19,6 +19,7 @@ import importlib
 import importlib.util
 
 from .errors import (  # pure Python: imported at once
+    CouplingWarning,
     InvalidParameterError,
     LinearityWarning,
     MainGuardError,
@@ -146,6 +147,7 @@ __all__ = [
     "UnitError",
     "SuspensionWarning",
     "LinearityWarning",
+    "CouplingWarning",
     "to_si",
     "unit_registry",
 ]

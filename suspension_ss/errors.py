@@ -18,6 +18,7 @@ __all__ = [
     "SuspensionWarning",
     "LinearityWarning",
     "TimeStepWarning",
+    "CouplingWarning",
 ]
 
 
@@ -61,6 +62,16 @@ class LinearityWarning(SuspensionWarning):
 
 class TimeStepWarning(SuspensionWarning):
     """The time step is too coarse for the model's fastest mode."""
+
+
+class CouplingWarning(SuspensionWarning):
+    """A modal model drops a coupling inside a repeated or clustered eigenspace.
+
+    Where natural frequencies repeat (or cluster numerically) the modal basis is
+    rotated to diagonalise the damping; when the damping cannot be diagonalised
+    there (it does not commute with the stiffness), the modal model is not the
+    physical system's response near those modes.
+    """
 
 
 def describe(value: object, limit: int = 60) -> str:

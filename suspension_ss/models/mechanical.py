@@ -25,7 +25,7 @@ from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .complex_modes import ComplexModes, complex_modes
 from .gravity import gravity_static_value
-from .modal import modal_analysis, rayleigh_damping
+from .modal import PROPORTIONAL_RTOL, damping_coupling_ratio, modal_analysis, rayleigh_damping
 from .protocol import SingleDesign
 from .realisation import build_state_space, physical_initial_state
 from .roles import TRAVEL_ROLES, Role, SignalRole, as_role, signal_role
@@ -736,10 +736,15 @@ class MechanicalSystem(SingleDesign):
 
     @property
     def is_proportionally_damped(self) -> bool:
-        """True when the undamped mode shapes also diagonalise C (``C M^-1 K = K M^-1 C``)."""
-        lhs = self.damping @ self._mass_solve(self.stiffness)
-        scale = max(np.max(np.abs(lhs)), np.finfo(float).tiny)
-        return bool(np.max(np.abs(lhs - lhs.T)) <= 1e-9 * scale)
+        """True when the undamped mode shapes diagonalise C, so the modal model is exact.
+
+        ``C M^-1 K = K M^-1 C`` in exact arithmetic; decided on the modal model itself:
+        the :attr:`ModalModel.coupling_ratio` of :meth:`modal` (the coupling it drops,
+        with the shapes of each repeated or clustered frequency rotated to diagonalise
+        C there) is at most ``PROPORTIONAL_RTOL`` (1e-9), so the modal and full-state
+        responses agree to about that.
+        """
+        return bool(damping_coupling_ratio(self) <= PROPORTIONAL_RTOL)
 
     # --------------------------------------------------------------- outputs
     def _build_spec(self) -> _OutputSpec:

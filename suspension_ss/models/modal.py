@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import numbers
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -23,13 +24,13 @@ from .._checks import MAX_DAMPING_RATIO, _finite_number, real_array
 from .._html import card, esc, number, table
 from .._quantity import is_quantity
 from ..core.form import OutputMatrices, SecondOrderForm
-from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..errors import CouplingWarning, InvalidParameterError, ParameterTypeError, describe
 from ..units import to_si
 from .protocol import SingleDesign
 from .realisation import build_state_space, physical_initial_state
 
 __all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis", "batched_modal_analysis", "decompose",
-           "rigid_body_tolerance"]
+           "rigid_body_tolerance", "damping_coupling_ratio", "CLUSTER_RTOL", "PROPORTIONAL_RTOL"]
 
 #: A direction of the diagonally scaled ``K_s`` with an eigenvalue below
 #: ``RIGID_BODY_FACTOR * N * eps * ||K_s||_2`` is a rigid-body direction (:func:`rigid_body_tolerance`).
@@ -37,6 +38,28 @@ __all__ = ["ModalModel", "ModalInput", "Rayleigh", "modal_analysis", "batched_mo
 #: (3000 random assembled stiffness matrices, N 2..12, rates spread 1e8, lengths 1e6), and the
 #: smallest elastic one at 7.6e4 N eps; a factor 10 keeps a margin on both sides.
 RIGID_BODY_FACTOR = 10.0
+
+#: Eigenvalues of ``Y`` whose consecutive gaps are at most ``CLUSTER_RTOL * ||Y||_2`` form one cluster:
+#: a repeated or numerically repeated frequency, whose basis ``eigh`` leaves arbitrary.  Why this
+#: value: an eigenvector separated from the others by a gap ``g`` carries an angle error of about
+#: ``N eps ||Y|| / g`` (Davis-Kahan, with the residual ``N eps ||Y||`` of a backward-stable ``eigh``),
+#: so across a gap wider than ``1e-4 ||Y||`` the computed shapes are right to ``N eps / 1e-4 = N
+#: 2.2e-12`` and the projected damping of a commuting ``C`` shows no more coupling than that (below
+#: :data:`COUPLING_FLOOR_FACTOR`'s floor); inside a cluster the basis is rotated to diagonalise the
+#: projected damping (:func:`_align_clusters`).  A wider cluster costs nothing wrong: the rotation is
+#: kept only where it lowers the coupling the modal model drops.
+CLUSTER_RTOL = 1e-4
+
+#: The modal model is decoupled (``is_proportionally_damped``) when the coupling it drops,
+#: :attr:`ModalModel.coupling_ratio` (to first order the relative error of a modal response near
+#: resonance), is at most this: the modal and full-state models then agree to about 1e-9.
+PROPORTIONAL_RTOL = 1e-9
+
+#: Off-diagonal entries of the projected damping below ``COUPLING_FLOOR_FACTOR * N * eps / CLUSTER_RTOL
+#: * ||C~||_2`` (the eigenvector error across a cluster gap, times ``||C~||``), and of the rotated
+#: stiffness below ``COUPLING_FLOOR_FACTOR * N * eps * ||Y||_2`` (the round-off of ``Q^T diag(lambda) Q``
+#: and of ``eigh`` itself), are round-off of an exact zero and count as no coupling; a factor 10 of margin.
+COUPLING_FLOOR_FACTOR = 10.0
 
 
 @dataclass(frozen=True)
@@ -200,7 +223,10 @@ class ModalModel(SingleDesign):
         ``"ratios"``, ``"rayleigh"``, ``"projection"`` or ``"undamped"``.
     damping_coupling : numpy.ndarray
         Off-diagonal part of ``S^T C S`` for a projected physical damping matrix
-        (zeros otherwise): the coupling the modal model neglects.
+        (zeros otherwise): the coupling the modal model neglects.  Within a repeated
+        or clustered eigenspace (eigenvalues closer than ``CLUSTER_RTOL ||Y||``) the
+        shapes are rotated to diagonalise ``S^T C S`` there, so a damping that
+        commutes with the stiffness leaves no coupling.
     mode_shapes : numpy.ndarray
         ``S = M^-1/2 P`` (kg^-1/2), columns mass-normalised (``S^T M S = I``);
         computed by the Cholesky route for a non-diagonal ``M`` (see :func:`decompose`).
@@ -210,6 +236,11 @@ class ModalModel(SingleDesign):
         The threshold this analysis used: an eigenvalue of the diagonally scaled
         stiffness ``D K D`` (``D = diag(K)^-1/2``) below it is a rigid-body
         direction (:func:`rigid_body_tolerance`).
+    stiffness_coupling : numpy.ndarray
+        Off-diagonal part of ``S^T K S`` inside the clusters whose shapes were
+        rotated to diagonalise the damping (zeros elsewhere, and wherever the
+        frequencies repeat exactly): the stiffness coupling the modal model
+        neglects, at most the cluster's spread of ``w^2`` (rad^2/s^2).
     """
 
     system: object
@@ -221,6 +252,13 @@ class ModalModel(SingleDesign):
     damping_coupling: np.ndarray
     mode_shapes: np.ndarray
     rigid_body_tolerance: float
+    stiffness_coupling: np.ndarray = None
+
+    def __post_init__(self) -> None:
+        if self.stiffness_coupling is None:
+            zero = np.zeros((self.n_modes, self.n_modes))
+            zero.setflags(write=False)
+            object.__setattr__(self, "stiffness_coupling", zero)
 
     def __getstate__(self) -> dict:
         # the fields only: cached derived values (read-only mappings) are rebuilt on demand
@@ -317,13 +355,17 @@ class ModalModel(SingleDesign):
 
     @property
     def coupling_ratio(self) -> float:
-        """Largest ``|c_ij| / sqrt(c_ii c_jj)`` of the projected damping (0 when decoupled)."""
-        diag = self.modal_damping
-        denom = np.sqrt(np.outer(diag, diag))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = np.where(denom > 0, np.abs(self.damping_coupling) / denom, 0.0)
-        ratio[(denom == 0) & (self.damping_coupling != 0)] = np.inf
-        return float(np.max(ratio)) if ratio.size else 0.0
+        """Largest coupling the modal model drops, relative to the modes' own damping (0 when decoupled).
+
+        For each pair of modes ``|c_ij| / sqrt(c_ii c_jj)`` of the projected damping, plus
+        ``|k_ij| / sqrt(c_ii w_i c_jj w_j)`` of the :attr:`stiffness_coupling` inside a
+        rotated cluster (the coupling over the resonant dynamic stiffness ``c_i w_i``): to
+        first order the relative error of the modal response at resonance.  Entries at the
+        round-off level (see ``COUPLING_FLOOR_FACTOR``) count as zero; a coupling into an
+        undamped mode is ``inf``.
+        """
+        return coupling_ratio(self.eigenvalues, self.modal_damping, self.damping_coupling,
+                              self.stiffness_coupling)
 
     def equivalent_damping_matrix(self) -> np.ndarray:
         """The physical damping matrix the modal damping stands for, ``M S diag(2 zeta w) S^T M``."""
@@ -334,9 +376,15 @@ class ModalModel(SingleDesign):
     def full_state_system(self):
         """The physical system with :meth:`equivalent_damping_matrix` in place of ``C``.
 
-        Its full-state model has exactly the modal model's response.
+        Its full-state model has exactly the modal model's response (where a cluster's
+        shapes were rotated and left a :attr:`stiffness_coupling`, the stiffness is
+        replaced too, by ``M S diag(w^2) S^T M``).
         """
-        return self.system.replace(damping=self.equivalent_damping_matrix())
+        if not np.any(self.stiffness_coupling):
+            return self.system.replace(damping=self.equivalent_damping_matrix())
+        ms = self.system.mass @ self.mode_shapes
+        k = ms @ np.diag(self.eigenvalues) @ ms.T
+        return self.system.replace(damping=self.equivalent_damping_matrix(), stiffness=0.5 * (k + k.T))
 
     # ------------------------------------------------------------- dynamics
     @functools.cached_property
@@ -561,6 +609,141 @@ def rayleigh_damping(value) -> Rayleigh:
     raise ParameterTypeError(f"rayleigh={describe(value)}: expected (alpha, beta) or a Rayleigh")
 
 
+def coupling_ratio(eigenvalues, modal_damping, damping_coupling, stiffness_coupling) -> float:
+    """The largest dropped coupling of a modal model (see :attr:`ModalModel.coupling_ratio`).
+
+    Parameters
+    ----------
+    eigenvalues, modal_damping : numpy.ndarray, shape (N,)
+        ``w^2`` and ``2 zeta w`` per mode.
+    damping_coupling, stiffness_coupling : numpy.ndarray, shape (N, N)
+        The off-diagonal damping and stiffness the modal model leaves out.
+
+    Returns
+    -------
+    float
+    """
+    n = eigenvalues.shape[0]
+    if n == 0:
+        return 0.0
+    eps = np.finfo(float).eps
+    c_norm = np.linalg.norm(np.diag(modal_damping) + damping_coupling, 2)
+    y_norm = float(np.max(np.abs(eigenvalues)))
+    d_off = np.where(np.abs(damping_coupling) > COUPLING_FLOOR_FACTOR * n * eps / CLUSTER_RTOL * c_norm,
+                     np.abs(damping_coupling), 0.0)
+    k_off = np.where(np.abs(stiffness_coupling) > COUPLING_FLOOR_FACTOR * n * eps * y_norm,
+                     np.abs(stiffness_coupling), 0.0)
+    d = np.maximum(modal_damping, 0.0)
+    dyn = d * np.sqrt(eigenvalues)  # the resonant dynamic stiffness c_i w_i
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = (np.where(d_off > 0, d_off / np.sqrt(np.outer(d, d)), 0.0)
+                 + np.where(k_off > 0, k_off / np.sqrt(np.outer(dyn, dyn)), 0.0))
+    return float(np.max(ratio))
+
+
+def _clusters(values: np.ndarray, gap: float) -> list[tuple[int, int]]:
+    """``[start, stop)`` runs of at least two ascending *values* with consecutive differences <= *gap*."""
+    runs, start = [], 0
+    for i in range(1, values.shape[0] + 1):
+        if i == values.shape[0] or values[i] - values[i - 1] > gap:
+            if i - start > 1:
+                runs.append((start, i))
+            start = i
+    return runs
+
+
+def _joint_rotation(lam: np.ndarray, c_block: np.ndarray, c_gap: float) -> np.ndarray:
+    """Orthogonal ``Q`` diagonalising the cluster's damping block, then ``diag(lam)`` where C repeats.
+
+    The classic simultaneous diagonalisation of two commuting symmetric matrices:
+    the eigenvectors of ``C_c``, and, inside each (numerically) repeated eigenvalue
+    of ``C_c``, the eigenvectors of ``Q^T diag(lam) Q`` there.  Exact (to round-off)
+    when ``C~`` commutes with ``Y``; otherwise the best it can do is to leave a
+    stiffness coupling at most the cluster's spread of ``lam``.
+    """
+    vals, q = np.linalg.eigh(_symmetric(c_block))
+    y = q.T @ (lam[:, None] * q)
+    for a, b in _clusters(vals, c_gap):
+        _, r = np.linalg.eigh(_symmetric(y[a:b, a:b]))
+        q[:, a:b] = q[:, a:b] @ r
+    return q
+
+
+def _align_clusters(lam, p, s, damping):
+    """Rotate the shapes within each repeated or clustered eigenspace to diagonalise ``S^T C S`` there.
+
+    Clusters: runs of eigenvalues closer than ``CLUSTER_RTOL * ||Y||`` (rigid-body
+    and elastic modes never mix).  In each, the rotation of :func:`_joint_rotation`
+    is kept when it lowers the cluster's :func:`coupling_ratio` (always, for a
+    commuting ``C``); the eigenvalues there become the Rayleigh quotients
+    ``diag(Q^T diag(lam) Q)`` (0 for rigid-body modes), sorted ascending.
+
+    Returns
+    -------
+    lam, p, s, stiffness_coupling, cluster_ratio
+        The aligned eigen-solution, the off-diagonal of ``S^T K S`` left inside
+        rotated clusters, and the largest coupling ratio left inside a cluster.
+    """
+    n = lam.shape[0]
+    stiffness_coupling = np.zeros((n, n))
+    if n < 2 or not np.any(damping):
+        return lam, p, s, stiffness_coupling, 0.0
+    proj = _symmetric(s.T @ damping @ s)
+    c_norm = np.linalg.norm(proj, 2)
+    rigid = lam == 0
+    runs = [(a + start, b + start) for part in (np.flatnonzero(rigid), np.flatnonzero(~rigid)) if part.size
+            for start in (part[0],)
+            for a, b in _clusters(lam[part], CLUSTER_RTOL * float(np.max(lam)))]
+    worst = 0.0
+    lam, p, s = lam.copy(), p.copy(), s.copy()
+    for a, b in runs:
+        lam_c, c_block = lam[a:b], proj[a:b, a:b]
+        before = coupling_ratio(lam_c, np.diag(c_block).copy(), c_block - np.diag(np.diag(c_block)),
+                                np.zeros((b - a, b - a)))
+        q = _joint_rotation(lam_c, c_block, CLUSTER_RTOL * c_norm)
+        y_rot = _symmetric(q.T @ (lam_c[:, None] * q))
+        c_rot = _symmetric(q.T @ c_block @ q)
+        lam_rot = np.zeros(b - a) if lam_c[0] == 0 else np.diag(y_rot).copy()
+        after = coupling_ratio(lam_rot, np.diag(c_rot).copy(), c_rot - np.diag(np.diag(c_rot)),
+                               y_rot - np.diag(np.diag(y_rot)))
+        if after > before:  # C does not commute here and the spread of w^2 matters more than the damping
+            worst = max(worst, before)
+            continue
+        order = np.argsort(lam_rot, kind="stable")
+        q, lam_rot, y_rot = q[:, order], lam_rot[order], y_rot[np.ix_(order, order)]
+        lam[a:b] = lam_rot
+        p[:, a:b] = p[:, a:b] @ q
+        s[:, a:b] = s[:, a:b] @ q
+        if lam_c[0] != 0:
+            stiffness_coupling[a:b, a:b] = y_rot - np.diag(np.diag(y_rot))
+        worst = max(worst, after)
+    _fix_signs(p, s)
+    return lam, p, s, stiffness_coupling, worst
+
+
+def damping_coupling_ratio(system) -> float:
+    """The coupling a modal model of *system* with its projected damping drops.
+
+    The :attr:`ModalModel.coupling_ratio` of ``system.modal()``, without its warning;
+    ``MechanicalSystem.is_proportionally_damped`` is this at most ``PROPORTIONAL_RTOL``.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+
+    Returns
+    -------
+    float
+    """
+    lam, p, _, s, _ = decompose(system.mass[None], system.stiffness[None])
+    lam, _, s, kc, _ = _align_clusters(lam[0], p[0], s[0], system.damping)
+    if not np.any(system.damping):
+        return 0.0
+    proj = _symmetric(s.T @ system.damping @ s)
+    diag = np.diag(proj).copy()
+    return coupling_ratio(lam, diag, proj - np.diag(diag), kc)
+
+
 def modal_analysis(system, zeta=None) -> ModalModel:
     """Modal analysis of *system*; see :meth:`MechanicalSystem.modal`."""
     return batched_modal_analysis([system], [zeta])[0]
@@ -568,6 +751,11 @@ def modal_analysis(system, zeta=None) -> ModalModel:
 
 def batched_modal_analysis(systems, zetas) -> tuple[ModalModel, ...]:
     """Modal analysis of systems of one size in one batched eigen-decomposition.
+
+    For a projected damping (``zeta=None``) the shapes are rotated within each
+    repeated or clustered eigenspace to diagonalise the physical damping there
+    (:data:`CLUSTER_RTOL`); given damping ratios or Rayleigh coefficients apply
+    to the shapes of :func:`decompose`.
 
     Parameters
     ----------
@@ -579,15 +767,33 @@ def batched_modal_analysis(systems, zetas) -> tuple[ModalModel, ...]:
     Returns
     -------
     tuple of ModalModel
+
+    Warns
+    -----
+    CouplingWarning
+        For a projected damping (``zeta=None``) that cannot be diagonalised within
+        a cluster of (numerically) repeated frequencies: the modal model then drops
+        a coupling larger than ``PROPORTIONAL_RTOL`` there.
     """
     mass = np.stack([sysm.mass for sysm in systems])
     stiffness = np.stack([sysm.stiffness for sysm in systems])
     lam, p, m_inv_sqrt, s, tol = decompose(mass, stiffness)
     models = []
     for i, (sysm, zeta) in enumerate(zip(systems, zetas)):
-        li, pi, mi, si = lam[i].copy(), p[i].copy(), m_inv_sqrt[i].copy(), s[i].copy()
+        li, pi, si, kc, inside = lam[i], p[i], s[i], np.zeros((sysm.n_dof, sysm.n_dof)), 0.0
+        if zeta is None:  # the physical damping projected: make it diagonal in each cluster
+            li, pi, si, kc, inside = _align_clusters(li, pi, si, sysm.damping)
+        li, pi, mi, si = li.copy(), pi.copy(), m_inv_sqrt[i].copy(), si.copy()
         damping, source, coupling = _damping(zeta, np.sqrt(li), si, sysm)
-        for arr in (li, pi, mi, si, damping, coupling):
+        if source == "projection" and inside > PROPORTIONAL_RTOL:
+            hz = np.sqrt(li) / (2 * np.pi)
+            warnings.warn(
+                f"{sysm.name}: its damping matrix does not commute with the stiffness within a cluster of "
+                f"(numerically) repeated natural frequencies (f = {np.array2string(hz, precision=6)} Hz): the "
+                f"modal model drops a coupling ratio {inside:.3g} there, so near those modes it is not the "
+                "physical response; simulate the full-state model (the MechanicalSystem itself) or use "
+                "complex_modes()", CouplingWarning, stacklevel=3)
+        for arr in (li, pi, mi, si, damping, coupling, kc):
             arr.setflags(write=False)
-        models.append(ModalModel(sysm, li, pi, mi, damping, source, coupling, si, float(tol[i])))
+        models.append(ModalModel(sysm, li, pi, mi, damping, source, coupling, si, float(tol[i]), kc))
     return tuple(models)
