@@ -25,6 +25,7 @@ from .errors import (  # pure Python: imported at once
     MainGuardError,
     MissingFileError,
     ParameterTypeError,
+    ResolutionWarning,
     SuspensionError,
     SuspensionWarning,
     TimeStepWarning,
@@ -148,6 +149,7 @@ __all__ = [
     "SuspensionWarning",
     "LinearityWarning",
     "CouplingWarning",
+    "ResolutionWarning",
     "to_si",
     "unit_registry",
 ]

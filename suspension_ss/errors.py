@@ -19,6 +19,7 @@ __all__ = [
     "LinearityWarning",
     "TimeStepWarning",
     "CouplingWarning",
+    "ResolutionWarning",
 ]
 
 
@@ -71,6 +72,14 @@ class CouplingWarning(SuspensionWarning):
     rotated to diagonalise the damping; when the damping cannot be diagonalised
     there (it does not commute with the stiffness), the modal model is not the
     physical system's response near those modes.
+    """
+
+
+class ResolutionWarning(SuspensionWarning):
+    """A frequency grid steps over a resonance: its integral and error estimate are not to be trusted.
+
+    :func:`~suspension_ss.analysis.spectral.spectral_response` then reports the
+    error measured against a grid that resolves every resonance.
     """
 
 

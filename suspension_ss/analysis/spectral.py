@@ -23,20 +23,33 @@ over the band.  The frequency responses ``H_ok`` come from
 second-order form, so a :class:`~suspension_ss.ModelStack` of designs is
 evaluated in one vectorised pass.
 
-**Integration rule.** The band is sampled at ``n_points`` frequencies equally spaced in ``x = ln f``
-and ``integral G_o(f) df = integral G_o(e^x) e^x dx`` is summed with the
-composite Simpson rule in ``x`` (:func:`scipy.integrate.simpson`).  Its error
-is ``O(h^4)`` for a smooth integrand; it is estimated by Richardson's rule from
-the same sum on every second point, ``|I_h - I_2h| / 15``, and reported per
-output as :meth:`SpectralResponse.variance_error` and
-:meth:`SpectralResponse.rms_error` (``error(sigma^2) / (2 sigma)``).  The log
-spacing puts the same number of points on every decade, so a resonance of
-damping ratio ``zeta`` at ``f_k`` (half-power width ``~2 zeta`` in ``ln f``)
-gets ``~2 zeta / h`` points.  With the default 4001 points over the ISO 8608
-band at 10 m/s (``h = 1.4e-3``) the Mini-Baja quarter car's RMS values agree
-with a 16 times finer grid to round-off (~1e-14 relative; 401 points give
-~1e-10) and agree with the Lyapunov covariance of the state-space model to
-1e-8 or better (``tests/analysis/test_spectral.py``).
+**Integration rule.** The integrand of a lightly damped model has a peak of half-width
+``b = sigma / omega_d`` (about ``zeta``) in ``x = ln f`` at each damped pole: 0.003 at
+``zeta = 0.003``, narrower than the step of any affordable even grid, which then steps over
+it -- on every sub-grid alike, so that comparing two of them sees nothing (an even grid of
+1001 points reported 0.36 % where the truth was 4.2 % off).  The poles are known from the
+model, so the ``n_points`` frequencies are **graded** (:mod:`suspension_ss.core.quadrature`):
+the image of a uniform grid in ``u`` under the inverse of a mixture of the even spacing in
+``ln f`` (half the points) and one Lorentzian density per resonance with the resonance's own
+half-width (the other half, shared).  ``integral G_o(f) df = integral G_o f X'(u) du`` is
+summed with the composite Simpson rule in ``u``, where near a resonance the integrand is a
+ratio of two Lorentzians of one width, flat: each of ``K`` resonances gets about
+``n_points / (2 pi K)`` points per half-width, whatever its damping, so ``n_points >= 1.1 * 32 pi K
++ 1`` resolves them all (223 for a quarter car's two modes, 445 for a half car's four).
+The error is estimated by Richardson's rule from the same sum on every second point,
+``|I_h - I_2h| / 15``, and reported per output as :meth:`SpectralResponse.variance_error` and
+:meth:`SpectralResponse.rms_error` (``error(sigma^2) / (2 sigma)``).  That estimate holds where
+every resonance is resolved (:data:`RESOLUTION`); where one is not (too few ``n_points`` for
+the number of resonances, or frequencies given as ``f=``), the reported error is the
+difference from a resolved graded grid over the same band, plus that grid's own estimate
+(conservative), and the response warns (:class:`~suspension_ss.errors.ResolutionWarning`)
+when that is above :data:`RESOLUTION_WARN_RTOL` of the rms.  The grid of a
+:class:`~suspension_ss.ModelStack` is graded around the resonances of all its designs, so a
+row agrees with its design alone to the integration error (1e-12 at the default), not bit for bit.
+With the default 4001 points the Mini-Baja quarter car's RMS values agree with the Lyapunov
+covariance of the state-space model to 1e-8 or better (``tests/analysis/test_spectral.py``),
+and at ``zeta = 0.003`` their reported error bounds the true one
+(``tests/analysis/test_spectral_accuracy.py``).
 """
 
 from __future__ import annotations
@@ -49,13 +62,13 @@ from typing import Any
 import warnings
 
 import numpy as np
-import scipy.integrate
 import xarray as xr
 
 from .._checks import boolean, integer, positive
 from .._xarray import DESIGN, FREQUENCY, OUTPUT, ResultMixin, dataset, output_coords, squared_units
 from ..core.form import select_outputs
-from ..errors import InvalidParameterError, ParameterTypeError, describe
+from ..core.quadrature import RESONANCE_SHARE, coarsest_spacing, graded_grid, resonances, simpson_u
+from ..errors import InvalidParameterError, ParameterTypeError, ResolutionWarning, describe
 from ..models.protocol import resolve_model
 from ..roads.base import RoadProfile
 from ..roads.iso8608 import ISO8608Road, iso8608_psd
@@ -63,10 +76,22 @@ from ..solvers.frequency import form_frf, frequency_array
 from ..units import to_si
 from .iso2631 import check_acceleration_unit, comfort_output, weighting_factor
 
-__all__ = ["DEFAULT_POINTS", "SpectralResponse", "spectral_response"]
+__all__ = ["DEFAULT_POINTS", "RESOLUTION", "SpectralResponse", "spectral_response"]
 
-#: Default number of log-spaced frequencies over the road's band (odd, for Simpson's rule).
+#: Default number of frequencies over the road's band (odd, for Simpson's rule).
 DEFAULT_POINTS = 4001
+
+#: A resonance is resolved when no grid step over its half-power band ``ln f_d +- b``
+#: (``b = sigma / omega_d``, ~``zeta``) is wider than ``b / RESOLUTION`` (16 points across the
+#: band): Simpson's rule on a Lorentzian ``1 / (1 + (x / b)^2)`` with ``h = b / 8`` is then in its
+#: ``h^4`` regime (the next term of its error expansion is ``(h / b)^2 ~ 1.6 %`` of the first),
+#: so Richardson's estimate holds.  A coarser grid makes :func:`spectral_response` warn
+#: (:class:`~suspension_ss.errors.ResolutionWarning`) and measure its error against a resolved one.
+RESOLUTION = 8
+
+#: An unresolved grid warns when the rms error it is then measured to have exceeds this (relative):
+#: fewer than four correct digits.  Below it the (conservative) reported error says enough.
+RESOLUTION_WARN_RTOL = 1e-4
 
 #: Least number of frequencies for the Simpson sum and its half-point error estimate.
 MIN_POINTS = 5
@@ -93,9 +118,9 @@ class SpectralResponse(ResultMixin):
     Attributes
     ----------
     f : numpy.ndarray, shape (n_f,)
-        Temporal frequencies (Hz), increasing, log-spaced over the road's band
-        unless given as ``f=`` (formerly ``frequency``, still readable with a
-        FutureWarning).
+        Temporal frequencies (Hz), increasing, graded over the road's band around
+        the model's resonances (see the module notes) unless given as ``f=``
+        (formerly ``frequency``, still readable with a FutureWarning).
     road_psd : numpy.ndarray, shape (n_f,)
         The road input's one-sided PSD ``G_y(f) = G_d(f/v)/v`` (m^2/Hz).
     density : numpy.ndarray, shape (n_outputs, n_f) or (n_designs, n_outputs, n_f)
@@ -103,7 +128,8 @@ class SpectralResponse(ResultMixin):
     variance : numpy.ndarray, shape (n_outputs,) or (n_designs, n_outputs)
         Mean squares ``integral G_o df`` over the band (Simpson's rule in ``ln f``).
     variance_errors : numpy.ndarray
-        Estimated absolute error of :attr:`variance`, ``|I_h - I_2h| / 15``.
+        Estimated absolute error of :attr:`variance`: ``|I_h - I_2h| / 15`` where every
+        resonance is resolved, else the difference from a resolved grid (see the module notes).
     output_names : tuple of str
         Names of the outputs, in the order of the output axis.
     output_units : tuple of str
@@ -123,6 +149,10 @@ class SpectralResponse(ResultMixin):
         Number of designs of a stack; ``None`` for a single model.
     model : Model or None
         The model (its ``system`` declares the signal roles), or ``None``.
+    jacobian : numpy.ndarray or None
+        ``dx/du`` of the graded grid (``x = ln f``) at each frequency, the weights of
+        Simpson's rule in ``u``; ``None`` for frequencies given as ``f=`` (Simpson's rule
+        in ``ln f`` on them).
     """
 
     f: np.ndarray = field(repr=False)
@@ -138,6 +168,7 @@ class SpectralResponse(ResultMixin):
     delays: Mapping
     n_designs: int | None = None
     model: Any = field(default=None, repr=False)
+    jacobian: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def frequency(self) -> np.ndarray:
@@ -305,7 +336,7 @@ class SpectralResponse(ResultMixin):
         check_acceleration_unit(output, self.output_units[i], weighting)
         g = self.density[..., i, :]
         w2 = weighting_factor(weighting, self.f, band_limiting=band_limiting) ** 2
-        var, _ = _integrate(g * w2, self.f)
+        var, _ = _integrate(g * w2, self.f, self.jacobian)
         return self._value(np.sqrt(var))
 
 
@@ -337,9 +368,10 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
         mean square then covers ``f[0] .. f[-1]`` only (Simpson's rule in ``ln f``
         on the given points).
     n_points : int, optional
-        Number of log-spaced frequencies over the band (default 4001); an even
-        number is raised by one (Simpson's rule wants an odd count).  Not with
-        *f*, which fixes the frequencies itself.
+        Number of frequencies over the band (default 4001), graded around the
+        model's resonances (see the module notes): 223 resolve a quarter car's two
+        modes at any damping; an even number is raised by one (Simpson's rule wants
+        an odd count).  Not with *f*, which fixes the frequencies itself.
     spatial_band : (float, float), optional
         Spatial band ``(n_min, n_max)`` in cycles/m, ``0 < n_min < n_max``;
         required for a callable road, and overrides an ISO8608Road's own limits.
@@ -406,12 +438,14 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
     if f is not None and n_points is not None:
         raise InvalidParameterError(
             f"f and n_points={describe(n_points)} were both given: f fixes the frequencies itself; "
-            "pass one of them (drop n_points=, or drop f= for a log-spaced grid over the band)"
+            "pass one of them (drop n_points=, or drop f= for a graded grid over the band)"
         )
-    hz = _frequencies(f, DEFAULT_POINTS if n_points is None else n_points, v * n_lo, v * n_hi)
     batch = model.batch
     stacked = not batch.single
     n_designs = batch.n_designs if stacked else None
+    form = batch.form
+    poles = _poles(form, n_designs)
+    hz, jacobian = _frequencies(f, DEFAULT_POINTS if n_points is None else n_points, v * n_lo, v * n_hi, poles)
     if stacked and delays is None and wheelbase is None and len(system.road_names) > 1 \
             and getattr(system, "road_offsets", None):
         # each design meets the road at its own offsets (half cars of different wheelbases)
@@ -420,55 +454,147 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
     names = list(model.output_names)
     index = _output_index(outputs, names, system.name)
     out = select_outputs(batch.output_matrices, index)
-    _refuse_undamped(batch.form, out, len(system.road_names), hz[0], hz[-1], system.name, n_designs)
+    _refuse_undamped(form, out, len(system.road_names), hz[0], hz[-1], system.name, n_designs, poles)
 
-    g_road = _road_density(psd_fn, road, hz, v)
     road_names = system.road_names
     tau = np.stack([np.broadcast_to(np.asarray(offsets[r], float), (n_designs or 1,)) for r in road_names],
                    axis=-1) / v  # (D, R)
-    density = np.empty((n_designs or 1, len(index), hz.size))
-    form = batch.form
-    for start in range(0, hz.size, _BLOCK):
-        sl = slice(start, start + _BLOCK)
-        w = 2 * np.pi * hz[sl]
-        h = form_frf(form, out, w)[..., :len(road_names), :]  # (D, O, R, W)
-        phase = np.exp(-1j * w[None, None, :] * tau[:, :, None])  # (D, R, W)
-        hc = np.einsum("dorw,drw->dow", h, phase)
-        density[..., sl] = (hc.real**2 + hc.imag**2) * g_road[sl]
+
+    def densities(freq):
+        g = _road_density(psd_fn, road, freq, v)
+        return g, _density(form, out, len(road_names), tau, g, freq, n_designs)
+
+    g_road, density = densities(hz)
     bad = ~np.all(np.isfinite(density), axis=(0, 1))
     if np.any(bad):
         raise InvalidParameterError(
             f"the response of {system.name!r} is unbounded at f={hz[bad][0]:g} Hz inside the road's band "
             f"{hz[0]:g}..{hz[-1]:g} Hz (an undamped resonance or a rigid-body mode): add damping"
         )
-    variance, error = _integrate(density, hz)
+    variance, error = _integrate(density, hz, jacobian)
+    coarse = _unresolved(hz, poles)
+    if coarse is not None:
+        # a resonance falls between the points: Richardson's estimate cannot see it; measure the
+        # error against a graded grid that resolves every resonance over the same band
+        f_ref, jac_ref = _reference_grid(hz[0], hz[-1], poles)
+        var_ref, err_ref = _integrate(densities(f_ref)[1], f_ref, jac_ref)
+        error = np.maximum(error, np.abs(variance - var_ref) + err_ref)
+        if _largest_relative(variance, error) > RESOLUTION_WARN_RTOL:
+            given = f"the {hz.size} frequencies given as f=" if f is not None else f"n_points={hz.size}"
+            warnings.warn(
+                f"{given} do not resolve the resonance at {coarse[0]:.4g} Hz (half-power half-width "
+                f"{coarse[1]:.3g} in ln f, a grid step {coarse[2]:.3g} times it; at most 1/{RESOLUTION} resolves "
+                f"it): the rms is off by up to {_largest_relative(variance, error):.3g} (relative), measured "
+                f"against a resolved grid of {f_ref.size} points and reported by rms_error(); "
+                + ("drop f= for the graded grid" if f is not None
+                   else f"use n_points >= {_resolving_points(poles, hz[0], hz[-1])}"),
+                ResolutionWarning, stacklevel=2)
     if not stacked:
         density, variance, error = density[0], variance[0], error[0]
-    for arr in (hz, g_road, density, variance, error):
+    for arr in (hz, g_road, density, variance, error) + (() if jacobian is None else (jacobian,)):
         arr.setflags(write=False)
     return SpectralResponse(
         f=hz, road_psd=g_road, density=density, variance=variance, variance_errors=error,
         output_names=tuple(names[i] for i in index), output_units=tuple(out.units), speed=v, road=road,
         spatial_band=(n_lo, n_hi), delays=MappingProxyType(dict(offsets)), n_designs=n_designs, model=model,
+        jacobian=jacobian,
     )
 
 
 # ------------------------------------------------------------------ helpers
 
 
-def _integrate(g: np.ndarray, hz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Simpson's rule in ``x = ln f`` along the last axis, and ``|I_h - I_2h| / 15``."""
+def _integrate(g: np.ndarray, hz: np.ndarray, jacobian=None) -> tuple[np.ndarray, np.ndarray]:
+    """``integral g df`` along the last axis (Simpson's rule in ``u`` on a graded grid, else in ``ln f``)
+    and Richardson's estimate ``|I_h - I_2h| / 15``."""
+    return simpson_u(g * hz, jacobian, np.log(hz))
+
+
+def _density(form, out, n_road: int, tau: np.ndarray, g_road: np.ndarray, hz: np.ndarray, n_designs):
+    """``G_o(f) = |sum_k H_ok e^{-j w tau_k}|^2 G_y(f)``, shape (D, O, n_f), in blocks of frequencies."""
+    density = np.empty((n_designs or 1, out.position.shape[-2], hz.size))
+    for start in range(0, hz.size, _BLOCK):
+        sl = slice(start, start + _BLOCK)
+        w = 2 * np.pi * hz[sl]
+        h = form_frf(form, out, w)[..., :n_road, :]  # (D, O, R, W)
+        phase = np.exp(-1j * w[None, None, :] * tau[:, :, None])  # (D, R, W)
+        hc = np.einsum("dorw,drw->dow", h, phase)
+        density[..., sl] = (hc.real**2 + hc.imag**2) * g_road[sl]
+    return density
+
+
+def _state_matrices(form, n_road: int, n_designs):
+    """``A = [[0, I], [-K_z, -C_z]]`` and the road's ``B`` of each design, shapes (D, 2n, 2n), (D, 2n, R)."""
+    k = np.asarray(form.stiffness, float)
+    c = np.asarray(form.damping, float)
+    n = k.shape[-1]
+    designs = n_designs or 1
+    k, c = np.broadcast_to(k, (designs, n, n)), np.broadcast_to(c, (designs, n, n))
+    gk = np.broadcast_to(np.asarray(form.road_gain, float)[..., :n_road], (designs, n, n_road))
+    gc = np.broadcast_to(np.asarray(form.road_rate_gain, float)[..., :n_road], (designs, n, n_road))
+    eye, zero = np.broadcast_to(np.eye(n), (designs, n, n)), np.zeros((designs, n, n))
+    a = np.concatenate([np.concatenate([zero, eye], axis=-1), np.concatenate([-k, -c], axis=-1)], axis=-2)
+    b = np.concatenate([gc, gk - c @ gc], axis=-2)
+    return a, b
+
+
+def _poles(form, n_designs) -> np.ndarray:
+    """The eigenvalues of each design's state matrix (rad/s), shape (D, 2n)."""
+    a, _ = _state_matrices(form, 0, n_designs)
+    return np.linalg.eigvals(a)
+
+
+def _frequency_grid(f_lo: float, f_hi: float, n: int, poles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """*n* frequencies graded around the resonances of *poles* (:mod:`~suspension_ss.core.quadrature`)."""
+    x0, x1 = np.log(f_lo), np.log(f_hi)
+    grid = graded_grid(x0, x1, *resonances(poles, x0, x1), n)
+    hz = np.exp(grid.x)
+    hz[0], hz[-1] = f_lo, f_hi
+    return hz, grid.jacobian
+
+
+def _resolving_points(poles: np.ndarray, f_lo: float, f_hi: float) -> int:
+    """The least odd ``n_points`` whose graded grid resolves every resonance of *poles* (:data:`RESOLUTION`).
+
+    Resonance ``k`` of ``K`` gets the Lorentzian density ``(share / K) / (pi b (1 + z^2))`` (``z`` in
+    half-widths ``b``), half its peak at the edges ``z = +-1`` of its half-power band, where the step
+    is therefore ``2 pi b K / (share (n - 1))``: at most ``b / RESOLUTION`` for
+    ``n - 1 >= 2 pi RESOLUTION K / share``; 10 % more covers the truncation of a Lorentzian at a band edge.
+    """
+    x0, x1 = np.log(f_lo), np.log(f_hi)
+    k = resonances(poles, x0, x1)[0].size
+    n = int(np.ceil(1.1 * 2 * np.pi * RESOLUTION * k / RESONANCE_SHARE)) + 1
+    return max(n + 1 - n % 2, MIN_POINTS)
+
+
+def _reference_grid(f_lo: float, f_hi: float, poles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A graded grid resolving every resonance twice over (steps ``b / (2 RESOLUTION)``), at least the default."""
+    n = max(DEFAULT_POINTS, 2 * _resolving_points(poles, f_lo, f_hi) - 1)
+    return _frequency_grid(f_lo, f_hi, n, poles)
+
+
+def _unresolved(hz: np.ndarray, poles: np.ndarray):
+    """``(f_d, b, step / b)`` of the worst resonance the grid does not resolve, or None."""
     x = np.log(hz)
-    y = g * hz
-    fine = scipy.integrate.simpson(y, x=x, axis=-1)
-    keep = np.arange(0, hz.size, 2)
-    if keep[-1] != hz.size - 1:
-        keep = np.append(keep, hz.size - 1)
-    coarse = scipy.integrate.simpson(y[..., keep], x=x[keep], axis=-1)
-    return fine, np.abs(fine - coarse) / 15.0
+    centres, widths = resonances(poles, x[0], x[-1], merge=False)
+    if centres.size == 0:
+        return None
+    ratio = coarsest_spacing(x, centres, widths)
+    worst = int(np.argmax(ratio))
+    if ratio[worst] <= 1.0 / RESOLUTION:
+        return None
+    return float(np.exp(centres[worst])), float(widths[worst]), float(ratio[worst])
 
 
-def _refuse_undamped(form, out, n_road: int, f_lo: float, f_hi: float, system_name: str, n_designs) -> None:
+def _largest_relative(variance: np.ndarray, error: np.ndarray) -> float:
+    """The largest ``rms_error / rms`` (``error(sigma^2) / (2 sigma^2)``) over outputs and designs."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.where(variance > 0, error / (2 * variance), 0.0)
+    return float(np.max(rel)) if rel.size else 0.0
+
+
+def _refuse_undamped(form, out, n_road: int, f_lo: float, f_hi: float, system_name: str, n_designs,
+                     poles=None) -> None:
     """Raise for an undamped mode inside ``f_lo..f_hi`` that the road excites and an output sees.
 
     Sampling cannot find such a resonance: the grid almost never hits ``f_n``
@@ -481,20 +607,13 @@ def _refuse_undamped(form, out, n_road: int, f_lo: float, f_hi: float, system_na
     ``rank [A - lambda I; C] = 2n`` (the Popov-Belevitch-Hautus tests); a mode the
     road input leaves alone (zero modal road gain) is bounded and accepted.
     """
-    k = np.asarray(form.stiffness, float)
-    c = np.asarray(form.damping, float)
+    a, b = _state_matrices(form, n_road, n_designs)
+    k = np.broadcast_to(np.asarray(form.stiffness, float), a.shape[:1] + (a.shape[-1] // 2,) * 2)
     n = k.shape[-1]
-    gk = np.asarray(form.road_gain, float)[..., :n_road]
-    gc = np.asarray(form.road_rate_gain, float)[..., :n_road]
     designs = n_designs or 1
-    k, c = np.broadcast_to(k, (designs, n, n)), np.broadcast_to(c, (designs, n, n))
-    gk, gc = np.broadcast_to(gk, (designs, n, n_road)), np.broadcast_to(gc, (designs, n, n_road))
     obs = np.concatenate([np.asarray(out.position, float), np.asarray(out.velocity, float)], axis=-1)
     obs = np.broadcast_to(obs, (designs,) + obs.shape[-2:])
-    eye, zero = np.broadcast_to(np.eye(n), (designs, n, n)), np.zeros((designs, n, n))
-    a = np.concatenate([np.concatenate([zero, eye], axis=-1), np.concatenate([-k, -c], axis=-1)], axis=-2)
-    b = np.concatenate([gc, gk - c @ gc], axis=-2)
-    lam = np.linalg.eigvals(a)  # (D, 2n)
+    lam = np.linalg.eigvals(a) if poles is None else poles  # (D, 2n)
     f_n = np.abs(lam.imag) / (2 * np.pi)
     suspect = (np.abs(lam.real) <= UNDAMPED_RTOL * np.abs(lam)) & (f_n >= f_lo * (1 - 1e-12)) \
         & (f_n <= f_hi * (1 + 1e-12)) & (lam.imag > 0)
@@ -603,8 +722,8 @@ def _road_density(psd_fn, road, hz: np.ndarray, v: float) -> np.ndarray:
     return g / v
 
 
-def _frequencies(f, n_points, f_lo: float, f_hi: float) -> np.ndarray:
-    """The integration grid: log-spaced over the band, or the given *f* checked against it."""
+def _frequencies(f, n_points, f_lo: float, f_hi: float, poles) -> tuple[np.ndarray, np.ndarray | None]:
+    """The integration grid and its Jacobian: graded over the band, or the given *f* checked (no Jacobian)."""
     if f is None:
         integer(n_points, "n_points", example=f" (e.g. {DEFAULT_POINTS})")
         if n_points < MIN_POINTS:
@@ -612,10 +731,7 @@ def _frequencies(f, n_points, f_lo: float, f_hi: float) -> np.ndarray:
                 f"n_points={n_points}: Simpson's rule and its error estimate need at least {MIN_POINTS} "
                 f"frequencies; use the default {DEFAULT_POINTS}"
             )
-        n = int(n_points) + (1 - int(n_points) % 2)
-        hz = np.geomspace(f_lo, f_hi, n)
-        hz[0], hz[-1] = f_lo, f_hi
-        return hz
+        return _frequency_grid(f_lo, f_hi, int(n_points) + (1 - int(n_points) % 2), poles)
     hz = np.array(frequency_array(f, "f", "Hz", positive=True), dtype=float)
     if hz.size < MIN_POINTS:
         raise InvalidParameterError(
@@ -629,7 +745,7 @@ def _frequencies(f, n_points, f_lo: float, f_hi: float) -> np.ndarray:
             f"f spans {hz[0]:g}..{hz[-1]:g} Hz but the road has power only in v*band = {f_lo:g}..{f_hi:g} Hz; "
             "keep f inside it (or widen spatial_band=)"
         )
-    return hz
+    return hz, None
 
 
 def _offsets(system, delays, wheelbase, n_designs) -> dict:

@@ -342,9 +342,14 @@ def test_stack_of_half_cars_with_a_wheelbase_per_design():
                             delays={"road_front": 0.0, "road_rear": bases}, outputs=["heave", "pitch"])
     assert res.n_designs == 2 and res.density.shape == (2, 2, spectral.DEFAULT_POINTS)
     for k, car in enumerate(cars):
+        # the stack's grid is graded around both designs' resonances: the same PSD on the same
+        # frequencies, and the same rms to the two integrations' reported errors (issue 17, class 5)
         one = spectral_response(car.modal(), road, speed=V, wheelbase=car.wheelbase, outputs=["heave", "pitch"])
-        np.testing.assert_allclose(res.density[k], one.density, rtol=1e-10)
-        assert res.rms("pitch")[k] == pytest.approx(one.rms("pitch"), rel=1e-12)
+        on_grid = spectral_response(car.modal(), road, speed=V, wheelbase=car.wheelbase, outputs=["heave", "pitch"],
+                                    f=res.f)
+        np.testing.assert_allclose(res.density[k], on_grid.density, rtol=1e-10)
+        budget = res.rms_error("pitch")[k] + one.rms_error("pitch") + 1e-12 * one.rms("pitch")
+        assert abs(res.rms("pitch")[k] - one.rms("pitch")) <= budget
     # full-state half car: the system's own dampers, the same machinery
     full = spectral_response(cars[0].system(), road, speed=V, wheelbase=cars[0].wheelbase)
     assert np.isfinite(full.rms("heave")) and full.rms("heave") > 0

@@ -1,0 +1,180 @@
+"""Quadrature of resonant spectra: a frequency grid graded around the known poles (private).
+
+A lightly damped mode puts a peak of half-width ``b = sigma / omega_d`` (in ``x = ln f``;
+``sigma = zeta omega_n``) into ``|H|^2``: at ``zeta = 0.003`` that is 0.003 in ``ln f``, so a
+grid even in ``ln f`` needs ~100 points per decade per ... point of accuracy, and a grid that
+steps over the peak misses its power on every sub-grid alike (Richardson's estimate then
+sees nothing).  The poles are known from the model, so the points are placed where the
+integrand needs them instead.
+
+The grid is the image of a uniform grid in ``u in [0, 1]`` under ``x = X(u)``, the inverse of
+the distribution function
+
+.. math::
+
+    F(x) = w_0 \\frac{x - x_0}{x_1 - x_0}
+         + \\sum_k w_k \\frac{\\arctan((x - x_k)/b_k) - \\arctan((x_0 - x_k)/b_k)}
+                         {\\arctan((x_1 - x_k)/b_k) - \\arctan((x_0 - x_k)/b_k)},
+
+a mixture of the even spacing in ``ln f`` (weight ``w_0``) and one Cauchy (Lorentzian)
+density per resonance ``k`` at ``x_k = ln f_k`` with its own half-width ``b_k``, each
+truncated to the band.  Then ``integral y dx = integral y(X(u)) X'(u) du`` with
+``X'(u) = 1 / F'(X(u))``, and near a resonance ``y / F'`` is a ratio of two Lorentzians of the
+same width: flat, so the composite Simpson rule in ``u`` converges at its ``O(h^4)`` rate and
+Richardson's estimate ``|I_h - I_2h| / 15`` is valid, with ``n w_k / pi`` points per half-width
+``b_k`` (the substitution ``x - x_k = b_k tan(theta)``, blended with the even grid).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.integrate
+
+__all__ = ["GradedGrid", "graded_grid", "resonances", "simpson_u", "coarsest_spacing"]
+
+#: Share of the points given to the resonances (split evenly between them); the rest are even in ``ln f``.
+RESONANCE_SHARE = 0.5
+
+#: A pole refines the grid only if its half-width ``b = sigma / omega_d`` (in ``ln f``) is below this:
+#: ``b = 1`` is ``zeta = 0.71``, a peak wider than an e-fold of frequency, smooth for any even grid.
+MAX_REFINED_WIDTH = 1.0
+
+#: Poles further than this many half-widths outside the band do not refine it (their Lorentzian
+#: there is below ``1 / (1 + 30^2)`` of its peak: the even grid resolves it).
+REACH = 30.0
+
+#: Bisection steps inverting ``F``: ``2^-60`` of the band, below the round-off of ``x`` itself.
+_BISECTIONS = 60
+
+
+class GradedGrid:
+    """Points ``x_i = X(u_i)`` (``u_i`` uniform on [0, 1]) and the Jacobian ``X'(u_i)``."""
+
+    def __init__(self, x: np.ndarray, jacobian: np.ndarray):
+        self.x = x
+        self.jacobian = jacobian
+
+
+def resonances(poles: np.ndarray, x0: float, x1: float, *, merge: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """Centres ``x_k = ln(omega_d / 2 pi)`` and half-widths ``b_k = sigma / omega_d`` of the poles that matter.
+
+    Parameters
+    ----------
+    poles : numpy.ndarray
+        Eigenvalues of the state matrix (rad/s), any shape.
+    x0, x1 : float
+        The band in ``ln f`` (f in Hz).
+    merge : bool
+        Merge like resonances (for placing points; every pole is kept for checking them).
+
+    Returns
+    -------
+    centres, widths : numpy.ndarray
+        One entry per oscillatory, damped pole (``Im > 0``, ``Re < 0``) with ``b < MAX_REFINED_WIDTH``
+        within ``REACH`` half-widths of the band, sorted by centre; with *merge*, two whose centres
+        are within the smaller half-width of each other and whose widths are within a factor 2 count
+        once (the narrower width kept: the poles of many designs of a stack near one frequency).
+    """
+    lam = np.asarray(poles, complex).ravel()
+    lam = lam[(lam.imag > 0) & (lam.real < 0)]
+    if lam.size == 0:
+        return np.zeros(0), np.zeros(0)
+    b = -lam.real / lam.imag
+    x = np.log(lam.imag / (2 * np.pi))
+    keep = (b < MAX_REFINED_WIDTH) & (x > x0 - REACH * b) & (x < x1 + REACH * b)
+    order = np.argsort(x[keep], kind="stable")
+    x, b = x[keep][order], b[keep][order]
+    if not merge:
+        return x, b
+    centres, widths = [], []
+    for xi, bi in zip(x, b):
+        like = [j for j in range(len(centres))
+                if abs(xi - centres[j]) <= min(widths[j], bi) and 0.5 <= bi / widths[j] <= 2.0]
+        if like:
+            widths[like[0]] = min(widths[like[0]], bi)
+        else:
+            centres.append(xi)
+            widths.append(bi)
+    return np.array(centres), np.array(widths)
+
+
+def graded_grid(x0: float, x1: float, centres: np.ndarray, widths: np.ndarray, n: int) -> GradedGrid:
+    """The ``n`` points of ``X(u)`` (see the module notes) and its Jacobian.
+
+    Parameters
+    ----------
+    x0, x1 : float
+        The band in ``ln f``, ``x0 < x1``.
+    centres, widths : numpy.ndarray
+        Resonances from :func:`resonances`.
+    n : int
+        Number of points (odd for Simpson's rule).
+
+    Returns
+    -------
+    GradedGrid
+        ``x[0] = x0``, ``x[-1] = x1`` exactly, strictly increasing.
+    """
+    k = centres.size
+    w0 = 1.0 - RESONANCE_SHARE if k else 1.0
+    wk = RESONANCE_SHARE / k if k else 0.0
+    lo = np.arctan((x0 - centres) / widths)
+    span = np.arctan((x1 - centres) / widths) - lo
+
+    def cdf(x):
+        part = (np.arctan((x[..., None] - centres) / widths) - lo) / span
+        return w0 * (x - x0) / (x1 - x0) + wk * np.sum(part, axis=-1)
+
+    def density(x):
+        z = (x[..., None] - centres) / widths
+        return w0 / (x1 - x0) + wk * np.sum(1.0 / (widths * span * (1.0 + z**2)), axis=-1)
+
+    u = np.linspace(0.0, 1.0, n)
+    a, b = np.full(n, x0), np.full(n, x1)
+    for _ in range(_BISECTIONS):  # F is strictly increasing: bisection converges for every point
+        mid = 0.5 * (a + b)
+        below = cdf(mid) < u
+        a, b = np.where(below, mid, a), np.where(below, b, mid)
+    x = 0.5 * (a + b)
+    x[0], x[-1] = x0, x1
+    return GradedGrid(x, 1.0 / density(x))
+
+
+def simpson_u(y: np.ndarray, jacobian: np.ndarray | None, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``integral y dx`` along the last axis, and Richardson's estimate ``|I_h - I_2h| / 15``.
+
+    With a *jacobian* (a graded grid) Simpson's rule runs in the uniform ``u``, on
+    ``y X'(u)``; without, on the given points in ``x``.
+    """
+    if jacobian is not None:
+        yu = y * jacobian
+        du = 1.0 / (x.size - 1)
+        fine = scipy.integrate.simpson(yu, dx=du, axis=-1)
+        keep = np.arange(0, x.size, 2)
+        coarse = scipy.integrate.simpson(yu[..., keep], dx=2 * du, axis=-1) if x.size % 2 else None
+        if coarse is None:  # an even count: the every-second-point grid does not end on x1
+            keep = np.append(keep, x.size - 1)
+            coarse = scipy.integrate.simpson(yu[..., keep], x=np.linspace(0, 1, x.size)[keep], axis=-1)
+        return fine, np.abs(fine - coarse) / 15.0
+    fine = scipy.integrate.simpson(y, x=x, axis=-1)
+    keep = np.arange(0, x.size, 2)
+    if keep[-1] != x.size - 1:
+        keep = np.append(keep, x.size - 1)
+    coarse = scipy.integrate.simpson(y[..., keep], x=x[keep], axis=-1)
+    return fine, np.abs(fine - coarse) / 15.0
+
+
+def coarsest_spacing(x: np.ndarray, centres: np.ndarray, widths: np.ndarray) -> np.ndarray:
+    """Per resonance, the widest grid step over its half-power band ``x_k +- b_k``, over ``b_k``.
+
+    A resonance whose half-power band lies outside ``x[0] .. x[-1]`` gets 0 (nothing to resolve).
+    """
+    out = np.zeros(centres.size)
+    for i, (xc, b) in enumerate(zip(centres, widths)):
+        lo, hi = max(xc - b, x[0]), min(xc + b, x[-1])
+        if lo >= hi:
+            continue
+        first = max(int(np.searchsorted(x, lo, side="right")) - 1, 0)
+        last = min(int(np.searchsorted(x, hi, side="left")), x.size - 1)
+        out[i] = float(np.max(np.diff(x[first:last + 1]))) / b if last > first else np.inf
+    return out
