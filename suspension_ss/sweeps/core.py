@@ -25,7 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .._checks import boolean, seed as _seed
+from .._checks import boolean, integer, seed as _seed
+from ..analysis.spectral import DEFAULT_POINTS, MIN_POINTS
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionError, describe
 from ..roads import RoadProfile, as_profile
 from ..solvers import time_grid
@@ -248,7 +249,7 @@ def check_seed(seed, name: str = "seed"):
     return _seed(seed, name)
 
 
-def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
+def make_job(builder, roads, speed, t, method: str, metrics, n_points=None) -> Job:
     """The shared inputs of a run: time grid validated, road profiles evaluated once.
 
     Parameters
@@ -265,11 +266,20 @@ def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
         The evaluation method.
     metrics : tuple of Metric
         The metrics.
+    n_points : int, optional
+        Frequencies of the spectral response (``domain="spectral"`` only).
 
     Returns
     -------
     Job
     """
+    if n_points is not None:
+        if method != "spectral":
+            raise InvalidParameterError(
+                f"n_points={describe(n_points)} is the number of frequencies of domain='spectral'; "
+                f"domain={method!r} simulates on t: drop n_points= (or use domain='spectral')"
+            )
+        n_points = integer(n_points, "n_points", minimum=MIN_POINTS, example=f", e.g. {DEFAULT_POINTS}")
     if method == "time":
         if t is None:
             raise InvalidParameterError(
@@ -281,7 +291,7 @@ def make_job(builder, roads, speed, t, method: str, metrics) -> Job:
     else:
         t = None
         roads = tuple(roads)
-    return Job(builder, roads, speed, t, method, tuple(metrics), needed_outputs(metrics))
+    return Job(builder, roads, speed, t, method, tuple(metrics), needed_outputs(metrics), n_points)
 
 
 def format_params(params) -> str:
@@ -474,7 +484,8 @@ def run_attrs(road, speed, method: str, job: Job, builder, batch_size: int) -> d
     -------
     dict
         ``road`` (its repr), ``speed`` (m/s, or the repr of a speed profile), ``speed_units``,
-        ``domain``, ``t`` (the time grid, s; ``domain="time"`` only), ``builder`` and ``batch_size``.
+        ``domain``, ``t`` (the time grid, s; ``domain="time"`` only), ``n_points`` (``domain="spectral"``
+        only), ``builder`` and ``batch_size``.
     """
     if callable(speed) and not isinstance(speed, str):
         speed_attr = repr(speed)
@@ -485,6 +496,8 @@ def run_attrs(road, speed, method: str, job: Job, builder, batch_size: int) -> d
     if job.t is not None:
         attrs["t"] = job.t
         attrs["t_units"] = "s"
+    if job.method == "spectral":
+        attrs["n_points"] = job.n_points if job.n_points is not None else DEFAULT_POINTS
     return attrs
 
 
@@ -540,7 +553,8 @@ def _warn_unbuildable(builder, designs) -> None:
 
 
 def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=None, executor=None,
-          progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE, method: str | None = None) -> xr.Dataset:
+          progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE, method: str | None = None,
+          n_points: int | None = None) -> xr.Dataset:
     """Evaluate every design of a parameter grid, in stacks, and collect the metrics.
 
     Parameters
@@ -592,6 +606,13 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     method : str, optional
         Deprecated name of *domain* (a FutureWarning): ``method`` names a solver
         of :func:`~suspension_ss.simulate` everywhere else.
+    n_points : int, optional
+        ``domain="spectral"`` only: the number of frequencies of each batch's
+        :func:`~suspension_ss.analysis.spectral.spectral_response` (default its
+        4001), graded around the resonances of the batch's designs; a batch of
+        many designs with distinct resonances needs more (a
+        :class:`~suspension_ss.errors.ResolutionWarning` says how many).  The
+        attribute ``n_points`` of the result records it.
 
     Returns
     -------
@@ -611,11 +632,11 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     InvalidParameterError
         For an empty grid or axis, a parameter the builder does not take, an
         unknown metric, a metric needing an output the model lacks or a time
-        history with ``domain="spectral"``, a bad time grid, speed or road, or
-        a *batch_size* below 1.
+        history with ``domain="spectral"``, a bad time grid, speed or road,
+        a *batch_size* below 1, or *n_points* below 5 or with ``domain="time"``.
     ParameterTypeError
         For a builder that is not callable or returns no model, a grid or metric
-        of the wrong type, *progress* not a bool, *batch_size* not an int, or
+        of the wrong type, *progress* not a bool, *batch_size* or *n_points* not an int, or
         (with ``executor="processes"``) a builder that cannot be pickled.
     MainGuardError
         For worker processes started by spawn (``executor="dask"``; ``"processes"``
@@ -659,7 +680,7 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     resolved = resolve_metrics(metrics, method)
     _check_names(axes, resolved)
     designs = grid_designs(axes)
-    job = make_job(builder, [road], speed, t, method, resolved)
+    job = make_job(builder, [road], speed, t, method, resolved, n_points)
     locations = probe(job, designs[0])
     _warn_unbuildable(builder, designs)
     attrs = run_attrs(road, speed, method, job, builder, batch_size)

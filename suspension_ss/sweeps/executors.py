@@ -118,6 +118,8 @@ class Job:
         The metrics.
     outputs : list of str or None
         The outputs to compute (``None``: all).
+    n_points : int or None
+        Frequencies of the spectral response (``domain="spectral"``; ``None``: its default).
     """
 
     builder: object
@@ -127,6 +129,7 @@ class Job:
     method: str
     metrics: tuple
     outputs: list | None
+    n_points: int | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -352,7 +355,7 @@ def _run_batch(job: Job, batch: Batch) -> BatchResult:
         if job.method == "time":
             response = simulate(stack, road, speed=job.speed, t=job.t, outputs=outputs, return_states=False)
         else:
-            response = spectral_response(stack, road, speed=job.speed, outputs=outputs)
+            response = spectral_response(stack, road, speed=job.speed, outputs=outputs, n_points=job.n_points)
     except Exception as err:  # noqa: BLE001
         return _fail("evaluate", batch, err)
     n = len(models)
