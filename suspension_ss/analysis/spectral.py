@@ -36,13 +36,15 @@ summed with the composite Simpson rule in ``u``, where near a resonance the inte
 ratio of two Lorentzians of one width, flat: each of ``K`` resonances gets about
 ``n_points / (2 pi K)`` points per half-width, whatever its damping, so ``n_points >= 1.1 * 32 pi K
 + 1`` resolves them all (223 for a quarter car's two modes, 445 for a half car's four).
-The error is estimated by Richardson's rule from the same sum on every second point,
-``|I_h - I_2h| / 15``, and reported per output as :meth:`SpectralResponse.variance_error` and
-:meth:`SpectralResponse.rms_error` (``error(sigma^2) / (2 sigma)``).  That estimate holds where
-every resonance is resolved (:data:`RESOLUTION`); where one is not (too few ``n_points`` for
+The error is estimated from the same sum on every second point, ``|I_h - I_2h|`` (without
+Richardson's ``1/15``: it bounds the error whenever halving the step at least halves it, see
+:mod:`suspension_ss.core.quadrature`), and reported per output as
+:meth:`SpectralResponse.variance_error` and :meth:`SpectralResponse.rms_error`
+(the larger distance from ``sigma`` to ``sqrt(sigma^2 +- error)``, ``>= error / (2 sigma)``).  That estimate holds where every resonance is resolved
+(:data:`RESOLUTION`); where one is not (too few ``n_points`` for
 the number of resonances, or frequencies given as ``f=``), the reported error is the
 difference from a resolved graded grid over the same band, plus that grid's own estimate
-(conservative), and the response warns (:class:`~suspension_ss.errors.ResolutionWarning`)
+(a bound: the reference's error is at most its estimate), and the response warns (:class:`~suspension_ss.errors.ResolutionWarning`)
 when that is above :data:`RESOLUTION_WARN_RTOL` of the rms.  The grid of a
 :class:`~suspension_ss.ModelStack` is graded around the resonances of all its designs, so a
 row agrees with its design alone to the integration error (1e-12 at the default), not bit for bit.
@@ -128,7 +130,7 @@ class SpectralResponse(ResultMixin):
     variance : numpy.ndarray, shape (n_outputs,) or (n_designs, n_outputs)
         Mean squares ``integral G_o df`` over the band (Simpson's rule in ``ln f``).
     variance_errors : numpy.ndarray
-        Estimated absolute error of :attr:`variance`: ``|I_h - I_2h| / 15`` where every
+        Estimated absolute error of :attr:`variance`: ``|I_h - I_2h|`` where every
         resonance is resolved, else the difference from a resolved grid (see the module notes).
     output_names : tuple of str
         Names of the outputs, in the order of the output axis.
@@ -199,9 +201,7 @@ class SpectralResponse(ResultMixin):
         d = (DESIGN,) if self.n_designs is not None else ()
         units = list(self.output_units)
         var = self.variance
-        with np.errstate(divide="ignore", invalid="ignore"):
-            rms_err = np.where(var > 0, self.variance_errors / (2 * np.sqrt(np.where(var > 0, var, 1.0))),
-                               np.sqrt(self.variance_errors))
+        rms_err = _rms_error(var, self.variance_errors)
         sq = [u[:-3] for u in squared_units(units)]  # unit^2
         return dataset(
             {"psd": (d + (OUTPUT, FREQUENCY), self.density, squared_units(units), "one-sided output PSD"),
@@ -258,7 +258,8 @@ class SpectralResponse(ResultMixin):
         Returns
         -------
         float or numpy.ndarray
-            ``|I_h - I_2h| / 15`` (output unit squared), per design for a stack.
+            ``|I_h - I_2h|`` where the grid resolves every resonance, else the
+            difference from a resolved grid (output unit squared), per design for a stack.
         """
         return self._value(self.variance_errors[..., self._index(output)])
 
@@ -273,14 +274,13 @@ class SpectralResponse(ResultMixin):
         Returns
         -------
         float or numpy.ndarray
-            ``error(sigma^2) / (2 sigma)`` in the output's unit (``sqrt`` of the
-            variance error for a zero RMS), per design for a stack.
+            The larger distance from ``sigma`` to the ends of the interval
+            ``sqrt(max(sigma^2 -+ error, 0))`` in the output's unit (``>= error /
+            (2 sigma)``, equal to first order; ``sqrt(error)`` for a zero RMS), per
+            design for a stack.
         """
         i = self._index(output)
-        var, err = self.variance[..., i], self.variance_errors[..., i]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            out = np.where(var > 0, err / (2 * np.sqrt(np.where(var > 0, var, 1.0))), np.sqrt(err))
-        return self._value(out)
+        return self._value(_rms_error(self.variance[..., i], self.variance_errors[..., i]))
 
     def psd(self, output: str) -> tuple[np.ndarray, np.ndarray]:
         """One-sided PSD of *output* against frequency.
@@ -348,7 +348,8 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
     over ``v n_min <= f <= v n_max``, with ``d_k`` the distance of road input
     ``k`` behind the first (see the module notes).  The mean square is the
     composite Simpson sum in ``ln f``; its error is estimated from the sum on
-    half the points, ``|I_h - I_2h| / 15``, and reported per output.
+    half the points, ``|I_h - I_2h|`` (or against a resolved grid where a resonance
+    is not resolved), and reported per output.
 
     Parameters
     ----------
@@ -478,7 +479,7 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
         # error against a graded grid that resolves every resonance over the same band
         f_ref, jac_ref = _reference_grid(hz[0], hz[-1], poles)
         var_ref, err_ref = _integrate(densities(f_ref)[1], f_ref, jac_ref)
-        error = np.maximum(error, np.abs(variance - var_ref) + err_ref)
+        error = np.abs(variance - var_ref) + err_ref  # bounds the error: err_ref bounds the reference's
         if _largest_relative(variance, error) > RESOLUTION_WARN_RTOL:
             given = f"the {hz.size} frequencies given as f=" if f is not None else f"n_points={hz.size}"
             warnings.warn(
@@ -506,7 +507,7 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
 
 def _integrate(g: np.ndarray, hz: np.ndarray, jacobian=None) -> tuple[np.ndarray, np.ndarray]:
     """``integral g df`` along the last axis (Simpson's rule in ``u`` on a graded grid, else in ``ln f``)
-    and Richardson's estimate ``|I_h - I_2h| / 15``."""
+    and the error estimate ``|I_h - I_2h|``."""
     return simpson_u(g * hz, jacobian, np.log(hz))
 
 
@@ -586,10 +587,22 @@ def _unresolved(hz: np.ndarray, poles: np.ndarray):
     return float(np.exp(centres[worst])), float(widths[worst]), float(ratio[worst])
 
 
+def _rms_error(variance: np.ndarray, error: np.ndarray) -> np.ndarray:
+    """The rms error bound the variance's error gives: the larger distance from ``sigma`` to ``sqrt(sigma^2 +- error)``.
+
+    ``sigma - sqrt(sigma^2 - error)`` (concavity makes it the larger) while ``error <= sigma^2``;
+    ``sqrt(sigma^2 + error) - sigma`` can exceed it only beyond (``sqrt(error)`` for a zero rms).
+    """
+    variance, error = np.asarray(variance, float), np.asarray(error, float)
+    sigma = np.sqrt(variance)
+    return np.maximum(sigma - np.sqrt(np.maximum(variance - error, 0.0)), np.sqrt(variance + error) - sigma)
+
+
 def _largest_relative(variance: np.ndarray, error: np.ndarray) -> float:
-    """The largest ``rms_error / rms`` (``error(sigma^2) / (2 sigma^2)``) over outputs and designs."""
+    """The largest ``rms_error / rms`` over outputs and designs (0 for a zero rms)."""
+    sigma = np.sqrt(variance)
     with np.errstate(divide="ignore", invalid="ignore"):
-        rel = np.where(variance > 0, error / (2 * variance), 0.0)
+        rel = np.where(sigma > 0, _rms_error(variance, error) / np.where(sigma > 0, sigma, 1.0), 0.0)
     return float(np.max(rel)) if rel.size else 0.0
 
 

@@ -20,9 +20,16 @@ a mixture of the even spacing in ``ln f`` (weight ``w_0``) and one Cauchy (Loren
 density per resonance ``k`` at ``x_k = ln f_k`` with its own half-width ``b_k``, each
 truncated to the band.  Then ``integral y dx = integral y(X(u)) X'(u) du`` with
 ``X'(u) = 1 / F'(X(u))``, and near a resonance ``y / F'`` is a ratio of two Lorentzians of the
-same width: flat, so the composite Simpson rule in ``u`` converges at its ``O(h^4)`` rate and
-Richardson's estimate ``|I_h - I_2h| / 15`` is valid, with ``n w_k / pi`` points per half-width
-``b_k`` (the substitution ``x - x_k = b_k tan(theta)``, blended with the even grid).
+same width: flat, so the composite Simpson rule in ``u`` converges at its ``O(h^4)`` rate, with
+``n w_k / pi`` points per half-width ``b_k`` at the centre (the substitution
+``x - x_k = b_k tan(theta)``, blended with the even grid).
+
+**Error estimate.** ``|I_h - I_2h|``, the difference from the same rule on every second point,
+without Richardson's ``1/15``: it bounds the error of ``I_h`` whenever halving the step at least
+halves the error (``|E_2h| >= 2 |E_h|`` gives ``|I_h - I_2h| = |E_h - E_2h| >= |E_2h| - |E_h| >=
+|E_h|``), a far weaker condition than the asymptotic ``h^4`` regime that ``/15`` assumes, which a
+grid of a few points per feature is not in (measured: ``/15`` understated by 1.6 on a quarter car
+over 22 decades with 401 points).
 """
 
 from __future__ import annotations
@@ -141,7 +148,7 @@ def graded_grid(x0: float, x1: float, centres: np.ndarray, widths: np.ndarray, n
 
 
 def simpson_u(y: np.ndarray, jacobian: np.ndarray | None, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``integral y dx`` along the last axis, and Richardson's estimate ``|I_h - I_2h| / 15``.
+    """``integral y dx`` along the last axis, and the error estimate ``|I_h - I_2h|`` (module notes).
 
     With a *jacobian* (a graded grid) Simpson's rule runs in the uniform ``u``, on
     ``y X'(u)``; without, on the given points in ``x``.
@@ -155,13 +162,13 @@ def simpson_u(y: np.ndarray, jacobian: np.ndarray | None, x: np.ndarray) -> tupl
         if coarse is None:  # an even count: the every-second-point grid does not end on x1
             keep = np.append(keep, x.size - 1)
             coarse = scipy.integrate.simpson(yu[..., keep], x=np.linspace(0, 1, x.size)[keep], axis=-1)
-        return fine, np.abs(fine - coarse) / 15.0
+        return fine, np.abs(fine - coarse)
     fine = scipy.integrate.simpson(y, x=x, axis=-1)
     keep = np.arange(0, x.size, 2)
     if keep[-1] != x.size - 1:
         keep = np.append(keep, x.size - 1)
     coarse = scipy.integrate.simpson(y[..., keep], x=x[keep], axis=-1)
-    return fine, np.abs(fine - coarse) / 15.0
+    return fine, np.abs(fine - coarse)
 
 
 def coarsest_spacing(x: np.ndarray, centres: np.ndarray, widths: np.ndarray) -> np.ndarray:
