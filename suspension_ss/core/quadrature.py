@@ -34,6 +34,8 @@ over 22 decades with 401 points).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import scipy.integrate
 
@@ -54,12 +56,20 @@ REACH = 30.0
 _BISECTIONS = 60
 
 
+@dataclass(frozen=True, eq=False)
 class GradedGrid:
-    """Points ``x_i = X(u_i)`` (``u_i`` uniform on [0, 1]) and the Jacobian ``X'(u_i)``."""
+    """Points ``x_i = X(u_i)`` (``u_i`` uniform on [0, 1]) and the Jacobian ``X'(u_i)``.
 
-    def __init__(self, x: np.ndarray, jacobian: np.ndarray):
-        self.x = x
-        self.jacobian = jacobian
+    Attributes
+    ----------
+    x : numpy.ndarray
+        The points (``ln f``), increasing, ``x[0] = x0`` and ``x[-1] = x1``.
+    jacobian : numpy.ndarray
+        ``dx/du`` at each point.
+    """
+
+    x: np.ndarray
+    jacobian: np.ndarray
 
 
 def resonances(poles: np.ndarray, x0: float, x1: float, *, merge: bool = True) -> tuple[np.ndarray, np.ndarray]:

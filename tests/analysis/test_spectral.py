@@ -190,7 +190,9 @@ def test_default_grid_is_converged_and_error_estimate_is_honest():
     assert res.f[0] == pytest.approx(V * 0.011) and res.f[-1] == pytest.approx(V * 2.83)
     for o in ("body", "stroke", "tire_deflection", "body_accel", "tire_force"):
         assert res.rms(o) == pytest.approx(fine.rms(o), rel=1e-12)
-        assert res.rms_error(o) < 1e-12 * res.rms(o)
+        # the estimate is |I_h - I_2h| (no 1/15 since issue 17): at round-off, gamma_n of the two
+        # 4001- and 2001-term sums, ~4001 eps = 9e-13 of the variance
+        assert res.rms_error(o) < 1e-11 * res.rms(o)
         assert abs(coarse.rms(o) - fine.rms(o)) <= 2 * coarse.rms_error(o)
     # an ISO8608Road is its level and band: the same as the callable iso8608_psd with that band
     same = spectral_response(model, lambda n: iso8608_psd(n, "C"), spatial_band=(0.011, 2.83), speed=V)
