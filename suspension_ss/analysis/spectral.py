@@ -56,6 +56,7 @@ and at ``zeta = 0.003`` their reported error bounds the true one
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -68,7 +69,7 @@ import xarray as xr
 
 from .._checks import boolean, integer, positive
 from .._xarray import DESIGN, FREQUENCY, OUTPUT, ResultMixin, dataset, output_coords, squared_units
-from ..core.form import select_outputs
+from ..core.form import SecondOrderForm, select_outputs
 from ..core.quadrature import RESONANCE_SHARE, coarsest_spacing, graded_grid, resonances, simpson_u
 from ..errors import InvalidParameterError, ParameterTypeError, ResolutionWarning, describe
 from ..models.protocol import resolve_model
@@ -461,11 +462,8 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
     tau = np.stack([np.broadcast_to(np.asarray(offsets[r], float), (n_designs or 1,)) for r in road_names],
                    axis=-1) / v  # (D, R)
 
-    def densities(freq):
-        g = _road_density(psd_fn, road, freq, v)
-        return g, _density(form, out, len(road_names), tau, g, freq, n_designs)
-
-    g_road, density = densities(hz)
+    g_road = _road_density(psd_fn, road, hz, v)
+    density = _density(form, out, len(road_names), tau, g_road, hz, n_designs)
     bad = ~np.all(np.isfinite(density), axis=(0, 1))
     if np.any(bad):
         raise InvalidParameterError(
@@ -473,20 +471,29 @@ def spectral_response(model, road, *, speed, f=None, n_points: int | None = None
             f"{hz[0]:g}..{hz[-1]:g} Hz (an undamped resonance or a rigid-body mode): add damping"
         )
     variance, error = _integrate(density, hz, jacobian)
-    coarse = _unresolved(hz, poles)
+    coarse = None
+    for d in range(n_designs or 1):
+        worst = _unresolved(hz, poles[d])
+        if worst is None:
+            continue
+        # a resonance falls between the points, where |I_h - I_2h| cannot see it: measure this
+        # design's error against a graded grid resolving its own resonances over the same band
+        # (one design at a time: memory stays that of one design's reference grid)
+        f_ref, jac_ref = _reference_grid(hz[0], hz[-1], poles[d])
+        g_ref = _road_density(psd_fn, road, f_ref, v)
+        dens_ref = _density(_design(form, d), _design(out, d), len(road_names), tau[d:d + 1], g_ref, f_ref, None)
+        var_ref, err_ref = _integrate(dens_ref[0], f_ref, jac_ref)
+        error[d] = np.abs(variance[d] - var_ref) + err_ref  # a bound: err_ref bounds the reference's error
+        if coarse is None or worst[2] > coarse[2]:
+            coarse = worst + (f_ref.size,)
     if coarse is not None:
-        # a resonance falls between the points: Richardson's estimate cannot see it; measure the
-        # error against a graded grid that resolves every resonance over the same band
-        f_ref, jac_ref = _reference_grid(hz[0], hz[-1], poles)
-        var_ref, err_ref = _integrate(densities(f_ref)[1], f_ref, jac_ref)
-        error = np.abs(variance - var_ref) + err_ref  # bounds the error: err_ref bounds the reference's
         if _largest_relative(variance, error) > RESOLUTION_WARN_RTOL:
             given = f"the {hz.size} frequencies given as f=" if f is not None else f"n_points={hz.size}"
             warnings.warn(
                 f"{given} do not resolve the resonance at {coarse[0]:.4g} Hz (half-power half-width "
                 f"{coarse[1]:.3g} in ln f, a grid step {coarse[2]:.3g} times it; at most 1/{RESOLUTION} resolves "
                 f"it): the rms is off by up to {_largest_relative(variance, error):.3g} (relative), measured "
-                f"against a resolved grid of {f_ref.size} points and reported by rms_error(); "
+                f"against a resolved grid of {coarse[3]} points and reported by rms_error(); "
                 + ("drop f= for the graded grid" if f is not None
                    else f"use n_points >= {_resolving_points(poles, hz[0], hz[-1])}"),
                 ResolutionWarning, stacklevel=2)
@@ -522,6 +529,16 @@ def _density(form, out, n_road: int, tau: np.ndarray, g_road: np.ndarray, hz: np
         hc = np.einsum("dorw,drw->dow", h, phase)
         density[..., sl] = (hc.real**2 + hc.imag**2) * g_road[sl]
     return density
+
+
+def _design(matrices, d: int):
+    """Design *d* of a batched form or set of output matrices, keeping a design axis of 1."""
+    lead = np.ndim(matrices.stiffness) if isinstance(matrices, SecondOrderForm) else np.ndim(matrices.position)
+    if lead < 3:  # no design axis: every design shares these matrices
+        return matrices
+    arrays = {f.name: getattr(matrices, f.name)[d:d + 1] for f in dataclasses.fields(matrices)
+              if isinstance(getattr(matrices, f.name), np.ndarray) and np.ndim(getattr(matrices, f.name)) >= 3}
+    return dataclasses.replace(matrices, **arrays)
 
 
 def _state_matrices(form, n_road: int, n_designs):

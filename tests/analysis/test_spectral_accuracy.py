@@ -288,3 +288,16 @@ def test_sweep_n_points_is_checked():
         ss.sweep(base.replace, {"suspension_damping": [500.0]}, domain="spectral", n_points=3, **kw)
     with pytest.raises(ParameterTypeError, match=r"n_points"):
         ss.sweep(base.replace, {"suspension_damping": [500.0]}, domain="spectral", n_points=101.0, **kw)
+
+
+def test_stack_with_too_few_points_reports_a_bounding_error_per_design():
+    """51 points for three designs' six resonances: each row's error is measured against its own
+    resolved grid (one design at a time) and bounds its true error."""
+    car = ss.QuarterCar.mini_baja()
+    models = [car.modal(zeta=z) for z in (0.003, 0.01, 0.05)]
+    with pytest.warns(ResolutionWarning, match="use n_points >= "):
+        stack = spectral_response(ss.stack(models), ss.ISO8608Road("C"), speed=V, n_points=51, outputs=OUTPUTS)
+    for k, model in enumerate(models):
+        truth = _quad_reference(model, OUTPUTS)
+        for o in OUTPUTS:
+            assert abs(stack.rms(o)[k] - truth[o]) <= stack.rms_error(o)[k] + ROUND_OFF * truth[o], (k, o)
