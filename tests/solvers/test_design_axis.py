@@ -215,8 +215,11 @@ def test_each_row_of_a_stack_spectral_response_is_its_design_alone_and_the_close
     stack = ss.spectral_response(ss.stack(designs), road, speed=V, outputs=["heave", "pitch"])
     for i, (design, L) in enumerate(zip(designs, WHEELBASES)):
         alone = ss.spectral_response(design, road, speed=V, outputs=["heave", "pitch"])
+        # the stack's frequencies are graded around every design's resonances (issue 17, class 5):
+        # its row's PSD is the design's alone on the same frequencies, its rms the design's alone
+        at_f = ss.spectral_response(design, road, speed=V, outputs=["heave", "pitch"], f=stack.f)
         for name in ("heave", "pitch"):
-            np.testing.assert_allclose(stack.psd(name)[1][i], alone.psd(name)[1], rtol=ROW, atol=0)
+            np.testing.assert_allclose(stack.psd(name)[1][i], at_f.psd(name)[1], rtol=ROW, atol=0)
             np.testing.assert_allclose(stack.rms(name)[i], alone.rms(name), rtol=ROW, atol=0)
         hz = stack.frequency
         exact = np.abs(_heave_closed(2 * np.pi * hz, L, V)) ** 2 * stack.road_psd
