@@ -19,11 +19,13 @@ import importlib
 import importlib.util
 
 from .errors import (  # pure Python: imported at once
+    CouplingWarning,
     InvalidParameterError,
     LinearityWarning,
     MainGuardError,
     MissingFileError,
     ParameterTypeError,
+    ResolutionWarning,
     SuspensionError,
     SuspensionWarning,
     TimeStepWarning,
@@ -157,6 +159,8 @@ __all__ = [
     "UnitError",
     "SuspensionWarning",
     "LinearityWarning",
+    "CouplingWarning",
+    "ResolutionWarning",
     "to_si",
     "unit_registry",
 ]

@@ -25,7 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .._checks import boolean, seed as _seed, settle_seconds
+from .._checks import boolean, integer, seed as _seed, settle_seconds
+from ..analysis.spectral import DEFAULT_POINTS, MIN_POINTS
 from ..errors import InvalidParameterError, ParameterTypeError, SuspensionError, describe
 from ..roads import RoadProfile, as_profile
 from ..solvers import time_grid
@@ -248,7 +249,7 @@ def check_seed(seed, name: str = "seed"):
     return _seed(seed, name)
 
 
-def make_job(builder, roads, speed, t, method: str, metrics, settle=None) -> Job:
+def make_job(builder, roads, speed, t, method: str, metrics, settle=None, n_points=None) -> Job:
     """The shared inputs of a run: time grid validated, road profiles evaluated once.
 
     Parameters
@@ -269,6 +270,8 @@ def make_job(builder, roads, speed, t, method: str, metrics, settle=None) -> Job
         Seconds the time metrics drop from the start of each record (``None``:
         :func:`~suspension_ss.iso2631.default_settle`); checked here, and refused
         for the spectral method.
+    n_points : int, optional
+        Frequencies of the spectral response (``domain="spectral"`` only).
 
     Returns
     -------
@@ -280,6 +283,13 @@ def make_job(builder, roads, speed, t, method: str, metrics, settle=None) -> Job
             f"settle={settle:g} s with domain={method!r}: a stationary spectrum has no start to discard; "
             "leave settle out, or use domain='time'"
         )
+    if n_points is not None:
+        if method != "spectral":
+            raise InvalidParameterError(
+                f"n_points={describe(n_points)} is the number of frequencies of domain='spectral'; "
+                f"domain={method!r} simulates on t: drop n_points= (or use domain='spectral')"
+            )
+        n_points = integer(n_points, "n_points", minimum=MIN_POINTS, example=f", e.g. {DEFAULT_POINTS}")
     if method == "time":
         if t is None:
             raise InvalidParameterError(
@@ -291,7 +301,7 @@ def make_job(builder, roads, speed, t, method: str, metrics, settle=None) -> Job
     else:
         t = None
         roads = tuple(roads)
-    return Job(builder, roads, speed, t, method, tuple(metrics), needed_outputs(metrics), settle)
+    return Job(builder, roads, speed, t, method, tuple(metrics), needed_outputs(metrics), settle, n_points)
 
 
 def format_params(params) -> str:
@@ -484,8 +494,9 @@ def run_attrs(road, speed, method: str, job: Job, builder, batch_size: int) -> d
     -------
     dict
         ``road`` (its repr), ``speed`` (m/s, or the repr of a speed profile), ``speed_units``,
-        ``domain``, ``t`` (the time grid, s; ``domain="time"`` only), ``builder`` and ``batch_size``;
-        for ``domain="time"`` also ``settle`` (s, or ``"default"``: :func:`~suspension_ss.iso2631.default_settle`).
+        ``domain``, ``t`` (the time grid, s; ``domain="time"`` only), ``n_points`` (``domain="spectral"``
+        only), ``builder`` and ``batch_size``; for ``domain="time"`` also ``settle`` (s, or ``"default"``:
+        :func:`~suspension_ss.iso2631.default_settle`).
     """
     if callable(speed) and not isinstance(speed, str):
         speed_attr = repr(speed)
@@ -497,6 +508,8 @@ def run_attrs(road, speed, method: str, job: Job, builder, batch_size: int) -> d
         attrs["t"] = job.t
         attrs["t_units"] = "s"
         attrs["settle"] = "default" if job.settle is None else job.settle
+    if job.method == "spectral":
+        attrs["n_points"] = job.n_points if job.n_points is not None else DEFAULT_POINTS
     return attrs
 
 
@@ -553,7 +566,7 @@ def _warn_unbuildable(builder, designs) -> None:
 
 def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=None, executor=None,
           progress: bool = True, batch_size: int = DEFAULT_BATCH_SIZE, method: str | None = None,
-          settle=None) -> xr.Dataset:
+          settle=None, n_points: int | None = None) -> xr.Dataset:
     """Evaluate every design of a parameter grid, in stacks, and collect the metrics.
 
     Parameters
@@ -613,6 +626,13 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         rule (:func:`~suspension_ss.iso2631.default_settle`), the whole record for
         a simulation from rest.  Refused with ``domain="spectral"`` (a stationary
         spectrum has no start).
+    n_points : int, optional
+        ``domain="spectral"`` only: the number of frequencies of each batch's
+        :func:`~suspension_ss.analysis.spectral.spectral_response` (default its
+        4001), graded around the resonances of the batch's designs; a batch of
+        many designs with distinct resonances needs more (a
+        :class:`~suspension_ss.errors.ResolutionWarning` says how many).  The
+        attribute ``n_points`` of the result records it.
 
     Returns
     -------
@@ -633,12 +653,12 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     InvalidParameterError
         For an empty grid or axis, a parameter the builder does not take, an
         unknown metric, a metric needing an output the model lacks or a time
-        history with ``domain="spectral"``, a bad time grid, speed or road, or
-        a *batch_size* below 1, a negative or non-finite *settle*, or a *settle*
-        with ``domain="spectral"``.
+        history with ``domain="spectral"``, a bad time grid, speed or road,
+        a *batch_size* below 1, a negative or non-finite *settle*, a *settle*
+        with ``domain="spectral"``, or *n_points* below 5 or with ``domain="time"``.
     ParameterTypeError
         For a builder that is not callable or returns no model, a grid or metric
-        of the wrong type, *progress* not a bool, *batch_size* or *settle* not a number, or
+        of the wrong type, *progress* not a bool, *batch_size*, *settle* or *n_points* not a number, or
         (with ``executor="processes"``) a builder that cannot be pickled.
     MainGuardError
         For worker processes started by spawn (``executor="dask"``; ``"processes"``
@@ -682,7 +702,7 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     resolved = resolve_metrics(metrics, method)
     _check_names(axes, resolved)
     designs = grid_designs(axes)
-    job = make_job(builder, [road], speed, t, method, resolved, settle)
+    job = make_job(builder, [road], speed, t, method, resolved, settle=settle, n_points=n_points)
     locations = probe(job, designs[0])
     _warn_unbuildable(builder, designs)
     attrs = run_attrs(road, speed, method, job, builder, batch_size)

@@ -121,6 +121,8 @@ class Job:
     settle : float or None
         Seconds dropped from the start of each record by the time metrics
         (``None``: the default of :func:`~suspension_ss.iso2631.default_settle`).
+    n_points : int or None
+        Frequencies of the spectral response (``domain="spectral"``; ``None``: its default).
     """
 
     builder: object
@@ -131,6 +133,7 @@ class Job:
     metrics: tuple
     outputs: list | None
     settle: float | None = None
+    n_points: int | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -356,7 +359,7 @@ def _run_batch(job: Job, batch: Batch) -> BatchResult:
         if job.method == "time":
             response = simulate(stack, road, speed=job.speed, t=job.t, outputs=outputs, return_states=False)
         else:
-            response = spectral_response(stack, road, speed=job.speed, outputs=outputs)
+            response = spectral_response(stack, road, speed=job.speed, outputs=outputs, n_points=job.n_points)
     except Exception as err:  # noqa: BLE001
         return _fail("evaluate", batch, err)
     n = len(models)
