@@ -56,7 +56,12 @@ class SuspensionWarning(UserWarning):
 
 
 class LinearityWarning(SuspensionWarning):
-    """The linear model is being asked for motions too large to trust."""
+    """The linear model is being asked for motions too large to trust.
+
+    The message names the way past the limit: ``car.with_limits(...)`` (bump
+    stops, top-out, tire lift-off) returns a nonlinear model that
+    :func:`~suspension_ss.simulate` runs through it.
+    """
 
 
 class TimeStepWarning(SuspensionWarning):

@@ -408,7 +408,8 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     if ex.exceeded:
         warnings.warn(
             f"the shock extends {ex.excess * 1000:.2f} mm past its maximum extension (first at "
-            f"t = {ex.first_time:.3f} s): the linear model is valid for small motions only",
+            f"t = {ex.first_time:.3f} s): the linear model is valid for small motions only; use "
+            "car.with_limits(top_out=...) to simulate past the limit",
             LinearityWarning, stacklevel=2,
         )
     radius = car.wheel_radius or 0.0

@@ -20,8 +20,12 @@ gone past that:
 
 :func:`check_linearity` runs both on a response and warns
 :class:`~suspension_ss.errors.LinearityWarning`, saying when (first time, and
-distance when known) and by how much; :func:`~suspension_ss.simulate` calls it
-on every response.  :func:`find_excursions` finds the intervals during which a
+distance when known) and by how much, and naming the way past the limit:
+``car.with_limits(lift_off=True)``, ``car.with_limits(bump_stop=...)`` or
+``car.with_limits(top_out=...)`` returns the nonlinear model that
+:func:`~suspension_ss.simulate` runs through the contact (the docs page
+"Past the linear range").  :func:`~suspension_ss.simulate` calls it
+on every linear response.  :func:`find_excursions` finds the intervals during which a
 sampled signal is past a level, with the crossings placed by linear
 interpolation between samples (consistent with the solvers' first-order hold),
 and returns them as :class:`Excursion` records;
@@ -352,8 +356,13 @@ def _lift_off_message(response, output, y, static, n_designs) -> str | None:
         f"(compression positive), falls below minus the static load of {static[d]:.4g} N, first at "
         f"{_where(response, first[i_first])}{at}; the deepest dynamic load is {deepest[i_deep]:.4g} N, "
         f"{-ratio[i_deep]:.3g} times the static load ({-deepest[i_deep] - static[d]:.4g} N past lift-off)"
-        f"{deep_at}.  The linear tire pulls on the road there: beyond it the response is not physical"
+        f"{deep_at}.  The linear tire pulls on the road there: beyond it the response is not physical; "
+        "use car.with_limits(lift_off=True) to simulate past the limit (the wheel flies and lands)"
     )
+
+
+#: The ``with_limits`` argument of the element that acts past each travel limit (named in the warnings).
+_LIMIT_ARGUMENT = {"bump": "bump_stop", "rebound": "top_out"}
 
 
 def _travel_message(response, output, y, side, limit, n_designs) -> str | None:
@@ -380,7 +389,8 @@ def _travel_message(response, output, y, side, limit, n_designs) -> str | None:
         f"{output!r} passes its {side} limit ({limit:.4g} m of {kind}){_which(hit, n_designs)}, first at "
         f"{_where(response, first[i_first])}{at}, by up to {worst[i_worst]:.4g} m (reaching {peak:+.4g} m at "
         f"t = {peak_time:.4g} s{worst_at}).  The real suspension meets its {side} stop there: beyond it the "
-        "linear response is not physical"
+        f"linear response is not physical; use car.with_limits({_LIMIT_ARGUMENT[side]}=...) to simulate past "
+        "the limit"
     )
 
 
@@ -431,7 +441,9 @@ def check_linearity(response, limits=None, *, static_loads=None, stacklevel: int
     LinearityWarning
         One per tire output that lifts off and per travel limit passed, saying
         when it first happens and by how much (for a stack: in which designs,
-        the earliest and the worst).
+        the earliest and the worst), ending with the path past the limit:
+        "... use car.with_limits(lift_off=True) to simulate past the limit" (the
+        argument ``bump_stop=`` or ``top_out=`` for a travel limit).
 
     Examples
     --------
