@@ -34,7 +34,7 @@ from .damping import checked_designs, unbuildable_ratios
 from .errors import MetricError, ModalRatioWarning, SweepError
 from .executors import Batch, Job, as_model, make_batches, reissue_warnings, run, run_batch
 from .grid import builder_name, check_names, decode_params, grid_designs, parse_grid
-from .metrics import check_outputs, needed_outputs, resolve_metrics
+from .metrics import check_model, needed_outputs, resolve_metrics, signals_of
 
 __all__ = [
     "METHODS",
@@ -343,14 +343,14 @@ def probe(job: Job, params: dict) -> None:
         model = as_model(obj)
     except ParameterTypeError as err:
         raise ParameterTypeError(f"{label}({format_params(params)}): {err}") from None
-    check_outputs(job.metrics, model.system)
+    check_model(job.metrics, model, job.method)
     result = run_batch(job, Batch(-1, 0, (0,), (params,)))
     failure = result.failure
     if failure is not None and failure.kind in ("evaluate", "metric"):
         err = failure.error
         if isinstance(err, SuspensionError) and not isinstance(err, SweepError):
             raise err
-    return metric_locations(job.metrics, model.system)
+    return metric_locations(job.metrics, signals_of(model))
 
 
 def metric_locations(metrics, system) -> dict:
@@ -551,7 +551,11 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         :class:`~suspension_ss.HalfCar`: ``car.modal()`` is used when its ``zeta``
         is set, ``car.system()`` -- the physical dampers -- when ``zeta`` is
         ``None``), a :class:`~suspension_ss.MechanicalSystem` or a
-        :class:`~suspension_ss.ModalModel`.  Every design must have the same
+        :class:`~suspension_ss.ModalModel`; or a nonlinear model
+        (``car.with_limits(...)``: bump stops, top-out, lift-off, damper and
+        spring tables), whose designs run one by one -- the clearances, stop
+        rates and damper-table scales are then the swept parameters (see
+        :mod:`suspension_ss.sweeps.metrics`).  Every design must have the same
         signals (and be of one kind: modal or full-state).
     grid : mapping
         Parameter name to values: a sequence or array (numbers in SI, or
@@ -569,7 +573,8 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
         Named metrics (see :mod:`suspension_ss.sweeps.metrics`: ``"a_w"``,
         ``"vdv"``, ``"mtvv"``, ``"crest_factor"``, ``"tire_load_rms"``,
         ``"tire_force_rms"``, ``"tire_load_min"``, ``"tire_airborne_time"``, ``"travel_peak"``,
-        ``"travel_rms"``) or callables ``f(response) -> array over designs``.
+        ``"travel_rms"``; of a nonlinear model's events ``"stop_force_peak"``,
+        ``"contact_time"``, ``"airborne_time"``) or callables ``f(response) -> array over designs``.
     domain : {"time", "spectral"}
         ``"time"`` (default): simulate each batch over *road* on *t*;
         ``"spectral"``: the stationary response to the road's PSD

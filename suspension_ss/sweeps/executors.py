@@ -11,6 +11,11 @@ workers, or any :class:`concurrent.futures.Executor` given), ``"dask"`` (a
 :class:`dask.distributed.LocalCluster` started for the run and closed after it)
 or a :class:`dask.distributed.Client` (each batch one task).
 
+A batch holding a nonlinear model (``car.with_limits(...)``) is not stacked:
+its designs are simulated one after the other (:func:`_run_alone`), each
+contact switching on its own, and the metrics are gathered as a stack's would
+be -- the same batches, executors and results.
+
 A batch never raises: it returns a :class:`BatchResult` whose ``failure``
 names what went wrong (the builder, the stack, the simulation or a metric) and
 for which design, so that the caller can keep every completed batch.
@@ -224,15 +229,16 @@ def as_model(obj):
 
     Returns
     -------
-    ModalModel or MechanicalSystem
+    ModalModel, MechanicalSystem or NonlinearSystem
+        A nonlinear model (``car.with_limits(...)``) is used as it is, and run alone.
 
     Raises
     ------
     ParameterTypeError
         For anything else.
     """
-    if is_single_model(obj):
-        return obj
+    if is_single_model(obj) or getattr(obj, "is_nonlinear", False):
+        return obj  # a linear model, or a nonlinear one (car.with_limits(...)), as it is
     if callable(getattr(obj, "modal", None)) and callable(getattr(obj, "system", None)) and hasattr(obj, "zeta"):
         return obj.modal() if obj.zeta is not None else obj.system()
     raise ParameterTypeError(
@@ -333,6 +339,68 @@ def reissue_warnings(results, stacklevel: int = 3) -> None:
         warnings.warn(message + note, category, stacklevel=stacklevel)
 
 
+def _check_values(metric, raw, n: int, where, batch: Batch, designs):
+    """*raw* as an array of the expected shape, and the first non-finite design's Failure (or a shape failure)."""
+    arr = np.array(raw, dtype=float)
+    expected = (n,) if where is None else (n, len(where[1]))
+    if arr.shape == () and n == 1:
+        arr = arr.reshape(1)
+    if arr.shape != expected and n == 1 and arr.size == int(np.prod(expected)):
+        arr = arr.reshape(expected)  # one design's per-location values, (n_locations,)
+    if arr.shape != expected:
+        return None, _fail("metric", batch, None, metric=metric.name,
+                           message=f"returned shape {arr.shape} for a stack of {n} designs; a metric must return "
+                                   f"one value per design, shape {expected}")
+    rows = arr.reshape(n, -1)
+    bad = np.flatnonzero(~np.all(np.isfinite(rows), axis=1))
+    if bad.size:
+        i = int(bad[0])
+        value = rows[i][~np.isfinite(rows[i])][0]
+        k = designs[i]
+        return arr, Failure("metric", batch.number, batch.designs[k], batch.params[k], metric.name,
+                            f"returned {float(value)!r}")
+    return arr, None
+
+
+def _run_alone(job: Job, batch: Batch, models) -> BatchResult:
+    """Evaluate a batch holding a nonlinear model design by design (the engines run one model at a time).
+
+    Each design is simulated alone, and every metric sees that design's response
+    with its linear system as a stack of one (:func:`~suspension_ss.stack`), so the
+    named metrics read the roles the vehicle declares; the values are then
+    gathered over the batch exactly as a stack's would be.
+    """
+    if job.method != "time":
+        return _fail("evaluate", batch, InvalidParameterError(
+            "domain='spectral' with a nonlinear model: a model with contacts has no spectrum; use domain='time'"))
+    road = job.roads[batch.group]
+    columns: dict = {m.name: [] for m in job.metrics}
+    failure = None
+    for i, model in enumerate(models):
+        linear = model.linear if getattr(model, "is_nonlinear", False) else model.system
+        view = ModelStack((linear,))  # the design's signals and roles, as the metrics read them
+        outputs = job.outputs if job.outputs is not None else needed_outputs(job.metrics, linear)
+        try:
+            response = simulate(model, road, speed=job.speed, t=job.t, outputs=outputs)
+        except Exception as err:  # noqa: BLE001
+            return _fail("evaluate", batch, err, design=batch.designs[i], params=batch.params[i])
+        cache: dict = {}
+        for metric in job.metrics:
+            try:
+                raw = metric.compute(response, view, cache, job.method)
+            except Exception as err:  # noqa: BLE001
+                return _fail("metric", batch, err, design=batch.designs[i], params=batch.params[i],
+                             metric=metric.name)
+            arr, bad = _check_values(metric, raw, 1, metric.locations(linear), batch, (i,))
+            if arr is None:
+                return bad
+            if bad is not None and failure is None:
+                failure = bad
+            columns[metric.name].append(arr)
+    values = {name: np.concatenate(parts, axis=0) for name, parts in columns.items()}
+    return BatchResult(batch, values, failure)
+
+
 def _run_batch(job: Job, batch: Batch) -> BatchResult:
     """Build, stack and evaluate the designs of *batch* (the body of :func:`run_batch`)."""
     models = []
@@ -345,6 +413,8 @@ def _run_batch(job: Job, batch: Batch) -> BatchResult:
             models.append(as_model(obj))
         except Exception as err:  # noqa: BLE001
             return _fail("model", batch, err, design=k, params=params)
+    if any(getattr(m, "is_nonlinear", False) for m in models):
+        return _run_alone(job, batch, models)  # never stacked: each design's contacts switch on their own
     try:
         stack = ModelStack(tuple(models))
         road = job.roads[batch.group]

@@ -20,7 +20,24 @@ name                    output role             unit      value
 ``travel_rms``          ``Role.TRAVEL``         m         r.m.s. suspension travel
 ``zeta_complex``        (none: per ``mode``)    1         complex-mode damping ratios of the design's physical dampers
 ``zeta_projected``      (none: per ``mode``)    1         projected (modal) damping ratios of the design's physical dampers
+``stop_force_peak``     (events)                N         largest force of an end stop (bump stop or top-out), 0 if none
+``contact_time``        (events)                s         total time an end stop is engaged, summed over every contact
+``airborne_time``       (events)                s         total time the tire is off the ground, summed over every flight
 ======================  ======================  ========  ===============================================================
+
+``stop_force_peak``, ``contact_time`` and ``airborne_time`` read no output but
+the **events** of a nonlinear model's response (``response.events``: each
+bump-stop and top-out contact and each flight of a tire, ``car.with_limits(...)``),
+whose start and end the engines locate by root finding inside the step, so
+the times are not rounded to the samples: a contact still engaged at the end of
+the record counts until its last sample.  On the half car they have one value
+per axle (the location of each element).  A linear model has no events: these
+metrics refuse it (:class:`~suspension_ss.InvalidParameterError`), and
+``tire_airborne_time`` is the linear model's estimate of the time its tire
+would spend in the air (the time its dynamic load is below minus the static
+load), which ``airborne_time`` replaces once the tire can leave the ground.
+A sweep over nonlinear designs runs each design alone (the engines step one
+contact structure at a time), with the same executors and the same metrics.
 
 ``zeta_complex`` and ``zeta_projected`` read no output: they are the two damping
 ratios of each mode (:data:`~suspension_ss.vehicles.base.DAMPING_DEFINITIONS`)
@@ -102,7 +119,14 @@ from ..models.roles import Role, location_dimension, role_outputs
 
 __all__ = [
     "Metric",
+    "EventMetric",
     "METRICS",
+    "STOP_KINDS",
+    "AIRBORNE_KINDS",
+    "event_places",
+    "event_metric_values",
+    "signals_of",
+    "check_model",
     "STANDARD_GRAVITY",
     "resolve_metrics",
     "needed_outputs",
@@ -411,6 +435,165 @@ class _ModeMetric(Metric):
         return "mode", tuple(range(1, system.n_dof + 1))
 
 
+#: The event kinds of an end stop (the ``kind`` of a nonlinear model's contacts, :class:`Event`).
+STOP_KINDS = ("bump_stop", "top_out")
+
+#: The event kind of a tire in the air.
+AIRBORNE_KINDS = ("lift_off",)
+
+
+def event_places(system) -> tuple | None:
+    """The locations the event metrics report on *system*: its contact-force outputs' (axles), or ``None``.
+
+    Parameters
+    ----------
+    system : MechanicalSystem
+        The linear system of the design (``model.linear`` of a nonlinear model).
+
+    Returns
+    -------
+    tuple of str or None
+        ``("front", "rear")`` for the half car; ``None`` for a vehicle with one tire (one value per design).
+    """
+    names = role_outputs(system, Role.CONTACT_FORCE)
+    if len(names) < 2:
+        return None
+    places = tuple(system.location_of(n) for n in names)
+    return places if all(p is not None for p in places) else None
+
+
+def _events_of(response, name: str) -> tuple:
+    """The events of a nonlinear model's response; refuses a response without them (a linear model)."""
+    events = getattr(response, "events", None)
+    if events is None:
+        raise InvalidParameterError(
+            f"metric {name!r} reads the contact events of a nonlinear model (response.events), which this "
+            "response of a linear model does not have: build the designs with car.with_limits(...) "
+            "(bump_stop=, top_out=, lift_off=True)"
+        )
+    return tuple(events)
+
+
+def event_metric_values(response, system, kinds, name: str, reduce: str) -> np.ndarray:
+    """One design's event metric: per location (or one value), from ``response.events``.
+
+    Parameters
+    ----------
+    response : SimulationResponse
+        The response of one nonlinear model, with ``events``.
+    system : MechanicalSystem
+        Its linear system (for the locations, :func:`event_places`).
+    kinds : tuple of str
+        The event kinds counted (:data:`STOP_KINDS` or :data:`AIRBORNE_KINDS`).
+    name : str
+        The metric's name, for the messages.
+    reduce : {"duration", "peak"}
+        The sum of the events' durations (an event still open at the end counts to the last
+        sample), or the largest ``peak_force`` (0 without events).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(1,)``, or ``(1, n_locations)`` on a vehicle with several tires.
+
+    Raises
+    ------
+    InvalidParameterError
+        For a response without events, or an event whose location is not one of the vehicle's.
+    """
+    events = _events_of(response, name)
+    places = event_places(system)
+    columns = (None,) if places is None else places
+    values = np.zeros(len(columns))
+    t_end = float(np.asarray(response.time)[-1])
+    for event in events:
+        if event.kind not in kinds:
+            continue
+        if places is None:
+            k = 0
+        elif event.location in places:
+            k = places.index(event.location)
+        else:
+            raise InvalidParameterError(
+                f"metric {name!r}: the event {event.name!r} has location {event.location!r}, not one of the "
+                f"vehicle's {list(places)}: give the element a location (per axle) or use a callable metric"
+            )
+        if reduce == "peak":
+            values[k] = max(values[k], float(event.peak_force))
+        else:
+            end = t_end if event.end is None else float(event.end)
+            values[k] += end - float(event.start)
+    return values.reshape(1, -1) if places is not None else values
+
+
+@dataclass(frozen=True, eq=False)
+class EventMetric(Metric):
+    """A named metric of a nonlinear response's events (``stop_force_peak``, ``contact_time``, ``airborne_time``).
+
+    Parameters
+    ----------
+    name : str
+        The metric's name.
+    function : callable, optional
+        Unused (``None``): the events are read by :func:`event_metric_values`.
+    units : str
+        ``"N"`` or ``"s"``.
+    outputs : tuple of str, optional
+        ``()``: the events are not outputs.
+    description : str
+        One line for the variable's ``long_name``.
+    role : Role, optional
+        Unused (``None``).
+    kinds : tuple of str
+        The event kinds counted.
+    reduce : {"duration", "peak"}
+        See :func:`event_metric_values`.
+    """
+
+    kinds: tuple = ()
+    reduce: str = "duration"
+
+    def locations(self, system) -> tuple[str, tuple] | None:
+        """``(dimension, locations)`` on a vehicle with several tires (``("axle", ("front", "rear"))``), else None.
+
+        Parameters
+        ----------
+        system : MechanicalSystem
+            The design's linear system.
+
+        Returns
+        -------
+        (str, tuple of str) or None
+        """
+        places = event_places(system)
+        return None if places is None else (location_dimension(places), places)
+
+    @property
+    def reads_events(self) -> bool:
+        """True: the metric needs a nonlinear model's events."""
+        return True
+
+    def compute(self, response, stack, cache: dict, method: str) -> np.ndarray:
+        """The metric of the one design of *stack* (a nonlinear model runs alone).
+
+        Parameters
+        ----------
+        response : SimulationResponse
+            The design's response, with ``events``.
+        stack : ModelStack
+            The design's linear system, as a stack of one.
+        cache : dict
+            Unused.
+        method : {"time"}
+            Only a time response has events.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        return event_metric_values(response, stack.system, self.kinds, self.name, self.reduce)
+
+
 def _named(name, units, role, description, time, spectral=None) -> Metric:
     return Metric(name, None, units, None, description, time, spectral, role)
 
@@ -444,6 +627,12 @@ METRICS: dict[str, Metric] = {
                   _zeta_complex),
         _per_mode("zeta_projected", "projected damping ratio diag(S^T C S)/(2 w_n) of the physical dampers",
                   _zeta_projected),
+        EventMetric("stop_force_peak", None, "N", (), "largest end-stop force (bump stop or top-out)",
+                    kinds=STOP_KINDS, reduce="peak"),
+        EventMetric("contact_time", None, "s", (), "total time an end stop (bump stop or top-out) is engaged",
+                    kinds=STOP_KINDS),
+        EventMetric("airborne_time", None, "s", (), "total time the tire is off the ground (lift-off to landing)",
+                    kinds=AIRBORNE_KINDS),
     )
 }
 
@@ -660,4 +849,66 @@ def check_outputs(metrics, system) -> None:
                 raise InvalidParameterError(
                     f"metric {m.name!r} reads output {o!r}, which {system.name!r} does not have; its outputs "
                     f"are {names}: pass a callable metric (a Metric with outputs=) for this model"
+                )
+
+
+def signals_of(model):
+    """The linear system naming a design's signals and roles: ``model.linear`` of a nonlinear model, else ``model.system``.
+
+    Parameters
+    ----------
+    model : Model or NonlinearSystem
+        A design.
+
+    Returns
+    -------
+    MechanicalSystem
+    """
+    return model.linear if getattr(model, "is_nonlinear", False) else model.system
+
+
+def check_model(metrics, model, method: str = "time") -> None:
+    """Check that *model* can give every metric: its outputs, and events for the event metrics.
+
+    Parameters
+    ----------
+    metrics : sequence of Metric
+    model : Model or NonlinearSystem
+        The first design.
+    method : {"time", "spectral"}
+        The evaluation domain.
+
+    Raises
+    ------
+    InvalidParameterError
+        For an output the model lacks (:func:`check_outputs`), an event metric on a linear
+        model, or a nonlinear model with ``domain="spectral"``.
+    """
+    nonlinear = bool(getattr(model, "is_nonlinear", False))
+    if nonlinear and method == "spectral":
+        raise InvalidParameterError(
+            f"domain='spectral' on the nonlinear model {getattr(model, 'name', '')!r}: a model with contacts "
+            "(bump stops, top-out, lift-off) has no transfer function and no spectrum; use domain='time' with a "
+            "road sample (an ISO8608Road is one) and a time grid t"
+        )
+    system = signals_of(model)
+    for m in metrics:
+        if getattr(m, "reads_events", False) and not nonlinear:
+            raise InvalidParameterError(
+                f"metric {m.name!r} reads the contact events of a nonlinear model, and {system.name!r} is linear "
+                "(it has no bump stops, top-out or lift-off): build the designs with car.with_limits(...), e.g. "
+                "car.with_limits(bump_stop=ss.BumpStop(0.05, 1e5), lift_off=True)"
+            )
+    plain = [m for m in metrics if not getattr(m, "reads_events", False)]
+    if not nonlinear:
+        check_outputs(plain, system)
+        return
+    check_outputs([m for m in plain if m.role is not None], system)  # roles: the linear system declares them
+    names = list(model.output_names)  # the linear outputs and the nonlinear model's own (tire_load, ...)
+    for m in plain:
+        for o in (m.outputs or ()) if m.role is None else ():
+            if o not in names:
+                raise InvalidParameterError(
+                    f"metric {m.name!r} reads output {o!r}, which the nonlinear model {model.name!r} does not "
+                    f"have; its outputs are {names}"
                 )
