@@ -68,12 +68,17 @@ def to_nlsys(model, *, name: str | None = None) -> ct.NonlinearIOSystem:
 
     Examples
     --------
+    >>> import control as ct
     >>> import numpy as np
     >>> import suspension_ss as ss
-    >>> model = ss.QuarterCar.mini_baja().with_limits(lift_off=True)      # doctest: +SKIP
-    >>> sys = model.to_nlsys()                                               # doctest: +SKIP
-    >>> sys.input_labels, sys.state_labels                                   # doctest: +SKIP
+    >>> model = ss.QuarterCar.mini_baja().with_limits(lift_off=True)
+    >>> sys = model.to_nlsys()
+    >>> sys.input_labels, sys.state_labels
     (['road', 'road_rate'], ['x_body', 'x_wheel', 'v_body', 'v_wheel'])
+    >>> resp = ct.input_output_response(sys, np.linspace(0, 1, 101), np.zeros((2, 101)),
+    ...                                 initial_state=np.concatenate(model.initial))
+    >>> float(np.max(np.abs(resp.outputs[sys.find_output("tire_force")]))) < 1e-9  # at rest on the road
+    True
     """
     if not getattr(model, "is_nonlinear", False):
         raise ParameterTypeError(

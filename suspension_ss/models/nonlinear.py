@@ -40,6 +40,7 @@ from .elements import BumpStop, DamperCurve, Mount, SpringCurve
 from .gravity import STANDARD_GRAVITY
 from .mechanical import MechanicalSystem
 from .modal import rigid_body_tolerance
+from .nlsys import to_nlsys
 from .roles import Role
 
 __all__ = ["Contact", "ForceLaw", "Event", "NonlinearSystem", "CONTACT_KINDS", "EVENT_KINDS"]
@@ -793,6 +794,25 @@ class NonlinearSystem:
                 "cannot be placed"
             )
         return x
+
+    # ------------------------------------------------------------ interop
+    def to_nlsys(self, *, name: str | None = None):
+        """The model as a :class:`control.NonlinearIOSystem` with named states, inputs and outputs.
+
+        See :func:`suspension_ss.models.nlsys.to_nlsys`.
+
+        Parameters
+        ----------
+        name : str, optional
+            The system's name (default the model's).
+
+        Returns
+        -------
+        control.NonlinearIOSystem
+            States ``x_<dof>``, ``v_<dof>``; inputs ``<road>``, ``<road>_rate``, forces; outputs
+            :attr:`output_names`.
+        """
+        return to_nlsys(self, name=name)
 
     def __repr__(self) -> str:
         return (f"NonlinearSystem(name={self.name!r}, contacts={[c.name for c in self.contacts]}, "
