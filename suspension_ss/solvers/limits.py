@@ -206,12 +206,14 @@ def designs_of(response) -> tuple:
     Returns
     -------
     tuple
-        ``(model,)`` for one model, the stack's designs for a ModelStack.
+        ``(model,)`` for one model, the stack's designs for a ModelStack; ``(model,)`` for a
+        nonlinear model too (one design, without a design batch).
     """
     model = getattr(response, "model", None)
     if model is None:
         return ()
-    return tuple(model.batch.designs)
+    batch = getattr(model, "batch", None)
+    return (model,) if batch is None else tuple(batch.designs)
 
 
 def static_outputs_of(response, output: str) -> np.ndarray | None:

@@ -59,7 +59,7 @@ def test_event_metrics_are_named_and_time_only():
 
 def test_contact_time_and_peak_force_against_the_closed_form():
     rates = [2e4, 5e4, 1e5]
-    ds = ss.sweep(mass_on_stop, {"stiffness": rates}, road=None, speed=None, t=T_MASS,
+    ds = ss.sweep(mass_on_stop, {"stiffness": rates}, road=None, speed=1.0, t=T_MASS,
                   metrics=["contact_time", "stop_force_peak"], progress=False)
     omega = np.sqrt(np.array(rates) / MASS)
     np.testing.assert_allclose(ds["contact_time"].values, np.pi / omega, rtol=0, atol=EVENT_TIME)
@@ -89,7 +89,7 @@ def test_a_small_grid_of_clearance_and_damper_scale():
     grid = {"clearance": [0.03, 0.05, 0.08], "damper_scale": [0.5, 2.0]}
     road = ss.roads.SineBumpTrain(amplitude=0.12, period=3.0, power=2, length=9.0, start=1.0)
     t = np.linspace(0.0, 1.5, 1501)
-    metrics = ["stop_force_peak", "contact_time", "airborne_time", "travel_peak", "a_w"]
+    metrics = ["stop_force_peak", "contact_time", "airborne_time", "travel_peak", "tire_load_rms"]
     ds = ss.sweep(car_design, grid, road=road, speed=8.0, t=t, metrics=metrics, progress=False, batch_size=4)
     assert ds["contact_time"].dims == ("clearance", "damper_scale")
     for i, clearance in enumerate(grid["clearance"]):
