@@ -7,7 +7,8 @@ equilibrium (2000 lbf/in, 2000 N s/m, 1.5 in of usable compression), a top-out
 stop 2 in in rebound and a tire that can leave the ground;
 ``model.dropped_from(1 m)`` releases it at rest with every internal force zero,
 so body and wheel fall together at ``g`` until the tire touches, at
-``sqrt(2 h / g)`` = 0.4516 s.  :func:`suspension_ss.simulate` runs it with the
+``sqrt(2 h / g)`` = 0.4516 s (the suspension hangs on its top-out stop in the
+air, the spring's push and the stop's pull in balance).  :func:`suspension_ss.simulate` runs it with the
 exact event-driven engine and lists every contact (``resp.events``).
 
 The script prints the events, whether the suspension bottoms (reaches the bump
@@ -57,7 +58,9 @@ def main(output_dir: Path) -> list[Path]:
     print(f"bottoms (meets the bump stop): {'yes' if bottoms else 'no'}; deepest travel {travel.min() * 1000:.1f} mm "
           f"(the stop sits at -{STOP.clearance * 1000:.1f} mm), stop compressed {penetration * 1000:.1f} mm of its "
           f"{STOP_LENGTH * 1000:.1f} mm: {'crushed, metal on metal' if penetration > STOP_LENGTH else 'within it'}")
-    print(f"peak bump-stop force {resp.output('bump_stop_force').max():.0f} N, peak tire load "
+    stop_peak = max((e.peak_force for e in stops), default=0.0)
+    print(f"peak bump-stop force {stop_peak:.0f} N (at the first instant of contact, the damper's c v: located "
+          f"between the samples, whose largest is {resp.output('bump_stop_force').max():.0f} N), peak tire load "
           f"{resp.output('tire_load').max():.0f} N ({resp.output('tire_load').max() / car.static_tire_load:.1f} "
           f"times the static {car.static_tire_load:.0f} N), peak body acceleration "
           f"{resp.output('body_accel').max() / G:.1f} g")
