@@ -119,3 +119,27 @@ def test_a_nonlinear_model_refuses_the_spectral_domain():
     with pytest.raises(ss.InvalidParameterError, match="no spectrum"):
         ss.sweep(car_design, {"clearance": [0.05], "damper_scale": [1.0]}, road=ss.ISO8608Road("C", seed=1),
                  speed=10.0, metrics=["a_w"], domain="spectral", progress=False)
+
+
+def half_car(clearance):
+    """The Mini-Baja half car with a bump stop on the front axle only and lift-off on both."""
+    return ss.HalfCar.mini_baja().with_limits(bump_stop_front=ss.BumpStop(clearance, "2000 lbf/in"), lift_off=True)
+
+
+def test_half_car_event_metrics_per_axle():
+    if not hasattr(ss.HalfCar, "with_limits"):
+        pytest.skip("HalfCar.with_limits has not landed on this branch (issue 20, nlmodel)")
+    road = ss.roads.HalfSineBump(0.12, 0.6, start=1.0)
+    t = np.linspace(0.0, 1.0, 1001)
+    ds = ss.sweep(half_car, {"clearance": [0.02, 0.04]}, road=road, speed=6.0, t=t,
+                  metrics=["contact_time", "airborne_time", "stop_force_peak"], progress=False)
+    assert ds["contact_time"].dims == ("clearance", "axle")
+    assert list(ds["axle"].values) == ["front", "rear"]
+    np.testing.assert_array_equal(ds["contact_time"].sel(axle="rear").values, 0.0)  # no stop at the rear
+    np.testing.assert_array_equal(ds["stop_force_peak"].sel(axle="rear").values, 0.0)
+    assert ds["contact_time"].sel(axle="front").values[0] > 0
+    resp = ss.simulate(half_car(0.02), road, speed=6.0, t=t)
+    for axle in ("front", "rear"):
+        flights = [e for e in resp.events if e.kind == "lift_off" and e.location == axle]
+        want = sum((t[-1] if e.end is None else e.end) - e.start for e in flights)
+        assert ds["airborne_time"].sel(axle=axle).values[0] == pytest.approx(want, abs=1e-15)
