@@ -143,3 +143,33 @@ def test_half_car_event_metrics_per_axle():
         flights = [e for e in resp.events if e.kind == "lift_off" and e.location == axle]
         want = sum((t[-1] if e.end is None else e.end) - e.start for e in flights)
         assert ds["airborne_time"].sel(axle=axle).values[0] == pytest.approx(want, abs=1e-15)
+
+
+def table_design(damper_scale):
+    """The Mini-Baja dropped 0.2 m with its damper as a linear table scaled by *damper_scale* (solve_ivp)."""
+    v = np.linspace(-5.0, 5.0, 11)
+    return CAR.with_limits(bump_stop=ss.BumpStop("1 in", "2000 lbf/in"), lift_off=True,
+                           damper=ss.DamperCurve(v, CAR.suspension_damping * damper_scale * v)).dropped_from(0.2)
+
+
+def rate_design(damper_scale):
+    """The same car with the linear damper scaled instead (a model of contacts only)."""
+    car = CAR.replace(suspension_damping=CAR.suspension_damping * damper_scale)
+    return car.with_limits(bump_stop=ss.BumpStop("1 in", "2000 lbf/in"), lift_off=True).dropped_from(0.2)
+
+
+def test_a_damper_table_scale_as_a_sweep_parameter():
+    # a linear table is the linear damper: the stiff integrator (Radau, rtol 1e-10) on the table and the
+    # engine of the contacts-only model agree to the solve_ivp event tolerance of the issue, 1e-6 s
+    scales = [0.5, 2.0]
+    t = np.linspace(0.0, 0.3, 301)
+    metrics = ["airborne_time", "contact_time", "stop_force_peak", "travel_peak"]
+    table = ss.sweep(table_design, {"damper_scale": scales}, road=ss.roads.Flat(), speed=5.0, t=t, metrics=metrics,
+                     progress=False)
+    rate = ss.sweep(rate_design, {"damper_scale": scales}, road=ss.roads.Flat(), speed=5.0, t=t, metrics=metrics,
+                    progress=False)
+    for name in ("airborne_time", "contact_time"):
+        np.testing.assert_allclose(table[name].values, rate[name].values, rtol=0, atol=1e-6)
+    for name in ("stop_force_peak", "travel_peak"):
+        np.testing.assert_allclose(table[name].values, rate[name].values, rtol=1e-6)
+    assert rate["contact_time"].values[0] > 0 == rate["contact_time"].values[1]  # the soft damper reaches the stop
