@@ -104,3 +104,26 @@ def test_refuses_a_linear_model_and_a_bad_name(car):
         to_nlsys(car.system())
     with pytest.raises(ss.ParameterTypeError, match="name="):
         car.with_limits(lift_off=True).to_nlsys(name=3)
+
+
+def test_interconnected_with_a_controller_by_signal_name():
+    # a skyhook damper on the half car's heave, heave_force = -c heave_vel, closed by name; with nothing
+    # engaged the loop is the linear car with c added on the heave diagonal of its damping matrix
+    car = ss.HalfCar.mini_baja()
+    model = car.with_limits(lift_off=True)
+    c_sky = 800.0  # N s/m
+    skyhook = ct.ss([], [], [], [[-c_sky]], inputs=["heave_vel"], outputs=["heave_force"], name="skyhook")
+    roads = ["road_front", "road_rear", "road_front_rate", "road_rear_rate"]
+    loop = ct.interconnect([model.to_nlsys(), skyhook], inputs=roads + ["pitch_moment"],
+                           outputs=["heave", "pitch", "tire_force_front", "tire_load_rear"], check_unused=False)
+    t = np.linspace(0, 1, 1001)
+    u = np.vstack([0.1 * t, 0.1 * t, np.full_like(t, 0.1), np.full_like(t, 0.1), np.zeros_like(t)])  # a ramp
+    nl = ct.input_output_response(loop, t, u, X0=np.zeros(8), solve_ivp_kwargs=IVP)
+    damping = np.array(car.system().damping, dtype=float)
+    damping[0, 0] += c_sky
+    closed = car.system().replace(damping=damping).state_space(road_rate_inputs=True)
+    lin = ct.forced_response(closed, t, np.vstack([u[:4], np.zeros_like(t), u[4]]), X0=np.zeros(8))
+    assert np.min(nl.outputs[nl.output_labels.index("tire_load_rear")]) > 0  # the tires stay down
+    for name in ("heave", "pitch", "tire_force_front"):
+        want = lin.outputs[lin.output_labels.index(name)]
+        assert np.max(np.abs(nl.outputs[nl.output_labels.index(name)] - want)) < SMOOTH * np.max(np.abs(want)), name
