@@ -116,7 +116,7 @@ def test_interconnected_with_a_controller_by_signal_name():
     roads = ["road_front", "road_rear", "road_front_rate", "road_rear_rate"]
     loop = ct.interconnect([model.to_nlsys(), skyhook], inputs=roads + ["pitch_moment"],
                            outputs=["heave", "pitch", "tire_force_front", "tire_load_rear"], check_unused=False)
-    t = np.linspace(0, 1, 1001)
+    t = np.linspace(0, 0.3, 301)  # past the 0.1 s of the wheel-hop transients; the loop is slow to integrate
     u = np.vstack([0.1 * t, 0.1 * t, np.full_like(t, 0.1), np.full_like(t, 0.1), np.zeros_like(t)])  # a ramp
     nl = ct.input_output_response(loop, t, u, X0=np.zeros(8), solve_ivp_kwargs=IVP)
     damping = np.array(car.system().damping, dtype=float)
