@@ -14,23 +14,25 @@
 The solve_ivp engine
 --------------------
 The inputs are those of the linear engine: road ``y`` and forces ``f`` **linear between samples**
-(first-order hold), so the road rate inside a step is the step's slope.  Each regime (set of
-engaged contacts, :meth:`~suspension_ss.NonlinearSystem.regime_matrices`) is integrated as a
-smooth system in the shifted state ``s = z - E_r y`` (``E_r`` the regime's road-rate columns of
-``B``, as the linear realisation's ``w = x' - M^-1 B_c y``), in which the road rate drops out: the
-right-hand side is then continuous across the samples, and only its slope jumps there.  Each
-contact's guard ``min(p, F)`` (engaged iff it is positive) is a terminal event, watched in the
-direction that leaves the regime; at an event the regime switches, ``z`` is continuous and the
-integration restarts.  A force law's guard (a progressive stop's first contact, the kink of its
-force) is a terminal event too.  ``max_step`` is the sample spacing, so that no contact shorter
-than a sample can hide inside one step.  Defaults: Radau IIA (order 5), ``rtol = 1e-10``,
-``atol = rtol`` times the state's scale (:func:`state_scale`).
+(first-order hold), so the road rate inside a step is the step's slope.  The right-hand side is
+therefore smooth inside each sample step and only its slope jumps at the samples: the engine runs
+one :func:`scipy.integrate.solve_ivp` per sample step (the samples are step ends, never
+interpolated, so the integrator's full order holds there), in the regime of the engaged contacts
+(:meth:`~suspension_ss.NonlinearSystem.regime_matrices`, its ``A`` the exact Jacobian; a model with
+force laws adds their Jacobian by central differences).  Each contact's guard ``min(p, F)`` (engaged
+iff it is positive, ``F`` with the step's road slope: the force the regime applies) is a terminal
+event, watched in the direction that leaves the regime; at an event the regime switches, ``z`` is
+continuous and the step is finished in the new regime.  A force law's guard (a progressive stop's
+first contact, the kink of its force) is a terminal event too.  A contact that begins and ends
+inside one integrator step shows no sign change and is missed; the step is at most the sample
+step and, at ``rtol = 1e-10``, a fraction of the fastest period.  Defaults: Radau IIA (order 5),
+``rtol = 1e-10``, ``atol = rtol`` times the state's scale (:func:`state_scale`).
 
 Events: every engagement of a stop (``kind`` ``"bump_stop"``/``"top_out"``) and every airborne
 interval of a tire (``"lift_off"``, from lift-off to landing) is an
 :class:`~suspension_ss.models.nonlinear.Event`; its ``peak_force`` is the largest force during the
-contact (for a lift-off, the largest tire load of the landing that ends it, until the next
-lift-off), located on the integrator's dense output by a bounded scalar search around the largest
+contact (for a lift-off, the peak tire load of the landing that ends it: its first maximum after
+landing), located on the integrator's dense output by a bounded scalar search around the largest
 sample.
 """
 
@@ -138,8 +140,10 @@ def run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, outputs
     """
     method = choose_method(model, method)
     names = list(model.output_names) if outputs is None else list(outputs)
-    if method == "exact":
-        return nonlinear_exact.run(model, t, signals, outputs=names, initial=initial)
+    if method == "exact":  # nlengine's engine starts from the model's own initial state
+        if initial is not None:
+            model = model.replace(initial=initial)
+        return nonlinear_exact.run(model, t, signals, names)
     return ivp_run(model, t, signals, outputs=names, method=method, initial=initial, rtol=rtol, atol=atol)
 
 
@@ -305,7 +309,8 @@ def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, out
                 events.append(law_guard)
             sol = scipy.integrate.solve_ivp(fun, (tau, tb), z, method=_IVP[method], rtol=rtol, atol=atol,
                                             events=events or None, dense_output=True,
-                                            jac=_jacobian(model, a, uk, du, ta, scale) if n_l else (lambda time, zz, a=a: a),
+                                            jac=(_jacobian(model, a, uk, du, ta, scale) if n_l
+                                                 else (lambda time, zz, a=a: a)),
                                             first_step=tb - tau)
             nfev += sol.nfev
             if sol.status == -1 and tb - sol.t[-1] <= 64 * np.spacing(tb):
@@ -461,8 +466,17 @@ def events_from_history(model: NonlinearSystem, t: np.ndarray, start, switches, 
                     continue
                 peak = None
                 if b is not None and m + 1 < len(intervals):
-                    na, nb, _ = intervals[m + 1]
-                    peak = _peak(force, na, t_end if nb is None else nb, t)
+                    land, lift, _ = intervals[m + 1]
+                    lift = t_end if lift is None else lift
+                    # the landing impact: up to the first maximum of the load after landing
+                    stop, last = lift, -np.inf
+                    for tau in t[(t > land) & (t < lift)]:
+                        load = force(tau)
+                        if load < last:
+                            stop = float(tau)
+                            break
+                        last = load
+                    peak = _peak(force, land, stop, t)
                 out.append(Event("lift_off", element.name, element.location, a, b, peak))
             elif engaged:
                 peak = _peak(force, a, t_end if b is None else b, t)

@@ -409,3 +409,66 @@ def test_models_with_laws_pickle():
     again = pickle.loads(pickle.dumps(model))
     z, u = np.array([0.01, -0.005, 0.3, -0.2]), np.array([0.002, 0.1])
     np.testing.assert_array_equal(again.rhs(0.0, z, u), model.rhs(0.0, z, u))
+
+
+def test_dropped_from_with_curves_unloads_the_spring():
+    # a progressive spring: the free-fall state is its free length (force zero), found by the nonlinear solve
+    spring = ss.SpringCurve([0.0, 0.05, 0.2], [0.0, 800.0, 6000.0])
+    model = CAR.with_limits(spring=spring, damper=ss.DamperCurve([-1, 0, 1], [-800, 0, 1500])).dropped_from(0.1)
+    z = np.concatenate(model.initial)
+    np.testing.assert_allclose(model.rhs(0.0, z, np.zeros(2))[2:], -G, rtol=1e-10)
+    force = model.outputs(z[:, None], np.zeros((2, 1)), ["spring_force"])[0, 0]
+    # least squares to 1e-15 in x: the force to k x 1e-15 with k ~ 3e4 N/m, plus the residual's rounding
+    assert abs(force) < 1e-8
+    # at static equilibrium the spring carries the body: its static compression s0 with curve(s0) = m_s g
+    assert model.laws[1].force(0.0, 0.0) == pytest.approx(MS_G, rel=1e-12)
+
+
+MS_G = 250.0 * G
+
+
+@pytest.mark.parametrize("tires", [True, False])
+def test_half_car_curves_replace_each_axles_rates(tires):
+    half = ss.HalfCar.mini_baja(tires=tires)
+    curves = {axle: ss.DamperCurve.linear(getattr(half, f"{axle}_damping")) for axle in ("front", "rear")}
+    springs = {axle: ss.SpringCurve([0.0, 0.5], [0.0, 0.5 * getattr(half, f"{axle}_stiffness")])
+               for axle in ("front", "rear")}
+    model = half.with_limits(damper=curves, spring_front=springs["front"], spring_rear=springs["rear"], lift_off=False)
+    plain = half.with_limits(lift_off=False)
+    assert [law.name for law in model.laws] == ["damper_force_front", "damper_force_rear", "spring_force_front",
+                                                "spring_force_rear"]
+    n, n_u = model.n_dof, 2 * len(model.road_names) + len(model.force_names)
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        z = rng.normal(scale=0.02, size=2 * n)
+        u = rng.normal(scale=0.01, size=n_u)
+        ref = plain.rhs(0.0, z, u)
+        # PCHIP of a line: the line to rounding; a few operations on forces of ~1e4 N over masses of ~10 kg
+        np.testing.assert_allclose(model.rhs(0.0, z, u), ref, rtol=0, atol=1e-11 * np.max(np.abs(ref)))
+
+
+def _hand_built(tire_force_scale=1.0, deflection=True):
+    ms, mu, ks, kt = 300.0, 40.0, 2e4, 2e5
+    outputs = {
+        "fz": ss.Output(displacement={"xu": -kt * tire_force_scale}, road={"y": kt}, unit="N",
+                        role=ss.Role.CONTACT_FORCE),
+        "gap": ss.Output(displacement={"xs": 1.0, "xu": -1.0}, role=ss.Role.TRAVEL),
+    }
+    if deflection:
+        outputs["squash"] = ss.Output(displacement={"xu": -1.0}, road={"y": 1.0}, role=ss.Role.CONTACT_DEFLECTION)
+    return ss.MechanicalSystem(np.diag([ms, mu]), [[ks, -ks], [-ks, ks + kt]], dof_names=["xs", "xu"],
+                               road_inputs={"y": ss.RoadInput({"xu": kt})}, outputs=outputs,
+                               static_outputs={"fz": (ms + mu) * G}, name="hand-built")
+
+
+def test_tire_contact_from_the_roles_of_any_system():
+    model = ss.NonlinearSystem.from_system(_hand_built(), [ss.BumpStop(0.02, 1e5).on("gap")], lift_off=True)
+    tire = model.contacts[0]
+    assert (tire.name, tire.stiffness, tire.damping) == ("fz_load", 2e5, 0.0)
+    assert tire.offset == pytest.approx(340.0 * G / 2e5, rel=ROUND)
+    out = dict(zip(model.output_names, model.outputs(np.zeros((4, 1)), np.zeros((2, 1)))[:, 0]))
+    assert out["fz_load"] == pytest.approx(340.0 * G, rel=ROUND) and out["bump_stop_force"] == 0.0
+    with pytest.raises(InvalidParameterError, match="no Role.CONTACT_DEFLECTION"):
+        ss.NonlinearSystem.from_system(_hand_built(deflection=False), lift_off=True)
+    with pytest.raises(InvalidParameterError, match="is not k_t times the deflection"):
+        ss.NonlinearSystem.from_system(_hand_built(tire_force_scale=2.0), lift_off=True)
