@@ -23,9 +23,12 @@ each regime is integrated in the shifted state ``s = z - E_r u`` with
 ``E_r = B_r[:, rate]`` placed on the value columns, in which the rate columns
 drop out: ``s' = A_r s + (A_r E_r + B_r^{value}) u + ... + q_r``.  ``z`` is
 continuous across a switch (the forces stay bounded), so the shifted state is
-handed over as ``s_new = z - E_new u(t*)``.  The guards see ``z`` and the
-interpolated samples ``u`` (with the sampled rates), so that a guard at a sample
-equals the model's own evaluation there.
+handed over as ``s_new = z - E_new u(t*)``.  The guards see the same rate as
+the dynamics: inside step ``n`` a rate column enters a guard as the slope
+``(u_v[n+1] - u_v[n]) / h`` of its value column, so that a contact's force
+``F = k p + c p'`` is the force the integrated model exerts.  Such a guard can
+jump at a sample (the slope changes there); a jump across zero is an event at
+the sample itself.
 
 The scheme
 ----------
@@ -72,6 +75,7 @@ same guard (sliding on it), which a piecewise-affine model cannot represent.
 from __future__ import annotations
 
 import bisect
+import functools
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
 
@@ -182,7 +186,7 @@ def _power_of_two(x: float) -> float:
 
 
 @numba.njit(cache=True)
-def _segment(a, a_bal, d, bp, q, e, ga, gb, gc, s_a, u_a, du, tau, out):  # pragma: no cover - compiled
+def _segment(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, tau, out):  # pragma: no cover - compiled
     """Exact in-step solution at ``tau`` after a knot: ``z, z', gamma, gamma'`` into *out* rows 0..3.
 
     ``s' = A s + b0 + b1 tau'`` with ``b0 = B' u_a + q``, ``b1 = B' du`` is
@@ -229,7 +233,7 @@ def _segment(a, a_bal, d, bp, q, e, ga, gb, gc, s_a, u_a, du, tau, out):  # prag
     dz = ds + e @ du
     out[0, :n] = z
     out[1, :n] = dz
-    g = ga @ z + gb @ u_t + gc
+    g = ga @ z + gb @ u_t + gs @ du + gc
     dg = ga @ dz + gb @ du
     out[2, :g.size] = g
     out[3, :g.size] = dg
@@ -255,35 +259,45 @@ def _tangent_flag(g0, g1, m0, m1, side, h):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True)
-def _advance(delta, g0, g1, gq, e, ga, gb, gc, ga_a, ga_b, ga_q, gbr, u, h, n0, n1, s, sides, check,
+def _advance(delta, g0, g1, gq, e, ga, gb, gs, gc, ga_a, ga_b, ga_q, gbr, u, h, n0, n1, s, sides, check,
              states):  # pragma: no cover - compiled
     """Step from sample *n0* while every guard keeps its side; return ``(k, code)``.
 
     ``s`` (shifted state at sample *n0*) is advanced in place; ``states[:, k]``
     receives ``z`` at each accepted sample.  ``code`` 0: reached *n1*; 1: a guard
-    changed side at the end of step ``k -> k + 1`` (not taken); 2: the tangent
-    test flagged that step (not taken).
+    changed side inside step ``k -> k + 1`` (not taken); 2: the tangent test
+    flagged that step (not taken); 3: a guard with a rate term jumped across
+    zero at sample ``k`` (its slope changes there).
     """
     n = s.size
     n_j = u.shape[0]
     n_g = gc.size
     s_next = np.empty(n)
     z = np.empty(n)
+    z_start = np.empty(n)
+    du = np.empty(n_j)
     g_prev = np.empty(n_g)
     g_now = np.empty(n_g)
     for i in range(n):
         acc = s[i]
         for j in range(n_j):
             acc += e[i, j] * u[j, n0]
-        z[i] = acc
-    for g in range(n_g):
-        acc = gc[g]
-        for i in range(n):
-            acc += ga[g, i] * z[i]
-        for j in range(n_j):
-            acc += gb[g, j] * u[j, n0]
-        g_prev[g] = acc
+        z_start[i] = acc
     for k in range(n0, n1):
+        for j in range(n_j):
+            du[j] = (u[j, k + 1] - u[j, k]) / h
+        jumped = False
+        for g in range(n_g):  # the guard at the start of the step, with this step's slope
+            acc = gc[g]
+            for i in range(n):
+                acc += ga[g, i] * z_start[i]
+            for j in range(n_j):
+                acc += gb[g, j] * u[j, k] + gs[g, j] * du[j]
+            g_prev[g] = acc
+            if (acc > 0.0) != sides[g]:
+                jumped = True
+        if jumped:
+            return k, 3
         for i in range(n):
             acc = gq[i]
             for j in range(n):
@@ -302,7 +316,7 @@ def _advance(delta, g0, g1, gq, e, ga, gb, gc, ga_a, ga_b, ga_q, gbr, u, h, n0, 
             for i in range(n):
                 acc += ga[g, i] * z[i]
             for j in range(n_j):
-                acc += gb[g, j] * u[j, k + 1]
+                    acc += gb[g, j] * u[j, k + 1] + gs[g, j] * du[j]
             g_now[g] = acc
             if (acc > 0.0) != sides[g]:
                 changed = True
@@ -316,16 +330,14 @@ def _advance(delta, g0, g1, gq, e, ga, gb, gc, ga_a, ga_b, ga_q, gbr, u, h, n0, 
                     m0 += ga_a[g, i] * s[i]
                     m1 += ga_a[g, i] * s_next[i]
                 for j in range(n_j):
-                    slope = (u[j, k + 1] - u[j, k]) / h
-                    m0 += ga_b[g, j] * u[j, k] + gbr[g, j] * slope
-                    m1 += ga_b[g, j] * u[j, k + 1] + gbr[g, j] * slope
+                    m0 += ga_b[g, j] * u[j, k] + gbr[g, j] * du[j]
+                    m1 += ga_b[g, j] * u[j, k + 1] + gbr[g, j] * du[j]
                 if _tangent_flag(g_prev[g], g_now[g], m0, m1, sides[g], h):
                     return k, 2
         for i in range(n):
             s[i] = s_next[i]
             states[i, k + 1] = z[i]
-        for g in range(n_g):
-            g_prev[g] = g_now[g]
+            z_start[i] = z[i]
     return n1, 0
 
 
@@ -350,9 +362,9 @@ class PiecewiseAffineSystem:
         per regime met.
     rates : tuple of (int, int)
         Pairs ``(rate_column, value_column)``: input columns that are the time
-        derivative of another (a road rate next to its road).  The dynamics use
-        the slope of the value column inside each step (see the module notes);
-        the guards use the samples of both.
+        derivative of another (a road rate next to its road).  The dynamics and
+        the guards use the slope of the value column inside each step in place
+        of the rate column (see the module notes); its samples are not used.
     """
 
     guard_state: np.ndarray
@@ -377,6 +389,22 @@ class PiecewiseAffineSystem:
         object.__setattr__(self, "guard_input", gb)
         object.__setattr__(self, "guard_constant", gc)
         object.__setattr__(self, "rates", tuple((int(r), int(v)) for r, v in self.rates))
+
+    @functools.cached_property
+    def guard_value(self) -> np.ndarray:
+        """``guard_input`` with the rate columns zeroed (they act on the step's slope instead)."""
+        gb = self.guard_input.copy()
+        for rate, _ in self.rates:
+            gb[:, rate] = 0.0
+        return np.ascontiguousarray(gb)
+
+    @functools.cached_property
+    def guard_slope(self) -> np.ndarray:
+        """The guards' terms on the input slope ``du`` of a step: the rate columns moved to their values."""
+        gs = np.zeros_like(self.guard_input)
+        for rate, value in self.rates:
+            gs[:, value] += self.guard_input[:, rate]
+        return np.ascontiguousarray(gs)
 
     @property
     def n_states(self) -> int:
@@ -440,7 +468,7 @@ def _regime(system: PiecewiseAffineSystem, key, h: float) -> _Regime:
     delta = unbal(delta_bal)
     gam0 = h * unbal(phi1 - phi2)
     gam1 = h * unbal(phi2)
-    ga, gb = system.guard_state, system.guard_input
+    ga, gb = system.guard_state, system.guard_value
     c = lambda m: np.ascontiguousarray(m, dtype=float)  # noqa: E731
     return _Regime(key=key, a=c(a), a_bal=c(a_bal), d=c(d), bp=c(bp), q=c(q), e=c(e), delta=c(delta),
                    g0=c(gam0 @ bp), g1=c(gam1 @ bp), gq=c((gam0 + gam1) @ q), gbr=c(ga @ e + gb),
@@ -582,14 +610,14 @@ class _Segment:
     def at(self, tau: float) -> np.ndarray:
         """``[z, z', gamma, gamma']`` at ``tau`` after the knot (a fresh array)."""
         r, s = self.reg, self.system
-        _segment(r.a, r.a_bal, r.d, r.bp, r.q, r.e, s.guard_state, s.guard_input, s.guard_constant,
+        _segment(r.a, r.a_bal, r.d, r.bp, r.q, r.e, s.guard_state, s.guard_value, s.guard_slope, s.guard_constant,
                  self.s_k, self.u_k, self.du, float(tau), self.out)
         return self.out.copy()
 
     def guards_at_knot(self) -> np.ndarray:
         """``gamma`` at the knot, from the knot's own ``z`` (no round trip through the shift)."""
         s = self.system
-        return s.guard_state @ self.z_k + s.guard_input @ self.u_k + s.guard_constant
+        return s.guard_state @ self.z_k + s.guard_value @ self.u_k + s.guard_slope @ self.du + s.guard_constant
 
 
 def integrate_events(system: PiecewiseAffineSystem, u, dt: float, z0, *, t0: float = 0.0) -> EventRun:
@@ -660,16 +688,18 @@ def integrate_events(system: PiecewiseAffineSystem, u, dt: float, z0, *, t0: flo
     states = np.empty((n, n_t))
     states[:, 0] = z0
     sample_regime = np.empty(n_t, dtype=np.int64)
-    sides = np.ascontiguousarray(system.guard_state @ z0 + system.guard_input @ u[:, 0] + system.guard_constant > 0)
+    sides = np.ascontiguousarray(system.guard_state @ z0 + system.guard_value @ u[:, 0]
+                                 + system.guard_slope @ ((u[:, 1] - u[:, 0]) / h) + system.guard_constant > 0)
     reg = regime(sides)
     events: list = []  # (time, guard, side, regime index, z)
-    info = {"n_events": 0, "n_event_steps": 0, "n_flagged": 0, "n_double_crossings": 0}
+    info = {"n_events": 0, "n_event_steps": 0, "n_flagged": 0, "n_jumps": 0, "n_double_crossings": 0}
     check = system.guard_constant.size > 0
     k = 0
     s = np.ascontiguousarray(z0 - reg.e @ u[:, 0])
     while k < n_t - 1:
         start = k
-        k, code = _advance(reg.delta, reg.g0, reg.g1, reg.gq, reg.e, system.guard_state, system.guard_input,
+        k, code = _advance(reg.delta, reg.g0, reg.g1, reg.gq, reg.e, system.guard_state, system.guard_value,
+                           system.guard_slope,
                            system.guard_constant, reg.ga_a, reg.ga_b, reg.ga_q, reg.gbr, u, h, k, n_t - 1, s,
                            sides, check, states)
         sample_regime[start:k + 1] = keys.index(reg.key)
@@ -677,6 +707,7 @@ def integrate_events(system: PiecewiseAffineSystem, u, dt: float, z0, *, t0: flo
             break
         info["n_event_steps"] += 1
         info["n_flagged"] += code == 2
+        info["n_jumps"] += code == 3
         reg, sides, z_end = _resolve_step(system, regime, reg, sides, u, k, h, t0, states[:, k], events, info)
         keys_index = keys.index(reg.key)
         k += 1
