@@ -173,7 +173,8 @@ class Event:
         When it ends (s), ``None`` if still going at the end of the record.
     peak_force : float or None
         The largest force of the element during a contact (N); for a ``"lift_off"`` interval the
-        largest tire load of the landing impact that ends it (N) -- ``None`` when it has not landed.
+        peak tire load of the landing impact that ends it (its first maximum after landing, N) --
+        ``None`` when it has not landed.
     """
 
     kind: str
@@ -614,11 +615,54 @@ class NonlinearSystem:
             force = P["k"].reshape(shape) * (delta - P["offset"].reshape(shape)) + P["c"].reshape(shape) * rate
             acc = acc - P["minv_gc"] @ (self._switch(engaged) * force)
         if self.laws:
-            delta = P["gl"] @ x + P["hl"] @ y
-            rate = P["gl"] @ v + P["hl"] @ yd
-            phi = np.array([law.phi(d, r) for law, d, r in zip(self.laws, delta, rate)], dtype=float)
-            acc = acc + P["minv_gl"] @ phi
+            acc = acc + self._law_accel(x, v, y, yd)
         return acc
+
+    def _law_accel(self, x, v, y, yd):
+        P = self._parts
+        delta = P["gl"] @ x + P["hl"] @ y
+        rate = P["gl"] @ v + P["hl"] @ yd
+        phi = np.array([law.phi(d, r) for law, d, r in zip(self.laws, delta, rate)], dtype=float)
+        return P["minv_gl"] @ phi
+
+    def law_rhs(self, z, u) -> np.ndarray:
+        """The force laws' share of ``z'``: ``[0; M^-1 sum_l phi_l g_l]`` (zeros without laws).
+
+        ``rhs(t, z, u, engaged) = A z + B u + q + law_rhs(z, u)`` with ``(A, B, q)`` the
+        regime's :meth:`regime_matrices`.
+
+        Parameters
+        ----------
+        z : array_like, shape (2N,) or (2N, n)
+        u : array_like, shape (2R + F,) or (2R + F, n)
+
+        Returns
+        -------
+        numpy.ndarray, shape of *z*
+        """
+        x, v, y, yd, _ = self._split(z, u)
+        acc = self._law_accel(x, v, y, yd) if self.laws else np.zeros_like(x)
+        return np.concatenate([np.zeros_like(x), acc])
+
+    def law_guards(self, z, u) -> np.ndarray:
+        """The force laws' guards (:attr:`ForceLaw.guard`; NaN for a law without one), shape (n_laws, ...).
+
+        Parameters
+        ----------
+        z : array_like, shape (2N,) or (2N, n)
+        u : array_like, shape (2R + F,) or (2R + F, n)
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        x, v, y, yd, _ = self._split(z, u)
+        P = self._parts
+        delta = P["gl"] @ x + P["hl"] @ y
+        rate = P["gl"] @ v + P["hl"] @ yd
+        return np.array([np.full(np.shape(d), np.nan) if law.guard is None else law.guard(d, r)
+                         for law, d, r in zip(self.laws, delta, rate)], dtype=float).reshape(
+                             (len(self.laws),) + np.shape(x)[1:])
 
     def rhs(self, t, z, u, engaged=None) -> np.ndarray:
         """``z'`` for the state ``z = [x; x']`` and the inputs ``u = [y; y'; f]``.
@@ -677,7 +721,7 @@ class NonlinearSystem:
         need_acc = any(n in lin_names and np.any(spec.acceleration[lin_names.index(n)]) for n in names)
         acc = self._accel(x, v, y, yd, f, engaged) if need_acc else None
         p, force = self.contact_state(z, u)
-        contact_force = np.where(engaged, force, 0.0)
+        contact_force = np.where(engaged, np.maximum(force, 0.0), 0.0)  # a contact never pulls
         tires = {c.name: i for i, c in enumerate(self.contacts) if c.in_base}
         paired = self._tire_outputs
         out = np.empty((len(names), z.shape[1]))
@@ -879,32 +923,66 @@ def _coordinate(system: MechanicalSystem, mount: Mount) -> tuple[np.ndarray, np.
     return np.array(spec.displacement[j]), np.array(spec.road[j])
 
 
-def _stop_law(name: str, stop: BumpStop, g, h, location) -> ForceLaw:
-    sigma, offset = stop.sigma, stop.sigma * stop.clearance
+@dataclass(frozen=True, eq=False)
+class _StopLaw:
+    """A progressive stop's force, its generalised-force factor and its guard (picklable, unlike closures)."""
 
-    def force(delta, rate):
-        return stop.force(sigma * (np.asarray(delta) - offset), sigma * np.asarray(rate))
+    stop: BumpStop
 
-    def phi(delta, rate):
-        return -sigma * force(delta, rate)
+    def force(self, delta, rate):
+        sigma = self.stop.sigma
+        return self.stop.force(sigma * (np.asarray(delta) - sigma * self.stop.clearance), sigma * np.asarray(rate))
 
-    def guard(delta, rate):
-        p = sigma * (np.asarray(delta) - offset)
-        raw = stop.table(np.maximum(p, 0.0)) + stop.damping * sigma * np.asarray(rate)
+    def phi(self, delta, rate):
+        return -self.stop.sigma * self.force(delta, rate)
+
+    def guard(self, delta, rate):
+        sigma = self.stop.sigma
+        p = sigma * (np.asarray(delta) - sigma * self.stop.clearance)
+        raw = self.stop.table(np.maximum(p, 0.0)) + self.stop.damping * sigma * np.asarray(rate)
         return np.minimum(p, raw)
 
-    return ForceLaw(name, stop.kind, g, h, phi, location, force, guard)
+
+@dataclass(frozen=True, eq=False)
+class _DamperLaw:
+    """A damper curve replacing the linear rate *rate* on its coordinate."""
+
+    curve: DamperCurve
+    rate: float
+
+    def force(self, delta, speed):
+        return self.curve(speed)
+
+    def phi(self, delta, speed):
+        # the curve replaces the linear damper c_lin on this coordinate: remove c_lin delta', add the table's
+        return -(self.curve(speed) - self.rate * np.asarray(speed))
+
+
+@dataclass(frozen=True, eq=False)
+class _SpringLaw:
+    """A spring curve at static compression *s0* (force *f0*) replacing the linear rate *rate*."""
+
+    curve: SpringCurve
+    rate: float
+    s0: float
+    f0: float
+
+    def force(self, delta, speed):
+        return self.curve(self.s0 - np.asarray(delta))
+
+    def phi(self, delta, speed):
+        # compression s0 - delta pushes the coordinate's ends apart (+F g); the linear spring's -k delta is removed
+        return self.curve(self.s0 - np.asarray(delta)) - self.f0 + self.rate * np.asarray(delta)
+
+
+def _stop_law(name: str, stop: BumpStop, g, h, location) -> ForceLaw:
+    law = _StopLaw(stop)
+    return ForceLaw(name, stop.kind, g, h, law.phi, location, law.force, law.guard)
 
 
 def _damper_law(name: str, curve: DamperCurve, rate: float, g, h, location) -> ForceLaw:
-    def force(delta, speed):
-        return curve(speed)
-
-    def phi(delta, speed):
-        # the curve replaces the linear damper c_lin on this coordinate: remove c_lin delta', add the table's
-        return -(curve(speed) - rate * np.asarray(speed))
-
-    return ForceLaw(name, "damper", g, h, phi, location, force)
+    law = _DamperLaw(curve, rate)
+    return ForceLaw(name, "damper", g, h, law.phi, location, law.force)
 
 
 def _spring_law(name: str, curve: SpringCurve, rate: float, g, h, location, system, gravity) -> ForceLaw:
@@ -919,13 +997,5 @@ def _spring_law(name: str, curve: SpringCurve, rate: float, g, h, location, syst
         x_static = np.linalg.solve(system.stiffness, -system.mass @ (gravity * e))
         static = -rate * float(g @ x_static)  # the linear spring's static force, compression positive
     s0 = curve.static_deflection(static)
-    f0 = float(curve(s0))
-
-    def force(delta, speed):
-        return curve(s0 - np.asarray(delta))
-
-    def phi(delta, speed):
-        # compression s0 - delta pushes the coordinate's ends apart (+F g); the linear spring's -k delta is removed
-        return curve(s0 - np.asarray(delta)) - f0 + rate * np.asarray(delta)
-
-    return ForceLaw(name, "spring", g, h, phi, location, force)
+    law = _SpringLaw(curve, rate, s0, float(curve(s0)))
+    return ForceLaw(name, "spring", g, h, law.phi, location, law.force)
