@@ -163,7 +163,7 @@ def expm_small(a):  # pragma: no cover - compiled
     for index, coeffs in ((0, _B3), (1, _B5), (2, _B7), (3, _B9)):
         if norm <= _THETA[index]:
             u, v = _pade_odd(a, coeffs)
-            return np.linalg.solve(v - u, v + u)
+            return np.ascontiguousarray(np.linalg.solve(v - u, v + u))
     s = 0
     if norm > _THETA[4]:
         s = int(np.ceil(np.log2(norm / _THETA[4])))
@@ -175,7 +175,7 @@ def expm_small(a):  # pragma: no cover - compiled
     x6 = x4 @ x2
     u = x @ (x6 @ (b[13] * x6 + b[11] * x4 + b[9] * x2) + b[7] * x6 + b[5] * x4 + b[3] * x2 + b[1] * eye)
     v = x6 @ (b[12] * x6 + b[10] * x4 + b[8] * x2) + b[6] * x6 + b[4] * x4 + b[2] * x2 + b[0] * eye
-    r = np.linalg.solve(v - u, v + u)
+    r = np.ascontiguousarray(np.linalg.solve(v - u, v + u))
     for _ in range(s):
         r = r @ r
     return r
@@ -752,7 +752,7 @@ def _resolve_step(system, regime, reg, sides, u, n, h, t0, z_n, events, info):
                     roots.append(_first_root(f, g_a[g], sides[g], t_ext, xtol))
         if not roots:
             return reg, sides, end[0, :system.n_states].copy()
-        tau = min(roots)
+        tau = tau_root = min(roots)
         state = seg.at(tau)
         z_star = state[0, :system.n_states].copy()
         new_sides = state[2, :sides.size] > 0
@@ -768,7 +768,8 @@ def _resolve_step(system, regime, reg, sides, u, n, h, t0, z_n, events, info):
             new_sides = state[2, :sides.size] > 0
             flipped = np.flatnonzero(new_sides != sides)
         reg = regime(new_sides)
-        t_event = t0 + n * h + tau_a + tau
+        # the time reported is the root; the state is taken where the crossing shows (at most xtol * 2^8 later)
+        t_event = t0 + n * h + tau_a + tau_root
         for g in flipped:
             events.append((t_event, int(g), bool(new_sides[g]), reg.key, z_star))
         sides = np.ascontiguousarray(new_sides)

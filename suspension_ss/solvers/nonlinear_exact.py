@@ -155,7 +155,7 @@ def contact_events(model, run, t: np.ndarray, u: np.ndarray) -> tuple[Event, ...
     return tuple(sorted(out, key=lambda e: (e.start, e.name)))
 
 
-def run(model, t: np.ndarray, signals, *, outputs, initial=None):
+def run(model, t: np.ndarray, signals, outputs=None, *, initial=None):
     """Simulate a piecewise-linear :class:`~suspension_ss.NonlinearSystem` exactly on the grid *t*.
 
     Parameters
@@ -167,8 +167,8 @@ def run(model, t: np.ndarray, signals, *, outputs, initial=None):
     signals : InputSignals
         Roads, road rates and forces on *t* (``solvers.signals.road_signals``,
         ``force_signals``).
-    outputs : sequence of str
-        Output names (of ``model.output_names``, already checked) to form.
+    outputs : sequence of str, optional
+        Output names (of ``model.output_names``, already checked) to form; default all.
     initial : (array_like, array_like), optional
         ``(x0, v0)`` at ``t[0]``; default ``model.initial``.
 
@@ -198,7 +198,8 @@ def run(model, t: np.ndarray, signals, *, outputs, initial=None):
     x0, v0 = model.initial if initial is None else initial
     res = integrate_events(system, u, dt, np.concatenate([np.asarray(x0, float), np.asarray(v0, float)]), t0=float(t[0]))
     engaged = np.array(res.regimes, dtype=bool).reshape(len(res.regimes), len(model.contacts))[res.sample_regime].T
-    y = model.outputs(res.states, u, list(outputs), engaged=engaged)
+    names = list(model.output_names if outputs is None else outputs)
+    y = model.outputs(res.states, u, names, engaged=engaged)
     events = contact_events(model, res, t, u)
     info = {"method": "exact", **res.info}
     return y, res.states, events, info
