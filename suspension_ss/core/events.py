@@ -34,7 +34,8 @@ The scheme
 ----------
 * Per regime, the exact FOH step (``Phi = e^{hA}``, ``Gamma_0``, ``Gamma_1``;
   the constant ``q`` as one more, constant, input) is computed once, from one
-  :func:`scipy.linalg.expm` of the balanced augmented matrix, and cached by
+  exponential (:func:`expm_small`) of the balanced augmented matrix
+  ``[[hA, I, 0], [0, 0, I], [0, 0, 0]]`` (:mod:`suspension_ss.core.dense`), and cached by
   regime; the recursion is written in increment form (see
   :mod:`suspension_ss.core.foh`).
 * The recursion runs compiled (:func:`numba.njit`) until a guard is found on
@@ -43,8 +44,10 @@ The scheme
   the exact in-step solution ``z(tau)`` -- one exponential of the
   ``(n + 2)``-square matrix ``[[A, b_0, b_1], [0, 0, 0], [0, 1, 0]]`` (the input
   ``B u + q = b_0 + b_1 tau`` is affine in the step, carried by two extra
-  states), compiled :func:`expm_small` -- and its crossing located by
-  :func:`scipy.optimize.brentq` to ``XTOL_FRACTION`` of the step; the earliest
+  states), compiled :func:`expm_small` -- and its crossing located by the
+  algorithm of :func:`scipy.optimize.brentq` (compiled, with the in-step
+  solution, so that one call locates a crossing) to ``XTOL_FRACTION`` of the
+  step; the earliest
   crossing wins, the switch time is taken on the side where the guard has
   crossed, the sides of every guard are re-evaluated there (coincident
   crossings, e.g. ``p`` and ``F = k p`` of an undamped stop, flip together), the
@@ -74,7 +77,6 @@ same guard (sliding on it), which a piecewise-affine model cannot represent.
 
 from __future__ import annotations
 
-import bisect
 import functools
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
@@ -82,7 +84,6 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 import scipy.linalg
-import scipy.optimize
 
 from ..errors import InvalidParameterError, SuspensionError
 
@@ -341,6 +342,113 @@ def _advance(delta, g0, g1, gq, e, ga, gb, gs, gc, ga_a, ga_b, ga_q, gbr, u, h, 
     return n1, 0
 
 
+@numba.njit(cache=True)
+def _value(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, tau, g, deriv, out):  # pragma: no cover
+    """Guard *g* (or its derivative) at ``tau`` on the exact in-step solution."""
+    _segment(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, tau, out)
+    return out[3, g] if deriv else out[2, g]
+
+
+@numba.njit(cache=True)
+def _brent(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, g, deriv, out, xpre, xcur, fpre, fcur,
+           xtol, rtol):  # pragma: no cover - compiled
+    """A root of guard *g* (or its derivative) in ``[xpre, xcur]``: scipy's brentq (``brentq.c``), compiled.
+
+    ``fpre``, ``fcur`` are the values at the ends, of opposite signs.
+    """
+    xblk = 0.0
+    fblk = 0.0
+    spre = 0.0
+    scur = 0.0
+    if fpre == 0.0:
+        return xpre
+    if fcur == 0.0:
+        return xcur
+    for _ in range(200):
+        if fpre != 0.0 and fcur != 0.0 and ((fpre < 0.0) != (fcur < 0.0)):
+            xblk = xpre
+            fblk = fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre = xcur
+            xcur = xblk
+            xblk = xpre
+            fpre = fcur
+            fcur = fblk
+            fblk = fpre
+        delta = (xtol + rtol * abs(xcur)) / 2.0
+        sbis = (xblk - xcur) / 2.0
+        if fcur == 0.0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
+                spre = scur
+                scur = stry
+            else:
+                spre = sbis
+                scur = sbis
+        else:
+            spre = sbis
+            scur = sbis
+        xpre = xcur
+        fpre = fcur
+        if abs(scur) > delta:
+            xcur += scur
+        else:
+            xcur += delta if sbis > 0.0 else -delta
+        fcur = _value(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, xcur, g, deriv, out)
+    return xcur
+
+
+@numba.njit(cache=True)
+def _locate(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, g_knot, sides, length, xtol, rtol,
+            out):  # pragma: no cover - compiled
+    """The earliest crossing in ``(0, length]`` of any guard: ``(tau, n_double)``, ``tau = -1`` for none.
+
+    A guard on the other side at the end is bracketed from the knot (its value there *g_knot*; a knot
+    value not strictly on the recorded side is a crossing at 0); a guard on its side at both ends whose
+    tangent test fires is checked at its extremum (the zero of its derivative) for a double crossing.
+    """
+    n_g = gc.size
+    _segment(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, 0.0, out)
+    d_first = out[3, :n_g].copy()
+    _segment(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, length, out)
+    g_end = out[2, :n_g].copy()
+    d_end = out[3, :n_g].copy()
+    best = -1.0
+    n_double = 0
+    for g in range(n_g):
+        right = -1.0
+        f_right = 0.0
+        if (g_end[g] > 0.0) != sides[g]:
+            right = length
+            f_right = g_end[g]
+        elif _tangent_flag(g_knot[g], g_end[g], d_first[g], d_end[g], sides[g], length):
+            t_ext = _brent(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, g, True, out, 0.0, length,
+                           d_first[g], d_end[g], xtol, rtol)
+            f_ext = _value(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, t_ext, g, False, out)
+            if (f_ext > 0.0) != sides[g]:
+                n_double += 1
+                right = t_ext
+                f_right = f_ext
+        if right < 0.0:
+            continue
+        if (g_knot[g] > 0.0) != sides[g] or g_knot[g] == 0.0:
+            root = 0.0
+        else:
+            root = _brent(a, a_bal, d, bp, q, e, ga, gb, gs, gc, s_a, u_a, du, g, False, out, 0.0, right,
+                          g_knot[g], f_right, xtol, rtol)
+        if best < 0.0 or root < best:
+            best = root
+    return best, n_double
+
+
 # ------------------------------------------------------------------------------------------ system
 @dataclass(frozen=True, eq=False)
 class PiecewiseAffineSystem:
@@ -458,7 +566,7 @@ def _regime(system: PiecewiseAffineSystem, key, h: float) -> _Regime:
     aug = np.zeros((3 * n, 3 * n))
     aug[:n, :n] = h * a_bal
     aug[:n, n:2 * n] = aug[n:2 * n, 2 * n:] = np.eye(n)
-    ex = scipy.linalg.expm(aug)
+    ex = expm_small(aug)
     phi1, phi2 = ex[:n, n:2 * n], ex[:n, 2 * n:]
     if np.abs(h * a_bal).sum(axis=0).max() <= INCREMENT_SPAN:
         delta_bal = aug[:n, :n] @ phi1  # Phi - I = hA phi1(hA), free of cancellation for short steps
@@ -525,7 +633,7 @@ class EventRun:
         h = self.dt
         n = int(np.clip(np.floor((t - self.t0) / h), 0, self.states.shape[1] - 2))
         t_n = self.t0 + n * h
-        k = bisect.bisect_right(self.event_time.tolist(), t) - 1
+        k = int(np.searchsorted(self.event_time, t, side="right")) - 1
         if k >= 0 and self.event_time[k] >= t_n:
             return n, float(self.event_time[k] - t_n), self.event_state[:, k], self.regimes[self.event_regime[k]]
         return n, 0.0, self.states[:, n], self.regimes[self.sample_regime[n]]
@@ -553,7 +661,7 @@ class EventRun:
 
         The best sample (or end point) is found, then the derivative's zero in
         the sub-intervals next to it (between knots: samples and events) by
-        :func:`scipy.optimize.brentq` on the exact in-step solution.
+        :func:`scipy.optimize.brentq`'s algorithm (compiled) on the exact in-step solution.
 
         Parameters
         ----------
@@ -572,7 +680,7 @@ class EventRun:
         n_b = int(np.floor((end - self.t0) / h))
         times = [start, end] + [self.t0 + k * h for k in range(max(n_a, 0), min(n_b, self.states.shape[1] - 1) + 1)
                                 if start < self.t0 + k * h < end]
-        times += [float(x) for x in self.event_time if start < x < end]
+        times += [float(x) for x in self.event_time[(self.event_time > start) & (self.event_time < end)]]
         times = sorted(set(times))
         values = [self.evaluate(x)[2, guard] for x in times]
         best = int(np.argmax(values))
@@ -585,12 +693,9 @@ class EventRun:
             seg = _Segment(self._system, self._cache[key], self._u, n, h, tau_k, z_k)
             base = self.t0 + n * h + tau_k
             a, b = lo - base, hi - base
-            da, db = seg.at(a)[3, guard], seg.at(b)[3, guard]
-            if da > 0.0 > db:
-                x = scipy.optimize.brentq(lambda x: seg.at(x)[3, guard], a, b, xtol=XTOL_FRACTION * h, rtol=_RTOL)
-                v = seg.at(x)[2, guard]
-                if v > v_best:
-                    t_best, v_best = base + x, v
+            found = seg.peak(guard, a, b, XTOL_FRACTION * h)
+            if found is not None and found[1] > v_best:
+                t_best, v_best = base + found[0], found[1]
         return float(t_best), float(v_best)
 
 
@@ -613,6 +718,25 @@ class _Segment:
         _segment(r.a, r.a_bal, r.d, r.bp, r.q, r.e, s.guard_state, s.guard_value, s.guard_slope, s.guard_constant,
                  self.s_k, self.u_k, self.du, float(tau), self.out)
         return self.out.copy()
+
+    def locate(self, sides, length: float, xtol: float):
+        """``(tau, n_double)``: the earliest crossing after the knot within *length* (``tau < 0``: none)."""
+        r, s = self.reg, self.system
+        return _locate(r.a, r.a_bal, r.d, r.bp, r.q, r.e, s.guard_state, s.guard_value, s.guard_slope,
+                       s.guard_constant, self.s_k, self.u_k, self.du, self.guards_at_knot(), sides, float(length),
+                       float(xtol), _RTOL, self.out)
+
+    def peak(self, guard: int, lo: float, hi: float, xtol: float):
+        """``(tau, value)`` of the guard's maximum on ``[lo, hi]`` when its derivative falls through zero there."""
+        r, s = self.reg, self.system
+        args = (r.a, r.a_bal, r.d, r.bp, r.q, r.e, s.guard_state, s.guard_value, s.guard_slope, s.guard_constant,
+                self.s_k, self.u_k, self.du)
+        da = _value(*args, float(lo), guard, True, self.out)
+        db = _value(*args, float(hi), guard, True, self.out)
+        if not da > 0.0 > db:
+            return None
+        x = _brent(*args, guard, True, self.out, float(lo), float(hi), da, db, float(xtol), _RTOL)
+        return x, _value(*args, x, guard, False, self.out)
 
     def guards_at_knot(self) -> np.ndarray:
         """``gamma`` at the knot, from the knot's own ``z`` (no round trip through the shift)."""
@@ -735,24 +859,11 @@ def _resolve_step(system, regime, reg, sides, u, n, h, t0, z_n, events, info):
     for _ in range(MAX_EVENTS_PER_STEP + 1):
         seg = _Segment(system, reg, u, n, h, tau_a, z_a)
         length = h - tau_a
-        end = seg.at(length)
-        g_a = seg.guards_at_knot()
-        first = seg.at(0.0)
-        roots = []
-        for g in range(sides.size):
-            f = lambda x, g=g: seg.at(x)[2, g]  # noqa: E731
-            if (end[2, g] > 0) != sides[g]:
-                roots.append(_first_root(f, g_a[g], sides[g], length, xtol))
-            elif _tangent(g_a[g], end[2, g], first[3, g], end[3, g], sides[g], length):
-                # a double crossing? locate the extremum on the derivative, look at the guard there
-                dfun = lambda x, g=g: seg.at(x)[3, g]  # noqa: E731
-                t_ext = scipy.optimize.brentq(dfun, 0.0, length, xtol=xtol, rtol=_RTOL)
-                if (seg.at(t_ext)[2, g] > 0) != sides[g]:
-                    info["n_double_crossings"] += 1
-                    roots.append(_first_root(f, g_a[g], sides[g], t_ext, xtol))
-        if not roots:
-            return reg, sides, end[0, :system.n_states].copy()
-        tau = tau_root = min(roots)
+        tau, n_double = seg.locate(sides, length, xtol)
+        info["n_double_crossings"] += n_double
+        if tau < 0.0:
+            return reg, sides, seg.at(length)[0, :system.n_states].copy()
+        tau_root = tau
         state = seg.at(tau)
         z_star = state[0, :system.n_states].copy()
         new_sides = state[2, :sides.size] > 0
@@ -782,17 +893,3 @@ def _resolve_step(system, regime, reg, sides, u, n, h, t0, z_n, events, info):
         f"{sorted({ev[1] for ev in events[-MAX_EVENTS_PER_STEP:]})}): the regimes push the state back across "
         "the same guard (a sliding or Zeno motion), which a piecewise-affine model cannot follow; add damping "
         "to the contact or change the clearance")
-
-
-def _tangent(g0, g1, m0, m1, side, h) -> bool:
-    return bool(_tangent_flag(float(g0), float(g1), float(m0), float(m1), bool(side), float(h)))
-
-
-def _first_root(f, f0: float, side: bool, right: float, xtol: float) -> float:
-    """The crossing of ``f`` in ``[0, right]``; 0 when its left value *f0* is not strictly on *side*."""
-    if (f0 > 0) != side or f0 == 0.0:
-        return 0.0
-    try:
-        return scipy.optimize.brentq(f, 0.0, right, xtol=xtol, rtol=_RTOL)
-    except ValueError:  # f(0) re-evaluated through the shift landed on the other side: the crossing is at 0
-        return 0.0

@@ -77,7 +77,7 @@ def piecewise_affine(model) -> PiecewiseAffineSystem:
         gc[2 * i + 1] = -k * s * c.offset
     return PiecewiseAffineSystem(
         guard_state=ga, guard_input=gb, guard_constant=gc,
-        regime_of=lambda sides: tuple(bool(a and b) for a, b in zip(sides[0::2], sides[1::2])),
+        regime_of=lambda sides: tuple((sides[0::2] & sides[1::2]).tolist()),
         matrices=model.regime_matrices, rates=tuple((r + j, j) for j in range(r)))
 
 
