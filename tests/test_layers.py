@@ -262,3 +262,19 @@ def test_nonlinear_engines_are_reached_only_through_their_dispatch():
         path = PACKAGE / "models" / f"{name}.py"
         targets = [t for t, _, _ in _imports(path)]
         assert not [t for t in targets if ".solvers" in t or ".vehicles" in t], f"models/{name}.py imports {targets}"
+
+
+def test_the_event_kernel_is_unit_free():
+    """``core/events.py`` (the exact event-driven kernel) works on SI floats alone: besides the standard library
+    it imports numpy, scipy and numba, and of the package only the error tree -- no units, no models."""
+    path = PACKAGE / "core" / "events.py"
+    tree = ast.parse(path.read_text())
+    roots = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            roots |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and not node.level:
+            roots.add(node.module.split(".")[0])
+    assert roots <= {"__future__", "functools", "collections", "dataclasses", "numpy", "scipy", "numba"}, roots
+    package = [t for t, _, _ in _imports(path) if t.startswith("suspension_ss")]
+    assert package == ["suspension_ss.errors"], package
