@@ -41,8 +41,8 @@ def design(clearance, damper_scale):
 def main(n: int, duration: float, executor) -> None:
     grid = {"clearance": np.linspace(0.0254, 0.1016, n), "damper_scale": np.linspace(0.5, 3.0, n)}
     t = np.linspace(0.0, duration, int(round(duration / 1e-3)) + 1)
-    ss.sweep(design, {k: v[:1] for k, v in grid.items()}, road=ROAD, speed=10.0, t=t[:1001], metrics=METRICS,
-             progress=False)  # compile the kernels once
+    ss.sweep(design, {k: v[:1] for k, v in grid.items()}, road=ROAD, speed=10.0, t=t[:1001], metrics=METRICS[:4],
+             progress=False)  # compile the kernels once (a_w needs 5 s of record: left out here)
     start = time.perf_counter()
     ds = ss.sweep(design, grid, road=ROAD, speed=10.0, t=t, metrics=METRICS, executor=executor, progress=True,
                   batch_size=max(1, n))
@@ -57,7 +57,7 @@ def main(n: int, duration: float, executor) -> None:
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.partition("\n")[0])
     parser.add_argument("--n", type=int, default=20, help="grid points per axis (default 20)")
-    parser.add_argument("--duration", type=float, default=10.0, help="record length, s (default 10)")
+    parser.add_argument("--duration", type=float, default=10.0, help="record length, s (default 10; a_w needs >= 5)")
     parser.add_argument("--executor", default=None, help="None (default) or 'processes'")
     args = parser.parse_args()
     main(args.n, args.duration, args.executor)
