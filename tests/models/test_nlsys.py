@@ -84,13 +84,11 @@ def test_drop_free_fall_and_landing(car):
 
 
 def test_matches_the_exact_engine_through_contacts(car):
-    h = 0.3
+    # a 10 cm drop: touchdown at sqrt(2h/g) = 0.14 s, then the bump stop and the landing within 0.4 s
+    h = 0.1
     model = car.with_limits(bump_stop=ss.BumpStop(0.02, 2e5), lift_off=True).dropped_from(h)
-    t = np.linspace(0, 1, 1001)
-    try:
-        exact = ss.simulate(model, ss.roads.Flat(), speed=10.0, t=t)
-    except Exception as err:  # noqa: BLE001 - the dispatch lands with nlmodel/nlengine
-        pytest.skip(f"ss.simulate does not run nonlinear models on this branch yet ({type(err).__name__})")
+    t = np.linspace(0, 0.4, 401)
+    exact = ss.simulate(model, ss.roads.Flat(), speed=10.0, t=t)
     nl = ct.input_output_response(model.to_nlsys(), t, np.zeros((2, t.size)), X0=np.concatenate(model.initial),
                                   solve_ivp_kwargs=IVP)
     out = dict(zip(nl.output_labels, nl.outputs))

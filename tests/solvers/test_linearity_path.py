@@ -55,15 +55,13 @@ def test_travel_warning_names_the_stop_argument():
 def test_figure9_warning_names_top_out():
     with pytest.warns(ss.LinearityWarning, match=r"small motions only; use car\.with_limits\(top_out=\.\.\.\) "
                                                  + PATH):
-        paper_figure9(max_extension="1.5 in")
+        # the corrected (shock-axis) stroke peaks at 0.483 in on the paper road (erratum 8): a limit below it
+        paper_figure9(max_extension="0.4 in")
 
 
 def test_the_named_arguments_exist():
     # the warnings name with_limits(lift_off=, bump_stop=, top_out=): the cars must take them
     for car in (ss.QuarterCar.mini_baja(), ss.HalfCar.mini_baja()):
-        method = getattr(car, "with_limits", None)
-        if method is None:
-            pytest.skip("with_limits has not landed on this branch (issue 20, nlmodel)")
-        params = inspect.signature(method).parameters
+        params = inspect.signature(car.with_limits).parameters
         for name in ("lift_off", "bump_stop", "top_out"):
             assert name in params or any(p.kind is p.VAR_KEYWORD for p in params.values()), (type(car), name)
