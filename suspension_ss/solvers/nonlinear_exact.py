@@ -98,7 +98,8 @@ def contact_events(model, run, t: np.ndarray, u: np.ndarray) -> tuple[Event, ...
     A stop or top-out gives one event per engaged interval, with its peak force;
     a tire (``kind="lift_off"``) one per airborne interval (lift-off to landing),
     with the peak of the landing impact that ends it (its first maximum of the
-    tire load after landing).
+    tire load after landing, up to the first sample where the load falls, as the
+    solve_ivp engine reports it).
 
     Parameters
     ----------

@@ -180,3 +180,17 @@ def test_bad_input_is_refused():
         integrate_events(sys, np.zeros((1, 10)), 1e-3, [0.0])
     with pytest.raises(InvalidParameterError, match="guard_input"):
         PiecewiseAffineSystem([[1.0, 0.0]], np.zeros((2, 1)), [0.0], lambda s: 0, lambda k: None)
+
+
+def test_a_rate_guard_jumps_at_the_sample_where_the_slope_changes():
+    # inputs [y, y']: the guard is y' (the rate column), which the kernel reads as the step's slope of y;
+    # y = 0, 1, 2, 1, 0 rises then falls, so the guard jumps from +1/h to -1/h at the sample t = 2 h exactly
+    h = 0.1
+    u = np.array([[0.0, 1.0, 2.0, 1.0, 0.0], [9.0, 9.0, 9.0, 9.0, 9.0]])  # rate samples unused (see `rates`)
+    sys = PiecewiseAffineSystem(guard_state=[[0.0]], guard_input=[[0.0, 1.0]], guard_constant=[0.0],
+                                regime_of=lambda s: bool(s[0]),
+                                matrices=lambda up: ([[0.0]], [[0.0, 0.0]], [1.0 if up else -1.0]), rates=((1, 0),))
+    run = integrate_events(sys, u, h, [0.0])
+    assert run.event_time.tolist() == [2 * h] and run.info["n_jumps"] == 1
+    # x' = +1 up to 2 h, then -1: x = 0, 0.1, 0.2, 0.1, 0.0 to rounding
+    np.testing.assert_allclose(run.states[0], [0.0, 0.1, 0.2, 0.1, 0.0], rtol=0, atol=1e-15)

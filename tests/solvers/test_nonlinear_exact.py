@@ -188,6 +188,29 @@ def test_lift_off_landing_against_radau_and_ballistic_flight():
     np.testing.assert_allclose(vcm[inside], vcm[inside][0] - G * (ti - ti[0]), rtol=0, atol=1e-12)
 
 
+def test_half_car_drop_against_radau():
+    # six contacts (two tires, a stop and a top-out per axle): a 0.25 m drop onto a rough road, events and states
+    # against Radau (rtol 1e-10) to 1e-6 (budget in the header).  Tire dampers off: with them the tire load jumps
+    # at samples (the road's slope changes there), which the exact engine switches on and the solve_ivp engine
+    # does not re-check (see NL_CONTRACT.md)
+    car = ss.HalfCar.mini_baja().replace(front_tire_damping=0.0, rear_tire_damping=0.0)
+    model = car.with_limits(bump_stop=ss.BumpStop(0.03, 2e5, 500.0), top_out=ss.TopOut(0.03, 2e5)).dropped_from(0.25)
+    road = ss.roads.ISO8608Road("E", length=200, seed=3)
+    t = np.arange(701) * 1e-3
+    exact = ss.simulate(model, road, speed=10.0, t=t, method="exact")
+    radau = ss.simulate(model, road, speed=10.0, t=t, method="radau")
+    assert len(exact.events) >= 8
+    assert [(e.kind, e.name) for e in exact.events] == [(e.kind, e.name) for e in radau.events]
+    for a, b in zip(exact.events, radau.events):
+        assert a.start == pytest.approx(b.start, abs=1e-6)
+        assert (a.end is None) == (b.end is None) and (a.end is None or a.end == pytest.approx(b.end, abs=1e-6))
+        assert (a.peak_force is None) == (b.peak_force is None)
+        if a.peak_force is not None:
+            assert a.peak_force == pytest.approx(b.peak_force, rel=1e-6)
+    scale = np.max(np.abs(radau.states), axis=-1, keepdims=True)
+    assert np.max(np.abs(exact.states - radau.states) / scale) <= 1e-6
+
+
 def test_events_are_ordered_and_complete():
     model = CAR.with_limits(bump_stop=ss.BumpStop(0.02, 2e5, 300.0), top_out=ss.TopOut(0.02, 2e5)).dropped_from(0.2)
     resp = ss.simulate(model, None, t=np.arange(801) * 1e-3, method="exact")
