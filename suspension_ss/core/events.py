@@ -40,7 +40,8 @@ The scheme
   :mod:`suspension_ss.core.foh`).
 * The recursion runs compiled (:func:`numba.njit`) until a guard is found on
   another side at a step end.
-* That step is resolved in Python: each guard that changed side is bracketed on
+* That step is resolved from Python, one compiled call per segment between
+  switches (:func:`_locate`): each guard that changed side is bracketed on
   the exact in-step solution ``z(tau)`` -- one exponential of the
   ``(n + 2)``-square matrix ``[[A, b_0, b_1], [0, 0, 0], [0, 1, 0]]`` (the input
   ``B u + q = b_0 + b_1 tau`` is affine in the step, carried by two extra
@@ -68,6 +69,17 @@ test passing, and three or more crossings of one guard in one step (the root
 found is one of them, not necessarily the first).  Both need the guard's
 motion to reverse twice within a step, which the time-step rule
 (10 steps per period of the fastest mode) excludes for smooth motion.
+
+Accuracy and cost
+-----------------
+Between events the error is rounding (the FOH step is exact for the piecewise
+linear input); event times are located to ``1e-12`` of the step, and the state
+is continuous through them, so the closed forms of a mass on a stop (contact
+time, peak force), free fall and energy conservation over a hundred contacts
+hold to ``1e-10`` or better (tests/core/test_events_kernel.py,
+tests/solvers/test_nonlinear_exact.py).  The cost is the linear recursion's
+plus ~1 ms per step holding a switch: a 20 s quarter-car run at 1 ms with ~400
+guard crossings takes ~0.2 s (benchmarks/bench_nonlinear.py).
 
 Chattering (Zeno): more than ``MAX_EVENTS_PER_STEP`` switches inside one step
 raise :class:`ChatteringError` (a stated refusal, naming the time and the
