@@ -650,6 +650,17 @@ class EventRun:
             return n, float(self.event_time[k] - t_n), self.event_state[:, k], self.regimes[self.event_regime[k]]
         return n, 0.0, self.states[:, n], self.regimes[self.sample_regime[n]]
 
+    def _guard_value(self, t: float, guard: int) -> float:
+        """One guard at *t*: from the stored state at a sample (with the slope of the step from it), else exactly."""
+        k = (t - self.t0) / self.dt
+        n = int(round(k))
+        if n == k and 0 <= n < self.states.shape[1] - 1:
+            s = self._system
+            du = (self._u[:, n + 1] - self._u[:, n]) / self.dt
+            return float(s.guard_state[guard] @ self.states[:, n] + s.guard_value[guard] @ self._u[:, n]
+                         + s.guard_slope[guard] @ du + s.guard_constant[guard])
+        return float(self.evaluate(t)[2, guard])
+
     def evaluate(self, t: float) -> np.ndarray:
         """``[z, z', gamma, gamma']`` at time *t*, exactly (from the last knot before it).
 
@@ -694,7 +705,7 @@ class EventRun:
                                 if start < self.t0 + k * h < end]
         times += [float(x) for x in self.event_time[(self.event_time > start) & (self.event_time < end)]]
         times = sorted(set(times))
-        values = [self.evaluate(x)[2, guard] for x in times]
+        values = [self._guard_value(x, guard) for x in times]
         best = int(np.argmax(values))
         t_best, v_best = times[best], values[best]
         for lo, hi in ((times[best - 1], times[best]) if best > 0 else (None, None),
@@ -844,7 +855,11 @@ def integrate_events(system: PiecewiseAffineSystem, u, dt: float, z0, *, t0: flo
         info["n_event_steps"] += 1
         info["n_flagged"] += code == 2
         info["n_jumps"] += code == 3
+        n_before = len(events)
         reg, sides, z_end = _resolve_step(system, regime, reg, sides, u, k, h, t0, states[:, k], events, info)
+        at_sample = [ev for ev in events[n_before:] if ev[0] == t0 + k * h]
+        if at_sample:  # switched at the sample itself (a jump): that regime is in force from the sample on
+            sample_regime[k] = keys.index(at_sample[-1][3])
         keys_index = keys.index(reg.key)
         k += 1
         states[:, k] = z_end

@@ -192,5 +192,6 @@ def test_a_rate_guard_jumps_at_the_sample_where_the_slope_changes():
                                 matrices=lambda up: ([[0.0]], [[0.0, 0.0]], [1.0 if up else -1.0]), rates=((1, 0),))
     run = integrate_events(sys, u, h, [0.0])
     assert run.event_time.tolist() == [2 * h] and run.info["n_jumps"] == 1
+    assert [run.regimes[i] for i in run.sample_regime] == [True, True, False, False, False]  # from each sample on
     # x' = +1 up to 2 h, then -1: x = 0, 0.1, 0.2, 0.1, 0.0 to rounding
     np.testing.assert_allclose(run.states[0], [0.0, 0.1, 0.2, 0.1, 0.0], rtol=0, atol=1e-15)
