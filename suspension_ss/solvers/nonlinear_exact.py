@@ -197,7 +197,8 @@ def run(model, t: np.ndarray, signals, outputs=None, *, initial=None):
     dt = (t[-1] - t[0]) / (t.size - 1)
     u = np.vstack([signals.road, signals.road_rate, signals.force])
     x0, v0 = model.initial if initial is None else initial
-    res = integrate_events(system, u, dt, np.concatenate([np.asarray(x0, float), np.asarray(v0, float)]), t0=float(t[0]))
+    z0 = np.concatenate([np.asarray(x0, float), np.asarray(v0, float)])
+    res = integrate_events(system, u, dt, z0, t0=float(t[0]))
     engaged = np.array(res.regimes, dtype=bool).reshape(len(res.regimes), len(model.contacts))[res.sample_regime].T
     names = list(model.output_names if outputs is None else outputs)
     y = model.outputs(res.states, u, names, engaged=engaged)

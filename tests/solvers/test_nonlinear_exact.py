@@ -17,7 +17,7 @@ import pytest
 import suspension_ss as ss
 from suspension_ss import InvalidParameterError
 from suspension_ss.solvers import nonlinear_exact
-from suspension_ss.solvers.signals import force_signals, road_signals
+from suspension_ss.solvers.signals import InputSignals, force_signals, road_signals
 
 G = 9.80665  # standard gravity (exact, CGPM 1901)
 MS, MU, KS, KT, CS, CT = 250.0, 35.0, 2.0e4, 1.8e5, 1500.0, 100.0
@@ -230,6 +230,8 @@ def test_exact_refuses_force_laws():
         nonlinear_exact.piecewise_affine(model)
     t = np.arange(11) * 1e-3
     sig = road_signals(model.linear, None, None, t)
+    sig = InputSignals(sig.road, sig.road_rate, force_signals(model.linear, None, t), {}, None)
     with pytest.raises(InvalidParameterError, match="force laws"):
-        nonlinear_exact.run(model, t, sig._replace(force=force_signals(model.linear, None, t))
-                            if hasattr(sig, "_replace") else sig)
+        nonlinear_exact.run(model, t, sig)
+    with pytest.raises(InvalidParameterError, match="method='exact'"):
+        ss.simulate(model, None, t=t, method="exact")
