@@ -40,7 +40,8 @@ The scheme
   :mod:`suspension_ss.core.foh`).
 * The recursion runs compiled (:func:`numba.njit`) until a guard is found on
   another side at a step end.
-* That step is resolved in Python: each guard that changed side is bracketed on
+* That step is resolved from Python, one compiled call per segment between
+  switches (:func:`_locate`): each guard that changed side is bracketed on
   the exact in-step solution ``z(tau)`` -- one exponential of the
   ``(n + 2)``-square matrix ``[[A, b_0, b_1], [0, 0, 0], [0, 1, 0]]`` (the input
   ``B u + q = b_0 + b_1 tau`` is affine in the step, carried by two extra
@@ -68,6 +69,17 @@ test passing, and three or more crossings of one guard in one step (the root
 found is one of them, not necessarily the first).  Both need the guard's
 motion to reverse twice within a step, which the time-step rule
 (10 steps per period of the fastest mode) excludes for smooth motion.
+
+Accuracy and cost
+-----------------
+Between events the error is rounding (the FOH step is exact for the piecewise
+linear input); event times are located to ``1e-12`` of the step, and the state
+is continuous through them, so the closed forms of a mass on a stop (contact
+time, peak force), free fall and energy conservation over a hundred contacts
+hold to ``1e-10`` or better (tests/core/test_events_kernel.py,
+tests/solvers/test_nonlinear_exact.py).  The cost is the linear recursion's
+plus ~1 ms per step holding a switch: a 20 s quarter-car run at 1 ms with ~400
+guard crossings takes ~0.2 s (benchmarks/bench_nonlinear.py).
 
 Chattering (Zeno): more than ``MAX_EVENTS_PER_STEP`` switches inside one step
 raise :class:`ChatteringError` (a stated refusal, naming the time and the
@@ -638,6 +650,17 @@ class EventRun:
             return n, float(self.event_time[k] - t_n), self.event_state[:, k], self.regimes[self.event_regime[k]]
         return n, 0.0, self.states[:, n], self.regimes[self.sample_regime[n]]
 
+    def _guard_value(self, t: float, guard: int) -> float:
+        """One guard at *t*: from the stored state at a sample (with the slope of the step from it), else exactly."""
+        k = (t - self.t0) / self.dt
+        n = int(round(k))
+        if n == k and 0 <= n < self.states.shape[1] - 1:
+            s = self._system
+            du = (self._u[:, n + 1] - self._u[:, n]) / self.dt
+            return float(s.guard_state[guard] @ self.states[:, n] + s.guard_value[guard] @ self._u[:, n]
+                         + s.guard_slope[guard] @ du + s.guard_constant[guard])
+        return float(self.evaluate(t)[2, guard])
+
     def evaluate(self, t: float) -> np.ndarray:
         """``[z, z', gamma, gamma']`` at time *t*, exactly (from the last knot before it).
 
@@ -682,7 +705,7 @@ class EventRun:
                                 if start < self.t0 + k * h < end]
         times += [float(x) for x in self.event_time[(self.event_time > start) & (self.event_time < end)]]
         times = sorted(set(times))
-        values = [self.evaluate(x)[2, guard] for x in times]
+        values = [self._guard_value(x, guard) for x in times]
         best = int(np.argmax(values))
         t_best, v_best = times[best], values[best]
         for lo, hi in ((times[best - 1], times[best]) if best > 0 else (None, None),
@@ -832,7 +855,11 @@ def integrate_events(system: PiecewiseAffineSystem, u, dt: float, z0, *, t0: flo
         info["n_event_steps"] += 1
         info["n_flagged"] += code == 2
         info["n_jumps"] += code == 3
+        n_before = len(events)
         reg, sides, z_end = _resolve_step(system, regime, reg, sides, u, k, h, t0, states[:, k], events, info)
+        at_sample = [ev for ev in events[n_before:] if ev[0] == t0 + k * h]
+        if at_sample:  # switched at the sample itself (a jump): that regime is in force from the sample on
+            sample_regime[k] = keys.index(at_sample[-1][3])
         keys_index = keys.index(reg.key)
         k += 1
         states[:, k] = z_end
