@@ -650,13 +650,18 @@ class EventRun:
             return n, float(self.event_time[k] - t_n), self.event_state[:, k], self.regimes[self.event_regime[k]]
         return n, 0.0, self.states[:, n], self.regimes[self.sample_regime[n]]
 
-    def _guard_value(self, t: float, guard: int) -> float:
-        """One guard at *t*: from the stored state at a sample (with the slope of the step from it), else exactly."""
+    def _guard_value(self, t: float, guard: int, left: bool = False) -> float:
+        """One guard at *t*: from the stored state at a sample (with the slope of the step from it), else exactly.
+
+        With *left* a sample's value is the limit from the left (the slope of the step ending there): a guard
+        with a rate term jumps at a sample, and the largest value over an interval may be a left limit.
+        """
         k = (t - self.t0) / self.dt
         n = int(round(k))
-        if n == k and 0 <= n < self.states.shape[1] - 1:
+        m = n - 1 if left else n
+        if n == k and 0 <= m < self.states.shape[1] - 1:
             s = self._system
-            du = (self._u[:, n + 1] - self._u[:, n]) / self.dt
+            du = (self._u[:, m + 1] - self._u[:, m]) / self.dt
             return float(s.guard_state[guard] @ self.states[:, n] + s.guard_value[guard] @ self._u[:, n]
                          + s.guard_slope[guard] @ du + s.guard_constant[guard])
         return float(self.evaluate(t)[2, guard])
@@ -685,6 +690,9 @@ class EventRun:
         The best sample (or end point) is found, then the derivative's zero in
         the sub-intervals next to it (between knots: samples and events) by
         :func:`scipy.optimize.brentq`'s algorithm (compiled) on the exact in-step solution.
+        A guard with a rate term jumps at a sample: there both limits count (the
+        right one, from the step starting there, and the left one, from the step
+        ending there; only the right at *start*, only the left at *end*).
 
         Parameters
         ----------
@@ -705,7 +713,8 @@ class EventRun:
                                 if start < self.t0 + k * h < end]
         times += [float(x) for x in self.event_time[(self.event_time > start) & (self.event_time < end)]]
         times = sorted(set(times))
-        values = [self._guard_value(x, guard) for x in times]
+        values = [max(self._guard_value(x, guard, left=False) if x < end else -np.inf,
+                      self._guard_value(x, guard, left=True) if x > start else -np.inf) for x in times]
         best = int(np.argmax(values))
         t_best, v_best = times[best], values[best]
         for lo, hi in ((times[best - 1], times[best]) if best > 0 else (None, None),

@@ -22,8 +22,11 @@ interpolated, so the integrator's full order holds there), in the regime of the 
 force laws adds their Jacobian by central differences).  Each contact's guard ``min(p, F)`` (engaged
 iff it is positive, ``F`` with the step's road slope: the force the regime applies) is a terminal
 event, watched in the direction that leaves the regime; at an event the regime switches, ``z`` is
-continuous and the step is finished in the new regime.  A force law's guard (a progressive stop's
-first contact, the kink of its force) is a terminal event too.  A contact that begins and ends
+continuous and the step is finished in the new regime.  At every sample the guards are evaluated
+again with the new step's slope before the step is integrated: a guard with a rate term (a tire
+damper's share of ``F``) jumps there, and a jump across zero is an event at the sample (the regime
+switches, and the event is recorded, at the sample itself, as in the exact engine).  A force law's
+guard (a progressive stop's first contact, the kink of its force) is a terminal event too.  A contact that begins and ends
 inside one integrator step shows no sign change and is missed; the step is at most the sample
 step and, at ``rtol = 1e-10``, a fraction of the fastest period.  Defaults: Radau IIA (order 5),
 ``rtol = 1e-10``, ``atol = rtol`` times the state's scale (:func:`state_scale`).
@@ -32,8 +35,9 @@ Events: every engagement of a stop (``kind`` ``"bump_stop"``/``"top_out"``) and 
 interval of a tire (``"lift_off"``, from lift-off to landing) is an
 :class:`~suspension_ss.models.nonlinear.Event`; its ``peak_force`` is the largest force during the
 contact (for a lift-off, the peak tire load of the landing that ends it: its first maximum after
-landing), located on the integrator's dense output by a bounded scalar search around the largest
-sample.
+landing, up to the first sample where the load applied from it falls), located on the integrator's
+dense output: the force is continuous inside a step and may jump at a sample, so each step's piece is
+evaluated at both ends with that step's inputs and the best piece refined by a bounded scalar search.
 """
 
 from __future__ import annotations
@@ -282,6 +286,9 @@ def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, out
         ta, tb = float(t[k]), float(t[k + 1])
         uk, du = u_start[:, k], u_rate[:, k]
         tau = ta
+        if k:  # the guards at the sample, with this step's slope: a guard with a rate term may jump across zero
+            regime, sides = _step_start(model, z, uk, regime, sides, rows_p, p0, rows_f, f0, ta, switches)
+            regimes[:, k] = regime
         while True:
             a, b, q = model.regime_matrices(regime)
             c0 = b @ uk + q
@@ -355,6 +362,49 @@ def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, out
     return y, states, events, info
 
 
+def _step_start(model: NonlinearSystem, z, uk, regime, sides, rows_p, p0, rows_f, f0, ta, switches):
+    """The regime and law sides in force from a sample on, re-evaluated with the new step's inputs.
+
+    Inside step ``k`` the road rate is that step's slope; it jumps at the sample, and with it every
+    guard with a rate term (a tire damper's ``c p'`` in ``F = k p + c p'``).  A guard that jumps across
+    zero at the sample is an event AT the sample (the exact engine's rule, core/events.py): the switch is
+    recorded at ``ta`` and the step is integrated in the new regime.  A solve_ivp event function already
+    on the far side at the step's start shows no sign change, so without this re-check the regime would
+    be kept (a tire pulling) until the guard happened to cross back.
+
+    A contact guard is taken to have changed side only when it is beyond the round-off of its own
+    evaluation (``64 eps`` times the sum of its terms' magnitudes): a guard located by the integrator at
+    the previous step's end sits at zero to that round-off, and its sign there is the event's, not
+    noise to switch on.
+
+    Returns
+    -------
+    regime, sides : tuple of bool
+    """
+    w = np.concatenate([z, uk])
+    new_regime = list(regime)
+    for i in range(len(regime)):
+        p = rows_p[i] @ w + p0[i]
+        f = rows_f[i] @ w + f0[i]
+        band_p = 64 * np.finfo(float).eps * (np.abs(rows_p[i]) @ np.abs(w) + abs(p0[i]))
+        band_f = 64 * np.finfo(float).eps * (np.abs(rows_f[i]) @ np.abs(w) + abs(f0[i]))
+        if regime[i]:
+            on = not (p < -band_p or f < -band_f)
+        else:
+            on = p > band_p and f > band_f
+        if on != regime[i]:
+            new_regime[i] = on
+            switches.append((ta, "contact", i, on))
+    new_sides = list(sides)
+    if model.laws:
+        g = model.law_guards(z, uk)
+        for j, side in enumerate(sides):
+            if np.isfinite(g[j]) and bool(g[j] > 0) != side:
+                new_sides[j] = bool(g[j] > 0)
+                switches.append((ta, "law", j, new_sides[j]))
+    return tuple(new_regime), tuple(new_sides)
+
+
 def sides_of(model: NonlinearSystem, z, u) -> tuple:
     """The sides (``guard > 0``) of the force laws' guards at a state (``False`` for a law without one).
 
@@ -374,28 +424,41 @@ def sides_of(model: NonlinearSystem, z, u) -> tuple:
 
 
 class _Trajectory:
-    """The continuous solution: state, contact forces and law forces at any time of the run."""
+    """The continuous solution: state, contact forces and law forces at any time of the run.
+
+    Inside sample step ``k`` the inputs are ``u_start[:, k] + (tau - t[k]) u_rate[:, k]`` (the road rate is
+    the step's slope), so a force with a rate term is continuous inside a step and may jump at a sample.
+    ``step`` picks the step whose inputs apply at *tau* (a sample is the end of one step and the start of the
+    next); by default the step starting at or before *tau*.
+    """
 
     def __init__(self, model: NonlinearSystem, segments, t, u_start, u_rate) -> None:
         self.model, self.segments, self.t = model, segments, t
         self.u_start, self.u_rate = u_start, u_rate
         self.starts = np.array([s.start for s in segments])
         self.dt = (t[-1] - t[0]) / (t.size - 1)
+        self.by_step: dict = {}
+        for m, seg in enumerate(segments):
+            self.by_step.setdefault(seg.step, []).append(m)
 
-    def state(self, tau: float):
-        m = int(np.clip(np.searchsorted(self.starts, tau, side="right") - 1, 0, len(self.segments) - 1))
+    def state(self, tau: float, step: int | None = None):
+        if step is None or step not in self.by_step:
+            m = int(np.clip(np.searchsorted(self.starts, tau, side="right") - 1, 0, len(self.segments) - 1))
+        else:
+            own = self.by_step[step]
+            m = next((j for j in reversed(own) if self.segments[j].start <= tau), own[0])
         seg = self.segments[m]
         tau = float(np.clip(tau, seg.start, seg.end))
         k = seg.step
         u = self.u_start[:, k] + (tau - self.t[k]) * self.u_rate[:, k]
         return np.asarray(seg.sol(tau)), u
 
-    def contact_force(self, i: int, tau: float) -> float:
-        z, u = self.state(tau)
+    def contact_force(self, i: int, tau: float, step: int | None = None) -> float:
+        z, u = self.state(tau, step)
         return float(self.model.contact_state(z, u)[1][i])
 
-    def law_force(self, j: int, tau: float) -> float:
-        z, u = self.state(tau)
+    def law_force(self, j: int, tau: float, step: int | None = None) -> float:
+        z, u = self.state(tau, step)
         law = self.model.laws[j]
         n = self.model.n_dof
         r = len(self.model.road_names)
@@ -405,17 +468,27 @@ class _Trajectory:
 
 
 def _peak(force, start: float, end: float, t: np.ndarray) -> float:
-    """The largest ``force(tau)`` on ``[start, end]``: the best sample refined by a bounded search."""
-    inside = t[(t > start) & (t < end)]
-    times = np.concatenate([[start], inside, [end]])
-    values = np.array([force(tau) for tau in times])
-    k = int(np.argmax(values))
-    best = float(values[k])
-    lo, hi = times[max(k - 1, 0)], times[min(k + 1, times.size - 1)]
-    if hi > lo:
-        res = scipy.optimize.minimize_scalar(lambda tau: -force(tau), bounds=(lo, hi), method="bounded",
-                                             options={"xatol": 1e-12 * max(1.0, abs(hi))})
-        best = max(best, float(-res.fun))
+    """The largest ``force(tau, step)`` on ``[start, end]``.
+
+    The force is continuous inside each sample step and may jump at a sample (a rate term: the road's slope
+    changes there), so the interval is cut into its pieces in the steps, each evaluated at both of its ends
+    with its own step's inputs (a sample's value from the left and from the right), and the best piece and
+    its neighbours refined by a bounded search inside them (where the force is smooth).
+    """
+    n_t = t.size
+    dt = (t[-1] - t[0]) / (n_t - 1)
+    k_a = int(np.clip(np.floor((start - t[0]) / dt), 0, n_t - 2))
+    k_b = int(np.clip(np.ceil((end - t[0]) / dt) - 1, k_a, n_t - 2))
+    pieces = [(k, max(start, float(t[k])), min(end, float(t[k + 1]))) for k in range(k_a, k_b + 1)]
+    pieces = [p for p in pieces if p[2] - p[1] > 1e-9 * dt] or [(k_a, start, max(start, end))]
+    ends = np.array([[force(lo, k), force(hi, k)] for k, lo, hi in pieces])
+    m = int(np.argmax(np.max(ends, axis=1)))
+    best = float(np.max(ends))
+    for k, lo, hi in pieces[max(m - 1, 0):m + 2]:
+        if hi > lo:
+            res = scipy.optimize.minimize_scalar(lambda tau, k=k: -force(tau, k), bounds=(lo, hi), method="bounded",
+                                                 options={"xatol": 1e-12 * max(1.0, abs(hi))})
+            best = max(best, float(-res.fun))
     return best
 
 
@@ -432,9 +505,11 @@ def events_from_history(model: NonlinearSystem, t: np.ndarray, start, switches, 
     switches : sequence of (float, str, int, bool)
         ``(time, "contact" or "law", index, engaged after)`` in time order.
     contact_force : callable
-        ``contact_force(i, tau)``: contact *i*'s force ``F`` at time *tau*.
+        ``contact_force(i, tau, step)``: contact *i*'s force ``F`` at time *tau* with the inputs of sample
+        step *step* (``None``: the step starting at or before *tau*; at a sample a force with a rate term
+        differs from one step to the next).
     law_force : callable
-        ``law_force(j, tau)``: law *j*'s force.
+        ``law_force(j, tau, step)``: law *j*'s force.
 
     Returns
     -------
@@ -456,8 +531,8 @@ def events_from_history(model: NonlinearSystem, t: np.ndarray, start, switches, 
             intervals.append((edges[m], edges[m + 1], on))
             on = not on
 
-        def force(tau, i=i, what=what):
-            return contact_force(i, tau) if what == "contact" else law_force(i, tau)
+        def force(tau, step=None, i=i, what=what):
+            return contact_force(i, tau, step) if what == "contact" else law_force(i, tau, step)
 
         airborne = what == "contact" and element.in_base
         for m, (a, b, engaged) in enumerate(intervals):

@@ -82,10 +82,14 @@ def piecewise_affine(model) -> PiecewiseAffineSystem:
 
 
 def _peak(run, forces, guard: int, start: float, end: float, t: np.ndarray) -> float:
-    """The largest value of a guard on ``[start, end]``: best sample, then located exactly around it."""
+    """The largest value of a guard on ``[start, end]``: best sample, then located exactly around it.
+
+    *forces* ``(2, n_t)``: each sample's value from the right (the step starting there) and from the left
+    (the step ending there); they differ when the guard has a rate term.
+    """
     inside = np.flatnonzero((t > start) & (t < end))
     if inside.size:
-        k = inside[int(np.argmax(forces[inside]))]
+        k = inside[int(np.argmax(np.max(forces[:, inside], axis=0)))]
         lo, hi = max(start, t[max(k - 1, 0)]), min(end, t[min(k + 1, t.size - 1)])
     else:
         lo, hi = start, end
@@ -115,7 +119,17 @@ def contact_events(model, run, t: np.ndarray, u: np.ndarray) -> tuple[Event, ...
     -------
     tuple of Event
     """
-    _, forces = model.contact_state(run.states, u)
+    # the forces applied from each sample on: the road rate is the slope of the step starting there (a force
+    # with a rate term jumps at a sample), as the solve_ivp engine evaluates them
+    # (from the left: the slope of the step ending there, for the peaks)
+    u_step, u_left = np.array(u, float), np.array(u, float)
+    r = len(model.road_names)
+    if u.shape[1] > 1 and r:
+        slope = np.diff(u[:r], axis=1) / run.dt
+        u_step[r:2 * r, :-1], u_step[r:2 * r, -1] = slope, slope[:, -1]
+        u_left[r:2 * r, 1:], u_left[r:2 * r, 0] = slope, slope[:, 0]
+    _, forces = model.contact_state(run.states, u_step)
+    _, forces_left = model.contact_state(run.states, u_left)
     keys = np.array(run.regimes, dtype=bool).reshape(len(run.regimes), len(model.contacts))
     first = keys[run.sample_regime[0]]
     after = keys[run.event_regime] if run.event_time.size else np.zeros((0, len(model.contacts)), bool)
@@ -144,13 +158,13 @@ def contact_events(model, run, t: np.ndarray, u: np.ndarray) -> tuple[Event, ...
                         falling = np.flatnonzero(np.diff(forces[i, after_land]) < 0)
                         if falling.size:
                             stop = min(lift, t[after_land[falling[0] + 1]])
-                    peak = _peak(run, forces[i], 2 * i + 1, land, stop, t)
+                    peak = _peak(run, np.stack([forces[i], forces_left[i]]), 2 * i + 1, land, stop, t)
                 out.append(Event(c.kind, c.name, c.location, float(start), None if land is None else float(land),
                                  peak))
         else:
             for start in on_times:
                 end = next((x for x in off_times if x > start), None)
-                peak = _peak(run, forces[i], 2 * i + 1, start, t[-1] if end is None else end, t)
+                peak = _peak(run, np.stack([forces[i], forces_left[i]]), 2 * i + 1, start, t[-1] if end is None else end, t)
                 out.append(Event(c.kind, c.name, c.location, float(start), None if end is None else float(end),
                                  peak))
     return tuple(sorted(out, key=lambda e: (e.start, e.name)))
