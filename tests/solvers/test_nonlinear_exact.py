@@ -190,10 +190,10 @@ def test_lift_off_landing_against_radau_and_ballistic_flight():
 
 def test_half_car_drop_against_radau():
     # six contacts (two tires, a stop and a top-out per axle): a 0.25 m drop onto a rough road, events and states
-    # against Radau (rtol 1e-10) to 1e-6 (budget in the header).  Tire dampers off: with them the tire load jumps
-    # at samples (the road's slope changes there), which the exact engine switches on and the solve_ivp engine
-    # does not re-check (see NL_CONTRACT.md)
-    car = ss.HalfCar.mini_baja().replace(front_tire_damping=0.0, rear_tire_damping=0.0)
+    # against Radau (rtol 1e-10) to 1e-6 (budget in the header).  Tire dampers on: the tire load jumps at samples
+    # (the road's slope changes there) and both engines switch at the sample when it jumps across zero
+    # (tests/solvers/test_nonlinear_rate_jump.py)
+    car = ss.HalfCar.mini_baja()
     model = car.with_limits(bump_stop=ss.BumpStop(0.03, 2e5, 500.0), top_out=ss.TopOut(0.03, 2e5)).dropped_from(0.25)
     road = ss.roads.ISO8608Road("E", length=200, seed=3)
     t = np.arange(701) * 1e-3
