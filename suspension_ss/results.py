@@ -182,7 +182,8 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
         The SI unit of each output label.
     events : sequence of Event, optional
         A nonlinear model's contacts, top-outs and lift-offs
-        (:class:`~suspension_ss.models.nonlinear.Event`); empty for a linear model.
+        (:class:`~suspension_ss.models.nonlinear.Event`); empty for a linear model;
+        one tuple per design for a stack of nonlinear designs.
     **kwargs
         The other arguments of :class:`control.TimeResponseData`: ``issiso``,
         ``output_labels``, ``state_labels``, ``input_labels``, ``title``,

@@ -22,6 +22,8 @@ from ..core.form import OutputMatrices, SecondOrderForm, stack_forms, stack_outp
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from .mechanical import MechanicalSystem
 from .modal import ModalModel, batched_modal_analysis
+from .nonlinear import NonlinearSystem
+from .nonlinear_stack import NonlinearStack
 from .protocol import DesignBatch
 
 __all__ = ["ModelStack", "stack"]
@@ -74,6 +76,8 @@ class ModelStack:
         for i, m in enumerate(models):
             if not isinstance(m, (ModalModel, MechanicalSystem)):
                 hint = (" (a stack of stacks: join the designs, ss.stack([*a, *b]))" if isinstance(m, ModelStack)
+                        else " (a nonlinear model: ss.stack() of nonlinear designs gives a NonlinearStack)"
+                        if isinstance(m, NonlinearSystem)
                         else " (pass car.modal() or car.system())" if hasattr(m, "modal") else "")
                 raise ParameterTypeError(
                     f"models[{i}]={type(m).__name__}: expected a ModalModel or a MechanicalSystem{hint}"
@@ -207,18 +211,41 @@ class ModelStack:
         return DesignBatch(self.models, self.form, self.output_matrices, False)
 
 
-def stack(models) -> ModelStack:
-    """A :class:`ModelStack` of designs with the same signals.
+def stack(models) -> ModelStack | NonlinearStack:
+    """A :class:`ModelStack` of designs with the same signals (a NonlinearStack of nonlinear designs).
 
     Parameters
     ----------
-    models : sequence of ModalModel or MechanicalSystem
-        The designs.
+    models : sequence of ModalModel, of MechanicalSystem or of NonlinearSystem
+        The designs: linear ones, stacked for one vectorised pass, or nonlinear ones
+        (``car.with_limits(...)``), gathered into a
+        :class:`~suspension_ss.models.nonlinear_stack.NonlinearStack` that
+        :func:`~suspension_ss.simulate` runs design by design.
 
     Returns
     -------
-    ModelStack
+    ModelStack or NonlinearStack
+
+    Raises
+    ------
+    ParameterTypeError
+        For items that are not models, a mix of modal and full-state models, or a
+        mix of linear and nonlinear designs.
+    InvalidParameterError
+        For an empty stack or designs whose signals differ.
     """
-    if isinstance(models, ModelStack):
+    if isinstance(models, (ModelStack, NonlinearStack)):
         return models
+    if isinstance(models, Sequence) and not isinstance(models, (str, bytes)):
+        nonlinear = [i for i, m in enumerate(models) if isinstance(m, NonlinearSystem)]
+        linear = [i for i, m in enumerate(models) if isinstance(m, (ModalModel, MechanicalSystem, ModelStack))]
+        if nonlinear and linear:
+            raise ParameterTypeError(
+                f"models mixes linear designs (models[{linear[0]}]={type(models[linear[0]]).__name__}) and "
+                f"nonlinear ones (models[{nonlinear[0]}]=NonlinearSystem): the linear engine cannot run the "
+                "contacts, and the nonlinear engines would change the linear designs' solver; stack them apart, "
+                "or give every design limits (car.with_limits(...))"
+            )
+        if nonlinear:
+            return NonlinearStack(tuple(models))
     return ModelStack(models)

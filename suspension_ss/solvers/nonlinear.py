@@ -51,6 +51,7 @@ import scipy.optimize
 from .._checks import output_list
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.nonlinear import Event, NonlinearSystem
+from ..models.nonlinear_stack import NonlinearStack
 from ..results import SimulationResponse
 from .signals import InputSignals
 
@@ -59,7 +60,8 @@ try:  # the exact event-driven engine (nlengine's module); "auto" falls back on 
 except ImportError:  # pragma: no cover - until the exact engine is merged
     nonlinear_exact = None
 
-__all__ = ["METHODS", "DEFAULT_RTOL", "run", "ivp_run", "simulate_model", "state_scale", "events_from_history"]
+__all__ = ["METHODS", "DEFAULT_RTOL", "run", "ivp_run", "simulate_model", "stack_responses", "state_scale",
+           "events_from_history"]
 
 #: The engines of a nonlinear model.
 METHODS = ("auto", "exact", "radau", "lsoda")
@@ -617,3 +619,47 @@ def simulate_model(model: NonlinearSystem, signals: InputSignals, t: np.ndarray,
         title=f"{model.name}: {info['method']}", sysname=model.name, plot_inputs=False, model=model,
         method=info["method"], roads=signals.profiles, speed=speed, distance=signals.distance, dt=dt,
         input_signals=(input_names, inputs), final_state=states[None, :, -1], output_units=units, events=events)
+
+
+def stack_responses(stack: NonlinearStack, responses) -> SimulationResponse:
+    """One :class:`~suspension_ss.SimulationResponse` with a design axis from each design's own response.
+
+    A stack of nonlinear designs is run design by design (each design's contacts switch at their own
+    times: no one regime sequence to vectorise over); this gathers the responses as a linear stack's:
+    outputs ``(n_outputs, n_designs, n_t)``, states ``(n_states, n_designs, n_t)``, ``final_state``
+    ``(n_designs, n_states)``, ``events`` one tuple per design, ``input_signals`` ``(n_inputs, n_t)``
+    when every design met the same inputs, else ``(n_inputs, n_designs, n_t)``.  The arrays are copied,
+    not recomputed: each row is its design's response to the last bit.
+
+    Parameters
+    ----------
+    stack : NonlinearStack
+    responses : sequence of SimulationResponse
+        One per design, in order, each of a single model, on the same grid and outputs.
+
+    Returns
+    -------
+    SimulationResponse
+        ``method``: the engine's name when every design used the same one, else a tuple of them, by design.
+    """
+    if not isinstance(stack, NonlinearStack):
+        raise ParameterTypeError(f"stack={describe(stack)}: expected a NonlinearStack")
+    responses = list(responses)
+    if len(responses) != stack.n_designs:
+        raise InvalidParameterError(f"{len(responses)} responses for {stack.n_designs} designs: give one per design")
+    first = responses[0]
+    out = np.stack([np.asarray(r.y) for r in responses])
+    keep = first.x is not None
+    states = np.stack([np.asarray(r.x) for r in responses]) if keep else None
+    final = np.stack([np.asarray(r.final_state) for r in responses])
+    input_names, inputs = first.input_signals
+    each = [np.asarray(r.input_signals[1]) for r in responses]
+    shared = each[0] if all(np.array_equal(u, each[0]) for u in each[1:]) else np.stack(each, axis=1)
+    methods = tuple(r.method for r in responses)
+    method = methods[0] if len(set(methods)) == 1 else methods
+    return SimulationResponse(
+        first.time, out, states, None, single=False, issiso=False, output_labels=list(first.output_labels),
+        state_labels=list(first.state_labels) if keep else None, title=f"{stack.name}: {stack.n_designs} designs",
+        sysname=stack.name, plot_inputs=False, model=stack, method=method, roads=first.roads, speed=first.speed,
+        distance=first.distance, dt=first.dt, input_signals=(input_names, shared), final_state=final,
+        output_units=first.output_units, events=tuple(r.events for r in responses))

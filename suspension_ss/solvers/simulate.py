@@ -41,6 +41,7 @@ import numpy as np
 
 from .._checks import boolean, output_list, positive
 from ..errors import InvalidParameterError, TimeStepWarning
+from ..models.nonlinear_stack import NonlinearStack
 from ..models.protocol import resolve_model
 from ..results import SimulationResponse
 from ..units import to_si
@@ -257,12 +258,15 @@ def simulate(model, road=None, *, speed=None, t, method: str | None = None, x0=N
 
     Parameters
     ----------
-    model : ModalModel, MechanicalSystem, ModelStack or NonlinearSystem
+    model : ModalModel, MechanicalSystem, ModelStack, NonlinearSystem or NonlinearStack
         The decoupled modal model (``car.modal()``), a physical system simulated
         with its full-state model (``car.system()``), or a stack of designs
         (``ss.stack(models)``), all run in one vectorised pass; or a nonlinear
         model (``car.with_limits(...)``), with the same arguments, its response
-        carrying ``.events``.
+        carrying ``.events``; or a stack of nonlinear designs
+        (``ss.stack([nl_1, nl_2])``), run design by design (each design's contacts
+        switch at their own times), with the design axis of a linear stack and
+        ``.events`` one tuple per design.
     road : RoadProfile, callable, array_like, mapping or None
         Elevation (m) as a function of distance (m) -- a
         :class:`~suspension_ss.roads.RoadProfile` or any vectorised callable,
@@ -356,6 +360,10 @@ def simulate(model, road=None, *, speed=None, t, method: str | None = None, x0=N
     >>> resp.output_labels[:3]
     ['body', 'body_vel', 'body_accel']
     """
+    if isinstance(model, NonlinearStack):  # design by design, each on its own road signals
+        return nonlinear.stack_responses(model, [
+            _simulate_nonlinear(design, road, speed, t, method, x0, v0, forces, outputs, return_states, limits)
+            for design in model])
     if getattr(model, "is_nonlinear", False):
         return _simulate_nonlinear(model, road, speed, t, method, x0, v0, forces, outputs, return_states, limits)
     model = resolve_model(model)
