@@ -288,7 +288,9 @@ def simulate(model, road=None, *, speed=None, t, method: str | None = None, x0=N
         damped MechanicalSystem.  Default ``None``: ``"recursive"`` for a linear
         model; ``"auto"`` for a :class:`~suspension_ss.NonlinearSystem`
         (``car.with_limits(...)``), whose engines are those of
-        :mod:`suspension_ss.solvers.nonlinear` (the one used is ``response.method``).
+        :mod:`suspension_ss.solvers.nonlinear` (the one used is ``response.method``;
+        for a NonlinearStack whose designs take different engines, a tuple of them by
+        design).
     x0, v0 : array_like, shape (n_dof,), optional
         Initial physical displacements (m) and velocities (m/s) at ``t[0]``.
     forces : mapping, optional
