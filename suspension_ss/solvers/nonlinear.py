@@ -374,10 +374,12 @@ def _step_start(model: NonlinearSystem, z, uk, regime, sides, rows_p, p0, rows_f
     on the far side at the step's start shows no sign change, so without this re-check the regime would
     be kept (a tire pulling) until the guard happened to cross back.
 
-    A contact guard is taken to have changed side only when it is beyond the round-off of its own
-    evaluation (``64 eps`` times the sum of its terms' magnitudes): a guard located by the integrator at
-    the previous step's end sits at zero to that round-off, and its sign there is the event's, not
-    noise to switch on.
+    Only a guard with a road-rate term can jump (a contact with damping on a coordinate with a road
+    component, a law on such a coordinate); the others are continuous at the samples, their crossings
+    found inside the steps, and are not re-checked.  A contact guard is taken to have changed side only
+    when it is beyond the round-off of its own evaluation (``64 eps`` times the sum of its terms'
+    magnitudes): a guard located by the integrator at the previous step's end sits at zero to that
+    round-off, and its sign there is the event's, not noise to switch on.
 
     Returns
     -------
@@ -385,7 +387,9 @@ def _step_start(model: NonlinearSystem, z, uk, regime, sides, rows_p, p0, rows_f
     """
     w = np.concatenate([z, uk])
     new_regime = list(regime)
-    for i in range(len(regime)):
+    for i, contact in enumerate(model.contacts):
+        if not (contact.damping and np.any(contact.h)):
+            continue
         p = rows_p[i] @ w + p0[i]
         f = rows_f[i] @ w + f0[i]
         band_p = 64 * np.finfo(float).eps * (np.abs(rows_p[i]) @ np.abs(w) + abs(p0[i]))
@@ -401,6 +405,8 @@ def _step_start(model: NonlinearSystem, z, uk, regime, sides, rows_p, p0, rows_f
     if model.laws:
         g = model.law_guards(z, uk)
         for j, side in enumerate(sides):
+            if not np.any(model.laws[j].h):
+                continue
             if np.isfinite(g[j]) and bool(g[j] > 0) != side:
                 new_sides[j] = bool(g[j] > 0)
                 switches.append((ta, "law", j, new_sides[j]))
