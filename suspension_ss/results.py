@@ -191,7 +191,8 @@ class SimulationResponse(SignalAccess, ct.TimeResponseData):
         (:func:`~suspension_ss.iso2631.default_settle`).
     events : sequence of Event, optional
         A nonlinear model's contacts, top-outs and lift-offs
-        (:class:`~suspension_ss.models.nonlinear.Event`); empty for a linear model.
+        (:class:`~suspension_ss.models.nonlinear.Event`); empty for a linear model;
+        one tuple per design for a stack of nonlinear designs.
     **kwargs
         The other arguments of :class:`control.TimeResponseData`: ``issiso``,
         ``output_labels``, ``state_labels``, ``input_labels``, ``title``,
