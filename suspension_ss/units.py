@@ -454,6 +454,22 @@ def header_unit(header: str) -> tuple[str, str | None]:
     return match["label"].strip(), unit or None
 
 
+#: A unit glued to a header's label by ``_`` or ``-``: ``elevation_mm``, ``s-ft``.
+_SUFFIX_UNIT = re.compile(r"^.*[^_\-\s][_\-](?P<u>[A-Za-z]+)\s*$")
+
+
+def _suffix_unit(header: str, dimension: str) -> str | None:
+    """The unit of *dimension* a header names by a suffix (``elevation_mm`` -> ``mm``), else None."""
+    match = _SUFFIX_UNIT.match(header.strip())
+    if match is None:
+        return None
+    try:
+        unit_factor(match["u"], dimension, "header")
+    except (UnitError, ParameterTypeError):  # "road_front", "z_left": a label, not a unit
+        return None
+    return match["u"]
+
+
 def column_unit(header: str | None, explicit: str | None, dimension: str, column: str, argument: str,
                 default: str = "m") -> float:
     """The SI factor of a data column: from *explicit*, the unit its *header* states, or *default*.
@@ -487,13 +503,34 @@ def column_unit(header: str | None, explicit: str | None, dimension: str, column
     UnitError
         If the header's unit disagrees with *explicit*, is of another dimension
         (a time in a distance column), or is not a unit and *explicit* is None;
+        if the header states two units; if a unit suffix (``elevation_mm``) is not
+        the default and *explicit* is None, or disagrees with *explicit*;
         or *explicit* is not a unit of *dimension*.
     ParameterTypeError
         If *explicit* is not a string.
     """
     given = None if explicit is None else unit_factor(explicit, dimension, argument)
-    unit = None if header is None else header_unit(header)[1]
+    label, unit = (None, None) if header is None else header_unit(header)
+    if unit is not None and header_unit(label)[1] is not None:  # "elevation [mm] [m]": which one?
+        raise UnitError(
+            f"{column} has the header {header!r}, which states two units ({header_unit(label)[1]!r} and "
+            f"{unit!r}): write one, e.g. 'elevation (mm)', or pass {argument}='...'"
+        )
     if unit is None:
+        suffix = None if header is None else _suffix_unit(header, dimension)
+        if suffix is not None:  # "elevation_mm": a unit glued to the label, not read silently as the default
+            factor = unit_factor(suffix, dimension, argument)
+            if given is None and not math.isclose(factor, unit_factor(default, dimension, argument), rel_tol=1e-12):
+                raise UnitError(
+                    f"{column} has the header {header!r}, whose suffix {suffix!r} reads as a unit but is not "
+                    f"written as one: pass {argument}={suffix!r} if the column is in {suffix}, else "
+                    f"{argument}={default!r}; or write the unit in the header, e.g. 'elevation ({suffix})'"
+                )
+            if given is not None and not math.isclose(factor, given, rel_tol=1e-12):
+                raise UnitError(
+                    f"{argument}={explicit!r} disagrees with the header of {column}, {header!r}, whose suffix "
+                    f"{suffix!r} reads as a unit: correct one of them"
+                )
         return given if given is not None else unit_factor(default, dimension, argument)
     try:
         stated = unit_factor(unit, dimension, argument)

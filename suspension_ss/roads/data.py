@@ -113,8 +113,11 @@ class SampledProfile(RoadProfile):
         the column is then read in that unit.  An explicit *distance_unit* or
         *elevation_unit* must agree with it; a header unit of another dimension
         (``time (s)`` in the distance column) is refused, and so is a bracket that
-        is not a unit when no explicit unit is given.  A column whose header states
-        no unit is in the explicit unit, else in metres.
+        is not a unit when no explicit unit is given, and a header stating two
+        (``elevation [mm] [m]``).  A unit glued to the label (``elevation_mm``,
+        ``s-ft``) is not read silently as metres: without an explicit unit it is
+        refused unless it is the metre, and an explicit unit must agree with it.
+        A column whose header states no unit is in the explicit unit, else in metres.
 
         Parameters
         ----------
