@@ -626,7 +626,8 @@ def sweep(builder, grid, *, road, speed, metrics, domain: str | None = None, t=N
     settle : float, optional
         Seconds dropped from the start of every simulated record before the time
         metrics (``a_w``, ``mtvv``, ``crest_factor``, the tire and travel
-        metrics; ``vdv`` is a dose over the whole record), as
+        metrics, ``"rms:<output>"`` and ``"peak:<output>"``; ``vdv`` is a dose
+        over the whole record), as
         ``iso2631.evaluate(settle=)`` drops them.  Default ``None``: the package's
         rule (:func:`~suspension_ss.iso2631.default_settle`), the whole record for
         a simulation from rest.  Refused with ``domain="spectral"`` (a stationary

@@ -59,8 +59,10 @@ system, named ``"<kind>:<output>"`` (the dataset variable keeps that name):
 name               domains          value (in the output's SI unit, :meth:`~suspension_ss.MechanicalSystem.output_unit`)
 =================  ===============  ==========================================================================
 ``"rms:<out>"``    time, spectral   time: :meth:`~suspension_ss.SimulationResponse.rms` (trapezoidal average over the
-                                    record); spectral: :meth:`~suspension_ss.SpectralResponse.rms` (from the PSD)
+                                    record, from the sweep's ``settle`` on); spectral:
+                                    :meth:`~suspension_ss.SpectralResponse.rms` (from the PSD)
 ``"peak:<out>"``   time             ``|value|`` of :meth:`~suspension_ss.SimulationResponse.peak`, the largest magnitude
+                                    (from the sweep's ``settle`` on)
 =================  ===============  ==========================================================================
 
 e.g. ``"rms:stroke"``, ``"peak:body_accel"``, ``"rms:tire_force"`` (newtons, not
@@ -120,6 +122,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..analysis import iso2631
+from ..analysis.ride import _record as ride_record
 from ..analysis.ride import road_holding, working_space
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from ..models.gravity import STANDARD_GRAVITY, gravity_static_value
@@ -675,9 +678,23 @@ def _is_generic_name(name: str) -> bool:
     return bool(sep) and kind in GENERIC_KINDS and output.isidentifier()
 
 
+def _settled(response, output, cache):
+    """``(t, y)`` of *output* from the sweep's *settle* on (the ride metrics' window), ``y`` 2-D."""
+    t, y, _, _ = ride_record(response, output, cache.get("settle"))
+    return t, y
+
+
 def _rms_time(output):
     def rms(response, stack, cache):
-        return np.atleast_1d(response.rms(output))
+        if not cache.get("settle"):
+            return np.atleast_1d(response.rms(output))
+        t, y = _settled(response, output, cache)
+        if t.size < 2:
+            raise InvalidParameterError(
+                f"settle={cache['settle']:g} s leaves {t.size} sample of the record for 'rms:{output}': "
+                "pass a smaller settle= or a longer t"
+            )
+        return np.sqrt(np.trapezoid(y * y, t, axis=-1) / (t[-1] - t[0]))
     return rms
 
 
@@ -689,7 +706,9 @@ def _rms_spectral(output):
 
 def _peak_time(output):
     def peak(response, stack, cache):
-        return np.atleast_1d(response.peak(output).magnitude)
+        if not cache.get("settle"):
+            return np.atleast_1d(response.peak(output).magnitude)
+        return np.max(np.abs(_settled(response, output, cache)[1]), axis=-1)
     return peak
 
 
