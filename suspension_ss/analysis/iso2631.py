@@ -72,7 +72,7 @@ import xarray as xr
 
 from .._checks import UNIFORM_RTOL, boolean, grid_step, settle_seconds, time_grid
 from .._xarray import ResultMixin, scalars
-from ..errors import InvalidParameterError, ParameterTypeError, TimeStepWarning, describe
+from ..errors import InvalidParameterError, ParameterTypeError, SuspensionWarning, TimeStepWarning, describe
 from ..units import frequency_values
 from ..models.roles import Role, role_outputs
 from ..vehicles import HalfCar, QuarterCar
@@ -920,6 +920,21 @@ def comfort_label(a_w):
     return str(out) if out.ndim == 0 else out
 
 
+def _warn_discarded(whole: np.ndarray, start: int, settle: float, name: str) -> None:
+    """Warn when the default settle discards more weighted energy than it keeps (an event, not a transient)."""
+    head = np.sum(whole[:, :start] ** 2, axis=-1)
+    kept = np.sum(whole[:, start:] ** 2, axis=-1)
+    share = head / np.maximum(head + kept, np.finfo(float).tiny)
+    if np.any(head > kept):
+        warnings.warn(
+            f"the default settle of {settle:.3g} s ({name}'s settling time, for a record that does not start at "
+            f"rest) discards {100 * float(np.max(share)):.0f} % of the weighted energy: an event there is not in "
+            "a_w, MTVV or the crest factor (the VDV keeps it); pass settle=0 to evaluate the whole record, or "
+            "settle= the seconds of start-up transient to drop",
+            SuspensionWarning, stacklevel=3,
+        )
+
+
 def evaluate(response, output: str | None = None, weighting: str = "Wk", *, settle=None) -> ComfortResult:
     """ISO 2631-1 ride-comfort values of an acceleration record.
 
@@ -983,6 +998,10 @@ def evaluate(response, output: str | None = None, weighting: str = "Wk", *, sett
         For ``dt >`` :func:`coarse_step`, where a component at the top of the
         weighting's main band loses more than 2 % (see :data:`COARSE_LOSS`;
         ``Wk``: 6.2 ms; ``Wf``: 0.31 s).
+    SuspensionWarning
+        When the default settle (a record not at rest) discards more of the
+        weighted energy ``sum(a_w^2)`` than it keeps: an event inside the
+        settle, not a start-up transient (pass ``settle=`` to say which).
     """
     p = _parameters(weighting)
     name = p.name
@@ -990,6 +1009,7 @@ def evaluate(response, output: str | None = None, weighting: str = "Wk", *, sett
     t, dt = _time_grid(t)
     _sampling(dt, p)
     a = _acceleration(a, t.size)
+    asked = settle
     settle = _settle(settle, name, _at_rest(response))
     window = max(1, round(MTVV_WINDOW / dt))
     start = max(0, math.ceil(settle / dt - 1e-9))
@@ -1004,6 +1024,8 @@ def evaluate(response, output: str | None = None, weighting: str = "Wk", *, sett
     exposure = whole.shape[-1] * dt
     vdv = (np.sum(whole**4, axis=-1) * dt) ** 0.25  # a dose: over the whole exposure, never after the settle
     aw = whole[:, start:]
+    if asked is None and start > 0:
+        _warn_discarded(whole, start, settle, name)
     duration = aw.shape[-1] * dt
     sq = aw**2
     rms = np.sqrt(np.mean(sq, axis=-1))
