@@ -505,7 +505,8 @@ class DamperCurve(_Placeable):
     velocity : array_like or quantity
         Rates (m/s), strictly increasing, at least two.
     force : array_like or quantity
-        Forces (N), non-decreasing, one per velocity; passive: ``force * velocity >= 0`` at every point.
+        Forces (N), non-decreasing, one per velocity; passive: ``force * velocity >= 0`` at every point
+        and no force at rest (the interpolant through ``(0, 0)``).
     extrapolate : {"linear", "refuse"}
         Outside the table (default: continue with the end slopes).
 
@@ -513,7 +514,8 @@ class DamperCurve(_Placeable):
     ------
     InvalidParameterError
         For tables of different lengths, fewer than two points, NaN, velocities not strictly
-        increasing, forces not monotonic, or a point that is not passive (``force * velocity < 0``).
+        increasing, forces not monotonic, a point that is not passive (``force * velocity < 0``),
+        or a curve with a force at zero velocity (the table must pass through ``(0, 0)``).
     ParameterTypeError, UnitError
         For non-numeric tables or quantities of the wrong dimension.
 
@@ -542,6 +544,17 @@ class DamperCurve(_Placeable):
             raise InvalidParameterError(
                 f"DamperCurve point velocity={table.x[i]:g} m/s, force={table.y[i]:g} N is not passive: a damper's "
                 "force has the sign of its velocity (rebound positive for both)"
+            )
+        # at rest the interpolant (PCHIP inside, linear outside, as simulated) must carry no force: a
+        # table such as ([0.1, 1], [50, 100]) or ([-1, 1], [-900, 1500]) passes the point test above yet
+        # pushes 44 N or 300 N at zero velocity, so the car would not start in static equilibrium.
+        # Zero to the interpolant's round-off: a few eps of the largest force; 1e-12 of it is ample.
+        at_rest = float(Table(table.x, table.y, "linear")(0.0))
+        if abs(at_rest) > 1e-12 * float(np.max(np.abs(table.y))):
+            raise InvalidParameterError(
+                f"DamperCurve(velocity={describe(self.velocity)}, force={describe(self.force)}) gives "
+                f"force={at_rest:.6g} N at velocity=0 (interpolated or extrapolated): a damper carries no force "
+                "at rest, else the car does not start in static equilibrium; add the point (0, 0) to the table"
             )
         object.__setattr__(self, "velocity", table.x)
         object.__setattr__(self, "force", table.y)

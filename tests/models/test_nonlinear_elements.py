@@ -346,7 +346,7 @@ def test_mechanical_system_between_dofs_and_on_outputs():
     system = CAR.system()
     model = ss.NonlinearSystem.from_system(system, [ss.BumpStop(0.02, 1e5).between("body", "wheel"),
                                                     ss.TopOut(0.1, 1e5).between("wheel"),
-                                                    ss.DamperCurve([-1, 1], [-900, 1500]).on("suspension_travel")])
+                                                    ss.DamperCurve([-1, 0, 1], [-900, 0, 1500]).on("suspension_travel")])
     np.testing.assert_array_equal(model.contacts[0].g, [1.0, -1.0])
     np.testing.assert_array_equal(model.contacts[1].g, [0.0, 1.0])
     assert model.laws[0].kind == "damper" and model.output_names[-1] == "damper_force"
