@@ -54,7 +54,7 @@ COORDINATES = (Role.TRAVEL, Role.STROKE)
 
 #: The paper car's shock extension limit: the maximum-extension line of Figure 9 at 2 in above the
 #: static shock extension (the line ``0.75 ft + 2 in`` over the chassis at ``0.75 ft``), on the
-#: ``stroke`` coordinate (shock extension ``x_body - (l1/l2) x_wheel``).
+#: ``stroke`` coordinate (the shock's extension along its axis, ``(l1/l2) cos(theta) (x_body - x_wheel)``).
 PAPER_TOP_OUT_CLEARANCE = 2 * 0.0254
 
 

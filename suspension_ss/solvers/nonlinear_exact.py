@@ -34,7 +34,15 @@ from ..core.events import PiecewiseAffineSystem, integrate_events
 from ..errors import InvalidParameterError
 from ..models.nonlinear import Event
 
-__all__ = ["run", "piecewise_affine", "contact_events"]
+__all__ = ["run", "piecewise_affine", "contact_events", "check_regime_steps", "REVERSAL_FRACTION"]
+
+#: The largest ``f_n dt`` (a regime's fastest undamped natural frequency times the step) at which the
+#: kernel's guarantee holds: a guard of a mode at ``f_n`` reverses every half period ``1 / (2 f_n)``, so
+#: below ``f_n dt = 1/2`` it reverses at most once within a step, and the kernel's tangent test
+#: catches the double crossing that one reversal can make; at or past it a guard can cross and cross
+#: back unseen (a whole contact missed, or a stop left engaged and pulling).  The same number as the
+#: linear engine's Nyquist limit (``solvers.simulate.NYQUIST_FRACTION``).
+REVERSAL_FRACTION = 0.5
 
 
 def piecewise_affine(model) -> PiecewiseAffineSystem:
@@ -156,6 +164,40 @@ def contact_events(model, run, t: np.ndarray, u: np.ndarray) -> tuple[Event, ...
     return tuple(sorted(out, key=lambda e: (e.start, e.name)))
 
 
+def check_regime_steps(model, regimes, dt: float) -> None:
+    """Refuse a step too long for a regime the run met (see :data:`REVERSAL_FRACTION`).
+
+    The linear model's time-step rule (``simulate``) sees only the linear modes; an engaged stiff stop
+    makes a regime far faster (a 2e7 N/m stop on a quarter car: 120 Hz against the car's 12 Hz), whose
+    contacts then fit inside one step.
+
+    Parameters
+    ----------
+    model : NonlinearSystem
+    regimes : sequence of tuple of bool
+        The regimes met (``EventRun.regimes``).
+    dt : float
+        The step (s).
+
+    Raises
+    ------
+    InvalidParameterError
+        When ``f_n dt >= REVERSAL_FRACTION`` in a regime met, naming the regime, its frequency and the fix.
+    """
+    n = model.n_dof
+    for key in regimes:
+        a = model.regime_matrices(tuple(key))[0]
+        f_n = float(np.sqrt(np.max(np.abs(np.linalg.eigvals(-a[n:, :n]))))) / (2 * np.pi)
+        if f_n * dt >= REVERSAL_FRACTION:
+            engaged = [c.name for c, on in zip(model.contacts, key) if on ^ c.in_base]
+            raise InvalidParameterError(
+                f"dt={dt:.4g} s is too coarse for method='exact': with {engaged or 'no contact'} switched from the "
+                f"linear model the fastest mode is {f_n:.4g} Hz, {1 / (f_n * dt):.3g} steps per period (fewer "
+                f"than {1 / REVERSAL_FRACTION:g}), so a contact can begin and end unseen inside one step; use "
+                f"dt <= {0.1 / f_n:.4g} s (ten steps per period), or method='radau'"
+            )
+
+
 def run(model, t: np.ndarray, signals, outputs=None, *, initial=None):
     """Simulate a piecewise-linear :class:`~suspension_ss.NonlinearSystem` exactly on the grid *t*.
 
@@ -186,7 +228,8 @@ def run(model, t: np.ndarray, signals, outputs=None, *, initial=None):
     Raises
     ------
     InvalidParameterError
-        For a model with force laws, or a grid of fewer than two samples.
+        For a model with force laws, a grid of fewer than two samples, or a step too long for a
+        regime met (:func:`check_regime_steps`).
     ChatteringError
         When a contact chatters (see :mod:`suspension_ss.core.events`).
     """
@@ -199,6 +242,7 @@ def run(model, t: np.ndarray, signals, outputs=None, *, initial=None):
     x0, v0 = model.initial if initial is None else initial
     z0 = np.concatenate([np.asarray(x0, float), np.asarray(v0, float)])
     res = integrate_events(system, u, dt, z0, t0=float(t[0]))
+    check_regime_steps(model, res.regimes, dt)
     engaged = np.array(res.regimes, dtype=bool).reshape(len(res.regimes), len(model.contacts))[res.sample_regime].T
     names = list(model.output_names if outputs is None else outputs)
     y = model.outputs(res.states, u, names, engaged=engaged)
