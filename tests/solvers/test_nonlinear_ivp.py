@@ -209,6 +209,7 @@ def test_digressive_damper_against_a_second_integrator():
     # digressive: less force at speed than the linear damper through the first point would give
     travel_rate = radau.output("body_vel") - radau.output("wheel_vel")
     fast = np.abs(travel_rate) > 0.3
+    assert np.any(fast)  # the digressive part of the table is met (else the check below is empty)
     if np.any(fast):
         assert np.all(np.abs(radau.output("damper_force")[fast]) < 3000.0 * np.abs(travel_rate[fast]))
 

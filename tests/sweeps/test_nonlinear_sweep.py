@@ -127,8 +127,6 @@ def half_car(clearance):
 
 
 def test_half_car_event_metrics_per_axle():
-    if not hasattr(ss.HalfCar, "with_limits"):
-        pytest.skip("HalfCar.with_limits has not landed on this branch (issue 20, nlmodel)")
     road = ss.roads.HalfSineBump(0.12, 0.6, start=1.0)
     t = np.linspace(0.0, 1.0, 1001)
     ds = ss.sweep(half_car, {"clearance": [0.02, 0.04]}, road=road, speed=6.0, t=t,
