@@ -9,7 +9,9 @@
   models whose elements are all :class:`~suspension_ss.models.nonlinear.Contact`\\ s.
 * ``method="radau"`` / ``"lsoda"``: :func:`scipy.integrate.solve_ivp` with events, here.
 * ``method="auto"`` (default): ``"exact"`` when every element is a contact and the exact engine is
-  installed, else ``"radau"``; the engine used is reported (``info["method"]``, ``response.method``).
+  installed, else ``"radau"``, and ``"radau"`` too when the grid is too coarse for a regime the exact
+  engine meets (a stiff stop engaged: :func:`~suspension_ss.solvers.nonlinear_exact.check_regime_steps`);
+  the engine used is reported (``info["method"]``, ``response.method``).
 
 The solve_ivp engine
 --------------------
@@ -144,12 +146,19 @@ def run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, outputs
     info : dict
         ``"method"`` (the engine used) and engine statistics.
     """
+    auto = method is None or method == "auto"
     method = choose_method(model, method)
     names = list(model.output_names) if outputs is None else list(outputs)
     if method == "exact":  # nlengine's engine starts from the model's own initial state
-        if initial is not None:
-            model = model.replace(initial=initial)
-        return nonlinear_exact.run(model, t, signals, names)
+        exact_model = model if initial is None else model.replace(initial=initial)
+        try:
+            return nonlinear_exact.run(exact_model, t, signals, names)
+        except nonlinear_exact.StepTooCoarseError:
+            if not auto:
+                raise
+            # a contact faster than the grid (a stiff stop): the stiff integrator resolves it inside each step;
+            # the engine used is reported in info["method"] (resp.method)
+            method = "radau"
     return ivp_run(model, t, signals, outputs=names, method=method, initial=initial, rtol=rtol, atol=atol)
 
 

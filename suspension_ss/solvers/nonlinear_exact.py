@@ -34,7 +34,7 @@ from ..core.events import PiecewiseAffineSystem, integrate_events
 from ..errors import InvalidParameterError
 from ..models.nonlinear import Event
 
-__all__ = ["run", "piecewise_affine", "contact_events", "check_regime_steps", "REVERSAL_FRACTION"]
+__all__ = ["run", "piecewise_affine", "contact_events", "check_regime_steps", "REVERSAL_FRACTION", "StepTooCoarseError"]
 
 #: The largest ``f_n dt`` (a regime's fastest undamped natural frequency times the step) at which the
 #: kernel's guarantee holds: a guard of a mode at ``f_n`` reverses every half period ``1 / (2 f_n)``, so
@@ -178,6 +178,13 @@ def contact_events(model, run, t: np.ndarray, u: np.ndarray) -> tuple[Event, ...
     return tuple(sorted(out, key=lambda e: (e.start, e.name)))
 
 
+class StepTooCoarseError(InvalidParameterError):
+    """The time step is too coarse for a regime the exact engine met (:func:`check_regime_steps`).
+
+    ``method="auto"`` then runs the stiff integrator instead, which resolves a contact inside each step.
+    """
+
+
 def check_regime_steps(model, regimes, dt: float) -> None:
     """Refuse a step too long for a regime the run met (see :data:`REVERSAL_FRACTION`).
 
@@ -195,8 +202,9 @@ def check_regime_steps(model, regimes, dt: float) -> None:
 
     Raises
     ------
-    InvalidParameterError
-        When ``f_n dt >= REVERSAL_FRACTION`` in a regime met, naming the regime, its frequency and the fix.
+    StepTooCoarseError
+        (an :class:`~suspension_ss.errors.InvalidParameterError`) when ``f_n dt >= REVERSAL_FRACTION``
+        in a regime met, naming the regime, its frequency and the fix.
     """
     n = model.n_dof
     for key in regimes:
@@ -204,7 +212,7 @@ def check_regime_steps(model, regimes, dt: float) -> None:
         f_n = float(np.sqrt(np.max(np.abs(np.linalg.eigvals(-a[n:, :n]))))) / (2 * np.pi)
         if f_n * dt >= REVERSAL_FRACTION:
             engaged = [c.name for c, on in zip(model.contacts, key) if on ^ c.in_base]
-            raise InvalidParameterError(
+            raise StepTooCoarseError(
                 f"dt={dt:.4g} s is too coarse for method='exact': with {engaged or 'no contact'} switched from the "
                 f"linear model the fastest mode is {f_n:.4g} Hz, {1 / (f_n * dt):.3g} steps per period (fewer "
                 f"than {1 / REVERSAL_FRACTION:g}), so a contact can begin and end unseen inside one step; use "

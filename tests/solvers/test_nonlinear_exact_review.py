@@ -53,3 +53,17 @@ def test_a_step_inside_the_limit_still_runs_and_is_exact():
 
 def test_the_limit_is_the_linear_engines_nyquist_fraction():
     assert nonlinear_exact.REVERSAL_FRACTION == NYQUIST_FRACTION
+
+
+def test_auto_runs_the_stiff_integrator_where_the_step_is_too_coarse_for_the_exact_engine():
+    # the same coarse grid: "auto" reports and uses Radau, equal to asking for it, and right (closed form)
+    dt = CONTACT / 0.3
+    t = np.arange(5) * dt
+    auto = ss.simulate(_mass_on_stop(), None, t=t)
+    radau = ss.simulate(_mass_on_stop(), None, t=t, method="radau")
+    assert auto.method == "radau"
+    np.testing.assert_array_equal(auto.states, radau.states)
+    (event,) = auto.events
+    assert event.end == pytest.approx(C / V0 + CONTACT, abs=1e-8)
+    with pytest.raises(nonlinear_exact.StepTooCoarseError):  # asked for by name: refused, not replaced
+        ss.simulate(_mass_on_stop(), None, t=t, method="exact")
