@@ -90,7 +90,7 @@ same guard (sliding on it), which a piecewise-affine model cannot represent.
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Hashable, Sequence
+from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 
 import numba

@@ -265,7 +265,7 @@ def ivp_run(model: NonlinearSystem, t: np.ndarray, signals: InputSignals, *, out
         raise InvalidParameterError(f"method={method!r}: the solve_ivp engine runs {list(_IVP)}")
     if t.size < 2:
         raise InvalidParameterError(f"t has {t.size} sample(s): a nonlinear simulation needs at least two")
-    n, r = model.n_dof, len(model.road_names)
+    n = model.n_dof
     x0, v0 = model.initial if initial is None else initial
     z0 = np.concatenate([np.asarray(x0, float), np.asarray(v0, float)])
     scale = state_scale(model, signals, z0)
