@@ -44,7 +44,6 @@ from ..models.protocol import Model, is_single_model, single_design
 from ..roads import paper_road
 from ..solvers.frequency import frequency_array, frequency_response, modal_frf, ratio_unit
 from ..solvers.simulate import simulate
-from ..vehicles import CarModel
 
 __all__ = ["ModalError", "modal_error", "DEFAULT_BAND", "DEFAULT_POINTS", "DEFAULT_SPEED", "DEFAULT_TIME"]
 
@@ -260,14 +259,18 @@ class ModalError(ResultMixin):
 
 
 def _system_of(system):
-    if isinstance(system, CarModel):
-        return system.system()
+    # a car by its capability, not its class: a system() method that gives its full-state model
+    if callable(getattr(system, "system", None)):
+        built = system.system()
+        if is_single_model(built, modal=False):
+            return built
     if is_single_model(system, modal=False):
         return system
     if isinstance(system, Model):
         single_design(system, "system", "modal_error (one design's error bound)")  # a stack: index it
     raise ParameterTypeError(
-        f"system={describe(system)}: expected a MechanicalSystem (car.system()) or a car; "
+        f"system={describe(system)}: expected a MechanicalSystem (car.system()) or a car (anything whose "
+        "system() method returns one); "
         "modal_error builds the modal model itself, with projected damping"
     )
 
@@ -335,8 +338,9 @@ def modal_error(system, *, f=None, band=None, road=None, speed=None, t=None) -> 
     Parameters
     ----------
     system : MechanicalSystem or car
-        The physical system (``car.system()``); a :class:`QuarterCar` or
-        :class:`HalfCar` is taken as its system.
+        The physical system (``car.system()``); a car -- a :class:`QuarterCar`,
+        a :class:`HalfCar` or any object whose ``system()`` method returns a
+        single full-state model -- is taken as that system.
     f : array_like or quantity, optional
         Frequencies (Hz, positive) of the frequency-response comparison.
     band : (float, float), optional

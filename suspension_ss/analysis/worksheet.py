@@ -17,9 +17,46 @@ import numpy as np
 
 from ..errors import ParameterTypeError, describe
 from ..models.protocol import Model, is_single_model, single_design
-from ..vehicles import HalfCar
 
-__all__ = ["Worksheet", "WorksheetStep", "modal_worksheet", "half_car_worksheet"]
+__all__ = ["Worksheet", "WorksheetStep", "modal_worksheet", "half_car_worksheet", "HALF_CAR_SHEET",
+           "half_car_sheet_lacks"]
+
+#: What :func:`half_car_worksheet` reads of a car: the methods it calls, then the values.  A car
+#: that provides them all gets the sheet, whatever its class (a HalfCar does).
+HALF_CAR_SHEET = (
+    ("modal", "olley", "oscillation_centres", "static_sag"),
+    ("name", "zeta", "with_tires", "static_axle_loads", "reference_speed", "wheelbase", "seat_position",
+     "body_mass", "pitch_inertia", "front_distance", "rear_distance", "front_stiffness", "rear_stiffness",
+     "front_damping", "rear_damping", "front_motion_ratio", "rear_motion_ratio"),
+)
+
+#: Read by the sheet only with tires (``car.with_tires``).
+_TIRE_VALUES = ("static_tire_loads", "front_unsprung_mass", "rear_unsprung_mass", "front_tire_stiffness",
+                "rear_tire_stiffness", "front_tire_damping", "rear_tire_damping")
+
+
+def half_car_sheet_lacks(car) -> tuple[str, ...]:
+    """What *car* lacks of :data:`HALF_CAR_SHEET` (empty: :func:`half_car_worksheet` takes it).
+
+    The sheet is chosen by capability, not by class: any object with the
+    two-axle methods and values the sheet reads gets it.
+
+    Parameters
+    ----------
+    car : object
+        A car, or anything else.
+
+    Returns
+    -------
+    tuple of str
+        The missing names, methods with ``()``; empty when nothing is missing.
+    """
+    methods, values = HALF_CAR_SHEET
+    missing = [f"{m}()" for m in methods if not callable(getattr(car, m, None))]
+    missing += [v for v in values if not hasattr(car, v)]
+    if not missing and getattr(car, "with_tires", False):
+        missing += [v for v in _TIRE_VALUES if not hasattr(car, v)]
+    return tuple(missing)
 
 
 @dataclass(frozen=True, eq=False)
@@ -187,7 +224,7 @@ def _check_model(model) -> None:
     if isinstance(model, Model):
         single_design(model, "model", "modal_worksheet (one design's sheet)")  # a stack: index it
     hint = "pass its modal model, model=car.modal() (or system.modal())"
-    if isinstance(model, HalfCar):
+    if not half_car_sheet_lacks(model):  # a car the half-car sheet takes (by what it provides)
         hint += ", or use half_car_worksheet(car) for the half car's full sheet"
     raise ParameterTypeError(f"model={describe(model)}: expected a suspension_ss.ModalModel; {hint}")
 
@@ -248,7 +285,7 @@ def half_car_worksheet(car, zeta=None, title: str | None = None) -> Worksheet:
     Parameters
     ----------
     car : HalfCar
-        The car.
+        The car: a HalfCar, or any object providing :data:`HALF_CAR_SHEET`.
     zeta : optional
         Passed to ``car.modal``.
     title : str, optional
@@ -261,8 +298,9 @@ def half_car_worksheet(car, zeta=None, title: str | None = None) -> Worksheet:
     Raises
     ------
     ParameterTypeError
-        For a *car* that is not a :class:`~suspension_ss.HalfCar` (for a quarter
-        car use ``modal_worksheet(car.modal())``).
+        For a *car* that does not provide what the sheet reads,
+        :data:`HALF_CAR_SHEET` (a :class:`~suspension_ss.HalfCar` does; for a
+        quarter car use ``modal_worksheet(car.modal())``).
 
     Examples
     --------
@@ -271,10 +309,12 @@ def half_car_worksheet(car, zeta=None, title: str | None = None) -> Worksheet:
     >>> print(f"{sheet.step('L / v').value[0]:.4f} s")
     0.3409 s
     """
-    if not isinstance(car, HalfCar):
+    lacks = half_car_sheet_lacks(car)
+    if lacks:
+        shown = ", ".join(lacks[:4]) + (f" and {len(lacks) - 4} more" if len(lacks) > 4 else "")
         raise ParameterTypeError(
-            f"car={describe(car)}: expected a suspension_ss.HalfCar; for another car or a system use "
-            "modal_worksheet(car.modal())"
+            f"car={describe(car)}: expected a suspension_ss.HalfCar or a car with its two-axle sheet "
+            f"(it has no {shown}); for another car or a system use modal_worksheet(car.modal())"
         )
     model = car.modal(zeta)
     base = modal_worksheet(model, title or f"Modal analysis of the {car.name}", _half_car_parameters(car))

@@ -20,7 +20,7 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..analysis.worksheet import half_car_worksheet, modal_worksheet
+from ..analysis.worksheet import half_car_sheet_lacks, half_car_worksheet, modal_worksheet
 from ..errors import LinearityWarning
 from ..models.roles import Role, resolve_outputs, role_outputs
 from ..paper.figure9 import paper_figure9
@@ -61,28 +61,52 @@ def _write(output_dir, figures: dict, force: bool) -> list[Path]:
     return [folder / name for name in figures]
 
 
+#: The one-wheel car's parameter rows of the worksheet: (label, attribute, unit).
+_WHEEL_ROWS = (
+    ("sprung mass m_s", "sprung_mass", "kg"),
+    ("unsprung mass m_u", "unsprung_mass", "kg"),
+    ("vertical wheel rate k_s", "suspension_stiffness", "N/m"),
+    ("tire spring k_t", "tire_stiffness", "N/m"),
+    ("wheel damping c_s", "suspension_damping", "N s/m"),
+    ("tire damping c_t", "tire_damping", "N s/m"),
+)
+
+
+def _field_rows(car) -> list[tuple[str, str]]:
+    """A car's parameters from its field table (``parameter_fields()``), for a car without the one-wheel rows."""
+    fields = car.parameter_fields() if callable(getattr(car, "parameter_fields", None)) else ()
+    rows = []
+    for f in fields:
+        value = getattr(car, f.name, None)
+        if f.name in ("name", "zeta") or value is None:
+            continue
+        text = f"{value:.6g} {f.unit}".rstrip() if isinstance(value, (int, float)) else f"{value}"
+        rows.append((f.description or f.name, text))
+    return rows
+
+
 def _car_parameters(car, zeta=None) -> list[tuple[str, str]]:
-    rows = [
-        ("sprung mass m_s", f"{car.sprung_mass:.6g} kg"),
-        ("unsprung mass m_u", f"{car.unsprung_mass:.6g} kg"),
-        ("vertical wheel rate k_s", f"{car.suspension_stiffness:.6g} N/m"),
-        ("tire spring k_t", f"{car.tire_stiffness:.6g} N/m"),
-        ("wheel damping c_s", f"{car.suspension_damping:.6g} N s/m"),
-        ("tire damping c_t", f"{car.tire_damping:.6g} N s/m"),
-    ]
-    link = car.linkage
-    if link is not None:
-        rule = "(l1/l2) cos(theta), the paper's" if link.convention == "paper" else "(l1/l2)^2 cos^2(theta)"
-        rows += [
-            ("shock spring k_shock", f"{link.shock_stiffness:.6g} N/m"),
-            ("shock damping c_shock", f"{link.shock_damping:.6g} N s/m"),
-            ("A-arm mount l1, length l2", f"{link.mount_distance:.6g} m, {link.arm_length:.6g} m"),
-            ("shock angle theta", f"{link.shock_angle:.6g} rad"),
-            ("wheel-rate factor", f"{link.rate_factor:.6g} = {rule}"),
-        ]
-    zeta = car.zeta if zeta is None else tuple(zeta)
+    if all(hasattr(car, attr) for attr in (*(a for _, a, _ in _WHEEL_ROWS), "linkage")):
+        rows = [(label, f"{getattr(car, attr):.6g} {unit}") for label, attr, unit in _WHEEL_ROWS]
+        rows += _linkage_rows(car.linkage)
+    else:
+        rows = _field_rows(car)  # another car: its declared fields, by capability
+    zeta = getattr(car, "zeta", None) if zeta is None else tuple(zeta)
     rows.append(("modal damping ratios", "projected from the dampers" if zeta is None else f"{zeta}"))
     return rows
+
+
+def _linkage_rows(link) -> list[tuple[str, str]]:
+    if link is None:
+        return []
+    rule = "(l1/l2) cos(theta), the paper's" if link.convention == "paper" else "(l1/l2)^2 cos^2(theta)"
+    return [
+        ("shock spring k_shock", f"{link.shock_stiffness:.6g} N/m"),
+        ("shock damping c_shock", f"{link.shock_damping:.6g} N s/m"),
+        ("A-arm mount l1, length l2", f"{link.mount_distance:.6g} m, {link.arm_length:.6g} m"),
+        ("shock angle theta", f"{link.shock_angle:.6g} rad"),
+        ("wheel-rate factor", f"{link.rate_factor:.6g} = {rule}"),
+    ]
 
 
 def run_demo(output_dir=DEFAULT_OUTPUT, out=None, *, force: bool = False) -> list[Path]:
@@ -157,8 +181,10 @@ def print_worksheet(car, out=None, *, zeta=None) -> None:
 
     Parameters
     ----------
-    car : QuarterCar or HalfCar
-        The car.
+    car : QuarterCar, HalfCar or another car
+        The car: the half-car sheet (:func:`~suspension_ss.analysis.worksheet.half_car_worksheet`)
+        for any car that provides what it reads, else the modal sheet of
+        ``car.modal(zeta)`` with the car's parameters.
     out : file-like, optional
         Where to print; default standard output.
     zeta : sequence of float, optional
@@ -166,7 +192,7 @@ def print_worksheet(car, out=None, *, zeta=None) -> None:
         default the car's own (its ``zeta``, or its dampers projected on the modes).
     """
     out = out or sys.stdout
-    if isinstance(car, HalfCar):
+    if not half_car_sheet_lacks(car):  # the two-axle sheet, for any car that provides what it reads
         print(half_car_worksheet(car), file=out)
     else:
         print(modal_worksheet(car.modal(zeta), parameters=_car_parameters(car, zeta)), file=out)

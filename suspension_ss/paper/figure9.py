@@ -39,6 +39,29 @@ __all__ = [
 ]
 
 
+#: What :func:`paper_figure9` calls on a car: its full-state and modal models.
+FIGURE9_METHODS = ("system", "modal")
+#: What it reads of a car: the linkage's motion ratio and the wheel radius.
+FIGURE9_VALUES = ("motion_ratio", "wheel_radius")
+#: The output roles it reads, each of which the car's system must declare once (one wheel, one shock).
+FIGURE9_ROLES = (Role.BODY_DISPLACEMENT, Role.WHEEL_DISPLACEMENT, Role.STROKE, Role.CONTACT_FORCE)
+
+
+def _figure9_lacks(car) -> str:
+    """What *car* lacks of what Figure 9 reads ("" when it has everything), by capability, not by class."""
+    missing = [f"{m}()" for m in FIGURE9_METHODS if not callable(getattr(car, m, None))]
+    missing += [v for v in FIGURE9_VALUES if not hasattr(car, v)]
+    if missing:
+        return "it has no " + ", ".join(missing)
+    system = car.system()
+    if not all(callable(getattr(system, m, None)) for m in ("outputs_with_role", "inputs_with_role", "location_of")):
+        return "its system() declares no signal roles"
+    counts = {f"{r.value} outputs": len(role_outputs(system, r)) for r in FIGURE9_ROLES}
+    counts["road inputs"] = len(system.inputs_with_role(Role.ROAD))
+    many = [f"{n} {what}" for what, n in counts.items() if n != 1]
+    return f"its system has {', '.join(many)}, not one wheel's" if many else ""
+
+
 def _named(system, role: Role) -> str:
     """The quarter car's output with *role* (Figure 9 reads its signals by role)."""
     return role_outputs(system, role)[0]
@@ -397,7 +420,10 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     Raises
     ------
     ParameterTypeError
-        If *car* is not a QuarterCar.
+        If *car* does not provide what the figure reads (whatever its class):
+        ``system()`` and ``modal()``, ``motion_ratio`` and ``wheel_radius``, and
+        a system declaring one output of each of :data:`FIGURE9_ROLES` and one
+        road input -- one wheel, as a QuarterCar.
     InvalidParameterError
         If *equilibrium* or *max_extension* is not a positive length, or
         *convention* is not one of the two.
@@ -411,10 +437,11 @@ def paper_figure9(car=None, *, t=None, speed="10 mph", road=None, method: str = 
     """
     if car is None:
         car = QuarterCar.mini_baja()
-    if not isinstance(car, QuarterCar):
+    lacks = _figure9_lacks(car)
+    if lacks:
         raise ParameterTypeError(
-            f"car={describe(car)}: Figure 9 is the quarter car's (its A-arm mount and wheel radius); "
-            "pass a QuarterCar, or use simulate() and exceedance() for other models"
+            f"car={describe(car)}: Figure 9 is the quarter car's (one wheel, its A-arm mount and wheel radius; "
+            f"{lacks}); pass a QuarterCar, or use simulate() and exceedance() for other models"
         )
     convention = choice(convention, "convention", CONVENTIONS)
     if t is None:
