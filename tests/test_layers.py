@@ -153,8 +153,8 @@ def test_the_xarray_helper_sits_below_every_result():
 MODEL_CLASSES = {"ModalModel", "MechanicalSystem", "ModelStack"}
 
 
-def _type_checks(path: Path):
-    """(line, class name) of every isinstance/issubclass/type() test of a model class in *path*."""
+def _type_checks(path: Path, classes=MODEL_CLASSES):
+    """(line, class name) of every isinstance/issubclass/type() test of one of *classes* (model classes) in *path*."""
     tree = ast.parse(path.read_text())
 
     def names(node):
@@ -170,13 +170,13 @@ def _type_checks(path: Path):
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) \
                 and node.func.id in ("isinstance", "issubclass") and len(node.args) == 2:
             for name in names(node.args[1]):
-                if name in MODEL_CLASSES:
+                if name in classes:
                     yield node.lineno, name
         elif isinstance(node, ast.Compare) and isinstance(node.left, ast.Call) \
                 and isinstance(node.left.func, ast.Name) and node.left.func.id == "type":
             for comp in node.comparators:
                 for name in names(comp):
-                    if name in MODEL_CLASSES:
+                    if name in classes:
                         yield node.lineno, name
 
 
@@ -195,6 +195,18 @@ def test_no_type_checks_on_model_classes_outside_models():
              for path in _files() if path.relative_to(PACKAGE).parts[0] != "models"
              for line, name in _type_checks(path)]
     assert not found, "read the model contract (model.batch, is_single_model) instead: " + "; ".join(found)
+
+
+#: The package's vehicle classes: outside ``vehicles/`` code asks a car for what it provides (``system()``,
+#: ``modal()``, signal roles, a documented protocol such as the half-car sheet's), never for its class.
+VEHICLE_CLASSES = {"CarModel", "QuarterCar", "HalfCar", "FullCar"}
+
+
+def test_no_type_checks_on_vehicle_classes_outside_vehicles():
+    found = [f"{path.relative_to(PACKAGE)}:{line} tests {name}"
+             for path in _files() if path.relative_to(PACKAGE).parts[0] != "vehicles"
+             for line, name in _type_checks(path, VEHICLE_CLASSES)]
+    assert not found, "ask the car for the capability (roles, system(), a protocol) instead: " + "; ".join(found)
 
 
 def _vehicle_output_names() -> set[str]:
