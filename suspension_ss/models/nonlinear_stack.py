@@ -23,6 +23,7 @@ import numpy as np
 from ..errors import InvalidParameterError, ParameterTypeError, describe
 from .mechanical import MechanicalSystem
 from .nonlinear import NonlinearSystem
+from .protocol import check_same_signals
 
 __all__ = ["NonlinearStack"]
 
@@ -73,15 +74,7 @@ class NonlinearStack:
                 hint = (" (a linear model: give it limits, car.with_limits(...), or stack the linear designs "
                         "apart)" if isinstance(m, MechanicalSystem) or hasattr(m, "batch") else "")
                 raise ParameterTypeError(f"models[{i}]={type(m).__name__}: expected a NonlinearSystem{hint}")
-        first = _signature(models[0])
-        for i, m in enumerate(models[1:], start=1):
-            sig = _signature(m)
-            for key, value in first.items():
-                if sig[key] != value:
-                    raise InvalidParameterError(
-                        f"models[{i}] has {key} {list(sig[key])} but models[0] has {list(value)}: every design "
-                        "of a stack must have the same signals (the same elements, with the values that differ)"
-                    )
+        check_same_signals(models, _signature, " (the same elements, with the values that differ)")
         object.__setattr__(self, "models", models)
 
     def __len__(self) -> int:

@@ -30,9 +30,10 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from ..core.form import OutputMatrices, SecondOrderForm
-from ..errors import ParameterTypeError
+from ..errors import InvalidParameterError, ParameterTypeError
 
-__all__ = ["Model", "DesignBatch", "SingleDesign", "resolve_model", "is_single_model", "single_design"]
+__all__ = ["Model", "DesignBatch", "SingleDesign", "resolve_model", "is_single_model", "single_design",
+           "check_same_signals"]
 
 _FORM_FIELDS = ("transform", "stiffness", "damping", "road_gain", "road_rate_gain", "force_gain")
 _OUTPUT_FIELDS = ("position", "velocity", "road", "road_rate", "force")
@@ -370,3 +371,31 @@ def is_single_model(obj, *, modal: bool | None = None) -> bool:
     if not isinstance(obj, Model) or not obj.batch.single:
         return False
     return modal is None or bool(obj.form.modal) == modal
+
+
+def check_same_signals(models, signature, note: str = "") -> None:
+    """Refuse designs whose signals differ from the first design's: the one rule of every stack.
+
+    Parameters
+    ----------
+    models : sequence
+        The designs, at least one.
+    signature : callable
+        ``signature(model) -> {what: tuple}`` (degrees of freedom, inputs, outputs, units ...).
+    note : str, optional
+        Appended to the message (what may differ between the designs).
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming the first design and the first signal that differ.
+    """
+    first = signature(models[0])
+    for i, m in enumerate(models[1:], start=1):
+        sig = signature(m)
+        for key, value in first.items():
+            if sig[key] != value:
+                raise InvalidParameterError(
+                    f"models[{i}] has {key} {list(sig[key])} but models[0] has {list(value)}: "
+                    f"every design of a stack must have the same signals{note}"
+                )

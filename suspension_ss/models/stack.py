@@ -24,7 +24,7 @@ from .mechanical import MechanicalSystem
 from .modal import ModalModel, batched_modal_analysis
 from .nonlinear import NonlinearSystem
 from .nonlinear_stack import NonlinearStack
-from .protocol import DesignBatch
+from .protocol import DesignBatch, check_same_signals
 
 __all__ = ["ModelStack", "stack"]
 
@@ -87,15 +87,7 @@ class ModelStack:
                 f"models mixes {sorted(k.__name__ for k in kinds)}: a stack holds modal models only or "
                 "full-state systems only"
             )
-        first = _signature(models[0])
-        for i, m in enumerate(models[1:], start=1):
-            sig = _signature(m)
-            for key, value in first.items():
-                if sig[key] != value:
-                    raise InvalidParameterError(
-                        f"models[{i}] has {key} {list(sig[key])} but models[0] has {list(value)}: "
-                        "every design of a stack must have the same signals"
-                    )
+        check_same_signals(models, _signature)
         object.__setattr__(self, "models", models)
 
     def __len__(self) -> int:
